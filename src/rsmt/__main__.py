@@ -1,0 +1,3 @@
+from rsmt.cli import main
+
+raise SystemExit(main())

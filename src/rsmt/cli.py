@@ -1,0 +1,117 @@
+"""The ``rsmt`` command: thin subcommands over the library. User mistakes exit 2 with a one-line message.
+
+Each subcommand is a ``cmd_*`` function taking the parsed arguments; heavy imports happen inside them so that
+``rsmt --help`` and ``rsmt info`` start quickly.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+from rsmt.errors import RsmtError
+
+EXAMPLES = {
+    "info": "rsmt info tests/data/bandai/dataset-2_walk_normal_001.bvh --json",
+    "render": "rsmt render clip.bvh --out clip.gif --frames 0:90 [--mirror-beside]",
+    "prepare": "rsmt prepare --dataset bandai --root ~/.cache/rsmt-data/bandai-namco-ds2-locomotion --out cache/bandai",
+}
+
+
+def _parser() -> argparse.ArgumentParser:
+    from rsmt import __version__
+
+    p = argparse.ArgumentParser(prog="rsmt", description="Real-time stylized motion transitions (RSMT).")
+    p.add_argument("--version", action="version", version=f"rsmt {__version__}")
+    sub = p.add_subparsers(dest="command", metavar="COMMAND", required=True)
+
+    def add(name, help_):
+        return sub.add_parser(name, help=help_, description=help_, epilog=f"example:\n  {EXAMPLES[name]}",
+                              formatter_class=argparse.RawDescriptionHelpFormatter)
+
+    s = add("info", "Print a BVH clip's joints, frame rate, length and root height range.")
+    s.add_argument("clip", help="BVH file")
+    s.add_argument("--json", action="store_true", help="print JSON instead of text")
+    s.set_defaults(func=cmd_info)
+
+    s = add("render", "Render a BVH clip as an animated skeleton (GIF or MP4).")
+    s.add_argument("clip", help="BVH file")
+    s.add_argument("--out", required=True, help="output .gif or .mp4")
+    s.add_argument("--frames", default=None, help="frame range A:B (Python slice, end exclusive)")
+    s.add_argument("--dataset", default=None, help="skeleton description (bandai, 100style); default: guessed")
+    s.add_argument("--mirror-beside", action="store_true", help="render the mirrored clip next to the original")
+    s.set_defaults(func=cmd_render)
+
+    s = add("prepare", "Build a training cache (30 fps, augmentation, features, statistics) from a dataset folder.")
+    s.add_argument("--dataset", required=True, choices=["bandai", "100style"])
+    s.add_argument("--root", required=True, help="dataset folder (an unpacked archive)")
+    s.add_argument("--out", required=True, help="cache folder to write")
+    s.add_argument("--content", nargs="*", default=None,
+                   help="contents to keep (bandai default: the locomotion contents; 100style: all)")
+    s.add_argument("--no-augment", action="store_true", help="skip the mirrored and time-rescaled copies")
+    s.add_argument("--force", action="store_true", help="rebuild even if the cache is up to date")
+    s.add_argument("--seed", type=int, default=0)
+    s.set_defaults(func=cmd_prepare)
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = _parser().parse_args(argv)
+    try:
+        return int(args.func(args) or 0)
+    except RsmtError as e:
+        print(f"rsmt: error: {e}", file=sys.stderr)
+        return 2
+    except (OSError, ValueError) as e:  # unreadable files, bad paths: user mistakes, not bugs
+        msg = f"{e.filename}: {e.strerror}" if isinstance(e, OSError) and e.filename else str(e)
+        print(f"rsmt: error: {msg}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("rsmt: interrupted", file=sys.stderr)
+        return 130
+
+
+def cmd_info(args) -> int:
+    from rsmt.motion.bvh import read_bvh
+
+    bvh = read_bvh(args.clip)
+    motion = bvh.to_motion()
+    pos = motion.positions()
+    info = {
+        "path": args.clip,
+        "joints": len(bvh.names),
+        "joint_names": bvh.names,
+        "fps": round(bvh.fps, 6),
+        "frames": bvh.num_frames,
+        "duration_s": round(bvh.num_frames * bvh.frame_time, 6),
+        "channels": int(bvh.motion.shape[1]),
+        "end_sites": len(bvh.end_sites),
+        "root_height_range": [round(float(pos[:, 0, 1].min()), 3), round(float(pos[:, 0, 1].max()), 3)],
+    }
+    if args.json:
+        print(json.dumps(info, indent=2))
+    else:
+        print(f"{info['path']}: {info['joints']} joints, {info['fps']:g} fps, {info['frames']} frames "
+              f"({info['duration_s']:.2f} s), {info['channels']} channels")
+        lo, hi = info["root_height_range"]
+        print(f"root ({bvh.names[0]}) height {lo:.1f} .. {hi:.1f}")
+        print("joints: " + " ".join(bvh.names))
+    return 0
+
+
+def cmd_render(args) -> int:
+    from rsmt.viz.render import render_clip
+
+    out = render_clip(args.clip, args.out, frames=args.frames, dataset=args.dataset, mirror_beside=args.mirror_beside)
+    print(f"wrote {out}")
+    return 0
+
+
+def cmd_prepare(args) -> int:
+    from rsmt.data.prepare import prepare
+
+    summary = prepare(args.dataset, args.root, args.out, contents=args.content, augment=not args.no_augment,
+                      force=args.force, seed=args.seed)
+    print(summary)
+    return 0

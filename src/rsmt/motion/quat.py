@@ -1,0 +1,272 @@
+"""Quaternion and 6D rotation helpers, batched over leading dimensions, for numpy arrays and torch tensors alike.
+
+Conventions (one source of truth, pinned by ``tests/test_quat.py``):
+
+- A quaternion is ``(..., 4)`` laid out **(w, x, y, z)**, Hamilton product, unit norm, acting on column vectors:
+  ``mul_vec(q, v)`` rotates ``v`` actively (``q v q*``). ``mul(a, b)`` applies ``b`` first, then ``a``.
+- A rotation matrix is ``(..., 3, 3)`` acting on column vectors: ``to_matrix(q) @ v == mul_vec(q, v)``.
+- The **6D** representation is ``(..., 6)``: the first two *columns* of the rotation matrix, concatenated
+  (``[R[:, 0], R[:, 1]]``). The authors' library used rows; we use columns.
+- Euler angles follow BVH: channel order ``"ZXY"`` means ``R = Rz @ Rx @ Ry`` (intrinsic rotations in the order the
+  channels are listed), angles in degrees at the file boundary, radians here.
+
+Every function takes numpy arrays or torch tensors and returns the same kind; torch functions are differentiable.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+try:  # torch is a dependency, but keep the numpy half importable without it
+    import torch
+except ImportError:  # pragma: no cover
+    torch = None
+
+
+def _is_torch(x) -> bool:
+    return torch is not None and isinstance(x, torch.Tensor)
+
+
+def _xp(x):
+    return torch if _is_torch(x) else np
+
+
+def _stack(xs, axis=-1):
+    return torch.stack(xs, dim=axis) if _is_torch(xs[0]) else np.stack(xs, axis=axis)
+
+
+def _cat(xs, axis=-1):
+    return torch.cat(xs, dim=axis) if _is_torch(xs[0]) else np.concatenate(xs, axis=axis)
+
+
+def _dot(a, b):
+    """(..., n), (..., n) -> (..., 1)"""
+    return (a * b).sum(-1)[..., None]
+
+
+def cross(a, b):
+    """Cross product over the last axis, (..., 3) x (..., 3) -> (..., 3)."""
+    ax, ay, az = a[..., 0], a[..., 1], a[..., 2]
+    bx, by, bz = b[..., 0], b[..., 1], b[..., 2]
+    return _stack([ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx])
+
+
+def normalize(x, eps: float = 1e-8):
+    """Unit length over the last axis."""
+    return x / _xp(x).sqrt(_dot(x, x) + eps * eps)
+
+
+def identity(shape=(), like=None):
+    """Identity quaternions of the given leading shape (numpy unless ``like`` is a tensor)."""
+    if _is_torch(like):
+        q = torch.zeros(*shape, 4, dtype=like.dtype, device=like.device)
+    else:
+        q = np.zeros((*shape, 4))
+    q[..., 0] = 1.0
+    return q
+
+
+def mul(a, b):
+    """Hamilton product a ⊗ b: rotate by b, then by a."""
+    aw, ax, ay, az = a[..., 0], a[..., 1], a[..., 2], a[..., 3]
+    bw, bx, by, bz = b[..., 0], b[..., 1], b[..., 2], b[..., 3]
+    return _stack([
+        aw * bw - ax * bx - ay * by - az * bz,
+        aw * bx + ax * bw + ay * bz - az * by,
+        aw * by - ax * bz + ay * bw + az * bx,
+        aw * bz + ax * by - ay * bx + az * bw,
+    ])
+
+
+def inv(q):
+    """Inverse (conjugate) of a unit quaternion."""
+    return q * (q.new_tensor([1.0, -1.0, -1.0, -1.0]) if _is_torch(q) else np.array([1.0, -1.0, -1.0, -1.0]))
+
+
+def inv_mul(a, b):
+    """a⁻¹ ⊗ b."""
+    return mul(inv(a), b)
+
+
+def mul_vec(q, v):
+    """Rotate vectors (..., 3) by unit quaternions (..., 4)."""
+    w = q[..., :1]
+    u = q[..., 1:]
+    t = 2.0 * cross(u, v)
+    return v + w * t + cross(u, t)
+
+
+def inv_mul_vec(q, v):
+    return mul_vec(inv(q), v)
+
+
+def from_axis_angle(axis, angle):
+    """axis (..., 3) unit, angle (...) radians -> (..., 4)."""
+    xp = _xp(angle)
+    half = angle[..., None] * 0.5
+    return _cat([xp.cos(half), xp.sin(half) * axis])
+
+
+def to_axis_angle(q):
+    """(..., 4) -> axis (..., 3), angle (...) in [0, π]."""
+    xp = _xp(q)
+    q = q * xp.where(q[..., :1] < 0, -1.0, 1.0)  # shortest arc
+    s = xp.sqrt(_dot(q[..., 1:], q[..., 1:]))[..., 0]
+    angle = 2.0 * xp.arctan2(s, q[..., 0])
+    axis = q[..., 1:] / (s[..., None] + 1e-12)
+    return axis, angle
+
+
+def angle_between(a, b):
+    """Rotation angle (radians) of a⁻¹ ⊗ b: the geodesic distance between two rotations."""
+    xp = _xp(a)
+    d = xp.abs(_dot(a, b)[..., 0])
+    return 2.0 * xp.arccos(xp.clip(d, 0.0, 1.0))
+
+
+def to_matrix(q):
+    """(..., 4) -> (..., 3, 3)."""
+    w, x, y, z = q[..., 0], q[..., 1], q[..., 2], q[..., 3]
+    rows = [
+        _stack([1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)]),
+        _stack([2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)]),
+        _stack([2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]),
+    ]
+    return _stack(rows, axis=-2)
+
+
+def from_matrix(m):
+    """(..., 3, 3) rotation matrices -> (..., 4) unit quaternions with w >= 0 (Shepperd's method, branch-free)."""
+    xp = _xp(m)
+    m00, m11, m22 = m[..., 0, 0], m[..., 1, 1], m[..., 2, 2]
+    # Four candidate solutions; keep the numerically safest (largest denominator) per element.
+    cands = _stack([
+        _stack([1 + m00 + m11 + m22, m[..., 2, 1] - m[..., 1, 2], m[..., 0, 2] - m[..., 2, 0], m[..., 1, 0] - m[..., 0, 1]]),
+        _stack([m[..., 2, 1] - m[..., 1, 2], 1 + m00 - m11 - m22, m[..., 1, 0] + m[..., 0, 1], m[..., 0, 2] + m[..., 2, 0]]),
+        _stack([m[..., 0, 2] - m[..., 2, 0], m[..., 1, 0] + m[..., 0, 1], 1 - m00 + m11 - m22, m[..., 2, 1] + m[..., 1, 2]]),
+        _stack([m[..., 1, 0] - m[..., 0, 1], m[..., 0, 2] + m[..., 2, 0], m[..., 2, 1] + m[..., 1, 2], 1 - m00 - m11 + m22]),
+    ], axis=-2)  # (..., 4 candidates, 4)
+    diag = _stack([1 + m00 + m11 + m22, 1 + m00 - m11 - m22, 1 - m00 + m11 - m22, 1 - m00 - m11 + m22])
+    best = diag.argmax(-1)
+    if _is_torch(m):
+        q = torch.gather(cands, -2, best[..., None, None].expand(*best.shape, 1, 4))[..., 0, :]
+    else:
+        q = np.take_along_axis(cands, best[..., None, None], axis=-2)[..., 0, :]
+    q = normalize(q)
+    return q * xp.where(q[..., :1] < 0, -1.0, 1.0)
+
+
+def to_6d(q):
+    """(..., 4) -> (..., 6): first two columns of the rotation matrix."""
+    m = to_matrix(q)
+    return _cat([m[..., :, 0], m[..., :, 1]])
+
+
+def matrix_from_6d(d):
+    """(..., 6) -> (..., 3, 3) by Gram-Schmidt on the two columns (the 6D need not be orthonormal)."""
+    a = normalize(d[..., :3])
+    b = d[..., 3:]
+    b = normalize(b - _dot(a, b) * a)
+    c = cross(a, b)
+    return _stack([a, b, c], axis=-1)
+
+
+def from_6d(d):
+    """(..., 6) -> (..., 4)."""
+    return from_matrix(matrix_from_6d(d))
+
+
+def orthonormalize_6d(d):
+    """Project an arbitrary 6D vector back onto a valid rotation's 6D."""
+    m = matrix_from_6d(d)
+    return _cat([m[..., :, 0], m[..., :, 1]])
+
+
+_AXES = {"X": (1.0, 0.0, 0.0), "Y": (0.0, 1.0, 0.0), "Z": (0.0, 0.0, 1.0)}
+
+
+def from_euler(angles, order: str):
+    """Euler angles (..., 3) in radians, listed in ``order`` (e.g. "ZXY"), -> (..., 4) with R = R_0 R_1 R_2."""
+    xp = _xp(angles)
+    q = None
+    for i, ax in enumerate(order.upper()):
+        axis = angles.new_tensor(_AXES[ax]) if _is_torch(angles) else np.array(_AXES[ax])
+        qi = from_axis_angle(axis, angles[..., i])
+        q = qi if q is None else mul(q, qi)
+    return q
+
+
+def to_euler(q, order: str):
+    """(..., 4) -> Euler angles (..., 3) in radians, listed in ``order`` (numpy; uses scipy's intrinsic convention)."""
+    from scipy.spatial.transform import Rotation
+
+    qn = np.asarray(q, dtype=np.float64)
+    shape = qn.shape[:-1]
+    r = Rotation.from_quat(qn.reshape(-1, 4)[:, [1, 2, 3, 0]])
+    return r.as_euler(order.upper()).reshape(*shape, 3)
+
+
+def between(a, b):
+    """Shortest-arc rotation taking direction a (..., 3) onto direction b (..., 3)."""
+    xp = _xp(a)
+    a = normalize(a)
+    b = normalize(b)
+    w = 1.0 + _dot(a, b)
+    axis = cross(a, b)
+    # Antiparallel vectors: any axis orthogonal to a works; pick one that is not parallel to a.
+    anti = w[..., 0] < 1e-6
+    if bool(anti.any()):
+        ref = xp.where(xp.abs(a[..., :1]) < 0.9, a * 0 + _unit_x(a), a * 0 + _unit_y(a))
+        axis = xp.where(anti[..., None], normalize(cross(a, ref)), axis)
+        w = xp.where(anti[..., None], w * 0, w)
+    return normalize(_cat([w, axis]))
+
+
+def _unit_x(like):
+    return like.new_tensor([1.0, 0.0, 0.0]) if _is_torch(like) else np.array([1.0, 0.0, 0.0])
+
+
+def _unit_y(like):
+    return like.new_tensor([0.0, 1.0, 0.0]) if _is_torch(like) else np.array([0.0, 1.0, 0.0])
+
+
+def slerp(a, b, t):
+    """Spherical interpolation from a (t=0) to b (t=1) along the shortest arc; t broadcasts as (...,) or (..., 1)."""
+    xp = _xp(a)
+    if not hasattr(t, "shape") or t.ndim < a.ndim:
+        t = (t if hasattr(t, "shape") else (a.new_tensor(t) if _is_torch(a) else np.asarray(t, dtype=np.float64)))[..., None]
+    d = _dot(a, b)
+    b = xp.where(d < 0, -b, b)
+    d = xp.abs(d)
+    theta = xp.arccos(xp.clip(d, -1.0, 1.0))
+    sin_t = xp.sin(theta)
+    near = sin_t < 1e-6
+    safe = xp.where(near, sin_t * 0 + 1.0, sin_t)
+    wa = xp.where(near, 1.0 - t, xp.sin((1.0 - t) * theta) / safe)
+    wb = xp.where(near, t, xp.sin(t * theta) / safe)
+    return normalize(wa * a + wb * b)
+
+
+def unroll(q, axis: int = 0):
+    """Make a quaternion sequence sign-continuous along ``axis`` (no q → −q flips between neighbours)."""
+    xp = _xp(q)
+    q = xp.moveaxis(q, axis, 0)
+    d = (q[1:] * q[:-1]).sum(-1)
+    flips = (d < 0)
+    if _is_torch(q):
+        sign = torch.cat([torch.ones_like(flips[:1], dtype=q.dtype), 1 - 2 * (torch.cumsum(flips.long(), 0) % 2).to(q.dtype)])
+    else:
+        sign = np.concatenate([np.ones_like(flips[:1], dtype=q.dtype), 1 - 2 * (np.cumsum(flips, 0) % 2).astype(q.dtype)])
+    return xp.moveaxis(q * sign[..., None], 0, axis)
+
+
+def yaw(q):
+    """Rotation about +Y only (the heading) closest to q's forward (+Z) direction, (..., 4)."""
+    xp = _xp(q)
+    fwd = mul_vec(q, _unit_z(q) + q[..., 1:] * 0)
+    ang = xp.arctan2(fwd[..., 0], fwd[..., 2])
+    return from_axis_angle(_unit_y(q) + q[..., 1:] * 0, ang)
+
+
+def _unit_z(like):
+    return like.new_tensor([0.0, 0.0, 1.0]) if _is_torch(like) else np.array([0.0, 0.0, 1.0])
