@@ -1,0 +1,44 @@
+"""Rebuild the committed test clips from the shared mocap archives (not run by the tests).
+
+    python tests/data/make_fixtures.py ~/.cache/rsmt-data
+
+expects the archives of ../shared/data unpacked into that folder. Clips are trimmed copies written with rsmt's own
+BVH writer (hierarchy and channel layout unchanged). Attribution and licences: tests/data/README.md.
+"""
+
+import shutil
+import sys
+from dataclasses import replace
+from pathlib import Path
+
+from rsmt.motion.bvh import format_bvh, read_bvh
+
+SRC = Path(sys.argv[1]).expanduser()
+OUT = Path(__file__).parent
+
+CLIPS = [  # (source, destination, first frame, frame count or None for the whole clip)
+    ("bandai-namco-ds2-locomotion/data/dataset-2_walk_normal_001.bvh", "bandai/dataset-2_walk_normal_001.bvh", 0, None),
+    ("bandai-namco-ds2-locomotion/data/dataset-2_walk_elderly_001.bvh", "bandai/dataset-2_walk_elderly_001.bvh", 0, 240),
+    ("bandai-namco-ds2-locomotion/data/dataset-2_walk_active_001.bvh", "bandai/dataset-2_walk_active_001.bvh", 0, None),
+    ("bandai-namco-ds2-locomotion/data/dataset-2_run_normal_001.bvh", "bandai/dataset-2_run_normal_001.bvh", 0, None),
+    ("bandai-namco-ds2-locomotion/data/dataset-2_walk-turn-left_normal_001.bvh",
+     "bandai/dataset-2_walk-turn-left_normal_001.bvh", 0, None),
+    ("bandai-namco-ds1/data/dataset-1_walk_old_001.bvh", "bandai-ds1/dataset-1_walk_old_001.bvh", 0, 150),
+    ("100style-samples/Angry_FW.bvh", "100style/Angry_FW.bvh", 600, 480),
+    ("100style-samples/Elated_FW.bvh", "100style/Elated_FW.bvh", 600, 480),
+]
+
+for src, dst, start, count in CLIPS:
+    bvh = read_bvh(SRC / src)
+    stop = None if count is None else start + count
+    out = OUT / dst
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(format_bvh(replace(bvh, motion=bvh.motion[start:stop])))
+    label = (SRC / src).with_suffix(".json")
+    if label.exists():
+        shutil.copy(label, out.with_suffix(".json"))
+    print(out, bvh.motion[start:stop].shape[0], "frames")
+for cfg in ["bandai-namco-ds2-locomotion/cfg/content_label.txt", "bandai-namco-ds2-locomotion/cfg/style_label.txt"]:
+    shutil.copy(SRC / cfg, OUT / "bandai" / Path(cfg).name)
+for cfg in ["bandai-namco-ds1/content_label.txt", "bandai-namco-ds1/style_label.txt"]:
+    shutil.copy(SRC / cfg, OUT / "bandai-ds1" / Path(cfg).name)
