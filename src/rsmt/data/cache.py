@@ -1,0 +1,127 @@
+"""The training cache written by ``rsmt prepare``: a folder of npz arrays plus ``meta.json``.
+
+Layout (``CACHE_VERSION``):
+
+- ``meta.json``: version, dataset, fps, skeleton, spec, options, source files with sha256, the clip list
+  (name, style, content, split, augmentation, source, start, length), window counts, extra array files.
+- ``frames.npz``: per-frame arrays concatenated over clips — ``rotations`` (N, J, 4) local, ``root_positions``
+  (N, 3), ``positions`` (N, J, 3) and ``global_rotations`` (N, J, 4) from FK, ``contacts`` (N, 4);
+  ``clip_start`` (C,), ``clip_length`` (C,).
+- ``windows.npz``: ``<kind>_clip``, ``<kind>_start`` for kind in pae (61 frames, step 60), manifold (61, step 40),
+  style (120, step 120), benchmark (65, step 40, held-out originals); ``manifold_theta``, ``manifold_origin``: the
+  window frame of each manifold window.
+- ``stats.npz``: normalisation statistics computed from the train split (``<feature>_mean`` / ``<feature>_std``).
+- extra files registered by later steps (``rsmt label-phase`` adds ``phase.npz``).
+
+``meta.json`` is written last: a folder without it, or with another version, is not a cache and gets rebuilt.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from rsmt.errors import DataError
+from rsmt.io import atomic_path, atomic_write_json
+from rsmt.motion.skeleton import Skeleton
+from rsmt.motion.spec import BoundSpec, SkeletonSpec
+
+CACHE_VERSION = 1
+WINDOWS = {"pae": (61, 60), "manifold": (61, 40), "style": (120, 120), "benchmark": (65, 40)}  # (length, step)
+SPLITS = ("train", "test", "unseen")
+
+
+def save_npz(path: Path, arrays: dict) -> None:
+    with atomic_path(path) as tmp:
+        with open(tmp, "wb") as f:
+            np.savez(f, **arrays)
+
+
+def load_npz(path: Path) -> dict:
+    try:
+        with np.load(path, allow_pickle=False) as z:
+            return {k: z[k] for k in z.files}
+    except (OSError, ValueError, EOFError) as e:
+        raise DataError(f"{path}: corrupt cache file ({e}); rebuild it with `rsmt prepare --force`") from None
+
+
+@dataclass
+class Cache:
+    root: Path
+    meta: dict
+    arrays: dict = field(repr=False)  # frames.npz + every registered extra file
+    windows: dict = field(repr=False)
+    stats: dict = field(repr=False)
+
+    @property
+    def skeleton(self) -> Skeleton:
+        return Skeleton.from_json(self.meta["skeleton"])
+
+    @property
+    def spec(self) -> BoundSpec:
+        return SkeletonSpec.from_json(self.meta["spec"]).bind(self.skeleton)
+
+    @property
+    def clips(self) -> list[dict]:
+        return self.meta["clips"]
+
+    @property
+    def fps(self) -> float:
+        return float(self.meta["fps"])
+
+    def clip_frames(self, i: int) -> slice:
+        s = int(self.arrays["clip_start"][i])
+        return slice(s, s + int(self.arrays["clip_length"][i]))
+
+    def clip_indices(self, split: str | None = None, augmented: bool = True) -> list[int]:
+        return [i for i, c in enumerate(self.clips)
+                if (split is None or c["split"] == split) and (augmented or c["augmentation"] == "none")]
+
+    def window_list(self, kind: str, split: str | None = None) -> np.ndarray:
+        """(W, 2) [clip, start] of the ``kind`` windows, optionally only those of clips in ``split``."""
+        w = np.stack([self.windows[f"{kind}_clip"], self.windows[f"{kind}_start"]], axis=1)
+        if split is None:
+            return w
+        keep = np.array([self.clips[c]["split"] == split for c in w[:, 0]], dtype=bool)
+        return w[keep]
+
+    def write_arrays(self, filename: str, arrays: dict, meta_update: dict | None = None) -> None:
+        """Add (or replace) an extra npz beside frames.npz, record it and ``meta_update`` in meta.json."""
+        if "/" in filename or not filename.endswith(".npz") or filename in ("frames.npz", "windows.npz", "stats.npz"):
+            raise DataError(f"bad cache file name {filename!r}")
+        save_npz(self.root / filename, arrays)
+        extra = dict(self.meta.get("extra_arrays", {}))
+        extra[filename] = sorted(arrays)
+        self.meta = {**self.meta, **(meta_update or {}), "extra_arrays": extra}
+        atomic_write_json(self.root / "meta.json", self.meta)
+        self.arrays.update(arrays)
+
+
+def read_meta(root: Path) -> dict | None:
+    """meta.json of a complete cache of this version, or None."""
+    try:
+        meta = json.loads((root / "meta.json").read_text())
+    except (OSError, json.JSONDecodeError):
+        return None
+    return meta if isinstance(meta, dict) and meta.get("version") == CACHE_VERSION else None
+
+
+def load_cache(path: str | Path) -> Cache:
+    root = Path(path)
+    if not root.is_dir():
+        raise DataError(f"{root}: no such cache folder (build one with `rsmt prepare`)")
+    if not (root / "meta.json").exists():
+        raise DataError(f"{root}: not a cache (no meta.json); build it with `rsmt prepare`")
+    meta = read_meta(root)
+    if meta is None:
+        raise DataError(f"{root}: cache is from another rsmt version or corrupt; rebuild it with `rsmt prepare --force`")
+    arrays = load_npz(root / "frames.npz")
+    for name in meta.get("extra_arrays", {}):
+        arrays.update(load_npz(root / name))
+    cache = Cache(root, meta, arrays, load_npz(root / "windows.npz"), load_npz(root / "stats.npz"))
+    if len(cache.arrays["clip_start"]) != len(meta["clips"]):
+        raise DataError(f"{root}: meta.json and frames.npz disagree; rebuild it with `rsmt prepare --force`")
+    return cache
