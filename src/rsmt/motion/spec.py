@@ -182,3 +182,28 @@ def mirror(motion, spec: BoundSpec, frames: np.ndarray | None = None):
     out = type(motion)(motion.skeleton, quat.unroll(local, 0), root, motion.fps, dict(motion.meta))
     out.meta["mirrored"] = not motion.meta.get("mirrored", False)
     return out
+
+
+# --- guessing a clip's description -----------------------------------------------------------------------------------
+
+def guess_spec(bvh, datasets=("bandai", "100style")) -> SkeletonSpec | None:
+    """The bundled description that fits ``bvh``'s skeleton once re-rooted at the description's root, or None.
+
+    ``bvh`` is a :class:`~rsmt.motion.BvhFile` or a :class:`Skeleton`. Load the clip with
+    ``bvh.to_motion(root=spec.root)`` (Bandai-Namco files have a static ``joint_Root`` above ``Hips``)."""
+    sk = bvh if isinstance(bvh, Skeleton) else bvh.skeleton()
+    for dataset in datasets:
+        spec = SkeletonSpec.load(dataset)
+        if spec.root not in sk.names:
+            continue
+        r = sk.index(spec.root)
+        below = np.zeros(sk.num_joints, dtype=bool)
+        below[r] = True
+        for j in range(r + 1, sk.num_joints):  # parents-first order: one pass finds every descendant
+            below[j] = below[sk.parents[j]]
+        try:
+            spec.bind(sk.subset([int(j) for j in np.flatnonzero(below)]))
+        except SkeletonError:
+            continue
+        return spec
+    return None
