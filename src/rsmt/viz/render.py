@@ -102,10 +102,8 @@ class _Scene:
     """One figure with a panel per motion; ``show(k)`` poses every panel at output frame ``k``."""
 
     def __init__(self, motions: list[Motion], titles, specs, views, dpi: int, panel_inches: float):
-        import matplotlib
-
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
+        from matplotlib.backends.backend_agg import FigureCanvasAgg
+        from matplotlib.figure import Figure
         from mpl_toolkits.mplot3d.art3d import Line3DCollection
 
         if not motions:
@@ -120,13 +118,15 @@ class _Scene:
         self.num_frames = max(int(math.floor((m.num_frames - 1) * self.fps / m.fps + 1e-6)) + 1 for m in motions)
         self.index = [np.minimum(np.round(np.arange(self.num_frames) * m.fps / self.fps).astype(int), m.num_frames - 1)
                       for m in motions]
-        self.fig = plt.figure(figsize=(panel_inches * n, panel_inches + 0.3), dpi=dpi)
+        # an Agg figure of our own: no pyplot state, no global backend switch for whoever imported us
+        self.fig = Figure(figsize=(panel_inches * n, panel_inches + 0.3), dpi=dpi)
+        FigureCanvasAgg(self.fig)
         self.fig.subplots_adjust(left=0, right=1, bottom=0, top=0.93, wspace=0)
         self.panels: list[_Panel] = []
         for i, (m, title, spec, view) in enumerate(zip(motions, titles, specs, views)):
             pos = _to_plot(m.positions())
-            height = float(np.ptp(pos[..., 2], axis=-1).max())  # tallest pose of the clip
-            half = 0.6 * max(height, 1e-6)
+            height = max(float(np.ptp(pos[..., 2], axis=-1).max()), 1e-6)  # tallest pose of the clip
+            half = 0.6 * height
             ax = self.fig.add_subplot(1, n, i + 1, projection="3d")
             ax.set_axis_off()
             ax.set_box_aspect((1, 1, TALL), zoom=1.25)
@@ -173,9 +173,7 @@ class _Scene:
         self.counter.set_text(f"{k + 1}/{self.num_frames}")
 
     def close(self) -> None:
-        import matplotlib.pyplot as plt
-
-        plt.close(self.fig)
+        self.fig.clear()
 
 
 def _writer(suffix: str, fps: float):
@@ -228,11 +226,19 @@ def render_motions(motions: list[Motion], out, titles: list[str] | None = None,
         progress = scene.num_frames >= 60
     try:
         with atomic_path(out) as tmp:
-            with writer.saving(scene.fig, str(tmp), dpi):
+            writer.setup(scene.fig, str(tmp), dpi)  # not writer.saving(): its finish() would hide our error
+            try:
                 for k in tqdm(range(scene.num_frames), desc=f"render {out.name}", unit="frame", file=sys.stderr,
                               disable=not progress, leave=False):
                     scene.show(k)
                     writer.grab_frame()
+            except BaseException:
+                proc = getattr(writer, "_proc", None)  # ffmpeg's pipe: stop it, atomic_path removes its file
+                if proc is not None:
+                    proc.kill()
+                    proc.wait()
+                raise
+            writer.finish()
     finally:
         scene.close()
     return out
