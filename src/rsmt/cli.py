@@ -74,9 +74,11 @@ def main(argv: list[str] | None = None) -> int:
 
 def cmd_info(args) -> int:
     from rsmt.motion.bvh import read_bvh
+    from rsmt.motion.spec import guess_spec
 
     bvh = read_bvh(args.clip)
-    motion = bvh.to_motion()
+    spec = guess_spec(bvh)  # Bandai-Namco files: the height of Hips, not of the static joint_Root above it
+    motion = bvh.to_motion(root=spec.root if spec else None)
     pos = motion.positions()
     info = {
         "path": args.clip,
@@ -84,9 +86,11 @@ def cmd_info(args) -> int:
         "joint_names": bvh.names,
         "fps": round(bvh.fps, 6),
         "frames": bvh.num_frames,
-        "duration_s": round(bvh.num_frames * bvh.frame_time, 6),
+        "duration_s": round(bvh.num_frames / bvh.fps, 6),  # with the snapped rate: 480 frames at 0.016667 s = 8 s
         "channels": int(bvh.motion.shape[1]),
         "end_sites": len(bvh.end_sites),
+        "skeleton": spec.name if spec else "generic",
+        "root": motion.skeleton.names[0],
         "root_height_range": [round(float(pos[:, 0, 1].min()), 3), round(float(pos[:, 0, 1].max()), 3)],
     }
     if args.json:
@@ -95,7 +99,7 @@ def cmd_info(args) -> int:
         print(f"{info['path']}: {info['joints']} joints, {info['fps']:g} fps, {info['frames']} frames "
               f"({info['duration_s']:.2f} s), {info['channels']} channels")
         lo, hi = info["root_height_range"]
-        print(f"root ({bvh.names[0]}) height {lo:.1f} .. {hi:.1f}")
+        print(f"{info['skeleton']} skeleton, root ({info['root']}) height {lo:.1f} .. {hi:.1f}")
         print("joints: " + " ".join(bvh.names))
     return 0
 
