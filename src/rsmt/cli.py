@@ -16,6 +16,9 @@ EXAMPLES = {
     "info": "rsmt info tests/data/bandai/dataset-2_walk_normal_001.bvh --json",
     "render": "rsmt render clip.bvh --out clip.gif --frames 0:90 [--mirror-beside]",
     "prepare": "rsmt prepare --dataset bandai --root ~/.cache/rsmt-data/bandai-namco-ds2-locomotion --out cache/bandai",
+    "train": "rsmt train manifold --config small --data cache/bandai --out runs/manifold",
+    "train manifold": "torchrun --standalone --nproc_per_node 2 -m rsmt train manifold --config small "
+                      "--data cache/bandai --out runs/manifold [--resume] [--max-steps N]",
 }
 
 
@@ -53,6 +56,26 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("--force", action="store_true", help="rebuild even if the cache is up to date")
     s.add_argument("--seed", type=int, default=0)
     s.set_defaults(func=cmd_prepare)
+
+    train = add("train", "Train a model (phase, manifold, sampler); runs under torchrun for several processes.")
+    train_sub = train.add_subparsers(dest="model", metavar="MODEL", required=True)
+
+    def add_train(name, help_):
+        t = train_sub.add_parser(name, help=help_, description=help_, epilog=f"example:\n  {EXAMPLES['train ' + name]}",
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+        t.add_argument("--data", required=True, help="cache folder from `rsmt prepare` (with phase labels)")
+        t.add_argument("--out", required=True, help="run folder (checkpoints, config.json, loss.jsonl)")
+        t.add_argument("--resume", action="store_true", help="continue the run in --out from its checkpoint")
+        t.add_argument("--max-steps", type=int, default=None, help="stop after this many updates in total")
+        t.add_argument("--steps", type=int, default=None, help="planned updates (sets the LR schedule)")
+        t.add_argument("--seed", type=int, default=0)
+        t.add_argument("--device", default=None, help="cpu or cuda (default: cuda when available)")
+        return t
+
+    t = add_train("manifold", "Train the phase-gated mixture-of-experts motion manifold (DESIGN §3).")
+    t.add_argument("--config", default="small", choices=["small", "paper"], help="network size")
+    t.add_argument("--no-phase", action="store_true", help='the "w/o phase" ablation: gating sees no phase')
+    t.set_defaults(func=cmd_train_manifold)
     return p
 
 
@@ -109,6 +132,23 @@ def cmd_render(args) -> int:
 
     out = render_clip(args.clip, args.out, frames=args.frames, dataset=args.dataset, mirror_beside=args.mirror_beside)
     print(f"wrote {out}")
+    return 0
+
+
+def _positive(name: str, value: int | None) -> None:
+    if value is not None and value <= 0:
+        raise RsmtError(f"{name} must be a positive number of steps, got {value}")
+
+
+def cmd_train_manifold(args) -> int:
+    from rsmt.training.manifold import train_manifold
+
+    _positive("--max-steps", args.max_steps)
+    _positive("--steps", args.steps)
+    result = train_manifold(args.data, args.out, size=args.config, use_phase=not args.no_phase, resume=args.resume,
+                            max_steps=args.max_steps, steps=args.steps, seed=args.seed, device=args.device)
+    if result:
+        print(json.dumps(result))
     return 0
 
 
