@@ -192,6 +192,9 @@ def _parse_hierarchy(text: str, path: str):
 
     while i < n:
         t = toks[i]
+        if pending is not None and t != "{":
+            what = "End Site" if pending == -2 else f"joint {names[pending]!r}"
+            raise _fail(path, f"expected '{{' after {what}, got {t!r}")
         if t in ("ROOT", "JOINT"):
             need(2)
             if t == "ROOT" and (names or stack):
