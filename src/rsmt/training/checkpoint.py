@@ -1,0 +1,219 @@
+"""Checkpoints as safetensors + JSON, never pickle: weights, optimizer state, config and step, written atomically.
+
+Two files formats, both plain safetensors whose header metadata carries JSON:
+
+- a **model file** (``model.safetensors`` beside ``config.json``): the module's ``state_dict`` only; what inference and
+  the bundled assets load (:func:`save_model`, :func:`load_model_files`).
+- a **training checkpoint** (``checkpoint.safetensors``): tensors ``model/<name>`` and ``optim/<param>/<key>``; the
+  metadata holds the step, the config, the optimizer's non-tensor state (param groups, scalars) and any ``extra``
+  JSON the trainer wants back on resume (:func:`save_checkpoint`, :func:`load_checkpoint`).
+
+Every file records a sha256 over its tensors (names, dtypes, shapes, bytes), checked on load, so a truncated or tampered
+file raises :class:`CheckpointError` instead of loading garbage. Loading goes through ``safetensors.safe_open`` only:
+nothing is ever unpickled.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+from pathlib import Path
+
+import torch
+from safetensors import SafetensorError, safe_open
+from safetensors.torch import save_file
+
+from rsmt.errors import RsmtError
+from rsmt.io import atomic_path, atomic_write_json
+
+FORMAT = "rsmt"
+FORMAT_VERSION = 1
+MODEL_FILE = "model.safetensors"
+CONFIG_FILE = "config.json"
+CHECKPOINT_FILE = "checkpoint.safetensors"
+
+
+class CheckpointError(RsmtError):
+    """A checkpoint or model file that is missing, truncated, tampered with, or does not fit the model or config."""
+
+
+def tensor_digest(tensors: dict[str, torch.Tensor]) -> str:
+    """sha256 over names, dtypes, shapes and raw bytes of ``tensors`` in sorted name order."""
+    h = hashlib.sha256()
+    for name in sorted(tensors):
+        t = tensors[name].detach().to("cpu").contiguous()
+        h.update(f"{name}|{t.dtype}|{tuple(t.shape)}|".encode())
+        h.update(t.reshape(-1).view(torch.uint8).numpy().tobytes())
+    return h.hexdigest()
+
+
+def save_tensors(path: str | os.PathLike, tensors: dict[str, torch.Tensor], meta: dict) -> str:
+    """Write ``tensors`` with ``meta`` (JSON) as one safetensors file, atomically; returns the tensor digest."""
+    tensors = {k: v.detach().to("cpu").contiguous() for k, v in tensors.items()}
+    digest = tensor_digest(tensors)
+    header = {"format": FORMAT, "format_version": str(FORMAT_VERSION), "sha256": digest, "meta": json.dumps(meta)}
+    with atomic_path(path) as tmp:
+        save_file(tensors, str(tmp), metadata=header)
+    return digest
+
+
+def load_tensors(path: str | os.PathLike) -> tuple[dict[str, torch.Tensor], dict, str]:
+    """(tensors, meta, digest) of a file written by :func:`save_tensors`; CheckpointError if it is not intact."""
+    p = Path(path)
+    if not p.is_file():
+        raise CheckpointError(f"{p}: no such checkpoint file")
+    try:
+        with safe_open(str(p), framework="pt") as f:
+            header = f.metadata() or {}
+            tensors = {k: f.get_tensor(k) for k in f.keys()}
+    except (SafetensorError, OSError, ValueError, RuntimeError) as e:
+        reason = str(e).splitlines()[0] if str(e) else type(e).__name__
+        raise CheckpointError(f"{p}: not a readable safetensors file ({reason}); it may be truncated") from None
+    if header.get("format") != FORMAT:
+        raise CheckpointError(f"{p}: not an rsmt checkpoint (no rsmt metadata)")
+    if header.get("format_version") != str(FORMAT_VERSION):
+        raise CheckpointError(f"{p}: checkpoint format version {header.get('format_version')} is not supported")
+    digest = tensor_digest(tensors)
+    if digest != header.get("sha256"):
+        raise CheckpointError(f"{p}: tensor checksum mismatch: the file is damaged or was modified")
+    try:
+        meta = json.loads(header.get("meta", "{}"))
+    except json.JSONDecodeError:
+        raise CheckpointError(f"{p}: checkpoint metadata is not valid JSON") from None
+    return tensors, meta, digest
+
+
+def unwrap(model: torch.nn.Module) -> torch.nn.Module:
+    """The module inside a DistributedDataParallel (or the module itself)."""
+    return getattr(model, "module", model)
+
+
+def _load_state(module: torch.nn.Module, state: dict[str, torch.Tensor], where: str) -> None:
+    own = module.state_dict()
+    missing, unexpected = sorted(set(own) - set(state)), sorted(set(state) - set(own))
+    if missing or unexpected:
+        what = f"missing {missing[0]!r}" if missing else f"unexpected {unexpected[0]!r}"
+        raise CheckpointError(f"{where}: weights do not fit the model ({what})")
+    for k, v in state.items():
+        if own[k].shape != v.shape:
+            raise CheckpointError(f"{where}: weight {k!r} has shape {tuple(v.shape)}, the model wants {tuple(own[k].shape)}")
+    module.load_state_dict(state)
+
+
+def config_difference(a: dict, b: dict, names: tuple[str, str] = ("", "vs"), prefix: str = "") -> str | None:
+    """The first key path where two JSON configs differ, as ``"key: <a> vs <b>"`` (``None`` if equal); ``names``
+    label the two sides (e.g. ``("checkpoint", "asked")``)."""
+    for k in sorted(set(a) | set(b)):
+        va, vb = a.get(k, "<absent>"), b.get(k, "<absent>")
+        if isinstance(va, dict) and isinstance(vb, dict):
+            d = config_difference(va, vb, names, f"{prefix}{k}.")
+            if d:
+                return d
+        elif va != vb:
+            left = f"{names[0]} " if names[0] else ""
+            return f"{prefix}{k}: {left}{_short(va)} {names[1]} {_short(vb)}"
+    return None
+
+
+def _short(v) -> str:
+    s = json.dumps(v)
+    return s if len(s) <= 60 else s[:57] + "..."
+
+
+# --- model files: model.safetensors + config.json --------------------------------------------------------------------
+
+def save_model(folder: str | os.PathLike, model: torch.nn.Module, config: dict) -> str:
+    """Write ``model.safetensors`` (weights, config in its metadata) and ``config.json`` into ``folder``; returns the
+    weights' digest."""
+    folder = Path(folder)
+    digest = save_tensors(folder / MODEL_FILE, unwrap(model).state_dict(), {"config": config})
+    atomic_write_json(folder / CONFIG_FILE, config)
+    return digest
+
+
+def load_model_files(folder: str | os.PathLike) -> tuple[dict, dict[str, torch.Tensor], str]:
+    """(config, state_dict, digest) of a model folder; the JSON config must match the one inside the weights file."""
+    folder = Path(folder)
+    if not folder.is_dir():
+        raise CheckpointError(f"{folder}: no such model folder")
+    try:
+        config = json.loads((folder / CONFIG_FILE).read_text())
+    except FileNotFoundError:
+        raise CheckpointError(f"{folder}: no {CONFIG_FILE} (not a model folder)") from None
+    except json.JSONDecodeError as e:
+        raise CheckpointError(f"{folder / CONFIG_FILE}: not valid JSON ({e.msg}, line {e.lineno})") from None
+    state, meta, digest = load_tensors(folder / MODEL_FILE)
+    diff = config_difference(config, meta.get("config", {}), (CONFIG_FILE, MODEL_FILE))
+    if diff:
+        raise CheckpointError(f"{folder}: {CONFIG_FILE} does not match {MODEL_FILE} ({diff})")
+    return config, state, digest
+
+
+def load_weights(module: torch.nn.Module, state: dict[str, torch.Tensor], where: str = "model") -> None:
+    """Load ``state`` into ``module`` strictly; CheckpointError naming the first mismatch."""
+    _load_state(module, state, where)
+
+
+# --- training checkpoints ----------------------------------------------------------------------------------------------
+
+def _optimizer_parts(optimizer: torch.optim.Optimizer) -> tuple[dict[str, torch.Tensor], dict]:
+    sd = optimizer.state_dict()
+    tensors, scalars = {}, {}
+    for pid, st in sd["state"].items():
+        for k, v in st.items():
+            if isinstance(v, torch.Tensor):
+                tensors[f"optim/{pid}/{k}"] = v
+            else:
+                scalars.setdefault(str(pid), {})[k] = v
+    return tensors, {"param_groups": sd["param_groups"], "scalars": scalars}
+
+
+def _optimizer_state(optimizer: torch.optim.Optimizer, tensors: dict[str, torch.Tensor], info: dict, where: str) -> dict:
+    current = optimizer.state_dict()["param_groups"]
+    groups = info.get("param_groups", [])
+    if len(groups) != len(current) or any(len(g["params"]) != len(c["params"]) for g, c in zip(groups, current)):
+        raise CheckpointError(f"{where}: optimizer state does not fit the model's parameters")
+    for g, c in zip(groups, current):  # JSON turned tuples (betas) into lists
+        for k, v in c.items():
+            if isinstance(v, tuple) and isinstance(g.get(k), list):
+                g[k] = tuple(g[k])
+    state: dict[int, dict] = {}
+    for name, t in tensors.items():
+        _, pid, key = name.split("/", 2)
+        state.setdefault(int(pid), {})[key] = t
+    for pid, sc in info.get("scalars", {}).items():
+        state.setdefault(int(pid), {}).update(sc)
+    return {"state": state, "param_groups": groups}
+
+
+def save_checkpoint(path: str | os.PathLike, *, model: torch.nn.Module, step: int, config: dict,
+                    optimizer: torch.optim.Optimizer | None = None, extra: dict | None = None) -> str:
+    """Write a training checkpoint atomically (one file: a crash leaves the previous one intact)."""
+    tensors = {f"model/{k}": v for k, v in unwrap(model).state_dict().items()}
+    meta = {"kind": "training-checkpoint", "step": int(step), "config": config, "extra": extra or {}}
+    if optimizer is not None:
+        opt_tensors, meta["optimizer"] = _optimizer_parts(optimizer)
+        tensors.update(opt_tensors)
+    return save_tensors(path, tensors, meta)
+
+
+def load_checkpoint(path: str | os.PathLike, *, model: torch.nn.Module, config: dict | None = None,
+                    optimizer: torch.optim.Optimizer | None = None) -> dict:
+    """Restore ``model`` (and ``optimizer``) from :func:`save_checkpoint`'s file; returns its metadata (step, config,
+    extra). With ``config`` given, the checkpoint's config must equal it."""
+    tensors, meta, _ = load_tensors(path)
+    if meta.get("kind") != "training-checkpoint":
+        raise CheckpointError(f"{path}: not a training checkpoint")
+    if config is not None:
+        diff = config_difference(meta.get("config", {}), config, ("checkpoint", "but asked for"))
+        if diff:
+            raise CheckpointError(f"{path}: checkpoint was made with another config ({diff})")
+    model_state = {k[len("model/"):]: v for k, v in tensors.items() if k.startswith("model/")}
+    _load_state(unwrap(model), model_state, str(path))
+    if optimizer is not None:
+        if "optimizer" not in meta:
+            raise CheckpointError(f"{path}: checkpoint holds no optimizer state")
+        opt = {k: v for k, v in tensors.items() if k.startswith("optim/")}
+        optimizer.load_state_dict(_optimizer_state(optimizer, opt, meta["optimizer"], str(path)))
+    return meta

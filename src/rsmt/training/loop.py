@@ -1,0 +1,219 @@
+"""The training loop every model shares: reproducible data order, LR schedule as a function of the step, loss log,
+progress bar, checkpoints and ``--resume``.
+
+Reproducibility: the data order of epoch ``e`` is a permutation drawn from ``(seed, e)`` alone and the learning rate is
+a pure function of the step, so a run resumed from its checkpoint at step ``s`` sees exactly the batches, learning
+rates, weights and optimizer state the uninterrupted run saw: the loss curves are identical.
+
+Run folder (``RUN``): ``config.json`` + ``model.safetensors`` (the latest weights, loadable for inference),
+``checkpoint.safetensors`` (weights + optimizer state + step, for ``--resume``), ``loss.jsonl`` (one JSON object per
+step: ``step``, ``loss``, ``lr``; and ``val_loss`` rows at checkpoints when the trainer evaluates).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import time
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any, Callable
+
+import numpy as np
+import torch
+from tqdm import tqdm
+
+from rsmt.errors import RsmtError
+from rsmt.io import atomic_write_json, atomic_write_text
+from rsmt.training import checkpoint as ckpt
+from rsmt.training.distributed import DistContext, all_reduce_mean, barrier, broadcast_flag
+
+LOSS_LOG = "loss.jsonl"
+
+
+@dataclass
+class TrainConfig:
+    """Optimisation settings shared by the trainers (each model adds its own fields in its own config)."""
+
+    steps: int = 15000  # planned number of updates: fixes the schedule; --max-steps may stop earlier or go further
+    batch_size: int = 32  # per process (DistributedSampler convention)
+    lr: float = 1e-3
+    weight_decay: float = 1e-4
+    restart_period: int = 1000  # first cosine cycle, in steps (SGDR's T_0)
+    restart_mult: int = 2  # each cycle is this many times longer than the previous (T_mult)
+    min_lr: float = 1e-5
+    seed: int = 0
+    checkpoint_every: int = 500
+
+    def to_json(self) -> dict:
+        return asdict(self)
+
+    @classmethod
+    def from_json(cls, d: dict) -> "TrainConfig":
+        return cls(**d)
+
+
+def cosine_restarts(step: int, base: float, period: int, mult: int = 2, floor: float = 0.0) -> float:
+    """SGDR learning rate at ``step``: cosine from ``base`` to ``floor`` over cycles of ``period``, ``period·mult``, ...
+    (the same curve as ``torch.optim.lr_scheduler.CosineAnnealingWarmRestarts``, but stateless)."""
+    t, T = step, period
+    if mult == 1:
+        t = step % period
+    else:
+        while t >= T:
+            t -= T
+            T *= mult
+    return floor + (base - floor) * (1 + math.cos(math.pi * t / T)) / 2
+
+
+class EpochSampler:
+    """Batches of item indices for each step, DistributedSampler-style.
+
+    Epoch ``e`` is a permutation of the ``n`` items drawn from ``(seed, e)``; it is padded (wrapping around) to a
+    multiple of the world size and rank ``r`` takes every ``world``-th item from ``r``; its shard is cut into
+    ``batch_size`` batches (the short tail is dropped). ``batch(step)`` depends on nothing but these numbers.
+    """
+
+    def __init__(self, n: int, batch_size: int, seed: int, rank: int = 0, world_size: int = 1):
+        per_rank = math.ceil(n / world_size)
+        if n == 0 or per_rank < batch_size:
+            raise RsmtError(f"{n} training items are too few for batches of {batch_size} on {world_size} process(es)")
+        self.n, self.batch_size, self.seed, self.rank, self.world = n, batch_size, seed, rank, world_size
+        self.steps_per_epoch = per_rank // batch_size
+        self._epoch, self._shard = -1, None
+
+    def shard(self, epoch: int) -> np.ndarray:
+        if epoch != self._epoch:
+            perm = np.random.default_rng([self.seed, epoch]).permutation(self.n)
+            total = math.ceil(self.n / self.world) * self.world
+            perm = np.concatenate([perm, perm[: total - self.n]])
+            self._epoch, self._shard = epoch, perm[self.rank::self.world]
+        return self._shard
+
+    def batch(self, step: int) -> np.ndarray:
+        epoch, i = divmod(step, self.steps_per_epoch)
+        return self.shard(epoch)[i * self.batch_size:(i + 1) * self.batch_size]
+
+
+def read_loss_log(path: str | Path) -> list[dict]:
+    p = Path(path)
+    if not p.exists():
+        return []
+    return [json.loads(line) for line in p.read_text().splitlines() if line.strip()]
+
+
+class Trainer:
+    """Runs ``loss_fn(model, batch_at(step))`` updates from the run's current step up to ``until``.
+
+    Rank 0 alone writes the run folder (config, loss log, checkpoints) and shows the progress bar; every rank computes
+    its shard's loss and DDP averages the gradients. ``lr_at(step)`` sets every param group's learning rate (times the
+    group's ``lr_scale`` if it has one) before each update.
+    """
+
+    def __init__(self, run_dir: str | Path, model: torch.nn.Module, optimizer: torch.optim.Optimizer, *,
+                 config: dict, lr_at: Callable[[int], float], ctx: DistContext, checkpoint_every: int = 500,
+                 grad_clip: float | None = None, evaluate: Callable[[torch.nn.Module], dict] | None = None,
+                 desc: str = "train"):
+        self.run_dir, self.model, self.optimizer, self.config = Path(run_dir), model, optimizer, config
+        self.lr_at, self.ctx, self.checkpoint_every = lr_at, ctx, max(1, checkpoint_every)
+        self.grad_clip, self.evaluate, self.desc = grad_clip, evaluate, desc
+        self.step, self.wall_time, self.last_loss = 0, 0.0, float("nan")
+
+    @property
+    def checkpoint_path(self) -> Path:
+        return self.run_dir / ckpt.CHECKPOINT_FILE
+
+    def start(self, resume: bool) -> int:
+        """Prepare the run folder (fresh run) or restore the checkpoint (``resume``); returns the starting step."""
+        error = None
+        if self.ctx.is_main:
+            try:
+                self._check_folder(resume)
+            except RsmtError as e:
+                error = e
+        if broadcast_flag(error is not None, self.ctx):
+            raise error or RsmtError(f"{self.run_dir}: rank 0 could not use the run folder")
+        if resume:
+            meta = ckpt.load_checkpoint(self.checkpoint_path, model=self.model, config=self.config,
+                                        optimizer=self.optimizer)
+            self.step, self.wall_time = int(meta["step"]), float(meta["extra"].get("wall_time_s", 0.0))
+            if self.ctx.is_main:  # drop log rows written after the checkpoint (a crash between checkpoints)
+                rows = [r for r in read_loss_log(self.run_dir / LOSS_LOG) if r["step"] <= self.step]
+                atomic_write_text(self.run_dir / LOSS_LOG, "".join(json.dumps(r) + "\n" for r in rows))
+        elif self.ctx.is_main:
+            atomic_write_json(self.run_dir / ckpt.CONFIG_FILE, self.config)
+            atomic_write_text(self.run_dir / LOSS_LOG, "")
+        barrier(self.ctx)
+        return self.step
+
+    def _check_folder(self, resume: bool) -> None:
+        if resume:
+            if not self.checkpoint_path.exists():
+                raise ckpt.CheckpointError(f"{self.run_dir}: nothing to resume (no {ckpt.CHECKPOINT_FILE})")
+            return
+        if self.checkpoint_path.exists():
+            raise RsmtError(f"{self.run_dir} already holds a run: pass --resume to continue it, or choose another --out")
+        if self.run_dir.exists() and not self.run_dir.is_dir():
+            raise RsmtError(f"{self.run_dir}: exists and is not a folder")
+        self.run_dir.mkdir(parents=True, exist_ok=True)
+
+    def save(self) -> None:
+        """Checkpoint + model file at the current step (rank 0 writes; all ranks wait for it)."""
+        if self.ctx.is_main:
+            extra = {"wall_time_s": self.wall_time, "loss": self.last_loss}
+            ckpt.save_checkpoint(self.checkpoint_path, model=self.model, step=self.step, config=self.config,
+                                 optimizer=self.optimizer, extra=extra)
+            ckpt.save_model(self.run_dir, self.model, self.config)
+        barrier(self.ctx)
+
+    def fit(self, batch_at: Callable[[int], Any], loss_fn: Callable[[torch.nn.Module, Any], torch.Tensor],
+            until: int) -> dict:
+        """Train from the current step to ``until`` (exclusive of nothing: ``until`` updates done in total)."""
+        log = open(self.run_dir / LOSS_LOG, "a") if self.ctx.is_main else None
+        bar = tqdm(total=until, initial=self.step, desc=self.desc, unit="step", dynamic_ncols=True,
+                   disable=not self.ctx.is_main or None, mininterval=1.0)
+        self.model.train()
+        t0, ema = time.perf_counter(), None
+        try:
+            while self.step < until:
+                lr = self.lr_at(self.step)
+                for g in self.optimizer.param_groups:
+                    g["lr"] = lr * g.get("lr_scale", 1.0)
+                batch = batch_at(self.step)
+                self.optimizer.zero_grad(set_to_none=True)
+                loss = loss_fn(self.model, batch)
+                loss.backward()
+                if self.grad_clip is not None:
+                    torch.nn.utils.clip_grad_norm_(self.model.parameters(), self.grad_clip)
+                self.optimizer.step()
+                self.step += 1
+                self.last_loss = float(all_reduce_mean(loss.detach(), self.ctx))
+                if not math.isfinite(self.last_loss):
+                    raise RsmtError(f"training diverged: loss is {self.last_loss} at step {self.step}")
+                ema = self.last_loss if ema is None else 0.98 * ema + 0.02 * self.last_loss
+                if log:
+                    log.write(json.dumps({"step": self.step, "loss": self.last_loss, "lr": lr}) + "\n")
+                bar.update(1)
+                bar.set_postfix(loss=f"{ema:.4g}", lr=f"{lr:.2e}", refresh=False)
+                if self.step % self.checkpoint_every == 0 or self.step == until:
+                    self.wall_time += time.perf_counter() - t0
+                    t0 = time.perf_counter()
+                    if log:
+                        self._evaluate(log)
+                        log.flush()
+                    self.save()
+        finally:
+            bar.close()
+            if log:
+                log.close()
+        return {"step": self.step, "loss": self.last_loss, "wall_time_s": round(self.wall_time, 3)}
+
+    def _evaluate(self, log) -> None:
+        if self.evaluate is None:
+            return
+        module = ckpt.unwrap(self.model)
+        module.eval()
+        with torch.no_grad():
+            row = self.evaluate(module)
+        module.train()
+        log.write(json.dumps({"step": self.step, **row}) + "\n")

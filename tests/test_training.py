@@ -1,0 +1,168 @@
+"""Shared training infrastructure: checkpoints (safetensors + JSON, tamper-evident), LR schedule, data order, and the
+Trainer's resume contract (an interrupted run continues the same loss curve)."""
+
+import json
+
+import numpy as np
+import pytest
+import torch
+
+from rsmt.errors import RsmtError
+from rsmt.training import checkpoint as ckpt
+from rsmt.training.distributed import DistContext
+from rsmt.training.loop import LOSS_LOG, EpochSampler, Trainer, cosine_restarts, read_loss_log
+
+
+class Tiny(torch.nn.Module):
+    def __init__(self, width=4):
+        super().__init__()
+        self.lin = torch.nn.Linear(3, width)
+        self.bn = torch.nn.BatchNorm1d(width)
+        self.out = torch.nn.Linear(width, 1)
+
+    def forward(self, x):
+        return self.out(torch.tanh(self.bn(self.lin(x))))
+
+
+def _trained(steps=3, seed=0):
+    torch.manual_seed(seed)
+    model = Tiny()
+    opt = torch.optim.AdamW(model.parameters(), lr=1e-2, weight_decay=1e-4)
+    for _ in range(steps):
+        x = torch.randn(8, 3)
+        opt.zero_grad()
+        model(x).pow(2).mean().backward()
+        opt.step()
+    return model, opt
+
+
+def test_checkpoint_round_trip_restores_model_and_optimizer(tmp_path):
+    model, opt = _trained()
+    path = tmp_path / "checkpoint.safetensors"
+    ckpt.save_checkpoint(path, model=model, optimizer=opt, step=3, config={"a": 1}, extra={"note": "x"})
+    m2 = Tiny()
+    o2 = torch.optim.AdamW(m2.parameters(), lr=1e-2, weight_decay=1e-4)
+    meta = ckpt.load_checkpoint(path, model=m2, optimizer=o2, config={"a": 1})
+    assert meta["step"] == 3 and meta["extra"] == {"note": "x"}
+    for (k, a), b in zip(model.state_dict().items(), m2.state_dict().values()):
+        assert torch.equal(a, b), k
+    s1, s2 = opt.state_dict(), o2.state_dict()
+    assert s1["param_groups"] == s2["param_groups"]  # betas come back as a tuple
+    for pid in s1["state"]:
+        for k in s1["state"][pid]:
+            assert torch.equal(torch.as_tensor(s1["state"][pid][k]), torch.as_tensor(s2["state"][pid][k]))
+    # one more identical update on both gives identical weights
+    x = torch.randn(8, 3)
+    for m, o in ((model, opt), (m2, o2)):
+        o.zero_grad()
+        m(x).pow(2).mean().backward()
+        o.step()
+    assert all(torch.equal(a, b) for a, b in zip(model.parameters(), m2.parameters()))
+
+
+def test_checkpoint_never_unpickles(tmp_path, monkeypatch):
+    model, opt = _trained()
+    path = tmp_path / "c.safetensors"
+    ckpt.save_checkpoint(path, model=model, optimizer=opt, step=1, config={})
+
+    def boom(*a, **k):
+        raise AssertionError("torch.load must not be used")
+
+    monkeypatch.setattr(torch, "load", boom)
+    ckpt.load_checkpoint(path, model=Tiny(), optimizer=torch.optim.AdamW(Tiny().parameters()), config={})
+
+
+def test_truncated_or_tampered_files_raise_rsmt_error(tmp_path):
+    model, opt = _trained()
+    path = tmp_path / "c.safetensors"
+    ckpt.save_checkpoint(path, model=model, optimizer=opt, step=1, config={})
+    data = path.read_bytes()
+    cases = {"truncated": data[: len(data) // 2], "header-cut": data[:20], "empty": b"",
+             "tampered": data[:-10] + bytes([data[-10] ^ 0xFF]) + data[-9:], "garbage": b"\x00" * 64}
+    for name, blob in cases.items():
+        bad = tmp_path / f"{name}.safetensors"
+        bad.write_bytes(blob)
+        with pytest.raises(ckpt.CheckpointError) as e:
+            ckpt.load_checkpoint(bad, model=Tiny())
+        assert isinstance(e.value, RsmtError) and "\n" not in str(e.value), name
+    with pytest.raises(ckpt.CheckpointError):
+        ckpt.load_checkpoint(tmp_path / "missing.safetensors", model=Tiny())
+
+
+def test_mismatched_config_or_model_raise(tmp_path):
+    model, opt = _trained()
+    path = tmp_path / "c.safetensors"
+    ckpt.save_checkpoint(path, model=model, optimizer=opt, step=1, config={"model": {"width": 4}})
+    with pytest.raises(ckpt.CheckpointError, match="model.width: checkpoint 4 but asked for 5"):
+        ckpt.load_checkpoint(path, model=Tiny(), config={"model": {"width": 5}})
+    with pytest.raises(ckpt.CheckpointError, match="shape"):
+        ckpt.load_checkpoint(path, model=Tiny(width=5))
+
+
+def test_model_folder_round_trip_and_config_check(tmp_path):
+    model, _ = _trained()
+    digest = ckpt.save_model(tmp_path, model, {"kind": "tiny", "width": 4})
+    config, state, d2 = ckpt.load_model_files(tmp_path)
+    assert config == {"kind": "tiny", "width": 4} and d2 == digest
+    m2 = Tiny()
+    ckpt.load_weights(m2, state)
+    assert all(torch.equal(a, b) for a, b in zip(model.state_dict().values(), m2.state_dict().values()))
+    (tmp_path / "config.json").write_text(json.dumps({"kind": "tiny", "width": 8}))
+    with pytest.raises(ckpt.CheckpointError, match="does not match"):
+        ckpt.load_model_files(tmp_path)
+    with pytest.raises(ckpt.CheckpointError, match="no such model folder"):
+        ckpt.load_model_files(tmp_path / "nope")
+
+
+def test_cosine_restarts_matches_torch_scheduler():
+    p = torch.nn.Parameter(torch.zeros(1))
+    opt = torch.optim.SGD([p], lr=1e-3)
+    sched = torch.optim.lr_scheduler.CosineAnnealingWarmRestarts(opt, T_0=10, T_mult=2, eta_min=1e-5)
+    for step in range(80):
+        assert cosine_restarts(step, 1e-3, 10, 2, 1e-5) == pytest.approx(opt.param_groups[0]["lr"], rel=1e-9, abs=1e-12)
+        opt.step()
+        sched.step()
+    assert cosine_restarts(30, 1.0, 10, 1) == cosine_restarts(0, 1.0, 10, 1) == 1.0
+
+
+def test_epoch_sampler_is_reproducible_and_shards_disjointly():
+    a, b = EpochSampler(103, 8, seed=3), EpochSampler(103, 8, seed=3)
+    assert a.steps_per_epoch == 12
+    assert all(np.array_equal(a.batch(s), b.batch(s)) for s in (0, 5, 11, 12, 40, 7))  # any order of access
+    assert not np.array_equal(a.batch(0), a.batch(12))  # a new permutation each epoch
+    assert not np.array_equal(a.batch(0), EpochSampler(103, 8, seed=4).batch(0))
+    r0, r1 = EpochSampler(10, 2, 0, rank=0, world_size=2), EpochSampler(10, 2, 0, rank=1, world_size=2)
+    s0, s1 = r0.shard(0), r1.shard(0)
+    assert set(s0).isdisjoint(s1) and set(s0) | set(s1) == set(range(10))
+    with pytest.raises(RsmtError, match="too few"):
+        EpochSampler(5, 8, 0)
+
+
+def _tiny_run(run_dir, until, resume, data):
+    torch.manual_seed(0)
+    model = Tiny()
+    opt = torch.optim.AdamW(model.parameters(), lr=1e-2)
+    sampler = EpochSampler(len(data), 4, seed=1)
+    trainer = Trainer(run_dir, model, opt, config={"kind": "tiny"}, ctx=DistContext(), checkpoint_every=3,
+                      lr_at=lambda s: cosine_restarts(s, 1e-2, 4, 2), desc="tiny",
+                      evaluate=lambda m: {"val_loss": float(m(data).pow(2).mean())})
+    trainer.start(resume)
+    return trainer.fit(lambda s: data[torch.from_numpy(sampler.batch(s))], lambda m, x: m(x).pow(2).mean(), until)
+
+
+def test_trainer_resume_reproduces_the_uninterrupted_loss_curve(tmp_path):
+    data = torch.randn(20, 3, generator=torch.Generator().manual_seed(0))
+    _tiny_run(tmp_path / "full", 10, False, data)
+    _tiny_run(tmp_path / "split", 5, False, data)  # checkpoint at 3 and at 5
+    with (tmp_path / "split" / LOSS_LOG).open("a") as f:  # a crash after step 5 left rows past the checkpoint
+        f.write(json.dumps({"step": 6, "loss": 123.0, "lr": 0.0}) + "\n")
+    with pytest.raises(RsmtError, match="already holds a run"):
+        _tiny_run(tmp_path / "split", 10, False, data)
+    _tiny_run(tmp_path / "split", 10, True, data)
+    full = [r for r in read_loss_log(tmp_path / "full" / LOSS_LOG) if "loss" in r]
+    split = [r for r in read_loss_log(tmp_path / "split" / LOSS_LOG) if "loss" in r]
+    assert [r["step"] for r in split] == list(range(1, 11))
+    assert [r["loss"] for r in split] == [r["loss"] for r in full]
+    assert [r["lr"] for r in split] == [r["lr"] for r in full]
+    with pytest.raises(ckpt.CheckpointError, match="nothing to resume"):
+        _tiny_run(tmp_path / "fresh", 4, True, data)
