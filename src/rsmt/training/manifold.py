@@ -1,0 +1,161 @@
+"""``rsmt train manifold``: autoregressive training of the phase manifold (DESIGN §3).
+
+Each update: a single-style batch of random 25-frame crops of 61-frame windows; frames 0–1 seed a fully autoregressive
+rollout; positions of rotation-represented joints are recomputed by FK; with probability 0.1 (always at validation)
+bones are projected back to their lengths and the 6D re-orthonormalised. Loss = MSE(positions / mean bone length)
++ MSE(6D) + 0.001·KL + 0.1·foot contact (predicted foot speed where the ground truth is in contact; on after the first
+epoch). Adam (amsgrad, betas 0.5/0.9), lr 1e-3 constant then linear decay to 1e-5, gradient clip 1.0.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from rsmt.data.cache import load_cache
+from rsmt.errors import DataError, RsmtError
+from rsmt.models.manifold import ManifoldConfig, PhaseManifold, SkeletonOps
+from rsmt.motion import quat
+from rsmt.training.distributed import cleanup, init_distributed, wrap_model
+from rsmt.training.loop import Trainer
+from rsmt.training.manifold_data import Batch, WindowData
+
+
+@dataclass
+class ManifoldTrainConfig:
+    steps: int = 20000  # planned updates (fixes the LR schedule)
+    batch_size: int = 32
+    crop: int = 25
+    lr: float = 1e-3
+    final_lr: float = 1e-5
+    decay_start: float = 0.5  # fraction of the steps at constant LR before the linear decay
+    kl_weight: float = 0.001
+    contact_weight: float = 0.1
+    bone_projection_prob: float = 0.1
+    grad_clip: float = 1.0
+    checkpoint_every: int = 500
+    val_windows: int = 256
+    seed: int = 0
+
+
+def lr_at(step: int, t: ManifoldTrainConfig) -> float:
+    start = int(t.decay_start * t.steps)
+    if step < start:
+        return t.lr
+    frac = min(1.0, (step - start) / max(1, t.steps - start))
+    return t.lr + (t.final_lr - t.lr) * frac
+
+
+class ManifoldObjective:
+    """The rollout losses; ``ops`` does FK for rotation-represented joints and the bone projection."""
+
+    def __init__(self, ops: SkeletonOps, spec, t: ManifoldTrainConfig, steps_per_epoch: int):
+        self.ops, self.t, self.steps_per_epoch = ops, t, steps_per_epoch
+        P = spec.position_joints
+        self.feet = [P.index(j) for j in spec.feet]  # feet are position-represented
+
+    def rollout(self, model, b: Batch, project: bool, sample: bool = True):
+        pos, vel, rot6d, kl = model(b.pos, b.vel, b.rot6d, b.phase, sample=sample)
+        positions = self.ops.full_positions(pos, rot6d)
+        if project:
+            positions = self.ops.project_bones(positions)
+            rot6d = quat.orthonormalize_6d(rot6d)
+        return positions, vel, rot6d, kl
+
+    def losses(self, model, b: Batch, project: bool, sample: bool = True) -> dict[str, torch.Tensor]:
+        positions, vel, rot6d, kl = self.rollout(model, b, project, sample)
+        L = self.ops.mean_bone_length
+        gt_pos, gt_rot = b.positions[:, 2:], b.rot6d[:, 2:]
+        contact = b.contacts[:, 2:]
+        foot_speed2 = (vel[:, :, self.feet] ** 2).sum(-1)  # (B, T, 4)
+        return {"pos": ((positions - gt_pos) / L).pow(2).mean(), "rot": (rot6d - gt_rot).pow(2).mean(),
+                "kl": kl, "contact": (contact * foot_speed2).mean() / L ** 2,
+                "pos_cm": (positions - gt_pos).norm(dim=-1).mean()}
+
+    def __call__(self, model, b: Batch) -> torch.Tensor:
+        rng = np.random.default_rng([self.t.seed, b.step, 7])
+        parts = self.losses(model, b, project=bool(rng.random() < self.t.bone_projection_prob))
+        contact_on = b.step >= self.steps_per_epoch
+        return parts["pos"] + parts["rot"] + self.t.kl_weight * parts["kl"] + \
+            (self.t.contact_weight * parts["contact"] if contact_on else 0.0)
+
+
+def build_model(cache, size: str, use_phase: bool) -> PhaseManifold:
+    spec = cache.spec
+    cfg = ManifoldConfig.preset(size, use_phase=use_phase, num_joints=spec.skeleton.num_joints,
+                                num_position_joints=len(spec.position_joints))
+    stats = {k: cache.stats[k] for k in ("rel_pos_mean", "rel_pos_std", "velocity_mean", "velocity_std", "rot6d_mean", "rot6d_std")}
+    return PhaseManifold(cfg, stats)
+
+
+def skeleton_ops(cache) -> SkeletonOps:
+    sk = cache.skeleton
+    return SkeletonOps(sk.parents, sk.offsets, cache.spec.position_joints)
+
+
+def run_config(cache, model: PhaseManifold, t: ManifoldTrainConfig) -> dict:
+    """Everything needed to rebuild the model and use it: saved as config.json beside the weights."""
+    return {"kind": "manifold", "model": model.cfg.to_json(), "train": asdict(t), "skeleton": cache.meta["skeleton"],
+            "spec": cache.meta["spec"], "dataset": cache.meta["dataset"], "data_version": cache.meta["version"],
+            "phase_model": cache.meta.get("phase_model")}
+
+
+def train_manifold(data: str, out: str, size: str = "small", use_phase: bool = True, resume: bool = False,
+                   max_steps: int | None = None, steps: int | None = None, seed: int = 0,
+                   device: str | None = None) -> dict:
+    ctx = init_distributed(device)
+    try:
+        torch.manual_seed(seed)
+        cache = load_cache(data)
+        t = ManifoldTrainConfig(seed=seed, **({"steps": steps} if steps else {}))
+        train = WindowData(cache, "train", t.crop)
+        try:
+            val = WindowData(cache, "test", t.crop)
+        except DataError:  # a tiny dataset may hold out nothing: train without validation
+            val = None
+        model = build_model(cache, size, use_phase)
+        config = run_config(cache, model, t)
+        ops = skeleton_ops(cache).to(ctx.device)
+        ddp = wrap_model(model, ctx)
+        opt = torch.optim.Adam(ddp.parameters(), lr=t.lr, betas=(0.5, 0.9), amsgrad=True)
+        steps_per_epoch = max(1, len(train) // (t.batch_size * ctx.world_size))
+        objective = ManifoldObjective(ops, cache.spec, t, steps_per_epoch)
+
+        def batch_at(step):
+            return _to(train.train_batch(step, t.batch_size, t.seed, ctx.rank), ctx.device)
+
+        def evaluate(module):
+            sums, n = {}, 0
+            for b in val.fixed_batches(64, t.val_windows):
+                parts = objective.losses(module, _to(b, ctx.device), project=True, sample=False)
+                for k, v in parts.items():
+                    sums[k] = sums.get(k, 0.0) + float(v) * len(b.style)
+                n += len(b.style)
+            return {f"val_{k}": round(v / n, 6) for k, v in sums.items()}
+
+        trainer = Trainer(out, ddp, opt, config=config, lr_at=lambda s: lr_at(s, t), ctx=ctx,
+                          checkpoint_every=t.checkpoint_every, grad_clip=t.grad_clip,
+                          evaluate=evaluate if val is not None else None,
+                          desc=f"manifold[{size}{'' if use_phase else ', no phase'}]")
+        trainer.start(resume)
+        until = t.steps if max_steps is None else min(max_steps, 10 ** 9)
+        if trainer.step >= until:
+            raise RsmtError(f"{out}: already trained for {trainer.step} steps (asked for {until})")
+        result = trainer.fit(batch_at, objective, until)
+        if not ctx.is_main:
+            return None
+        rows = [json.loads(r) for r in (Path(out) / "loss.jsonl").read_text().splitlines() if "val_pos" in r]
+        result["validation"] = rows[-1] if rows else None
+        return result
+    finally:
+        cleanup()
+
+
+def _to(b: Batch, device) -> Batch:
+    if device.type == "cpu":
+        return b
+    return Batch(**{k: (v.to(device) if isinstance(v, torch.Tensor) else v) for k, v in b.__dict__.items()})

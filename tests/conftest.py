@@ -1,0 +1,44 @@
+"""Shared fixtures: a small cache built from the committed clips by the real `rsmt prepare`."""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+DATA = Path(__file__).parent / "data"
+
+
+@pytest.fixture(scope="session")
+def bandai_cache(tmp_path_factory):
+    """A cache of the committed Bandai clips (prepare), without phase labels."""
+    from rsmt.data.prepare import prepare
+
+    out = tmp_path_factory.mktemp("cache") / "bandai"
+    prepare("bandai", DATA / "bandai", out, workers=1)
+    return out
+
+
+@pytest.fixture(scope="session")
+def phased_cache(bandai_cache, tmp_path_factory):
+    """The committed-clip cache with per-frame phase labels.
+
+    Uses a synthetic phase (a 1 Hz rotation per channel, valid away from clip ends) so that model tests do not
+    depend on the phase model; the phase tests exercise the real labelling.
+    """
+    import shutil
+
+    from rsmt.data.cache import load_cache
+
+    out = tmp_path_factory.mktemp("cache") / "phased"
+    shutil.copytree(bandai_cache, out)
+    cache = load_cache(out)
+    N = cache.arrays["positions"].shape[0]
+    valid = np.zeros(N, dtype=bool)
+    for i in range(len(cache.clips)):
+        s = cache.clip_frames(i)
+        valid[s.start + 30:s.stop - 30] = True
+    t = np.arange(N) / 30.0
+    ang = 2 * np.pi * t[:, None] * (1 + 0.1 * np.arange(10))
+    vec = np.concatenate([np.cos(ang), np.sin(ang)], axis=1).astype(np.float32)
+    cache.write_arrays("phase.npz", {"phase_vector": vec, "phase_valid": valid}, {"phase_model": "synthetic-test"})
+    return out

@@ -1,0 +1,112 @@
+"""The phase manifold: expert blending, sizes, learning on a real clip, FK replacement, DDP under torchrun."""
+
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+import torch
+
+from rsmt.data.cache import load_cache
+from rsmt.models.manifold import ManifoldConfig, MixtureLinear, PhaseManifold
+from rsmt.motion import quat
+from rsmt.training.manifold import ManifoldObjective, ManifoldTrainConfig, build_model, skeleton_ops
+from rsmt.training.manifold_data import WindowData
+
+
+def test_mixture_equals_per_sample_weighted_experts():
+    torch.manual_seed(0)
+    layer = MixtureLinear(8, 13, 7)
+    with torch.no_grad():
+        layer.bias.normal_()
+    x, c = torch.randn(5, 13), torch.softmax(torch.randn(5, 8), dim=1)
+    y = layer(x, c)
+    for b in range(5):
+        w = sum(c[b, k] * layer.expert(k)[0] for k in range(8))
+        bias = sum(c[b, k] * layer.expert(k)[1] for k in range(8))
+        assert torch.allclose(y[b], x[b] @ w + bias, atol=1e-5)
+
+
+@pytest.mark.parametrize("size,J,P,expected", [("paper", 23, 14, (3.8e6, 5.5e6)), ("small", 21, 14, (1.0e6, 2.5e6))])
+def test_shapes_and_sizes(size, J, P, expected):
+    cfg = ManifoldConfig.preset(size, num_joints=J, num_position_joints=P)
+    m = PhaseManifold(cfg)
+    n = sum(p.numel() for p in m.parameters())
+    assert expected[0] < n < expected[1]
+    B, T = 3, 6
+    pos, vel = torch.randn(B, T, P, 3), torch.randn(B, T, P, 3)
+    rot = quat.to_6d(quat.normalize(torch.randn(B, T, J, 4)))
+    out_pos, out_vel, out_rot, kl = m(pos, vel, rot, torch.randn(B, T, 20))
+    assert out_pos.shape == (B, T - 2, P, 3) and out_vel.shape == (B, T - 2, P, 3) and out_rot.shape == (B, T - 2, J, 6)
+    assert kl.ndim == 0 and torch.isfinite(kl)
+    # the root follows the given root motion exactly
+    assert torch.allclose(out_vel[:, :, 0], vel[:, 2:, 0], atol=1e-6)
+    assert torch.allclose(out_rot[:, :, 0], rot[:, 2:, 0], atol=1e-6)
+    no_phase = PhaseManifold(ManifoldConfig.preset(size, num_joints=J, num_position_joints=P, use_phase=False))
+    assert no_phase.gating[0].in_features == cfg.latent
+
+
+def test_optimisation_lowers_loss_on_a_real_clip(phased_cache):
+    torch.manual_seed(0)
+    cache = load_cache(phased_cache)
+    t = ManifoldTrainConfig(bone_projection_prob=0.0, crop=10)
+    data = WindowData(cache, "train", t.crop)
+    model = build_model(cache, "small", True)
+    obj = ManifoldObjective(skeleton_ops(cache), cache.spec, t, steps_per_epoch=1)
+    batch = data.train_batch(0, 8, seed=0)
+    opt = torch.optim.Adam(model.parameters(), lr=1e-3, betas=(0.5, 0.9), amsgrad=True)
+    model.eval()  # no dropout: compare the same function before and after
+    with torch.no_grad():
+        before = float(sum(obj.losses(model, batch, project=False, sample=False)[k] for k in ("pos", "rot")))
+    model.train()
+    for _ in range(15):
+        opt.zero_grad()
+        loss = obj(model, batch)
+        loss.backward()
+        torch.nn.utils.clip_grad_norm_(model.parameters(), 1.0)
+        opt.step()
+    model.eval()
+    with torch.no_grad():
+        after = float(sum(obj.losses(model, batch, project=False, sample=False)[k] for k in ("pos", "rot")))
+    assert after < 0.5 * before
+
+
+def test_fk_replacement_gives_bone_lengths(phased_cache):
+    cache = load_cache(phased_cache)
+    ops = skeleton_ops(cache)
+    spec = cache.spec
+    data = WindowData(cache, "train", 25)
+    b = data.train_batch(3, 4, seed=1)
+    noisy = b.pos + 3.0 * torch.randn_like(b.pos)  # wrong positions for position-represented joints
+    full = ops.full_positions(noisy, b.rot6d)
+    lengths = torch.as_tensor(cache.skeleton.bone_lengths(), dtype=torch.float32)
+    for j in spec.rotation_joints:
+        p = cache.skeleton.parents[j]
+        d = (full[..., j, :] - full[..., p, :]).norm(dim=-1)
+        assert torch.allclose(d, lengths[j].expand_as(d), atol=1e-3)
+    # on ground truth the FK positions equal the data's
+    exact = ops.full_positions(b.pos, b.rot6d)
+    assert (exact - b.positions).abs().max() < 1e-3
+    projected = ops.project_bones(full)
+    for j in range(1, cache.skeleton.num_joints):
+        p = cache.skeleton.parents[j]
+        d = (projected[..., j, :] - projected[..., p, :]).norm(dim=-1)
+        assert torch.allclose(d, lengths[j].expand_as(d), atol=1e-3)
+
+
+def test_torchrun_two_gloo_processes(phased_cache, tmp_path):
+    run = tmp_path / "run"
+    env = {**os.environ, "OMP_NUM_THREADS": "1"}
+    cmd = [sys.executable, "-m", "torch.distributed.run", "--standalone", "--nproc_per_node", "2", "-m", "rsmt",
+           "train", "manifold", "--config", "small", "--data", str(phased_cache), "--out", str(run),
+           "--max-steps", "3", "--device", "cpu"]
+    r = subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=300)
+    assert r.returncode == 0, r.stderr[-2000:]
+    assert (run / "checkpoint.safetensors").exists() and (run / "model.safetensors").exists()
+    assert (run / "config.json").exists()
+    with open(run / "model.safetensors", "rb") as f:
+        assert f.read(8) != b"\x80\x04\x95" and not f.read(2).startswith(b"PK")  # not pickle / zip
+    from rsmt.training.loop import read_loss_log
+
+    assert [r["step"] for r in read_loss_log(run / "loss.jsonl") if "loss" in r] == [1, 2, 3]
