@@ -109,7 +109,8 @@ def ik(positions, global_rot_hint, skeleton: Skeleton):
     positions (..., J, 3), global_rot_hint (..., J, 4) (e.g. predicted rotations) -> local rotations (..., J, 4),
     root positions (..., 3). A joint with one child is rotated by the shortest arc from the hint so that its bone points
     at the child (the hint keeps the twist); a joint with several children gets the least-squares (Kabsch) rotation
-    over all its child bones; a leaf keeps the hint. Bone lengths come from the skeleton, so only directions matter.
+    over all its child bones, or the one-child rule when their offsets are collinear; a leaf keeps the hint. Bone
+    lengths come from the skeleton, so only directions matter.
     """
     xp = quat._xp(positions)
     J = skeleton.num_joints
@@ -125,15 +126,17 @@ def ik(positions, global_rot_hint, skeleton: Skeleton):
         hint = global_rot_hint[..., j, :]
         if not kids:
             g_rot[j] = hint
-        elif len(kids) == 1:
-            c = kids[0]
-            cur = quat.mul_vec(hint, offsets[c] + positions[..., j, :] * 0)
-            want = positions[..., c, :] - positions[..., j, :]
-            g_rot[j] = quat.normalize(quat.mul(quat.between(cur, want), hint))
+            continue
+        # shortest arc from the hint aiming the (longest) child bone: exact for one child or collinear children
+        c = max(kids, key=lambda k: np.linalg.norm(skeleton.offsets[k]))
+        cur = quat.mul_vec(hint, offsets[c] + positions[..., j, :] * 0)
+        aimed = quat.normalize(quat.mul(quat.between(cur, positions[..., c, :] - positions[..., j, :]), hint))
+        if len(kids) == 1:
+            g_rot[j] = aimed
         else:
             rest = quat._stack([offsets[c] + positions[..., j, :] * 0 for c in kids], axis=-2)  # (..., K, 3)
             want = quat._stack([positions[..., c, :] - positions[..., j, :] for c in kids], axis=-2)
-            g_rot[j] = _kabsch(rest, want, hint)
+            g_rot[j] = _kabsch(rest, want, aimed)
     g = quat._stack(g_rot, axis=-2)
     return global_to_local(g, skeleton), positions[..., 0, :]
 
