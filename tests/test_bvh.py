@@ -493,3 +493,25 @@ def test_crlf_and_extra_whitespace_are_accepted():
     np.testing.assert_array_equal(spaced.motion, b.motion)
     assert spaced.names == b.names
     assert math.isclose(spaced.frame_time, 0.016667)
+
+
+def test_utf8_byte_order_mark_is_accepted(tmp_path):
+    p = tmp_path / "bom.bvh"
+    p.write_bytes(b"\xef\xbb\xbf" + STYLE.read_bytes())
+    assert_same_file(read_bvh(p), read_bvh(STYLE))
+
+
+def test_write_a_skeleton_that_is_parents_first_but_not_depth_first(tmp_path):
+    """Joint 3 is a child of 1 but listed after 2: the file must list it under 1 *and* move its motion columns."""
+    from rsmt.motion.motion import Motion
+    from rsmt.motion.skeleton import Skeleton
+
+    sk = Skeleton(["r", "a", "b", "a2"], [-1, 0, 0, 1], [[0, 0, 0], [0, 1, 0], [1, 0, 0], [0, 2, 0]], {3: np.ones(3)})
+    rng = np.random.default_rng(0)
+    m = Motion(sk, quat.normalize(rng.normal(size=(5, 4, 4))), rng.normal(size=(5, 3)), 30.0)
+    back = read_bvh(_write(tmp_path / "bfs.bvh", motion_to_bvh(m))).to_motion()
+    assert back.skeleton.names == ["r", "a", "a2", "b"]
+    idx = back.skeleton.indices(sk.names)
+    assert quat.angle_between(back.rotations[:, idx], m.rotations).max() < 1e-6
+    np.testing.assert_allclose(back.positions()[:, idx], m.positions(), atol=1e-5)
+    np.testing.assert_allclose(back.skeleton.end_sites[2], np.ones(3))

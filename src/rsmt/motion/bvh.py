@@ -144,6 +144,8 @@ def read_bvh(path: str | os.PathLike) -> BvhFile:
     if p.stat().st_size > MAX_BYTES:
         raise _fail(path, "file is larger than 2 GiB")
     raw = p.read_bytes()
+    if raw.startswith(b"\xef\xbb\xbf"):  # UTF-8 byte order mark, as Windows tools write it
+        raw = raw[3:]
     if b"\x00" in raw[:65536]:
         raise _fail(path, "binary data, not a BVH text file")
     try:
@@ -334,7 +336,10 @@ def format_bvh(bvh: BvhFile, precision: int = 6) -> str:
     def off(v):
         return " ".join(fmt.format(float(x)) for x in v)
 
+    order: list[int] = []  # joints in the order the hierarchy lists them (depth-first)
+
     def emit(j: int, depth: int):
+        order.append(j)
         ind = "\t" * depth
         out.append(f"{ind}{'ROOT' if bvh.parents[j] < 0 else 'JOINT'} {bvh.names[j]}")
         out.append(f"{ind}{{")
@@ -354,7 +359,11 @@ def format_bvh(bvh: BvhFile, precision: int = 6) -> str:
     out.append("MOTION")
     out.append(f"Frames: {bvh.num_frames}")
     out.append(f"Frame Time: {bvh.frame_time:.10g}")
-    body = np.char.mod(f"%.{precision}f", bvh.motion)
+    # motion columns follow the hierarchy's joint order, which differs from the index order when the joints are
+    # listed parents-first but not depth-first
+    start = bvh.column_offsets()
+    cols = np.concatenate([start[j] + np.arange(len(bvh.channels[j])) for j in order]).astype(int)
+    body = np.char.mod(f"%.{precision}f", bvh.motion[:, cols])
     out.extend(" ".join(row) for row in body)
     return "\n".join(out) + "\n"
 
