@@ -515,3 +515,22 @@ def test_write_a_skeleton_that_is_parents_first_but_not_depth_first(tmp_path):
     assert quat.angle_between(back.rotations[:, idx], m.rotations).max() < 1e-6
     np.testing.assert_allclose(back.positions()[:, idx], m.positions(), atol=1e-5)
     np.testing.assert_allclose(back.skeleton.end_sites[2], np.ones(3))
+
+
+def test_unreadable_paths_raise_bvh_error(tmp_path):
+    import os
+
+    long_name = tmp_path / ("a" * 5000 + ".bvh")
+    with pytest.raises(BvhError, match="cannot read|no such file"):
+        read_bvh(long_name)
+    not_dir = tmp_path / "file.bvh"
+    not_dir.write_text("x")
+    with pytest.raises(BvhError, match="no such file"):
+        read_bvh(not_dir / "inner.bvh")
+    if os.geteuid() != 0:  # root reads anything
+        locked = tmp_path / "locked.bvh"
+        locked.write_text(STYLE.read_text())
+        locked.chmod(0)
+        with pytest.raises(BvhError, match="cannot read") as err:
+            read_bvh(locked)
+        assert str(locked) in str(err.value)

@@ -137,13 +137,16 @@ def read_bvh(path: str | os.PathLike) -> BvhFile:
     """Read a BVH file. Raises :class:`BvhError` naming the file and the problem for any malformed input."""
     path = str(path)
     p = Path(path)
-    if p.is_dir():
-        raise _fail(path, "is a directory, not a BVH file")
-    if not p.exists():
-        raise _fail(path, "no such file")
-    if p.stat().st_size > MAX_BYTES:
-        raise _fail(path, "file is larger than 2 GiB")
-    raw = p.read_bytes()
+    try:
+        if p.is_dir():
+            raise _fail(path, "is a directory, not a BVH file")
+        if not p.exists():
+            raise _fail(path, "no such file")
+        if p.stat().st_size > MAX_BYTES:
+            raise _fail(path, "file is larger than 2 GiB")
+        raw = p.read_bytes()
+    except OSError as e:  # permission denied, name too long, I/O error...
+        raise _fail(path, f"cannot read: {e.strerror or e}") from None
     if raw.startswith(b"\xef\xbb\xbf"):  # UTF-8 byte order mark, as Windows tools write it
         raw = raw[3:]
     if b"\x00" in raw[:65536]:
