@@ -534,3 +534,16 @@ def test_unreadable_paths_raise_bvh_error(tmp_path):
         with pytest.raises(BvhError, match="cannot read") as err:
             read_bvh(locked)
         assert str(locked) in str(err.value)
+
+
+def test_file_without_any_channels_round_trips(tmp_path):
+    """A static skeleton (every joint CHANNELS 0): its motion lines are empty, as format_bvh writes them."""
+    text = ("HIERARCHY\nROOT r\n{\n\tOFFSET 0 0 0\n\tCHANNELS 0\n\tJOINT a\n\t{\n\t\tOFFSET 0 1 0\n\t\tEnd Site\n\t\t{\n"
+            "\t\t\tOFFSET 0 1 0\n\t\t}\n\t}\n}\nMOTION\nFrames: 3\nFrame Time: 0.0333333\n\n\n\n")
+    b = parse_bvh(text)
+    assert b.motion.shape == (3, 0) and b.fps == 30.0
+    assert_same_file(read_bvh(_write(tmp_path / "static.bvh", b)), b)
+    m = b.to_motion()
+    np.testing.assert_allclose(m.positions()[:, 1], np.broadcast_to([0, 1, 0], (3, 3)))
+    with pytest.raises(BvhError, match="holds 1"):
+        parse_bvh(text.replace("\n\n\n\n", "\n\n1\n\n"))

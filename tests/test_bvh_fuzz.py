@@ -93,9 +93,6 @@ def test_generated_files_parse_exactly(h, fmt):
     names, parents, chans, offsets, ends, frames, frame_time, motion = h
     text = render(*h, fmt=fmt)
     total = sum(len(c) for c in chans)
-    if total == 0:  # a motion line with no values is a blank line: nothing to parse, must still not crash
-        check(text)
-        return
     b = check(text)
     assert b is not None, text
     assert b.names == names and b.parents.tolist() == parents and b.channels == [list(c) for c in chans]

@@ -299,6 +299,8 @@ def _parse_motion(body: str, num_channels: int, path: str):
     if frames <= 0:
         raise _fail(path, f"file declares {frames} frames (need at least one)")
     lines = [ln for ln in body[m.end():].splitlines() if ln.strip()]
+    if num_channels == 0 and not lines:  # no channels at all: every motion line is empty (as format_bvh writes it)
+        return frame_time, np.zeros((frames, 0))
     if len(lines) < frames:
         raise _fail(path, f"file declares {frames} frames but holds {len(lines)} (truncated file?)")
     if len(lines) > frames:
