@@ -39,6 +39,10 @@ def phased_cache(bandai_cache, tmp_path_factory):
         valid[s.start + 30:s.stop - 30] = True
     t = np.arange(N) / 30.0
     ang = 2 * np.pi * t[:, None] * (1 + 0.1 * np.arange(10))
-    vec = np.concatenate([np.cos(ang), np.sin(ang)], axis=1).astype(np.float32)
-    cache.write_arrays("phase.npz", {"phase_vector": vec, "phase_valid": valid}, {"phase_model": "synthetic-test"})
+    amp = np.full((N, 10), 0.5)
+    vec = np.stack([amp * np.cos(ang), amp * np.sin(ang)], axis=-1).reshape(N, 20).astype(np.float32)  # interleaved
+    freq = np.broadcast_to(1 + 0.1 * np.arange(10), (N, 10)).astype(np.float32)
+    cache.write_arrays("phase.npz", {"phase_vector": vec, "phase_valid": valid, "phase_amplitude": (amp * 0.1).astype(np.float32),
+                                     "phase_frequency": freq, "phase_velocity": freq},
+                       {"phase_model": "synthetic-test"})
     return out

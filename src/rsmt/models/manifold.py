@@ -204,20 +204,28 @@ class SkeletonOps(nn.Module):
         lengths = np.linalg.norm(offsets, axis=-1)
         self.register_buffer("lengths", torch.as_tensor(lengths.astype(np.float32)))
         self.mean_bone_length = float(lengths[1:].mean())
+        # rotation-represented joints grouped by depth among themselves: one batched FK op per level
+        levels: list[list[int]] = []
+        depth = {}
+        for j in self.rotation_joints:
+            p = self.parents[j]
+            depth[j] = depth.get(p, -1) + 1 if p in depth else 0
+            while len(levels) <= depth[j]:
+                levels.append([])
+            levels[depth[j]].append(j)
+        self.levels = levels
 
     def full_positions(self, pos_p: torch.Tensor, rot6d: torch.Tensor) -> torch.Tensor:
         """(..., P, 3) predicted positions + (..., J, 6) rotations -> (..., J, 3): rotation-represented joints from FK
         (p_j = p_parent + R_parent · offset_j, parents first)."""
         J = len(self.parents)
         mats = quat.matrix_from_6d(rot6d)
-        out: list[torch.Tensor | None] = [None] * J
-        for i, j in enumerate(self.position_joints):
-            out[j] = pos_p[..., i, :]
-        for j in range(J):
-            if out[j] is None:
-                p = self.parents[j]
-                out[j] = out[p] + (mats[..., p, :, :] @ self.offsets[j][:, None])[..., 0]
-        return torch.stack(out, dim=-2)
+        out = pos_p.new_zeros(*pos_p.shape[:-2], J, 3)
+        out[..., self.position_joints, :] = pos_p
+        for level in self.levels:
+            par = [self.parents[j] for j in level]
+            out[..., level, :] = out[..., par, :] + (mats[..., par, :, :] @ self.offsets[level][..., None])[..., 0]
+        return out
 
     def project_bones(self, positions: torch.Tensor) -> torch.Tensor:
         """Move every joint (parents first) along its bone so that the bone has the skeleton's length."""

@@ -126,12 +126,12 @@ def train_manifold(data: str, out: str, size: str = "small", use_phase: bool = T
         objective = ManifoldObjective(ops, cache.spec, t, steps_per_epoch)
 
         def batch_at(step):
-            return _to(train.train_batch(step, t.batch_size, t.seed, ctx.rank), ctx.device)
+            return train.train_batch(step, t.batch_size, t.seed, ctx.rank).to(ctx.device)
 
         def evaluate(module):
             sums, n = {}, 0
             for b in val.fixed_batches(64, t.val_windows):
-                parts = objective.losses(module, _to(b, ctx.device), project=True, sample=False)
+                parts = objective.losses(module, b.to(ctx.device), project=True, sample=False)
                 for k, v in parts.items():
                     sums[k] = sums.get(k, 0.0) + float(v) * len(b.style)
                 n += len(b.style)
@@ -154,8 +154,3 @@ def train_manifold(data: str, out: str, size: str = "small", use_phase: bool = T
     finally:
         cleanup()
 
-
-def _to(b: Batch, device) -> Batch:
-    if device.type == "cpu":
-        return b
-    return Batch(**{k: (v.to(device) if isinstance(v, torch.Tensor) else v) for k, v in b.__dict__.items()})

@@ -29,6 +29,13 @@ class Batch:
     contacts: torch.Tensor  # (B, T, 4)
     style: list[str]
     step: int = 0
+    style_clip: torch.Tensor | None = None  # (B, 120, 12J) style-clip features of the same style (sampler)
+    frequency: torch.Tensor | None = None  # (B, T, M) phase frequency, wrapped ΔS/dt in Hz (sampler)
+
+    def to(self, device) -> "Batch":
+        if torch.device(device).type == "cpu":
+            return self
+        return Batch(**{k: (v.to(device) if isinstance(v, torch.Tensor) else v) for k, v in self.__dict__.items()})
 
 
 class WindowData:
@@ -63,6 +70,22 @@ class WindowData:
         self.styles = [cache.clips[int(w_all[k, 0])]["style"] for k in idx]
         self.style_names = sorted(set(self.styles))
         self.by_style = {s: np.array([i for i, t in enumerate(self.styles) if t == s]) for s in self.style_names}
+
+    def style_windows(self, split: str) -> dict[str, np.ndarray]:
+        """Global first-frame indices of the 120-frame style windows of ``split``, by style."""
+        w = self.cache.window_list("style", split)
+        out: dict[str, list[int]] = {}
+        for c, s in w:
+            out.setdefault(self.cache.clips[int(c)]["style"], []).append(self.cache.clip_frames(int(c)).start + int(s))
+        return {k: np.array(v) for k, v in out.items()}
+
+    def style_clips(self, starts: np.ndarray) -> torch.Tensor:
+        """(B,) global first frames -> (B, 120, 12J) raw style-clip features (normalised by the model)."""
+        a = self.cache.arrays
+        idx = starts[:, None] + np.arange(self.cache.meta["windows"]["style"][0])
+        f = features.style_features(a["positions"][idx].astype(np.float64), a["global_rotations"][idx].astype(np.float64),
+                                    self.spec)
+        return torch.as_tensor(f, dtype=torch.float32)
 
     def __len__(self) -> int:
         return len(self.window_start)

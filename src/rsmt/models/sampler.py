@@ -1,0 +1,274 @@
+"""The style motion sampler (DESIGN §4, supplemental §1.2): per frame, from the current pose, the target, the time to
+arrival and a style clip, predict the next phase, root motion and manifold latent z; the frozen manifold decoder
+turns them into the next pose.
+
+The model is split into what runs once per transition (:meth:`StyleSampler.prepare`: style tokens, FiLM vectors,
+attention keys/values, target code) and what runs per frame (:meth:`StyleSampler.step`), so that training, the
+real-time engine and the ONNX export share one code path.
+
+Phase vectors are (..., 2M) interleaved ``[A/0.1·cos 2πS, A/0.1·sin 2πS]`` per channel (as in the cache).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass, field
+from typing import NamedTuple
+
+import numpy as np
+import torch
+from torch import nn
+from torch.nn import functional as F
+
+from rsmt.models.manifold import PhaseManifold
+from rsmt.motion import quat
+
+
+@dataclass
+class SamplerConfig:
+    size: str = "small"
+    style_channels: int = 256  # style tokens and style-embedding width (paper 512)
+    encoder_hidden: int = 256  # state/target/offset encoders' hidden layer (paper 512)
+    code: int = 128  # their output (paper 256)
+    lstm: int = 512  # (paper 1024)
+    decoder: list[int] = field(default_factory=lambda: [512, 256, 256])  # (paper 1024, 512, 512)
+    use_attention: bool = True  # False: the "w/o ATN" ablation (FiLM only)
+    tta_max: int = 45  # time-to-arrival embedding clamps here
+    noise_std: float = 0.5  # target noise (training only)
+    offset_scale: float = 0.02  # offset positions (cm) are multiplied by this before the encoder
+    phase_channels: int = 10
+    fps: float = 30.0
+    num_joints: int = 0  # from the data
+    num_position_joints: int = 0
+    style_features: int = 0  # per-frame style-clip features (12·J)
+    latent: int = 32  # the manifold's
+
+    @classmethod
+    def preset(cls, size: str, **kw) -> "SamplerConfig":
+        sizes = {
+            "paper": dict(style_channels=512, encoder_hidden=512, code=256, lstm=1024, decoder=[1024, 512, 512]),
+            "small": dict(style_channels=256, encoder_hidden=256, code=128, lstm=512, decoder=[512, 256, 256]),
+        }
+        if size not in sizes:
+            raise ValueError(f"unknown sampler config {size!r} (known: {', '.join(sizes)})")
+        return cls(size=size, **{**sizes[size], **kw})
+
+    def to_json(self) -> dict:
+        return asdict(self)
+
+
+def plu(x: torch.Tensor, alpha: float = 0.1, c: float = 1.0) -> torch.Tensor:
+    """Piecewise linear unit: max(α(x+c)−c, min(α(x−c)+c, x))."""
+    return torch.maximum(alpha * (x + c) - c, torch.minimum(alpha * (x - c) + c, x))
+
+
+class PLU(nn.Module):
+    def forward(self, x):
+        return plu(x)
+
+
+def plu_encoder(inp: int, hidden: int, out: int) -> nn.Sequential:
+    return nn.Sequential(nn.Linear(inp, hidden), PLU(), nn.Linear(hidden, out), PLU())
+
+
+def tta_table(tta_max: int, dim: int) -> torch.Tensor:
+    """Sinusoidal embedding of the remaining frames 0..tta_max, (tta_max + 1, dim)."""
+    t = torch.arange(tta_max + 1, dtype=torch.float32)[:, None]
+    i = torch.arange(0, dim, 2, dtype=torch.float32)
+    freq = torch.exp(-math.log(10000.0) * i / dim)
+    table = torch.zeros(tta_max + 1, dim)
+    table[:, 0::2] = torch.sin(t * freq)
+    table[:, 1::2] = torch.cos(t * freq)
+    return table
+
+
+def noise_scale(tta: torch.Tensor) -> torch.Tensor:
+    """λ(tta): 0 below 5 frames, linear to 1 at 30, 1 beyond."""
+    return ((tta.float() - 5.0) / 25.0).clamp(0.0, 1.0)
+
+
+class StyleEncoder(nn.Module):
+    """(B, T, features) normalised style clip -> (B, T', C) style tokens (4 Conv1d, kernels 1/3/3/5, no padding)."""
+
+    def __init__(self, features: int, channels: int):
+        super().__init__()
+        ks = [1, 3, 3, 5]
+        self.convs = nn.ModuleList([nn.Conv1d(features if i == 0 else channels, channels, k) for i, k in enumerate(ks)])
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        h = x.transpose(1, 2)
+        for conv in self.convs:
+            h = F.relu(conv(h))
+        return h.transpose(1, 2)
+
+
+class StyleContext(NamedTuple):
+    """What a style embedding needs from the style tokens, computed once per transition."""
+
+    gamma: torch.Tensor  # (B, C) FiLM scale Φσ(pool(k))
+    beta: torch.Tensor  # (B, C) FiLM shift Φμ(pool(k))
+    keys: torch.Tensor  # (B, T', C) Φo(k)
+    values: torch.Tensor  # (B, T', C) Φs(k)
+
+
+class StyleEmbedding(nn.Module):
+    """Linear to C, then FiLM(x) = LN(x)·Φσ(pool k) + Φμ(pool k), ELU, then (optionally)
+    ATN(x) = x + Φs(k)·softmax(Φ(x)ᵀ Φo(k) / √C)ᵀ, ELU (supplemental eq. 1–2)."""
+
+    def __init__(self, inp: int, channels: int, use_attention: bool):
+        super().__init__()
+        self.channels, self.use_attention = channels, use_attention
+        self.proj = nn.Linear(inp, channels)
+        self.norm = nn.LayerNorm(channels, elementwise_affine=False)
+        self.film_sigma, self.film_mu = nn.Linear(channels, channels), nn.Linear(channels, channels)
+        if use_attention:
+            self.query, self.key, self.value = (nn.Linear(channels, channels) for _ in range(3))
+
+    def prepare(self, tokens: torch.Tensor) -> StyleContext:
+        pooled = tokens.mean(dim=1)
+        if self.use_attention:
+            keys, values = self.key(tokens), self.value(tokens)
+        else:
+            keys = values = tokens[:, :0]
+        return StyleContext(self.film_sigma(pooled), self.film_mu(pooled), keys, values)
+
+    def film(self, x: torch.Tensor, ctx: StyleContext) -> torch.Tensor:
+        return self.norm(x) * ctx.gamma + ctx.beta
+
+    def attend(self, x: torch.Tensor, ctx: StyleContext) -> tuple[torch.Tensor, torch.Tensor]:
+        """x (B, C) -> (x + attention read-out (B, C), attention weights (B, T'))."""
+        scores = torch.einsum("bc,btc->bt", self.query(x), ctx.keys) / math.sqrt(self.channels)
+        weights = torch.softmax(scores, dim=1)
+        return x + torch.einsum("bt,btc->bc", weights, ctx.values), weights
+
+    def forward(self, x: torch.Tensor, ctx: StyleContext) -> tuple[torch.Tensor, torch.Tensor | None]:
+        h = F.elu(self.film(self.proj(x), ctx))
+        if not self.use_attention:
+            return h, None
+        h, weights = self.attend(h, ctx)
+        return F.elu(h), weights
+
+
+class Prepared(NamedTuple):
+    """Per-transition constants (from :meth:`StyleSampler.prepare`)."""
+
+    state_style: StyleContext
+    decoder_style: StyleContext
+    target_code: torch.Tensor  # (B, code)
+    target_pos: torch.Tensor  # (B, P, 3) window frame
+    target_rot6d: torch.Tensor  # (B, J, 6)
+
+
+class StepOut(NamedTuple):
+    pos: torch.Tensor  # (B, P, 3) next pose
+    vel: torch.Tensor
+    rot6d: torch.Tensor  # (B, J, 6)
+    phase: torch.Tensor  # (B, 2M) updated phase
+    h: torch.Tensor  # LSTM state
+    c: torch.Tensor
+    phase_hat: torch.Tensor  # (B, 2M) predicted phase P̂
+    amplitude: torch.Tensor  # (B, M) Â
+    frequency: torch.Tensor  # (B, M) F̂ (Hz)
+    attention: torch.Tensor | None  # (B, T') weights of the state embedding's attention
+
+
+def phase_update(prev: torch.Tensor, phase_hat: torch.Tensor, amplitude: torch.Tensor, frequency: torch.Tensor,
+                 dt: float) -> torch.Tensor:
+    """Rotate the normalised previous phase by 2π·F̂·dt per channel and scale it by Â (P_rot); the new phase is the
+    halfway blend of P_rot and P̂: directions averaged and renormalised, amplitudes averaged. (..., 2M) interleaved."""
+    shape = prev.shape
+    p = prev.reshape(*shape[:-1], -1, 2)
+    ph = phase_hat.reshape(*shape[:-1], -1, 2)
+    d = p / p.norm(dim=-1, keepdim=True).clamp_min(1e-6)
+    ang = 2 * math.pi * frequency * dt
+    cos, sin = torch.cos(ang), torch.sin(ang)
+    d_rot = torch.stack([d[..., 0] * cos - d[..., 1] * sin, d[..., 0] * sin + d[..., 1] * cos], dim=-1)
+    amp_hat = ph.norm(dim=-1)
+    d_hat = ph / amp_hat[..., None].clamp_min(1e-6)
+    d_new = d_rot + d_hat
+    d_new = d_new / d_new.norm(dim=-1, keepdim=True).clamp_min(1e-6)
+    return (d_new * (0.5 * (amplitude + amp_hat))[..., None]).reshape(shape)
+
+
+class StyleSampler(nn.Module):
+    def __init__(self, cfg: SamplerConfig, manifold: PhaseManifold, style_stats: dict | None = None):
+        super().__init__()
+        if min(cfg.num_joints, cfg.num_position_joints, cfg.style_features) <= 0:
+            raise ValueError("SamplerConfig needs num_joints, num_position_joints and style_features from the data")
+        self.cfg = cfg
+        self.manifold = manifold  # frozen: its weights are not trained here
+        for p in self.manifold.parameters():
+            p.requires_grad_(False)
+        J, P, M, C, K = cfg.num_joints, cfg.num_position_joints, cfg.phase_channels, cfg.style_channels, cfg.code
+        pose_dim = manifold.pose_dim
+        self.style_encoder = StyleEncoder(cfg.style_features, C)
+        self.state_encoder = plu_encoder(pose_dim, cfg.encoder_hidden, K)
+        self.target_encoder = plu_encoder(pose_dim, cfg.encoder_hidden, K)
+        self.offset_encoder = plu_encoder(P * 3 + J * 6, cfg.encoder_hidden, K)
+        self.state_style = StyleEmbedding(K, C, cfg.use_attention)
+        self.lstm = nn.LSTMCell(C + 2 * K, cfg.lstm)
+        d1, d2, d3 = cfg.decoder
+        self.dec1 = nn.Linear(cfg.lstm + 2 * M + K, d1)
+        self.dec2 = nn.Linear(d1, d2)
+        self.decoder_style = StyleEmbedding(d2, C, cfg.use_attention)
+        self.dec3 = nn.Linear(C, d3)
+        self.out_sizes = [2 * M, M, M, 3, 6, cfg.latent]  # P̂, Â, F̂, root velocity, root 6D delta, z
+        self.out = nn.Linear(d3, sum(self.out_sizes))
+        self.register_buffer("tta_embedding", tta_table(cfg.tta_max, K))
+        s = style_stats or {}
+        mean = s.get("style_mean", np.zeros(cfg.style_features))
+        std = np.maximum(np.asarray(s.get("style_std", np.ones(cfg.style_features))), 0.05)
+        self.register_buffer("style_mean", torch.as_tensor(np.asarray(mean, dtype=np.float32)))
+        self.register_buffer("style_std", torch.as_tensor(np.asarray(std, dtype=np.float32)))
+
+    def trainable_parameters(self):
+        return [p for n, p in self.named_parameters() if not n.startswith("manifold.")]
+
+    def train(self, mode: bool = True):
+        super().train(mode)
+        self.manifold.eval()  # frozen: no dropout in its gating
+        return self
+
+    # --- once per transition -----------------------------------------------------------------------------------------
+    def prepare(self, style_clip: torch.Tensor, target_pos: torch.Tensor, target_vel: torch.Tensor,
+                target_rot6d: torch.Tensor) -> Prepared:
+        """style_clip (B, T, 12J) raw style features; target pose (window frame): pos/vel (B, P, 3), rot6d (B, J, 6)."""
+        tokens = self.style_encoder((style_clip - self.style_mean) / self.style_std)
+        code = self.target_encoder(self.manifold.pose_input(target_pos, target_vel, target_rot6d))
+        return Prepared(self.state_style.prepare(tokens), self.decoder_style.prepare(tokens), code, target_pos,
+                        target_rot6d)
+
+    def initial_state(self, batch: int, device=None) -> tuple[torch.Tensor, torch.Tensor]:
+        z = torch.zeros(batch, self.cfg.lstm, device=device)
+        return z, z.clone()
+
+    # --- per frame ---------------------------------------------------------------------------------------------------
+    def step(self, prep: Prepared, pos, vel, rot6d, phase, h, c, tta: torch.Tensor,
+             noise: torch.Tensor | None = None) -> StepOut:
+        """One frame. pos/vel (B, P, 3), rot6d (B, J, 6) current pose, phase (B, 2M) its phase, (h, c) LSTM state,
+        tta (B,) frames remaining to the target *after* this step, noise (B, 2·code) per-sequence target noise."""
+        cfg = self.cfg
+        K = cfg.code
+        emb = self.tta_embedding[tta.clamp(0, cfg.tta_max)]
+        state = self.state_encoder(self.manifold.pose_input(pos, vel, rot6d)) + emb
+        offset = torch.cat([((prep.target_pos - pos) * cfg.offset_scale).flatten(1),
+                            (prep.target_rot6d - rot6d).flatten(1)], dim=1)
+        off_code = self.offset_encoder(offset) + emb
+        tgt_code = prep.target_code + emb
+        if noise is not None:
+            lam = noise_scale(tta)[:, None]
+            tgt_code, off_code = tgt_code + lam * noise[:, :K], off_code + lam * noise[:, K:]
+        styled, attention = self.state_style(state, prep.state_style)
+        h, c = self.lstm(torch.cat([styled, tgt_code, off_code], dim=1), (h, c))
+        d = F.elu(self.dec1(torch.cat([h, phase, tgt_code], dim=1)))
+        d = F.elu(self.dec2(d))
+        d, _ = self.decoder_style(d, prep.decoder_style)
+        d = F.elu(self.dec3(d))
+        phase_hat, amp, freq, root_vel, root_d6, z = torch.split(self.out(d), self.out_sizes, dim=1)
+        amp = F.softplus(amp)
+        new_phase = phase_update(phase, phase_hat, amp, freq, 1.0 / cfg.fps)
+        mf = self.manifold
+        root_vel = root_vel * mf.velocity_std[0] + mf.velocity_mean[0]
+        root_rot = quat.orthonormalize_6d(rot6d[:, 0] + root_d6)
+        npos, nvel, nrot = mf.step(pos, vel, rot6d, z, new_phase, root_vel, root_rot)
+        return StepOut(npos, nvel, nrot, new_phase, h, c, phase_hat, amp, freq, attention)

@@ -1,0 +1,234 @@
+"""``rsmt train sampler``: the style motion sampler on a frozen manifold (DESIGN §4).
+
+Each update: a single-style batch of 61-frame windows with a style clip (120 frames, same style, another window) per
+sample; frames 0–9 are context (the LSTM is warmed up on them with ground truth), then L ~ U{20..L_max} frames are
+generated fully autoregressively, L_max ramping from 20 to 40 over the first ``ramp_steps``; the last generated frame
+is the target. Losses: L1 on positions (/ mean bone length) and 6D over the generated frames, extra L1 on the target
+frame, MSE on P̂, Â, F̂ and on the updated phase (0.5 each), foot contact 0.01. Adam (amsgrad, betas 0.5/0.9), lr 1e-3
+with a linear decay over the last half; the manifold is frozen.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from rsmt.data.cache import load_cache
+from rsmt.errors import DataError, RsmtError
+from rsmt.models.manifold import ManifoldConfig, PhaseManifold
+from rsmt.models.sampler import SamplerConfig, StyleSampler
+from rsmt.training import checkpoint as ckpt
+from rsmt.training.distributed import cleanup, init_distributed, wrap_model
+from rsmt.training.loop import Trainer
+from rsmt.training.manifold import lr_at as _decay_lr
+from rsmt.training.manifold import skeleton_ops
+from rsmt.training.manifold_data import Batch, WindowData
+
+CONTEXT = 10
+
+
+@dataclass
+class SamplerTrainConfig:
+    steps: int = 20000
+    batch_size: int = 32
+    min_length: int = 20
+    max_length: int = 40
+    ramp_steps: int = 3000  # L_max goes from min_length to max_length over these updates
+    lr: float = 1e-3
+    final_lr: float = 1e-5
+    decay_start: float = 0.5
+    target_weight: float = 1.0
+    phase_weight: float = 0.5
+    contact_weight: float = 0.01
+    grad_clip: float = 1.0
+    checkpoint_every: int = 500
+    val_windows: int = 128
+    val_length: int = 30
+    seed: int = 0
+
+
+def load_manifold(run: str | Path, cache=None) -> tuple[PhaseManifold, dict]:
+    """A trained manifold from its run/model folder (config.json + model.safetensors)."""
+    config, state, digest = ckpt.load_model_files(run)
+    if config.get("kind") != "manifold":
+        raise ckpt.CheckpointError(f"{run}: not a manifold model (kind {config.get('kind')!r})")
+    if cache is not None and config["skeleton"]["names"] != cache.meta["skeleton"]["names"]:
+        raise ckpt.CheckpointError(f"{run}: manifold was trained on another skeleton than the cache {cache.root}")
+    model = PhaseManifold(ManifoldConfig(**config["model"]))
+    ckpt.load_weights(model, state, str(run))
+    model.eval()
+    return model, {**config, "digest": digest}
+
+
+class SamplerObjective:
+    def __init__(self, ops, spec, t: SamplerTrainConfig, dt: float):
+        self.ops, self.t, self.dt = ops, t, dt
+        P = spec.position_joints
+        self.feet = [P.index(j) for j in spec.feet]
+
+    def length_at(self, step: int) -> int:
+        t = self.t
+        hi = t.min_length + (t.max_length - t.min_length) * min(1.0, step / max(1, t.ramp_steps))
+        return int(np.random.default_rng([t.seed, step, 11]).integers(t.min_length, int(round(hi)) + 1))
+
+    def rollout(self, model: StyleSampler, b: Batch, length: int, noise: bool = True, keep_attention: bool = False):
+        """Context warm-up then ``length`` generated frames. Returns a dict of (B, length, ...) predictions."""
+        B = b.pos.shape[0]
+        tgt = CONTEXT + length - 1
+        prep = model.prepare(b.style_clip, b.pos[:, tgt], b.vel[:, tgt], b.rot6d[:, tgt])
+        h, c = model.initial_state(B, b.pos.device)
+        z = torch.randn(B, 2 * model.cfg.code, device=b.pos.device) * model.cfg.noise_std if noise else None
+        cur = (b.pos[:, 0], b.vel[:, 0], b.rot6d[:, 0])
+        phase = b.phase[:, 0]
+        outs = []
+        for t in range(tgt):  # the step from frame t produces frame t + 1
+            tta = torch.full((B,), tgt - (t + 1), dtype=torch.long, device=b.pos.device)
+            o = model.step(prep, *cur, phase, h, c, tta, z)
+            h, c = o.h, o.c
+            if t + 1 < CONTEXT:  # warm-up: ground truth is the next input
+                cur, phase = (b.pos[:, t + 1], b.vel[:, t + 1], b.rot6d[:, t + 1]), b.phase[:, t + 1]
+            else:
+                cur, phase = (o.pos, o.vel, o.rot6d), o.phase
+                outs.append(o)
+        keys = ["pos", "vel", "rot6d", "phase", "phase_hat", "amplitude", "frequency"]
+        res = {k: torch.stack([getattr(o, k) for o in outs], dim=1) for k in keys}
+        if keep_attention and outs[0].attention is not None:
+            res["attention"] = torch.stack([o.attention for o in outs], dim=1)
+        res["positions"] = self.ops.full_positions(res["pos"], res["rot6d"])
+        return res
+
+    def losses(self, model, b: Batch, length: int, noise: bool = True) -> dict[str, torch.Tensor]:
+        r = self.rollout(model, b, length, noise)
+        sl = slice(CONTEXT, CONTEXT + length)
+        L = self.ops.mean_bone_length
+        gt_pos, gt_rot, gt_phase = b.positions[:, sl], b.rot6d[:, sl], b.phase[:, sl]
+        gt_amp = gt_phase.reshape(*gt_phase.shape[:-1], -1, 2).norm(dim=-1)
+        pos_err = (r["positions"] - gt_pos).abs() / L
+        rot_err = (r["rot6d"] - gt_rot).abs()
+        speed2 = (r["vel"][:, :, self.feet] ** 2).sum(-1)
+        return {
+            "pos": pos_err.mean(), "rot": rot_err.mean(),
+            "target": pos_err[:, -1].mean() + rot_err[:, -1].mean(),
+            "phase_hat": (r["phase_hat"] - gt_phase).pow(2).mean(), "amplitude": (r["amplitude"] - gt_amp).pow(2).mean(),
+            "frequency": (r["frequency"] - b.frequency[:, sl]).pow(2).mean(),
+            "phase": (r["phase"] - gt_phase).pow(2).mean(),
+            "contact": (b.contacts[:, sl] * speed2).mean() / L ** 2,
+            "pos_cm": (r["positions"] - gt_pos).norm(dim=-1).mean(),
+            "last_cm": (r["positions"][:, -1] - gt_pos[:, -1]).norm(dim=-1).mean(),
+        }
+
+    def total(self, parts: dict) -> torch.Tensor:
+        t = self.t
+        return parts["pos"] + parts["rot"] + t.target_weight * parts["target"] + t.phase_weight * (
+            parts["phase_hat"] + parts["amplitude"] + parts["frequency"] + parts["phase"]) + \
+            t.contact_weight * parts["contact"]
+
+    def __call__(self, model, b: Batch) -> torch.Tensor:
+        return self.total(self.losses(model, b, self.length_at(b.step)))
+
+
+class SamplerData(WindowData):
+    """Windows of ``CONTEXT + max_length`` frames plus a same-style style clip per sample."""
+
+    def __init__(self, cache, split: str, t: SamplerTrainConfig, style_split: str | None = None):
+        super().__init__(cache, split, CONTEXT + t.max_length)
+        if "phase_velocity" not in cache.arrays:
+            raise DataError(f"{cache.root}: cache has no phase frequencies; rerun `rsmt label-phase`")
+        styles = self.style_windows(style_split or split)
+        fallback = self.style_windows("train")
+        self.style_starts = {s: styles.get(s, fallback.get(s)) for s in self.style_names}
+        missing = [s for s, v in self.style_starts.items() if v is None or len(v) == 0]
+        if missing:
+            raise DataError(f"{cache.root}: no 120-frame style clip for style {missing[0]!r}")
+
+    def with_style(self, b: Batch, rng: np.random.Generator | None) -> Batch:
+        starts = np.array([self.style_starts[s][0 if rng is None else rng.integers(len(self.style_starts[s]))]
+                           for s in b.style])
+        b.style_clip = self.style_clips(starts)
+        return b
+
+    def gather(self, windows, crop_starts, step: int = 0) -> Batch:
+        b = super().gather(windows, crop_starts, step)
+        frames = (self.window_start[windows] + crop_starts)[:, None] + np.arange(self.crop)
+        b.frequency = torch.as_tensor(self.cache.arrays["phase_velocity"][frames], dtype=torch.float32)
+        return b
+
+    def train_batch(self, step, batch_size, seed, rank=0):
+        b = super().train_batch(step, batch_size, seed, rank)
+        return self.with_style(b, np.random.default_rng([seed, step, rank, 3]))
+
+    def fixed_batches(self, batch_size, limit=None):
+        for b in super().fixed_batches(batch_size, limit):
+            yield self.with_style(b, None)
+
+
+def run_config(cache, model: StyleSampler, t: SamplerTrainConfig, manifold_cfg: dict, manifold_run: str) -> dict:
+    return {"kind": "sampler", "model": model.cfg.to_json(), "train": asdict(t),
+            "manifold": {"model": manifold_cfg["model"], "digest": manifold_cfg["digest"], "run": str(manifold_run)},
+            "skeleton": cache.meta["skeleton"], "spec": cache.meta["spec"], "dataset": cache.meta["dataset"],
+            "styles": cache.meta["styles"], "phase_model": cache.meta.get("phase_model")}
+
+
+def build_sampler(cache, manifold: PhaseManifold, size: str, use_attention: bool) -> StyleSampler:
+    spec = cache.spec
+    cfg = SamplerConfig.preset(size, use_attention=use_attention, num_joints=spec.skeleton.num_joints,
+                               num_position_joints=len(spec.position_joints),
+                               style_features=int(cache.stats["style_mean"].shape[0]), latent=manifold.cfg.latent,
+                               fps=cache.fps)
+    return StyleSampler(cfg, manifold, {k: cache.stats[k] for k in ("style_mean", "style_std")})
+
+
+def train_sampler(data: str, manifold_run: str, out: str, size: str = "small", use_attention: bool = True,
+                  resume: bool = False, max_steps: int | None = None, steps: int | None = None, seed: int = 0,
+                  device: str | None = None) -> dict | None:
+    ctx = init_distributed(device)
+    try:
+        torch.manual_seed(seed)
+        cache = load_cache(data)
+        manifold, mcfg = load_manifold(manifold_run, cache)
+        t = SamplerTrainConfig(seed=seed, **({"steps": steps} if steps else {}))
+        train = SamplerData(cache, "train", t)
+        try:
+            val = SamplerData(cache, "test", t)
+        except DataError:
+            val = None
+        model = build_sampler(cache, manifold, size, use_attention)
+        config = run_config(cache, model, t, mcfg, manifold_run)
+        ops = skeleton_ops(cache).to(ctx.device)
+        ddp = wrap_model(model, ctx)
+        opt = torch.optim.Adam(model.trainable_parameters(), lr=t.lr, betas=(0.5, 0.9), amsgrad=True)
+        objective = SamplerObjective(ops, cache.spec, t, 1.0 / cache.fps)
+
+        def batch_at(step):
+            return train.train_batch(step, t.batch_size, t.seed, ctx.rank).to(ctx.device)
+
+        def evaluate(module):
+            sums, n = {}, 0
+            for b in val.fixed_batches(32, t.val_windows):
+                parts = objective.losses(module, b.to(ctx.device), t.val_length, noise=False)
+                for k, v in parts.items():
+                    sums[k] = sums.get(k, 0.0) + float(v) * len(b.style)
+                n += len(b.style)
+            return {f"val_{k}": round(v / n, 6) for k, v in sums.items()}
+
+        trainer = Trainer(out, ddp, opt, config=config, lr_at=lambda s: _decay_lr(s, t), ctx=ctx,
+                          checkpoint_every=t.checkpoint_every, grad_clip=t.grad_clip,
+                          evaluate=evaluate if val is not None else None,
+                          desc=f"sampler[{size}{'' if use_attention else ', no ATN'}]")
+        trainer.start(resume)
+        until = t.steps if max_steps is None else max_steps
+        if trainer.step >= until:
+            raise RsmtError(f"{out}: already trained for {trainer.step} steps (asked for {until})")
+        result = trainer.fit(batch_at, objective, until)
+        if not ctx.is_main:
+            return None
+        rows = [json.loads(r) for r in (Path(out) / "loss.jsonl").read_text().splitlines() if "val_pos" in r]
+        result["validation"] = rows[-1] if rows else None
+        return result
+    finally:
+        cleanup()
+
