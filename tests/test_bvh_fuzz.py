@@ -15,7 +15,7 @@ CHANNELS = ["Xposition", "Yposition", "Zposition", "Xrotation", "Yrotation", "Zr
 FUZZ = settings(max_examples=200, deadline=2000, suppress_health_check=[HealthCheck.too_slow], derandomize=True)
 
 
-def check(text: str):
+def check(text: str, write_back: bool = True):
     """The property: a BvhFile that is internally consistent, or BvhError. Returns the file or None."""
     try:
         b = parse_bvh(text, "fuzz.bvh")
@@ -31,6 +31,12 @@ def check(text: str):
     assert b.motion.dtype == np.float64 and np.isfinite(b.motion).all()
     assert np.isfinite(b.offsets).all() and all(np.isfinite(v).all() for v in b.end_sites.values())
     assert np.isfinite(b.frame_time) and b.frame_time > 0 and b.fps > 0
+    if write_back:  # whatever parses can be written and read back, and turned into a Motion
+        again = check(format_bvh(b), write_back=False)
+        assert again is not None
+        assert again.names == b.names and again.channels == b.channels and again.parents.tolist() == b.parents.tolist()
+        np.testing.assert_allclose(again.motion, b.motion, rtol=1e-6, atol=1e-5)
+        assert np.isfinite(b.to_motion().rotations).all()
     return b
 
 
