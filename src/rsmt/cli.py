@@ -19,6 +19,10 @@ EXAMPLES = {
     "train": "rsmt train manifold --config small --data cache/bandai --out runs/manifold",
     "train manifold": "torchrun --standalone --nproc_per_node 2 -m rsmt train manifold --config small "
                       "--data cache/bandai --out runs/manifold [--resume] [--max-steps N]",
+    "train phase": "torchrun --standalone --nproc_per_node 2 -m rsmt train phase --data cache/bandai --out runs/phase "
+                   "[--resume] [--max-steps N]",
+    "label-phase": "rsmt label-phase --data cache/bandai [--phase runs/phase]",
+    "phase": "rsmt phase tests/data/bandai/dataset-2_walk_normal_001.bvh --plot walk_phase.png --json walk_phase.json",
 }
 
 
@@ -76,6 +80,26 @@ def _parser() -> argparse.ArgumentParser:
     t.add_argument("--config", default="small", choices=["small", "paper"], help="network size")
     t.add_argument("--no-phase", action="store_true", help='the "w/o phase" ablation: gating sees no phase')
     t.set_defaults(func=cmd_train_manifold)
+
+    t = add_train("phase", "Train the DeepPhase periodic autoencoder that labels every frame with phases (DESIGN §2).")
+    t.add_argument("--batch-size", type=int, default=None, help="windows per process and update (default 32)")
+    t.add_argument("--lr", type=float, default=None, help="peak learning rate (default 1e-3)")
+    t.add_argument("--checkpoint-every", type=int, default=None, help="updates between checkpoints (default 500)")
+    t.set_defaults(func=cmd_train_phase, seed=None)  # None: a resumed run keeps its own seed
+
+    s = add("label-phase", "Label every frame of a cache with phase vectors, amplitudes and frequencies (phase.npz).")
+    s.add_argument("--data", required=True, help="cache folder (from `rsmt prepare`)")
+    s.add_argument("--phase", default=None, help="phase run or model folder (default: the bundled model)")
+    s.add_argument("--device", default="cpu", help="cpu or cuda")
+    s.set_defaults(func=cmd_label_phase)
+
+    s = add("phase", "Per-channel phase, amplitude and frequency of a BVH clip over time (the DeepPhase figure).")
+    s.add_argument("clip", help="BVH file")
+    s.add_argument("--phase", default=None, help="phase run or model folder (default: the bundled model)")
+    s.add_argument("--plot", default=None, help="write the figure (PNG, PDF or SVG)")
+    s.add_argument("--json", default=None, help="write per-frame phase, amplitude and frequency (Hz) as JSON")
+    s.add_argument("--dataset", default=None, help="skeleton description (bandai, 100style); default: guessed")
+    s.set_defaults(func=cmd_phase)
     return p
 
 
@@ -158,4 +182,57 @@ def cmd_prepare(args) -> int:
     summary = prepare(args.dataset, args.root, args.out, contents=args.content, augment=not args.no_augment,
                       force=args.force, seed=args.seed)
     print(summary)
+    return 0
+
+
+def cmd_train_phase(args) -> int:
+    from rsmt.phase.train import train_phase
+
+    _positive("--max-steps", args.max_steps)
+    _positive("--steps", args.steps)
+    keys = ("steps", "batch_size", "lr", "seed", "checkpoint_every")
+    overrides = {k: getattr(args, k) for k in keys if getattr(args, k) is not None}
+    summary = train_phase(args.data, args.out, resume=args.resume, max_steps=args.max_steps, overrides=overrides,
+                          device=args.device, command="rsmt " + " ".join(sys.argv[1:]))
+    if summary:  # rank 0
+        val = summary["final_val_loss"]
+        print(f"{args.out}: {summary['steps']} steps, loss {summary['final_loss']:.4f}"
+              + (f", validation loss {val:.4f}" if val is not None else "")
+              + f", {summary['wall_time_s']:.0f} s on {summary['world_size']} process(es)")
+    return 0
+
+
+def cmd_label_phase(args) -> int:
+    from rsmt.data.cache import load_cache
+    from rsmt.phase.label import label_cache
+    from rsmt.phase.model import load_phase_model
+
+    cache = load_cache(args.data)
+    model, config, digest = load_phase_model(args.phase, device=args.device)
+    rec = label_cache(cache, model, config, digest, args.phase or "bundled")
+    print(f"{args.data}: labelled {rec['labelled_frames']} of {rec['frames']} frames with {rec['channels']} "
+          f"phase channels (phase.npz)")
+    return 0
+
+
+def cmd_phase(args) -> int:
+    from pathlib import Path
+
+    from rsmt.io import atomic_write_text
+    from rsmt.phase.features import load_clip
+    from rsmt.phase.label import describe, label_motion, phase_report
+    from rsmt.phase.model import load_phase_model
+
+    model, _, _ = load_phase_model(args.phase)
+    motion, spec = load_clip(args.clip, model.config.fps, args.dataset)
+    labels = label_motion(model, motion, spec)
+    report = phase_report(labels, model.config.fps, clip=args.clip, model=args.phase or "bundled")
+    if args.json:
+        atomic_write_text(args.json, json.dumps(report) + "\n")
+    if args.plot:
+        from rsmt.phase.plot import plot_phase
+
+        plot_phase(labels, model.config.fps, args.plot, title=Path(args.clip).name)
+    for line in describe(report):
+        print(line)
     return 0

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import json
 import math
+import sys
 import time
 from dataclasses import asdict, dataclass
 from pathlib import Path
@@ -171,7 +172,7 @@ class Trainer:
         """Train from the current step to ``until`` (exclusive of nothing: ``until`` updates done in total)."""
         log = open(self.run_dir / LOSS_LOG, "a") if self.ctx.is_main else None
         bar = tqdm(total=until, initial=self.step, desc=self.desc, unit="step", dynamic_ncols=True,
-                   disable=not self.ctx.is_main or None, mininterval=1.0)
+                   disable=not self.ctx.is_main, mininterval=1.0 if sys.stderr.isatty() else 30.0)  # a log file too
         self.model.train()
         t0, ema = time.perf_counter(), None
         try:
