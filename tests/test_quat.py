@@ -413,3 +413,28 @@ def test_torch_gradients_at_identity_and_exact_6d():
     q = torch.tensor(quat.identity((1,)), requires_grad=True)
     quat.to_6d(q).sum().backward()
     assert torch.isfinite(q.grad).all()
+
+
+def test_torch_gradients_finite_at_equal_rotations(rng):
+    """slerp and angle_between of equal (or sign-flipped) rotations: the value is exact, the gradient finite."""
+    q = torch.tensor(rand_quat(rng, (5,)), requires_grad=True)
+    target = q.detach().clone()
+    for b in (target, -target):
+        quat.angle_between(q, b).sum().backward()
+        assert torch.isfinite(q.grad).all()
+        q.grad = None
+        quat.slerp(q, b, 0.3).sum().backward()
+        assert torch.isfinite(q.grad).all()
+        q.grad = None
+    assert quat.angle_between(q, target).max() < 1e-12
+    # and angle_between as a loss pulls towards the target from nearby
+    p = torch.tensor(quat.mul(rand_quat(rng, (5,)) * 0 + axis_angle(X, 10.0), target.numpy()), requires_grad=True)
+    quat.angle_between(p, target).sum().backward()
+    assert torch.isfinite(p.grad).all() and p.grad.abs().sum() > 0
+
+
+def test_angle_between_resolves_small_angles():
+    q = rand_quat(np.random.default_rng(0), (4,))
+    for ang in (1e-9, 1e-7, 1e-4):
+        b = quat.mul(q, axis_angle(Y, np.rad2deg(ang)))
+        np.testing.assert_allclose(quat.angle_between(q, b), ang, rtol=1e-6)

@@ -118,10 +118,15 @@ def to_axis_angle(q):
 
 
 def angle_between(a, b):
-    """Rotation angle (radians) of a⁻¹ ⊗ b: the geodesic distance between two rotations."""
+    """Rotation angle (radians) of a⁻¹ ⊗ b: the geodesic distance between two rotations.
+
+    Computed as 2·atan2(|vector part|, |w|) of a⁻¹ ⊗ b rather than 2·arccos(|a·b|): accurate near 0 (arccos cannot
+    resolve angles below ~1e-8) and with finite torch gradients when a == b (arccos' is infinite at 1).
+    """
     xp = _xp(a)
-    d = xp.abs(_dot(a, b)[..., 0])
-    return 2.0 * xp.arccos(xp.clip(d, 0.0, 1.0))
+    r = inv_mul(a, b)
+    s = xp.sqrt(_dot(r[..., 1:], r[..., 1:])[..., 0] + 1e-30)
+    return 2.0 * xp.arctan2(s, xp.abs(r[..., 0]))
 
 
 def to_matrix(q):
@@ -238,12 +243,12 @@ def slerp(a, b, t):
     d = _dot(a, b)
     b = xp.where(d < 0, -b, b)
     d = xp.abs(d)
-    theta = xp.arccos(xp.clip(d, -1.0, 1.0))
+    # nearly equal: lerp; keep arccos away from 1 there, or torch's gradient is NaN (arccos' is infinite at 1)
+    near = d > 1.0 - 1e-9
+    theta = xp.arccos(xp.where(near, d * 0 + 0.5, xp.clip(d, -1.0, 1.0)))
     sin_t = xp.sin(theta)
-    near = sin_t < 1e-6
-    safe = xp.where(near, sin_t * 0 + 1.0, sin_t)
-    wa = xp.where(near, 1.0 - t, xp.sin((1.0 - t) * theta) / safe)
-    wb = xp.where(near, t, xp.sin(t * theta) / safe)
+    wa = xp.where(near, 1.0 - t, xp.sin((1.0 - t) * theta) / sin_t)
+    wb = xp.where(near, t, xp.sin(t * theta) / sin_t)
     return normalize(wa * a + wb * b)
 
 
