@@ -21,6 +21,10 @@ EXAMPLES = {
                       "--data cache/bandai --out runs/manifold [--resume] [--max-steps N]",
     "train phase": "torchrun --standalone --nproc_per_node 2 -m rsmt train phase --data cache/bandai --out runs/phase "
                    "[--resume] [--max-steps N]",
+    "train sampler": "torchrun --standalone --nproc_per_node 2 -m rsmt train sampler --config small "
+                     "--manifold runs/manifold --data cache/bandai --out runs/sampler [--resume] [--max-steps N]",
+    "transition": "rsmt transition --context walk.bvh:60 --target walk.bvh:90 --frames 30 --style elderly.bvh "
+                  "--out out.bvh --preview out.gif",
     "label-phase": "rsmt label-phase --data cache/bandai [--phase runs/phase]",
     "phase": "rsmt phase tests/data/bandai/dataset-2_walk_normal_001.bvh --plot walk_phase.png --json walk_phase.json",
 }
@@ -81,6 +85,25 @@ def _parser() -> argparse.ArgumentParser:
     t.add_argument("--no-phase", action="store_true", help='the "w/o phase" ablation: gating sees no phase')
     t.set_defaults(func=cmd_train_manifold)
 
+    t = add_train("sampler", "Train the style motion sampler on a frozen manifold (DESIGN §4).")
+    t.add_argument("--config", default="small", choices=["small", "paper"], help="network size")
+    t.add_argument("--manifold", required=True, help="trained manifold run folder")
+    t.add_argument("--no-attention", action="store_true", help='the "w/o ATN" ablation: FiLM only')
+    t.set_defaults(func=cmd_train_sampler)
+
+    s = add("transition", "Generate a stylized transition from a context frame to a target frame; writes a BVH.")
+    s.add_argument("--checkpoint", default=None, help="sampler run folder (default: the bundled model)")
+    s.add_argument("--context", required=True, metavar="CLIP.bvh:FRAME", help="the 10 frames ending at FRAME")
+    s.add_argument("--target", required=True, metavar="CLIP.bvh:FRAME", help="the pose to reach")
+    s.add_argument("--frames", required=True, type=int, help="frames to generate (the last one is the target)")
+    s.add_argument("--style", required=True, help="style clip (BVH, at least 4 s)")
+    s.add_argument("--out", required=True, help="output BVH: the context frames, then the generated frames")
+    s.add_argument("--preview", default=None, help="also write an animated preview (.gif or .mp4)")
+    s.add_argument("--offset", nargs=2, type=float, default=None, metavar=("X", "Z"),
+                   help="move the target's root by X, Z cm")
+    s.add_argument("--seed", type=int, default=0)
+    s.set_defaults(func=cmd_transition)
+
     t = add_train("phase", "Train the DeepPhase periodic autoencoder that labels every frame with phases (DESIGN §2).")
     t.add_argument("--batch-size", type=int, default=None, help="windows per process and update (default 32)")
     t.add_argument("--lr", type=float, default=None, help="peak learning rate (default 1e-3)")
@@ -107,6 +130,9 @@ def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     try:
         return int(args.func(args) or 0)
+    except BrokenPipeError:  # `rsmt info clip.bvh | head`: the reader left, not an error
+        sys.stderr.close()
+        return 0
     except RsmtError as e:
         print(f"rsmt: error: {e}", file=sys.stderr)
         return 2
@@ -173,6 +199,26 @@ def cmd_train_manifold(args) -> int:
                             max_steps=args.max_steps, steps=args.steps, seed=args.seed, device=args.device)
     if result:
         print(json.dumps(result))
+    return 0
+
+
+def cmd_train_sampler(args) -> int:
+    from rsmt.training.sampler import train_sampler
+
+    _positive("--max-steps", args.max_steps)
+    _positive("--steps", args.steps)
+    result = train_sampler(args.data, args.manifold, args.out, size=args.config, use_attention=not args.no_attention,
+                           resume=args.resume, max_steps=args.max_steps, steps=args.steps, seed=args.seed,
+                           device=args.device)
+    if result:
+        print(json.dumps(result))
+    return 0
+
+
+def cmd_transition(args) -> int:
+    from rsmt.inference.cli import run_transition
+
+    print(run_transition(args))
     return 0
 
 

@@ -23,6 +23,7 @@ from torch.nn import functional as F
 from rsmt.models.manifold import PhaseManifold
 from rsmt.motion import quat
 
+CONTEXT_FRAMES = 10  # frames of context before a transition (DESIGN §4)
 
 @dataclass
 class SamplerConfig:

@@ -382,6 +382,25 @@ def write_bvh(path: str | os.PathLike, bvh: BvhFile, precision: int = 6) -> None
     atomic_write_text(path, format_bvh(bvh, precision))
 
 
+def _encode(names, channels, rotations, translations) -> np.ndarray:
+    """Channel values (F, C) for local rotations (F, J, 4) and translations (F, J, 3) in the given layout."""
+    F = rotations.shape[0]
+    cols = []
+    for j, chans in enumerate(channels):
+        order = "".join(_ROT[c] for c in chans if c in _ROT)
+        if order and len(order) != 3:
+            raise BvhError(f"joint {names[j]!r}: writing needs 0 or 3 rotation channels, got {len(order)}")
+        euler = np.rad2deg(quat.to_euler(rotations[:, j], order)) if order else None
+        r = 0
+        for c in chans:
+            if c in _POS:
+                cols.append(translations[:, j, _POS[c]])
+            else:
+                cols.append(euler[:, r])
+                r += 1
+    return np.stack(cols, axis=1) if cols else np.zeros((F, 0))
+
+
 def motion_to_bvh(motion, channels: list[list[str]] | None = None, end_sites: dict | None = None) -> BvhFile:
     """A BvhFile for ``motion``. ``channels`` gives the per-joint layout (default: root 6 ``X/Y/Z position, Z X Y
     rotation``, others 3 ``Z X Y``). Non-root position channels are written as the joint's offset."""
@@ -392,20 +411,45 @@ def motion_to_bvh(motion, channels: list[list[str]] | None = None, end_sites: di
                    [["Zrotation", "Xrotation", "Yrotation"] for _ in range(J - 1)]
     if len(channels) != J:
         raise BvhError(f"channel layout has {len(channels)} joints, motion has {J}")
-    cols = []
-    for j, chans in enumerate(channels):
-        order = "".join(_ROT[c] for c in chans if c in _ROT)
-        if order and len(order) != 3:
-            raise BvhError(f"joint {sk.names[j]!r}: writing needs 0 or 3 rotation channels, got {len(order)}")
-        euler = np.rad2deg(quat.to_euler(motion.rotations[:, j], order)) if order else None
-        trans = motion.root_positions if j == 0 else np.broadcast_to(sk.offsets[j], (F, 3))
-        r = 0
-        for c in chans:
-            if c in _POS:
-                cols.append(trans[:, _POS[c]])
-            else:
-                cols.append(euler[:, r])
-                r += 1
-    data = np.stack(cols, axis=1) if cols else np.zeros((F, 0))
+    trans = np.broadcast_to(sk.offsets, (F, J, 3)).copy()
+    trans[:, 0] = motion.root_positions
+    data = _encode(sk.names, channels, motion.rotations, trans)
     return BvhFile(list(sk.names), sk.parents.copy(), sk.offsets.copy(), [list(c) for c in channels],
                    dict(sk.end_sites if end_sites is None else end_sites), 1.0 / motion.fps, data)
+
+
+def motion_into_template(template: BvhFile, motion) -> BvhFile:
+    """``motion`` written in ``template``'s hierarchy and channel layout (e.g. the input clip of a transition).
+
+    The motion's skeleton may be a re-rooted part of the template's (Bandai-Namco's files without their static
+    ``joint_Root``): joints above the motion's root keep the template's first-frame values, and the root's channels
+    are expressed relative to them. Joints outside the motion keep their first-frame values too.
+    """
+    names = motion.skeleton.names
+    missing = [n for n in names if n not in template.names]
+    if missing:
+        raise BvhError(f"{template.path}: no joint {missing[0]!r}: the motion does not fit this file's skeleton")
+    first = BvhFile(template.names, template.parents, template.offsets, template.channels, template.end_sites,
+                    template.frame_time, template.motion[:1], template.path)
+    F, J = motion.num_frames, len(template.names)
+    full = first.to_motion()  # local rotations of the template's first frame
+    rotations = np.broadcast_to(full.rotations, (F, J, 4)).copy()
+    trans = np.stack([first._translation(j)[0] for j in range(J)])
+    trans = np.broadcast_to(trans, (F, J, 3)).copy()
+    r = template.names.index(names[0])
+    g_rot, g_pos = quat.identity(()), np.zeros(3)
+    j = int(template.parents[r])
+    chain = []
+    while j >= 0:
+        chain.append(j)
+        j = int(template.parents[j])
+    for a in reversed(chain):  # the template's (static) transform above the motion's root
+        g_pos = g_pos + quat.mul_vec(g_rot, trans[0, a])
+        g_rot = quat.mul(g_rot, rotations[0, a])
+    for k, name in enumerate(names):
+        rotations[:, template.names.index(name)] = motion.rotations[:, k]
+    rotations[:, r] = quat.mul(quat.inv(g_rot), motion.rotations[:, 0])
+    trans[:, r] = quat.mul_vec(quat.inv(g_rot) + np.zeros((F, 4)), motion.root_positions - g_pos)
+    data = _encode(template.names, template.channels, rotations, trans)
+    return BvhFile(list(template.names), template.parents.copy(), template.offsets.copy(),
+                   [list(c) for c in template.channels], dict(template.end_sites), 1.0 / motion.fps, data)

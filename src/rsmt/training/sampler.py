@@ -20,6 +20,7 @@ import torch
 from rsmt.data.cache import load_cache
 from rsmt.errors import DataError, RsmtError
 from rsmt.models.manifold import ManifoldConfig, PhaseManifold
+from rsmt.models.sampler import CONTEXT_FRAMES as CONTEXT
 from rsmt.models.sampler import SamplerConfig, StyleSampler
 from rsmt.training import checkpoint as ckpt
 from rsmt.training.distributed import cleanup, init_distributed, wrap_model
@@ -28,7 +29,6 @@ from rsmt.training.manifold import lr_at as _decay_lr
 from rsmt.training.manifold import skeleton_ops
 from rsmt.training.manifold_data import Batch, WindowData
 
-CONTEXT = 10
 
 
 @dataclass

@@ -1,0 +1,255 @@
+"""The real-time transition engine: :class:`Transition`.
+
+``start(...)`` once per transition (style tokens, FiLM vectors, attention keys/values, target code, LSTM warm-up on
+the context, every per-frame buffer preallocated), then ``step()`` per frame — one model call plus a few tensor ops —
+for a batch of characters at once. Frames are produced in each transition's *window frame* (facing +Z at the last
+context frame, origin under its root) and handed out in world coordinates.
+
+Motion-level helpers on top: :meth:`Transition.generate` (one transition from clips, output a :class:`Motion` with IK
+back to local rotations on the input skeleton) and :meth:`Transition.sequence` (chained key targets with per-segment
+durations and styles; the last generated frames become the next context).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from importlib import resources
+from pathlib import Path
+from typing import NamedTuple
+
+import numpy as np
+import torch
+
+from rsmt.data import features
+from rsmt.errors import DataError, SkeletonError
+from rsmt.models.manifold import ManifoldConfig, PhaseManifold, SkeletonOps
+from rsmt.models.sampler import CONTEXT_FRAMES, SamplerConfig, StyleSampler
+from rsmt.motion import quat
+from rsmt.motion.motion import Motion
+from rsmt.motion.skeleton import Skeleton, ik
+from rsmt.motion.spec import SkeletonSpec
+from rsmt.training import checkpoint as ckpt
+
+STYLE_FRAMES = 120
+MAX_FRAMES = 1000  # one transition; longer motions chain segments
+
+
+def bundled_sampler_dir(ablation: str | None = None) -> Path:
+    name = "sampler" if ablation is None else f"sampler-{ablation}"
+    return Path(str(resources.files("rsmt").joinpath("assets", name)))
+
+
+class Pose(NamedTuple):
+    positions: torch.Tensor  # (B, J, 3) world
+    rotations: torch.Tensor  # (B, J, 4) world (w, x, y, z)
+
+
+@dataclass
+class Segment:
+    """One leg of a chained motion: reach ``target`` (a clip whose last frame is the key pose; the frame before it
+    gives the target's velocity) in ``frames`` frames, in the style of ``style`` (≥ 120 frames)."""
+
+    target: Motion
+    frames: int
+    style: Motion
+    offset: tuple[float, float] | None = None  # move the target's root by (dx, dz) cm in world XZ
+
+
+class Transition:
+    def __init__(self, checkpoint: str | Path | None = None, phase: str | Path | None = None, device: str = "cpu"):
+        folder = Path(checkpoint) if checkpoint else bundled_sampler_dir()
+        config, state, self.digest = ckpt.load_model_files(folder)
+        if config.get("kind") != "sampler":
+            raise ckpt.CheckpointError(f"{folder}: not a sampler checkpoint (kind {config.get('kind')!r})")
+        try:
+            manifold = PhaseManifold(ManifoldConfig(**config["manifold"]["model"]))
+            self.model = StyleSampler(SamplerConfig(**config["model"]), manifold)
+        except (KeyError, TypeError, ValueError) as e:
+            raise ckpt.CheckpointError(f"{folder}: sampler config is incomplete ({e})") from None
+        ckpt.load_weights(self.model, state, str(folder))
+        self.device = torch.device(device)
+        self.model.to(self.device).eval()
+        self.config, self.folder = config, folder
+        self.skeleton = Skeleton.from_json(config["skeleton"])
+        self.spec = SkeletonSpec.from_json(config["spec"]).bind(self.skeleton)
+        self.ops = SkeletonOps(self.skeleton.parents, self.skeleton.offsets, self.spec.position_joints).to(self.device)
+        self._phase_dir = phase
+        self._phase_model = None
+        self._P = self.spec.position_joints
+
+    # --- inputs ------------------------------------------------------------------------------------------------------
+    def check(self, motion: Motion, what: str) -> None:
+        if motion.skeleton.names != self.skeleton.names:
+            raise SkeletonError(f"{what}: its skeleton ({motion.skeleton.num_joints} joints, root "
+                                f"{motion.skeleton.names[0]!r}) does not match the checkpoint's "
+                                f"({self.config['dataset']}, {self.skeleton.num_joints} joints)")
+
+    @property
+    def phase_model(self):
+        if self._phase_model is None:
+            from rsmt.phase.model import load_phase_model
+
+            self._phase_model = load_phase_model(self._phase_dir)[0]
+        return self._phase_model
+
+    def phase_of(self, motion: Motion) -> np.ndarray:
+        """(T, 2M) phase vectors of every frame of a clip: the phase model's labels; frames too close to the ends
+        take the nearest labelled frame's phase advanced by its frequency (phases rotate at F Hz)."""
+        from rsmt.phase.label import label_motion, phase_vector
+
+        lab = label_motion(self.phase_model, motion, self.spec)
+        valid = np.flatnonzero(lab.valid)
+        if len(valid) == 0:
+            raise DataError(f"clip {motion.meta.get('name', '')!r} has {motion.num_frames} frames; phase labels need "
+                            f"at least 62 (2 s at 30 fps)")
+        t = np.arange(motion.num_frames)
+        after = np.clip(np.searchsorted(valid, t), 0, len(valid) - 1)
+        before = np.clip(after - 1, 0, len(valid) - 1)
+        near = np.where(np.abs(valid[before] - t) < np.abs(valid[after] - t), valid[before], valid[after])
+        shift = lab.shift[near] + lab.velocity[near] * ((t - near) / motion.fps)[:, None]
+        return phase_vector(shift, lab.amplitude[near]).astype(np.float32)
+
+    def style_features(self, style: Motion) -> np.ndarray:
+        """(120, 12J) style-clip features from the first 120 frames of ``style`` (at the model's fps)."""
+        self.check(style, "style clip")
+        style = style.resample(self.model.cfg.fps)
+        if style.num_frames < STYLE_FRAMES:
+            raise DataError(f"style clip has {style.num_frames} frames at {self.model.cfg.fps:g} fps; it needs at "
+                            f"least {STYLE_FRAMES}")
+        g_rot, g_pos = style.slice(0, STYLE_FRAMES).fk()
+        return features.style_features(g_pos, g_rot, self.spec).astype(np.float32)
+
+    # --- the engine: start once, step per frame ----------------------------------------------------------------------
+    @torch.no_grad()
+    def start(self, context_positions, context_rotations, context_phase, target_positions, target_rotations,
+              frames: int, style_clip) -> None:
+        """Begin a batch of B transitions.
+
+        context_positions (B, 10, J, 3) and context_rotations (B, 10, J, 4): global joint positions and rotations of
+        the last 10 frames (world); context_phase (B, 10, 2M); target_positions / target_rotations (B, 2, J, ·): the
+        frame before the target and the target (world); frames: frames to generate, the last one lands on the
+        target; style_clip (B, 120, 12J) style-clip features (:meth:`style_features`).
+        """
+        if not 1 <= int(frames) <= MAX_FRAMES:
+            raise DataError(f"transition length must be 1..{MAX_FRAMES} frames, got {frames}")
+        t = lambda x: torch.as_tensor(np.asarray(x), dtype=torch.float32, device=self.device)  # noqa: E731
+        cp, cr, ph, tp, tr, sc = map(t, (context_positions, context_rotations, context_phase, target_positions,
+                                         target_rotations, style_clip))
+        B = cp.shape[0]
+        if cp.shape[1] != CONTEXT_FRAMES:
+            raise DataError(f"the context must be {CONTEXT_FRAMES} frames, got {cp.shape[1]}")
+        # window frame: facing +Z at the last context frame, origin under its root
+        self.theta = features.heading_angle(self.spec.facing(cp[:, -1]))
+        self.origin = cp[:, -1, 0] * cp.new_tensor([1.0, 0.0, 1.0])
+        wp, wr = features.to_window(torch.cat([cp, tp], 1), torch.cat([cr, tr], 1), self.theta, self.origin)
+        P = self._P
+        vel = torch.cat([wp[:, :1, P] * 0, wp[:, 1:, P] - wp[:, :-1, P]], dim=1)
+        vel[:, CONTEXT_FRAMES] = 0.0  # the context's end and the target are not neighbours
+        vel[:, -1] = wp[:, -1, P] - wp[:, -2, P]
+        r6 = quat.to_6d(wr)
+        m = self.model
+        self.prep = m.prepare(sc, wp[:, -1, P], vel[:, -1], r6[:, -1])
+        h, c = m.initial_state(B, self.device)
+        self.frames, self.i = int(frames), 0
+        self.tta = (self.frames - 1 - torch.arange(self.frames, device=self.device))[:, None].expand(-1, B)
+        warm = torch.full((B,), self.frames + CONTEXT_FRAMES - 1, dtype=torch.long, device=self.device)
+        for k in range(CONTEXT_FRAMES - 1):  # LSTM warm-up on the context (its outputs are not used)
+            o = m.step(self.prep, wp[:, k, P], vel[:, k], r6[:, k], ph[:, k], h, c, warm - (k + 1))
+            h, c = o.h, o.c
+        last = CONTEXT_FRAMES - 1
+        self.state = (wp[:, last, P], vel[:, last], r6[:, last], ph[:, last], h, c)
+        # preallocated outputs (window frame)
+        J = self.skeleton.num_joints
+        self.out_pos = torch.zeros(B, self.frames, len(P), 3, device=self.device)
+        self.out_rot6d = torch.zeros(B, self.frames, J, 6, device=self.device)
+        self.out_phase = torch.zeros(B, self.frames, ph.shape[-1], device=self.device)
+        T = self.prep.state_style.keys.shape[1]
+        self.attention = torch.zeros(B, self.frames, T, device=self.device) if m.cfg.use_attention else None
+
+    @property
+    def done(self) -> bool:
+        return self.i >= self.frames
+
+    @torch.no_grad()
+    def step(self) -> Pose:
+        """The next frame of every transition in the batch, in world coordinates."""
+        if self.done:
+            raise DataError(f"the transition is complete ({self.frames} frames); call start() again")
+        pos, vel, rot6d, phase, h, c = self.state
+        o = self.model.step(self.prep, pos, vel, rot6d, phase, h, c, self.tta[self.i])
+        self.state = (o.pos, o.vel, o.rot6d, o.phase, o.h, o.c)
+        i = self.i
+        self.out_pos[:, i], self.out_rot6d[:, i], self.out_phase[:, i] = o.pos, o.rot6d, o.phase
+        if self.attention is not None:
+            self.attention[:, i] = o.attention
+        self.i += 1
+        return self._world(o.pos[:, None], o.rot6d[:, None])
+
+    def _world(self, pos_p, rot6d) -> Pose:
+        """(B, T, P, 3), (B, T, J, 6) window frame -> world Pose (B, T, J, ·), squeezed if T == 1."""
+        positions = self.ops.full_positions(pos_p, rot6d)
+        rotations = quat.from_6d(rot6d)
+        wp, wr = features.from_window(positions, rotations, self.theta, self.origin)
+        if wp.shape[1] == 1:
+            wp, wr = wp[:, 0], wr[:, 0]
+        return Pose(wp, wr)
+
+    def generated(self) -> Pose:
+        """All frames generated so far, (B, i, J, ·) world, with bones projected to the skeleton's lengths."""
+        pos = self.ops.full_positions(self.out_pos[:, :self.i], self.out_rot6d[:, :self.i])
+        pos = self.ops.project_bones(pos)
+        rot = quat.from_6d(self.out_rot6d[:, :self.i])
+        wp, wr = features.from_window(pos, rot, self.theta, self.origin)
+        return Pose(wp, wr)
+
+    # --- motion-level helpers ----------------------------------------------------------------------------------------
+    def _globals(self, motion: Motion, frames: int, what: str, offset=None):
+        """Global rotations and positions (frames, J, ·) of the last ``frames`` frames of ``motion`` (at the model's
+        fps), the root moved by ``offset`` (dx, dz)."""
+        self.check(motion, what)
+        motion = motion.resample(self.model.cfg.fps)
+        if motion.num_frames < frames:
+            raise DataError(f"{what} has {motion.num_frames} frames; it needs at least {frames}")
+        g_rot, g_pos = motion.slice(motion.num_frames - frames).fk()
+        if offset is not None:
+            g_pos = g_pos + np.array([offset[0], 0.0, offset[1]])
+        return g_rot, g_pos
+
+    def generate(self, context: Motion, target: Motion, frames: int, style: Motion, offset=None,
+                 context_phase: np.ndarray | None = None) -> Motion:
+        """One transition: the context's last 10 frames, then ``frames`` generated frames ending on ``target``'s last
+        frame. ``context`` must be at the model's fps; its phase comes from the phase model unless given (T, 2M)."""
+        return self.sequence(context, [Segment(target, frames, style, offset)], context_phase)
+
+    def sequence(self, context: Motion, segments: list[Segment], context_phase: np.ndarray | None = None) -> Motion:
+        """Chain transitions: each segment starts from the last 10 frames so far (a style may change mid-motion).
+        Returns the context's last 10 frames followed by every generated frame, IK'd onto the context's skeleton."""
+        fps = self.model.cfg.fps
+        context = context.resample(fps)
+        phase = self.phase_of(context) if context_phase is None else np.asarray(context_phase, dtype=np.float32)
+        c_rot, c_pos = self._globals(context, CONTEXT_FRAMES, "context clip")
+        pos_hist, rot_hist, phase_hist = [c_pos], [c_rot], [phase[-CONTEXT_FRAMES:]]
+        self.attention_maps = []
+        for seg in segments:
+            t_rot, t_pos = self._globals(seg.target, 2, "target clip", seg.offset)
+            style = self.style_features(seg.style)
+            ctx_pos = np.concatenate(pos_hist)[-CONTEXT_FRAMES:]
+            ctx_rot = np.concatenate(rot_hist)[-CONTEXT_FRAMES:]
+            ctx_phase = np.concatenate(phase_hist)[-CONTEXT_FRAMES:]
+            self.start(ctx_pos[None], ctx_rot[None], ctx_phase[None], t_pos[None], t_rot[None], seg.frames,
+                       style[None])
+            while not self.done:
+                self.step()
+            g = self.generated()
+            pos_hist.append(g.positions[0].cpu().numpy().astype(np.float64))
+            rot_hist.append(g.rotations[0].cpu().numpy().astype(np.float64))
+            phase_hist.append(self.out_phase[0].cpu().numpy())
+            if self.attention is not None:
+                self.attention_maps.append(self.attention[0].cpu().numpy())
+        positions, rotations = np.concatenate(pos_hist), np.concatenate(rot_hist)
+        local, root = ik(positions, rotations, context.skeleton)
+        out = Motion(context.skeleton, quat.unroll(local, 0), root, fps,
+                     {**context.meta, "generated_from": CONTEXT_FRAMES,
+                      "segments": [s.frames for s in segments]})
+        self.last_phase = np.concatenate(phase_hist)
+        return out
