@@ -1,0 +1,144 @@
+"""The style sampler's building blocks against their equations, and the transition engine's batching and chaining."""
+
+import math
+
+import numpy as np
+import pytest
+import torch
+from torch.nn import functional as F
+
+from rsmt.data.cache import load_cache
+from rsmt.inference.transition import Segment, Transition
+from rsmt.models.sampler import StyleEmbedding, phase_update, plu
+from rsmt.motion.bvh import read_bvh
+from rsmt.training import checkpoint as ckpt
+from rsmt.training.manifold import build_model
+from rsmt.training.sampler import SamplerTrainConfig, build_sampler, run_config
+
+from conftest import DATA
+
+
+def _set(linear, w, b):
+    with torch.no_grad():
+        linear.weight.copy_(torch.tensor(w, dtype=torch.float32))
+        linear.bias.copy_(torch.tensor(b, dtype=torch.float32))
+
+
+def test_film_and_attention_match_the_equations():
+    C = 2
+    emb = StyleEmbedding(2, C, use_attention=True)
+    _set(emb.proj, [[1.0, 0.0], [0.0, 2.0]], [0.0, 1.0])
+    _set(emb.film_sigma, [[1.0, 0.0], [0.0, 1.0]], [1.0, 0.0])
+    _set(emb.film_mu, [[0.0, 1.0], [1.0, 0.0]], [0.0, 0.5])
+    _set(emb.query, [[1.0, 0.0], [0.0, 1.0]], [0.0, 0.0])
+    _set(emb.key, [[2.0, 0.0], [0.0, 2.0]], [0.0, 0.0])
+    _set(emb.value, [[1.0, 1.0], [0.0, 1.0]], [0.0, 0.0])
+    tokens = torch.tensor([[[1.0, 0.0], [0.0, 1.0], [1.0, 1.0]]])  # k: (B=1, T'=3, C)
+    x = torch.tensor([[3.0, -1.0]])
+    ctx = emb.prepare(tokens)
+    out, weights = emb(x, ctx)
+    # by hand
+    pooled = np.array([2 / 3, 2 / 3])
+    gamma, beta = pooled + [1.0, 0.0], np.array([pooled[1], pooled[0] + 0.5])
+    px = np.array([3.0, -2.0 + 1.0])  # proj(x) = (3, -1)
+    ln = (px - px.mean()) / np.sqrt(px.var() + 1e-5)
+    film = ln * gamma + beta
+    h = np.where(film > 0, film, np.exp(film) - 1)  # ELU
+    k = tokens[0].numpy()
+    keys, values = 2 * k, k @ np.array([[1.0, 1.0], [0.0, 1.0]]).T
+    scores = keys @ h / math.sqrt(C)
+    a = np.exp(scores - scores.max())
+    a /= a.sum()
+    att = h + a @ values
+    expect = np.where(att > 0, att, np.exp(att) - 1)
+    assert np.allclose(weights[0].detach().numpy(), a, atol=1e-5)
+    assert np.allclose(out[0].detach().numpy(), expect, atol=1e-5)
+    film_only = StyleEmbedding(2, C, use_attention=False)
+    film_only.load_state_dict({k: v for k, v in emb.state_dict().items() if not k.startswith(("query", "key", "value"))})
+    y, none = film_only(x, film_only.prepare(tokens))
+    assert none is None and np.allclose(y[0].detach().numpy(), h, atol=1e-5)
+
+
+def test_plu():
+    x = torch.tensor([-3.0, -1.0, 0.0, 0.5, 1.0, 4.0])
+    assert torch.allclose(plu(x), torch.tensor([-1.2, -1.0, 0.0, 0.5, 1.0, 1.3]))
+
+
+def test_phase_update_keeps_amplitude_and_advances_by_f_dt():
+    M, dt = 10, 1 / 30
+    S = torch.rand(1, M)
+    A = torch.rand(1, M) + 0.5
+    Fh = torch.rand(1, M) * 3
+    prev = torch.stack([A * torch.cos(2 * math.pi * S), A * torch.sin(2 * math.pi * S)], -1).reshape(1, 2 * M)
+    S1 = S + Fh * dt
+    agree = torch.stack([A * torch.cos(2 * math.pi * S1), A * torch.sin(2 * math.pi * S1)], -1).reshape(1, 2 * M)
+    new = phase_update(prev * 3.0, agree, A, Fh, dt)  # the previous amplitude does not matter, only its direction
+    assert torch.allclose(new, agree, atol=1e-5)
+    v = new.reshape(M, 2)
+    assert torch.allclose(v.norm(dim=-1), A[0], atol=1e-5)
+    # a disagreeing prediction: the halfway blend of directions, amplitudes averaged
+    other = torch.zeros(1, 2 * M)
+    other[0, 0::2] = 2.0
+    blend = phase_update(prev, other, A, Fh, dt).reshape(M, 2)
+    assert torch.allclose(blend.norm(dim=-1), (A[0] + 2.0) / 2, atol=1e-5)
+    mid = torch.atan2(blend[:, 1], blend[:, 0])
+    d = torch.remainder(2 * math.pi * S1[0] + math.pi, 2 * math.pi) - math.pi  # angle of P_rot
+    expect = torch.atan2(torch.sin(d) / 2, (torch.cos(d) + 1) / 2)  # bisector of P_rot and +x
+    assert torch.allclose(mid, expect, atol=1e-4)
+
+
+@pytest.fixture(scope="module")
+def engine(phased_cache, tmp_path_factory):
+    """A Transition on an untrained small sampler (structure, not quality)."""
+    torch.manual_seed(0)
+    cache = load_cache(phased_cache)
+    manifold = build_model(cache, "small", True).eval()
+    sampler = build_sampler(cache, manifold, "small", True)
+    folder = tmp_path_factory.mktemp("sampler")
+    mcfg = {"model": manifold.cfg.to_json(), "digest": "test"}
+    ckpt.save_model(folder, sampler, run_config(cache, sampler, SamplerTrainConfig(), mcfg, "test"))
+    return Transition(folder)
+
+
+def _clip(name):
+    return read_bvh(DATA / "bandai" / f"{name}.bvh").to_motion(root="Hips")
+
+
+def test_batch_of_four_equals_four_single_runs(engine):
+    clips = [_clip(n) for n in ["dataset-2_walk_normal_001", "dataset-2_walk_elderly_001",
+                                "dataset-2_walk_active_001", "dataset-2_walk-turn-left_normal_001"]]
+    style = engine.style_features(clips[1])
+    inputs = []
+    for k, c in enumerate(clips):
+        g_rot, g_pos = c.slice(20 + k, 30 + k).fk()
+        t_rot, t_pos = c.slice(58 + k, 60 + k).fk()
+        phase = np.random.default_rng(k).normal(size=(10, 20)).astype(np.float32)
+        inputs.append((g_pos, g_rot, phase, t_pos, t_rot, style))
+    batched = [np.stack(x) for x in zip(*inputs)]
+    engine.start(*batched[:5], 25, batched[5])
+    poses = [engine.step() for _ in range(25)]
+    together = torch.stack([p.positions for p in poses], 1)
+    for k, inp in enumerate(inputs):
+        engine.start(*[x[None] for x in inp[:5]], 25, inp[5][None])
+        single = torch.stack([engine.step().positions for _ in range(25)], 1)
+        assert torch.allclose(together[k], single[0], atol=1e-4)
+    assert engine.done
+    with pytest.raises(Exception, match="complete"):
+        engine.step()
+    assert engine.attention.shape[:2] == (1, 25) and torch.allclose(engine.attention.sum(-1), torch.ones(1, 25))
+
+
+def test_chaining_five_segments_is_continuous(engine):
+    walk, elderly, active = _clip("dataset-2_walk_normal_001"), _clip("dataset-2_walk_elderly_001"), \
+        _clip("dataset-2_walk_active_001")
+    phase = np.zeros((walk.num_frames, 20), np.float32)
+    phase[:, 0::2] = 1.0
+    segs = [Segment(walk.slice(0, 80 + 30 * k), 20 + 5 * k, [elderly, active][k % 2]) for k in range(5)]
+    out = engine.sequence(walk.slice(0, 60), segs, context_phase=phase[:60])
+    assert out.num_frames == 10 + sum(s.frames for s in segs)
+    root = out.positions()[:, 0]
+    steps = np.linalg.norm(np.diff(root, axis=0), axis=1)
+    joins = np.cumsum([10] + [s.frames for s in segs])[:-1] - 1  # last frame before each segment
+    inside = np.delete(steps, joins)
+    assert steps[joins].max() <= inside.max() + 1e-6
+    assert np.isfinite(out.rotations).all()
