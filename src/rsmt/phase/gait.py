@@ -33,3 +33,26 @@ def gait_frequency(positions: np.ndarray, spec: BoundSpec, fps: float, side: str
     if len(t) < 3:
         return None
     return float(fps / np.median(np.diff(t)))
+
+
+def gait_agreement(model, positions: np.ndarray, spec: BoundSpec, fps: float, k: int = 3) -> dict:
+    """How well the ``k`` strongest phase channels of a clip match its gait cycle: the gait frequency from left-foot
+    touch-downs, each channel's median FFT frequency and phase velocity over the labelled frames, and the smallest
+    relative error among the ``k`` (``None`` where the clip has fewer than two cycles or no labelled frame)."""
+    from rsmt.phase.features import root_local_velocities
+    from rsmt.phase.label import label_velocities, strongest_channels
+
+    gait = gait_frequency(positions, spec, fps)
+    lab = label_velocities(model, root_local_velocities(positions, spec))
+    if not lab.valid.any():
+        return {"gait_hz": gait, "channels": [], "fft_hz": [], "velocity_hz": [], "fft_error": None,
+                "velocity_error": None}
+    top = strongest_channels(lab, k)
+    fft = np.median(lab.frequency[lab.valid][:, top], axis=0)
+    vel = np.median(lab.velocity[lab.valid][:, top], axis=0)
+
+    def err(f):
+        return None if gait is None else float(np.min(np.abs(f - gait)) / gait)
+
+    return {"gait_hz": gait, "channels": top, "fft_hz": [round(float(x), 4) for x in fft],
+            "velocity_hz": [round(float(x), 4) for x in vel], "fft_error": err(fft), "velocity_error": err(vel)}

@@ -17,6 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import torch
+from tqdm import tqdm
 
 from rsmt.errors import DataError, SkeletonError
 from rsmt.phase.features import root_local_velocities, window_starts, windows
@@ -113,8 +114,6 @@ def label_cache(cache, model: PhaseAutoencoder, config: dict, digest: str, sourc
     out = {"phase_shift": np.zeros((n, M), np.float32), "phase_amplitude": np.zeros((n, M), np.float32),
            "phase_frequency": np.zeros((n, M), np.float32), "phase_velocity": np.zeros((n, M), np.float32),
            "phase_vector": np.zeros((n, 2 * M), np.float32), "phase_valid": np.zeros(n, bool)}
-    from tqdm import tqdm
-
     for i in tqdm(range(len(cache.clips)), desc="label phase", unit="clip", disable=None):
         sl = cache.clip_frames(i)
         lab = label_velocities(model, root_local_velocities(cache.arrays["positions"][sl], spec))

@@ -49,7 +49,7 @@ def plot_phase(labels: ClipPhase, fps: float, path, title: str = "") -> None:
         ax.set_xlim(t[0], t[-1])
         ax.set_ylim(-0.05, 1.05)
         ax.set_yticks([])
-        ax.set_ylabel(f"{m}", rotation=0, labelpad=10, va="center", fontsize=9)
+        ax.set_ylabel(f"{m}", rotation=0, labelpad=10, va="center", fontsize=10, color=colors[m], weight="bold")
         ax.text(1.005, 0.5, f"A {A[:, m].mean():.2f}\nF {np.median(F[:, m]):.2f} Hz", transform=ax.transAxes,
                 fontsize=7, va="center")
         if m == 0:
@@ -65,7 +65,7 @@ def plot_phase(labels: ClipPhase, fps: float, path, title: str = "") -> None:
         ax.plot(t, A[:, m], color=colors[m], lw=1.2, label=str(m))
     ax.set_title("amplitude", fontsize=10)
     ax.set_xlim(t[0], t[-1])
-    ax.legend(ncol=5, fontsize=7, title="channel", title_fontsize=7, loc="upper right")
+    ax.legend(fontsize=7, title="channel", title_fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     ax = fig.add_subplot(sub[1])
     for m in range(M):
         ax.plot(t, F[:, m], color=colors[m], lw=1.2)

@@ -24,7 +24,8 @@ from rsmt.phase.features import root_local_velocities, window_starts, windows
 from rsmt.phase.model import PhaseAutoencoder, PhaseConfig
 from rsmt.training import checkpoint as ckpt
 from rsmt.training.distributed import cleanup, init_distributed, wrap_model
-from rsmt.training.loop import LOSS_LOG, EpochSampler, TrainConfig, Trainer, cosine_restarts, read_loss_log
+from rsmt.training.loop import (LOSS_LOG, EpochSampler, TrainConfig, Trainer, cosine_restarts, loss_curve,
+                                read_loss_log)
 
 PAE_WINDOW, PAE_STEP = WINDOWS["pae"]
 MAX_VALIDATION_WINDOWS = 2048
@@ -114,6 +115,8 @@ def train_phase(data: str | Path, out: str | Path, *, resume: bool = False, max_
                           checkpoint_every=train.checkpoint_every, desc="train phase")
         start = trainer.start(resume)
         until = train.steps if max_steps is None else max_steps
+        if resume and start >= until:
+            raise RsmtError(f"{run_dir}: already trained for {start} steps (asked for {until}); raise --max-steps")
         result = trainer.fit(lambda s: X[torch.from_numpy(sampler.batch(s)).to(ctx.device)], loss_fn, until)
         summary = {}
         if ctx.is_main:
@@ -137,6 +140,7 @@ def _summary(run_dir, config, result, start, ctx, command, n_train, n_val, n_par
         "parameters": int(n_params), "world_size": ctx.world_size, "device": str(ctx.device),
         "batch_size_per_process": config["train"]["batch_size"], "torch": torch.__version__,
         "python": platform.python_version(), "dataset": config["data"].get("dataset"),
+        "loss_curve": loss_curve(rows, max(1, result["step"] // 15)),
     }
     atomic_write_json(run_dir / SUMMARY_FILE, summary)
     return summary

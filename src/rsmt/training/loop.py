@@ -103,6 +103,17 @@ def read_loss_log(path: str | Path) -> list[dict]:
     return [json.loads(line) for line in p.read_text().splitlines() if line.strip()]
 
 
+def loss_curve(rows: list[dict], block: int = 1000) -> dict:
+    """A loss log in brief: mean training loss per ``block`` steps and every validation loss, to see it flatten."""
+    train = [(r["step"], r["loss"]) for r in rows if "loss" in r]
+    blocks = {}
+    for step, loss in train:
+        blocks.setdefault((step - 1) // block, []).append(loss)
+    return {"block": block,
+            "train_mean": [[(b + 1) * block, round(float(np.mean(v)), 5)] for b, v in sorted(blocks.items())],
+            "validation": [[r["step"], round(r["val_loss"], 5)] for r in rows if "val_loss" in r]}
+
+
 class Trainer:
     """Runs ``loss_fn(model, batch_at(step))`` updates from the run's current step up to ``until``.
 
@@ -138,6 +149,10 @@ class Trainer:
             meta = ckpt.load_checkpoint(self.checkpoint_path, model=self.model, config=self.config,
                                         optimizer=self.optimizer)
             self.step, self.wall_time = int(meta["step"]), float(meta["extra"].get("wall_time_s", 0.0))
+            world = meta["extra"].get("world_size", self.ctx.world_size)
+            if world != self.ctx.world_size and self.ctx.is_main:
+                print(f"note: {self.run_dir} was trained on {world} process(es), resuming on {self.ctx.world_size}: "
+                      "the data order and effective batch change", file=sys.stderr)
             if self.ctx.is_main:  # drop log rows written after the checkpoint (a crash between checkpoints)
                 rows = [r for r in read_loss_log(self.run_dir / LOSS_LOG) if r["step"] <= self.step]
                 atomic_write_text(self.run_dir / LOSS_LOG, "".join(json.dumps(r) + "\n" for r in rows))
@@ -161,7 +176,7 @@ class Trainer:
     def save(self) -> None:
         """Checkpoint + model file at the current step (rank 0 writes; all ranks wait for it)."""
         if self.ctx.is_main:
-            extra = {"wall_time_s": self.wall_time, "loss": self.last_loss}
+            extra = {"wall_time_s": self.wall_time, "loss": self.last_loss, "world_size": self.ctx.world_size}
             ckpt.save_checkpoint(self.checkpoint_path, model=self.model, step=self.step, config=self.config,
                                  optimizer=self.optimizer, extra=extra)
             ckpt.save_model(self.run_dir, self.model, self.config)
@@ -169,7 +184,7 @@ class Trainer:
 
     def fit(self, batch_at: Callable[[int], Any], loss_fn: Callable[[torch.nn.Module, Any], torch.Tensor],
             until: int) -> dict:
-        """Train from the current step to ``until`` (exclusive of nothing: ``until`` updates done in total)."""
+        """Update until ``until`` updates have been done in total; returns the step, last loss and wall time."""
         log = open(self.run_dir / LOSS_LOG, "a") if self.ctx.is_main else None
         bar = tqdm(total=until, initial=self.step, desc=self.desc, unit="step", dynamic_ncols=True,
                    disable=not self.ctx.is_main, mininterval=1.0 if sys.stderr.isatty() else 30.0)  # a log file too
