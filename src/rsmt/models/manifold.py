@@ -121,6 +121,8 @@ class PhaseManifold(nn.Module):
         buf("rel_pos_mean", (P, 3), 0.0, -1e9), buf("rel_pos_std", (P, 3), 1.0, STD_FLOOR["rel_pos"])
         buf("velocity_mean", (P, 3), 0.0, -1e9), buf("velocity_std", (P, 3), 1.0, STD_FLOOR["velocity"])
         buf("rot6d_mean", (J, 6), 0.0, -1e9), buf("rot6d_std", (J, 6), 1.0, STD_FLOOR["rot6d"])
+        # mean amplitude of each phase channel's vector: phases enter the networks divided by it
+        buf("phase_scale", (cfg.phase_dim // 2,), 1.0, 1e-3)
 
     # --- features ----------------------------------------------------------------------------------------------------
     def pose_input(self, pos, vel, rot6d):
@@ -134,6 +136,10 @@ class PhaseManifold(nn.Module):
         return torch.cat([(root_vel - self.velocity_mean[0]) / self.velocity_std[0],
                           (root_rot6d - self.rot6d_mean[0]) / self.rot6d_std[0]], dim=1)
 
+    def scale_phase(self, phase: torch.Tensor) -> torch.Tensor:
+        """(..., 2M) interleaved phase vectors -> divided by each channel's mean amplitude (≈ unit size)."""
+        return phase / self.phase_scale.repeat_interleave(2)
+
     # --- networks ----------------------------------------------------------------------------------------------------
     def encode(self, cur: torch.Tensor, nxt: torch.Tensor):
         """Normalised pose inputs of frames t and t+1 -> (μ, log σ²), each (B, latent)."""
@@ -141,7 +147,7 @@ class PhaseManifold(nn.Module):
         return mu, logvar
 
     def gate(self, z: torch.Tensor, next_phase: torch.Tensor | None) -> torch.Tensor:
-        x = torch.cat([next_phase, z], dim=1) if self.cfg.use_phase else z
+        x = torch.cat([self.scale_phase(next_phase), z], dim=1) if self.cfg.use_phase else z
         return torch.softmax(self.gating(x), dim=1)
 
     def decode(self, cond: torch.Tensor, z: torch.Tensor, coeff: torch.Tensor) -> torch.Tensor:

@@ -261,15 +261,46 @@ class StyleSampler(nn.Module):
             tgt_code, off_code = tgt_code + lam * noise[:, :K], off_code + lam * noise[:, K:]
         styled, attention = self.state_style(state, prep.state_style)
         h, c = self.lstm(torch.cat([styled, tgt_code, off_code], dim=1), (h, c))
-        d = F.elu(self.dec1(torch.cat([h, phase, tgt_code], dim=1)))
+        mf = self.manifold
+        d = F.elu(self.dec1(torch.cat([h, mf.scale_phase(phase), tgt_code], dim=1)))
         d = F.elu(self.dec2(d))
         d, _ = self.decoder_style(d, prep.decoder_style)
         d = F.elu(self.dec3(d))
         phase_hat, amp, freq, root_vel, root_d6, z = torch.split(self.out(d), self.out_sizes, dim=1)
-        amp = F.softplus(amp)
+        phase_hat = phase_hat * mf.phase_scale.repeat_interleave(2)  # predictions in the data's units
+        amp = F.softplus(amp) * mf.phase_scale
         new_phase = phase_update(phase, phase_hat, amp, freq, 1.0 / cfg.fps)
-        mf = self.manifold
         root_vel = root_vel * mf.velocity_std[0] + mf.velocity_mean[0]
         root_rot = quat.orthonormalize_6d(rot6d[:, 0] + root_d6)
         npos, nvel, nrot = mf.step(pos, vel, rot6d, z, new_phase, root_vel, root_rot)
         return StepOut(npos, nvel, nrot, new_phase, h, c, phase_hat, amp, freq, attention)
+
+    def forward(self, style_clip, pos, vel, rot6d, phase, length: int, noise: bool = True,
+                keep_attention: bool = False) -> dict[str, torch.Tensor]:
+        """The training rollout over a window: frames 0..9 context (the LSTM is warmed up on ground truth), then
+        ``length`` frames generated autoregressively; the last one is the target (frame 9 + length).
+
+        pos/vel (B, T, P, 3), rot6d (B, T, J, 6), phase (B, T, 2M) ground truth; style_clip (B, 120, 12J).
+        Returns (B, length, ...) tensors: pos, vel, rot6d, phase, phase_hat, amplitude, frequency (and attention).
+        """
+        B = pos.shape[0]
+        tgt = CONTEXT_FRAMES + length - 1
+        prep = self.prepare(style_clip, pos[:, tgt], vel[:, tgt], rot6d[:, tgt])
+        h, c = self.initial_state(B, pos.device)
+        z = torch.randn(B, 2 * self.cfg.code, device=pos.device) * self.cfg.noise_std if noise else None
+        cur, ph = (pos[:, 0], vel[:, 0], rot6d[:, 0]), phase[:, 0]
+        outs = []
+        for t in range(tgt):  # the step from frame t produces frame t + 1
+            tta = torch.full((B,), tgt - (t + 1), dtype=torch.long, device=pos.device)
+            o = self.step(prep, *cur, ph, h, c, tta, z)
+            h, c = o.h, o.c
+            if t + 1 < CONTEXT_FRAMES:  # warm-up: the ground truth is the next input
+                cur, ph = (pos[:, t + 1], vel[:, t + 1], rot6d[:, t + 1]), phase[:, t + 1]
+            else:
+                cur, ph = (o.pos, o.vel, o.rot6d), o.phase
+                outs.append(o)
+        keys = ["pos", "vel", "rot6d", "phase", "phase_hat", "amplitude", "frequency"]
+        res = {k: torch.stack([getattr(o, k) for o in outs], dim=1) for k in keys}
+        if keep_attention and outs[0].attention is not None:
+            res["attention"] = torch.stack([o.attention for o in outs], dim=1)
+        return res

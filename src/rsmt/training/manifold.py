@@ -88,8 +88,18 @@ def build_model(cache, size: str, use_phase: bool) -> PhaseManifold:
     spec = cache.spec
     cfg = ManifoldConfig.preset(size, use_phase=use_phase, num_joints=spec.skeleton.num_joints,
                                 num_position_joints=len(spec.position_joints))
-    stats = {k: cache.stats[k] for k in ("rel_pos_mean", "rel_pos_std", "velocity_mean", "velocity_std", "rot6d_mean", "rot6d_std")}
+    stats = {"phase_scale": phase_scale(cache)}
+    stats |= {k: cache.stats[k] for k in ("rel_pos_mean", "rel_pos_std", "velocity_mean", "velocity_std", "rot6d_mean", "rot6d_std")}
     return PhaseManifold(cfg, stats)
+
+
+def phase_scale(cache) -> np.ndarray:
+    """(M,) mean amplitude of each phase channel's vector over the labelled train frames."""
+    train = np.zeros(len(cache.arrays["phase_valid"]), dtype=bool)
+    for i in cache.clip_indices("train"):
+        train[cache.clip_frames(i)] = True
+    v = cache.arrays["phase_vector"][train & cache.arrays["phase_valid"].astype(bool)]
+    return np.linalg.norm(v.reshape(len(v), -1, 2), axis=-1).mean(0)
 
 
 def skeleton_ops(cache) -> SkeletonOps:

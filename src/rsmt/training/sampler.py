@@ -75,31 +75,11 @@ class SamplerObjective:
         hi = t.min_length + (t.max_length - t.min_length) * min(1.0, step / max(1, t.ramp_steps))
         return int(np.random.default_rng([t.seed, step, 11]).integers(t.min_length, int(round(hi)) + 1))
 
-    def rollout(self, model: StyleSampler, b: Batch, length: int, noise: bool = True, keep_attention: bool = False):
-        """Context warm-up then ``length`` generated frames. Returns a dict of (B, length, ...) predictions."""
-        B = b.pos.shape[0]
-        tgt = CONTEXT + length - 1
-        prep = model.prepare(b.style_clip, b.pos[:, tgt], b.vel[:, tgt], b.rot6d[:, tgt])
-        h, c = model.initial_state(B, b.pos.device)
-        z = torch.randn(B, 2 * model.cfg.code, device=b.pos.device) * model.cfg.noise_std if noise else None
-        cur = (b.pos[:, 0], b.vel[:, 0], b.rot6d[:, 0])
-        phase = b.phase[:, 0]
-        outs = []
-        for t in range(tgt):  # the step from frame t produces frame t + 1
-            tta = torch.full((B,), tgt - (t + 1), dtype=torch.long, device=b.pos.device)
-            o = model.step(prep, *cur, phase, h, c, tta, z)
-            h, c = o.h, o.c
-            if t + 1 < CONTEXT:  # warm-up: ground truth is the next input
-                cur, phase = (b.pos[:, t + 1], b.vel[:, t + 1], b.rot6d[:, t + 1]), b.phase[:, t + 1]
-            else:
-                cur, phase = (o.pos, o.vel, o.rot6d), o.phase
-                outs.append(o)
-        keys = ["pos", "vel", "rot6d", "phase", "phase_hat", "amplitude", "frequency"]
-        res = {k: torch.stack([getattr(o, k) for o in outs], dim=1) for k in keys}
-        if keep_attention and outs[0].attention is not None:
-            res["attention"] = torch.stack([o.attention for o in outs], dim=1)
-        res["positions"] = self.ops.full_positions(res["pos"], res["rot6d"])
-        return res
+    def rollout(self, model, b: Batch, length: int, noise: bool = True, keep_attention: bool = False):
+        """Context warm-up then ``length`` generated frames (through the module's forward, so DDP syncs)."""
+        r = model(b.style_clip, b.pos, b.vel, b.rot6d, b.phase, length, noise, keep_attention)
+        r["positions"] = self.ops.full_positions(r["pos"], r["rot6d"])
+        return r
 
     def losses(self, model, b: Batch, length: int, noise: bool = True) -> dict[str, torch.Tensor]:
         r = self.rollout(model, b, length, noise)
@@ -110,12 +90,15 @@ class SamplerObjective:
         pos_err = (r["positions"] - gt_pos).abs() / L
         rot_err = (r["rot6d"] - gt_rot).abs()
         speed2 = (r["vel"][:, :, self.feet] ** 2).sum(-1)
+        scale = ckpt.unwrap(model).manifold.phase_scale  # phase errors in units of each channel's mean amplitude
+        sv = scale.repeat_interleave(2)
         return {
             "pos": pos_err.mean(), "rot": rot_err.mean(),
             "target": pos_err[:, -1].mean() + rot_err[:, -1].mean(),
-            "phase_hat": (r["phase_hat"] - gt_phase).pow(2).mean(), "amplitude": (r["amplitude"] - gt_amp).pow(2).mean(),
+            "phase_hat": ((r["phase_hat"] - gt_phase) / sv).pow(2).mean(),
+            "amplitude": ((r["amplitude"] - gt_amp) / scale).pow(2).mean(),
             "frequency": (r["frequency"] - b.frequency[:, sl]).pow(2).mean(),
-            "phase": (r["phase"] - gt_phase).pow(2).mean(),
+            "phase": ((r["phase"] - gt_phase) / sv).pow(2).mean(),
             "contact": (b.contacts[:, sl] * speed2).mean() / L ** 2,
             "pos_cm": (r["positions"] - gt_pos).norm(dim=-1).mean(),
             "last_cm": (r["positions"][:, -1] - gt_pos[:, -1]).norm(dim=-1).mean(),
