@@ -25,6 +25,7 @@ EXAMPLES = {
                      "--manifold runs/manifold --data cache/bandai --out runs/sampler [--resume] [--max-steps N]",
     "transition": "rsmt transition --context walk.bvh:60 --target walk.bvh:90 --frames 30 --style elderly.bvh "
                   "--out out.bvh --preview out.gif",
+    "demo": "rsmt demo --out demo-output",
     "label-phase": "rsmt label-phase --data cache/bandai [--phase runs/phase]",
     "phase": "rsmt phase tests/data/bandai/dataset-2_walk_normal_001.bvh --plot walk_phase.png --json walk_phase.json",
 }
@@ -40,6 +41,12 @@ def _parser() -> argparse.ArgumentParser:
     def add(name, help_):
         return sub.add_parser(name, help=help_, description=help_, epilog=f"example:\n  {EXAMPLES[name]}",
                               formatter_class=argparse.RawDescriptionHelpFormatter)
+
+    s = add("demo", "Stylized transitions between one context and target in several styles, from bundled samples.")
+    s.add_argument("--out", default="demo-output", help="folder for the BVH files and previews")
+    s.add_argument("--checkpoint", default=None, help="sampler run folder (default: the bundled model)")
+    s.add_argument("--no-preview", action="store_true", help="write the BVH files only")
+    s.set_defaults(func=cmd_demo)
 
     s = add("info", "Print a BVH clip's joints, frame rate, length and root height range.")
     s.add_argument("clip", help="BVH file")
@@ -143,6 +150,13 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("rsmt: interrupted", file=sys.stderr)
         return 130
+
+
+def cmd_demo(args) -> int:
+    from rsmt.inference.demo import run_demo
+
+    print(run_demo(args.out, args.checkpoint, preview=not args.no_preview))
+    return 0
 
 
 def cmd_info(args) -> int:
