@@ -46,3 +46,24 @@ def phased_cache(bandai_cache, tmp_path_factory):
                                      "phase_frequency": freq, "phase_velocity": freq},
                        {"phase_model": "synthetic-test"})
     return out
+
+
+@pytest.fixture(scope="session")
+def engine(phased_cache, tmp_path_factory):
+    """A Transition on an untrained small sampler (structure, not quality)."""
+    import torch
+
+    from rsmt.data.cache import load_cache
+    from rsmt.inference.transition import Transition
+    from rsmt.training import checkpoint as ckpt
+    from rsmt.training.manifold import build_model
+    from rsmt.training.sampler import SamplerTrainConfig, build_sampler, run_config
+
+    torch.manual_seed(0)
+    cache = load_cache(phased_cache)
+    manifold = build_model(cache, "small", True).eval()
+    sampler = build_sampler(cache, manifold, "small", True)
+    folder = tmp_path_factory.mktemp("sampler")
+    mcfg = {"model": manifold.cfg.to_json(), "digest": "test"}
+    ckpt.save_model(folder, sampler, run_config(cache, sampler, SamplerTrainConfig(), mcfg, "test"))
+    return Transition(folder)

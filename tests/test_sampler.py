@@ -7,13 +7,9 @@ import pytest
 import torch
 from torch.nn import functional as F
 
-from rsmt.data.cache import load_cache
-from rsmt.inference.transition import Segment, Transition
+from rsmt.inference.transition import Segment
 from rsmt.models.sampler import StyleEmbedding, phase_update, plu
 from rsmt.motion.bvh import read_bvh
-from rsmt.training import checkpoint as ckpt
-from rsmt.training.manifold import build_model
-from rsmt.training.sampler import SamplerTrainConfig, build_sampler, run_config
 
 from conftest import DATA
 
@@ -85,19 +81,6 @@ def test_phase_update_keeps_amplitude_and_advances_by_f_dt():
     d = torch.remainder(2 * math.pi * S1[0] + math.pi, 2 * math.pi) - math.pi  # angle of P_rot
     expect = torch.atan2(torch.sin(d) / 2, (torch.cos(d) + 1) / 2)  # bisector of P_rot and +x
     assert torch.allclose(mid, expect, atol=1e-4)
-
-
-@pytest.fixture(scope="module")
-def engine(phased_cache, tmp_path_factory):
-    """A Transition on an untrained small sampler (structure, not quality)."""
-    torch.manual_seed(0)
-    cache = load_cache(phased_cache)
-    manifold = build_model(cache, "small", True).eval()
-    sampler = build_sampler(cache, manifold, "small", True)
-    folder = tmp_path_factory.mktemp("sampler")
-    mcfg = {"model": manifold.cfg.to_json(), "digest": "test"}
-    ckpt.save_model(folder, sampler, run_config(cache, sampler, SamplerTrainConfig(), mcfg, "test"))
-    return Transition(folder)
 
 
 def _clip(name):

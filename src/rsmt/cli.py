@@ -26,6 +26,7 @@ EXAMPLES = {
     "transition": "rsmt transition --context walk.bvh:60 --target walk.bvh:90 --frames 30 --style elderly.bvh "
                   "--out out.bvh --preview out.gif",
     "demo": "rsmt demo --out demo-output",
+    "benchmark": "rsmt benchmark --data cache/bandai --json bench.json --report bench.md",
     "label-phase": "rsmt label-phase --data cache/bandai [--phase runs/phase]",
     "phase": "rsmt phase tests/data/bandai/dataset-2_walk_normal_001.bvh --plot walk_phase.png --json walk_phase.json",
 }
@@ -110,6 +111,18 @@ def _parser() -> argparse.ArgumentParser:
                    help="move the target's root by X, Z cm")
     s.add_argument("--seed", type=int, default=0)
     s.set_defaults(func=cmd_transition)
+
+    s = add("benchmark", "Evaluate the model, its ablations and the baselines on the same held-out windows.")
+    s.add_argument("--data", required=True, help="a cache from `rsmt prepare`, or a folder of BVH files of a known layout")
+    s.add_argument("--dataset", default=None, choices=["bandai", "100style"], help="layout of a BVH folder (guessed)")
+    s.add_argument("--checkpoint", default=None, help="RSMT sampler (default: the bundled one)")
+    s.add_argument("--no-phase-checkpoint", default=None, help='the "w/o phase" sampler (default: bundled, if any)')
+    s.add_argument("--no-atn-checkpoint", default=None, help='the "w/o ATN" sampler (default: bundled, if any)')
+    s.add_argument("--lengths", nargs="+", type=int, default=[10, 20, 40], help="transition lengths")
+    s.add_argument("--seeds", type=int, default=3, help="samples with target noise for diversity")
+    s.add_argument("--json", required=True, help="results as JSON")
+    s.add_argument("--report", default=None, help="Markdown table (and a .png plot beside it)")
+    s.set_defaults(func=cmd_benchmark)
 
     t = add_train("phase", "Train the DeepPhase periodic autoencoder that labels every frame with phases (DESIGN §2).")
     t.add_argument("--batch-size", type=int, default=None, help="windows per process and update (default 32)")
@@ -233,6 +246,24 @@ def cmd_transition(args) -> int:
     from rsmt.inference.cli import run_transition
 
     print(run_transition(args))
+    return 0
+
+
+def cmd_benchmark(args) -> int:
+    from rsmt.evaluation.benchmark import run_benchmark
+    from rsmt.inference.transition import bundled_sampler_dir
+
+    if any(L < 1 or L > 45 for L in args.lengths):
+        raise RsmtError(f"--lengths must be between 1 and 45 frames (65-frame windows), got {args.lengths}")
+    if args.seeds < 1:
+        raise RsmtError(f"--seeds must be at least 1, got {args.seeds}")
+    checkpoints = {"rsmt": args.checkpoint}
+    for name, given, ablation in [("rsmt_no_phase", args.no_phase_checkpoint, "no-phase"),
+                                  ("rsmt_no_atn", args.no_atn_checkpoint, "no-atn")]:
+        if given or (bundled_sampler_dir(ablation) / "model.safetensors").exists():
+            checkpoints[name] = given or str(bundled_sampler_dir(ablation))
+    print(run_benchmark(args.data, checkpoints, args.json, args.report, tuple(args.lengths), args.seeds,
+                        args.dataset))
     return 0
 
 

@@ -122,13 +122,14 @@ class Transition:
     # --- the engine: start once, step per frame ----------------------------------------------------------------------
     @torch.no_grad()
     def start(self, context_positions, context_rotations, context_phase, target_positions, target_rotations,
-              frames: int, style_clip) -> None:
+              frames: int, style_clip, noise_seed: int | None = None) -> None:
         """Begin a batch of B transitions.
 
         context_positions (B, 10, J, 3) and context_rotations (B, 10, J, 4): global joint positions and rotations of
         the last 10 frames (world); context_phase (B, 10, 2M); target_positions / target_rotations (B, 2, J, ·): the
         frame before the target and the target (world); frames: frames to generate, the last one lands on the
-        target; style_clip (B, 120, 12J) style-clip features (:meth:`style_features`).
+        target; style_clip (B, 120, 12J) style-clip features (:meth:`style_features`); noise_seed: draw the
+        target noise N(0, 0.5²) of training (for diverse samples) instead of none.
         """
         if not 1 <= int(frames) <= MAX_FRAMES:
             raise DataError(f"transition length must be 1..{MAX_FRAMES} frames, got {frames}")
@@ -150,11 +151,15 @@ class Transition:
         m = self.model
         self.prep = m.prepare(sc, wp[:, -1, P], vel[:, -1], r6[:, -1])
         h, c = m.initial_state(B, self.device)
+        self.noise = None
+        if noise_seed is not None:
+            g = torch.Generator().manual_seed(int(noise_seed))
+            self.noise = (torch.randn(B, 2 * m.cfg.code, generator=g) * m.cfg.noise_std).to(self.device)
         self.frames, self.i = int(frames), 0
         self.tta = (self.frames - 1 - torch.arange(self.frames, device=self.device))[:, None].expand(-1, B)
         warm = torch.full((B,), self.frames + CONTEXT_FRAMES - 1, dtype=torch.long, device=self.device)
         for k in range(CONTEXT_FRAMES - 1):  # LSTM warm-up on the context (its outputs are not used)
-            o = m.step(self.prep, wp[:, k, P], vel[:, k], r6[:, k], ph[:, k], h, c, warm - (k + 1))
+            o = m.step(self.prep, wp[:, k, P], vel[:, k], r6[:, k], ph[:, k], h, c, warm - (k + 1), self.noise)
             h, c = o.h, o.c
         last = CONTEXT_FRAMES - 1
         self.state = (wp[:, last, P], vel[:, last], r6[:, last], ph[:, last], h, c)
@@ -176,7 +181,7 @@ class Transition:
         if self.done:
             raise DataError(f"the transition is complete ({self.frames} frames); call start() again")
         pos, vel, rot6d, phase, h, c = self.state
-        o = self.model.step(self.prep, pos, vel, rot6d, phase, h, c, self.tta[self.i])
+        o = self.model.step(self.prep, pos, vel, rot6d, phase, h, c, self.tta[self.i], self.noise)
         self.state = (o.pos, o.vel, o.rot6d, o.phase, o.h, o.c)
         i = self.i
         self.out_pos[:, i], self.out_rot6d[:, i], self.out_phase[:, i] = o.pos, o.rot6d, o.phase

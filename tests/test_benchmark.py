@@ -1,0 +1,52 @@
+"""The benchmark harness: baselines, the model method, JSON layout and report, on committed clips."""
+
+import json
+
+import numpy as np
+import pytest
+
+from rsmt.data.cache import load_cache
+from rsmt.evaluation import benchmark as B
+from rsmt.motion import quat
+
+
+@pytest.fixture(scope="module")
+def windows(phased_cache, engine):
+    return B.build_windows(load_cache(phased_cache), engine, all_clips=True)
+
+
+def test_windows_are_in_their_window_frame(windows, phased_cache):
+    spec = load_cache(phased_cache).spec
+    f = spec.facing(windows.positions[:, B.CONTEXT - 1])
+    assert np.allclose(f, [0, 0, 1], atol=1e-6)
+    assert np.allclose(windows.positions[:, B.CONTEXT - 1, 0, [0, 2]], 0, atol=1e-6)
+    assert windows.style_clip.shape[1:] == (120, 12 * spec.skeleton.num_joints)
+
+
+def test_baselines(windows, phased_cache):
+    sk = load_cache(phased_cache).skeleton
+    p, q = B.interpolation(windows, 20, sk)
+    gt = windows.positions[:, B.CONTEXT + 19]
+    assert np.abs(p[:, -1] - gt).max() < 1e-3  # interpolation lands exactly on the target
+    assert quat.angle_between(q[:, -1], windows.rotations[:, B.CONTEXT + 19]).max() < 1e-4
+    z, _ = B.zero_velocity(windows, 10, sk)
+    assert np.allclose(z, windows.positions[:, B.CONTEXT - 1:B.CONTEXT]) and z.shape[1] == 10
+
+
+def test_evaluate_layout_and_report(windows, phased_cache, engine, tmp_path):
+    cache = load_cache(phased_cache)
+    methods = {"rsmt": B.ModelMethod(engine), "interpolation": B.interpolation, "zero_velocity": B.zero_velocity}
+    res = B.evaluate(methods, windows, cache.skeleton, cache.spec, lengths=(10, 20), seeds=2, progress=False)
+    assert set(res["methods"]) == {"rsmt", "interpolation", "zero_velocity"}
+    for name in res["methods"]:
+        for L in ("10", "20"):
+            assert {"l2p", "l2q", "npss", "foot_skate", "diversity"} <= set(res["methods"][name][L])
+    assert res["methods"]["interpolation"]["20"]["last_l2p"] < 1e-3
+    assert res["methods"]["rsmt"]["10"]["diversity"] > 0  # target noise changes the samples
+    assert res["methods"]["zero_velocity"]["10"]["diversity"] == 0
+    assert set(res["ground_truth"]) == {"10", "20"} and res["windows"] == len(windows.positions)
+    json.dumps(res)
+    md = B.report(res, "test")
+    assert "| L2P | interpolation |" in md and "ground truth" in md
+    B.plot(res, tmp_path / "bench.png")
+    assert (tmp_path / "bench.png").stat().st_size > 1000
