@@ -2,7 +2,8 @@
 
 Each update: a single-style batch of 61-frame windows with a style clip (120 frames, same style, another window) per
 sample; frames 0–9 are context (the LSTM is warmed up on them with ground truth), then L ~ U{20..L_max} frames are
-generated fully autoregressively, L_max ramping from 20 to 40 over the first ``ramp_steps``; the last generated frame
+generated fully autoregressively, L_max ramping from 20 to 40 over the first ``ramp_fraction`` of the updates; the last
+generated frame
 is the target. Losses: L1 on positions (/ mean bone length) and 6D over the generated frames, extra L1 on the target
 frame, MSE on P̂, Â, F̂ and on the updated phase (0.5 each), foot contact 0.01. Adam (amsgrad, betas 0.5/0.9), lr 1e-3
 with a linear decay over the last half; the manifold is frozen.
@@ -37,7 +38,7 @@ class SamplerTrainConfig:
     batch_size: int = 32
     min_length: int = 20
     max_length: int = 40
-    ramp_steps: int = 3000  # L_max goes from min_length to max_length over these updates
+    ramp_fraction: float = 0.4  # L_max goes from min_length to max_length over this part of the updates
     lr: float = 1e-3
     final_lr: float = 1e-5
     decay_start: float = 0.5
@@ -45,7 +46,7 @@ class SamplerTrainConfig:
     phase_weight: float = 0.5
     contact_weight: float = 0.01
     grad_clip: float = 1.0
-    checkpoint_every: int = 500
+    checkpoint_every: int = 250
     val_windows: int = 128
     val_length: int = 30
     seed: int = 0
@@ -72,7 +73,7 @@ class SamplerObjective:
 
     def length_at(self, step: int) -> int:
         t = self.t
-        hi = t.min_length + (t.max_length - t.min_length) * min(1.0, step / max(1, t.ramp_steps))
+        hi = t.min_length + (t.max_length - t.min_length) * min(1.0, step / max(1.0, t.ramp_fraction * t.steps))
         return int(np.random.default_rng([t.seed, step, 11]).integers(t.min_length, int(round(hi)) + 1))
 
     def rollout(self, model, b: Batch, length: int, noise: bool = True, keep_attention: bool = False):
