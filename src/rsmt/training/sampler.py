@@ -2,9 +2,8 @@
 
 Each update: a single-style batch of 61-frame windows with a style clip (120 frames, same style, another window) per
 sample; frames 0–9 are context (the LSTM is warmed up on them with ground truth), then L ~ U{20..L_max} frames are
-generated fully autoregressively, L_max ramping from 20 to 40 over the first ``ramp_fraction`` of the updates; the last
-generated frame
-is the target. Losses: L1 on positions (/ mean bone length) and 6D over the generated frames, extra L1 on the target
+generated fully autoregressively, L_max ramping from 20 to 40 over the first ``ramp_fraction`` of the updates; the
+last generated frame is the target. Losses: L1 on positions (/ mean bone length) and 6D over the generated frames, extra L1 on the target
 frame, MSE on P̂, Â, F̂ and on the updated phase (0.5 each), foot contact 0.01. Adam (amsgrad, betas 0.5/0.9), lr 1e-3
 with a linear decay over the last half; the manifold is frozen.
 """
