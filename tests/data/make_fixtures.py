@@ -1,4 +1,4 @@
-"""Rebuild the committed test clips from the shared mocap archives (not run by the tests).
+"""Rebuild the committed test clips and the demo's sample clips from the shared mocap archives (not run by tests).
 
     python tests/data/make_fixtures.py ~/.cache/rsmt-data
 
@@ -27,6 +27,12 @@ CLIPS = [  # (source, destination, first frame, frame count or None for the whol
     ("100style-samples/Angry_FW.bvh", "100style/Angry_FW.bvh", 600, 480),
     ("100style-samples/Elated_FW.bvh", "100style/Elated_FW.bvh", 600, 480),
 ]
+# The demo's clips (package data): held-out takes of the Bandai dataset 2 walk, one per style (youthful is the
+# style no model saw in training), 150 frames each.
+SAMPLES = OUT.parent.parent / "src" / "rsmt" / "assets" / "samples"
+for take in ["normal_023", "active_031", "elderly_017", "exhausted_023", "feminine_027", "masculine_025", "youthful_001"]:
+    CLIPS.append((f"bandai-namco-ds2-locomotion/data/dataset-2_walk_{take}.bvh",
+                  SAMPLES / f"dataset-2_walk_{take}.bvh", 0, 150))
 
 for src, dst, start, count in CLIPS:
     bvh = read_bvh(SRC / src)
