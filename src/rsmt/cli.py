@@ -32,12 +32,19 @@ EXAMPLES = {
 }
 
 
+class _Parser(argparse.ArgumentParser):
+    """argparse with one-line errors (``rsmt: error: ...``, exit 2) instead of the usage block."""
+
+    def error(self, message: str):
+        self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
+
+
 def _parser() -> argparse.ArgumentParser:
     from rsmt import __version__
 
-    p = argparse.ArgumentParser(prog="rsmt", description="Real-time stylized motion transitions (RSMT).")
+    p = _Parser(prog="rsmt", description="Real-time stylized motion transitions (RSMT).")
     p.add_argument("--version", action="version", version=f"rsmt {__version__}")
-    sub = p.add_subparsers(dest="command", metavar="COMMAND", required=True)
+    sub = p.add_subparsers(dest="command", metavar="COMMAND", required=True, parser_class=_Parser)
 
     def add(name, help_):
         return sub.add_parser(name, help=help_, description=help_, epilog=f"example:\n  {EXAMPLES[name]}",
@@ -74,7 +81,7 @@ def _parser() -> argparse.ArgumentParser:
     s.set_defaults(func=cmd_prepare)
 
     train = add("train", "Train a model (phase, manifold, sampler); runs under torchrun for several processes.")
-    train_sub = train.add_subparsers(dest="model", metavar="MODEL", required=True)
+    train_sub = train.add_subparsers(dest="model", metavar="MODEL", required=True, parser_class=_Parser)
 
     def add_train(name, help_):
         t = train_sub.add_parser(name, help=help_, description=help_, epilog=f"example:\n  {EXAMPLES['train ' + name]}",
@@ -147,7 +154,10 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    args = _parser().parse_args(argv)
+    try:
+        args = _parser().parse_args(argv)
+    except SystemExit as e:  # --help, --version, or a usage error already printed as one line
+        return int(e.code or 0)
     try:
         return int(args.func(args) or 0)
     except BrokenPipeError:  # `rsmt info clip.bvh | head`: the reader left, not an error
