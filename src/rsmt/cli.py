@@ -27,6 +27,7 @@ EXAMPLES = {
                   "--out out.bvh --preview out.gif",
     "demo": "rsmt demo --out demo-output",
     "benchmark": "rsmt benchmark --data cache/bandai --json bench.json --report bench.md",
+    "sequence": "rsmt sequence --plan plan.json --out long.bvh --preview long.gif",
     "label-phase": "rsmt label-phase --data cache/bandai [--phase runs/phase]",
     "phase": "rsmt phase tests/data/bandai/dataset-2_walk_normal_001.bvh --plot walk_phase.png --json walk_phase.json",
 }
@@ -118,6 +119,14 @@ def _parser() -> argparse.ArgumentParser:
                    help="move the target's root by X, Z cm")
     s.add_argument("--seed", type=int, default=0)
     s.set_defaults(func=cmd_transition)
+
+    s = add("sequence", "Chain transitions through key targets with per-segment durations and styles.")
+    s.add_argument("--plan", required=True, help='JSON: {"context": "CLIP.bvh:FRAME", "segments": [{"target": '
+                   '"CLIP.bvh:FRAME", "frames": N, "style": "STYLE.bvh", "offset": [X, Z]}, ...]}')
+    s.add_argument("--checkpoint", default=None, help="sampler run folder (default: the bundled model)")
+    s.add_argument("--out", required=True, help="output BVH")
+    s.add_argument("--preview", default=None, help="also write an animated preview (.gif or .mp4)")
+    s.set_defaults(func=cmd_sequence)
 
     s = add("benchmark", "Evaluate the model, its ablations and the baselines on the same held-out windows.")
     s.add_argument("--data", required=True, help="a cache from `rsmt prepare`, or a folder of BVH files of a known layout")
@@ -256,6 +265,13 @@ def cmd_transition(args) -> int:
     from rsmt.inference.cli import run_transition
 
     print(run_transition(args))
+    return 0
+
+
+def cmd_sequence(args) -> int:
+    from rsmt.inference.cli import run_sequence
+
+    print(run_sequence(args))
     return 0
 
 

@@ -78,3 +78,71 @@ def run_transition(args) -> str:
         render_motions([out], args.preview, titles=[f"{Path(args.style).stem}"], specs=[engine.spec])
         lines.append(f"wrote {args.preview}")
     return "\n".join(lines)
+
+
+def run_sequence(args) -> str:
+    """``rsmt sequence --plan PLAN.json``: chained key targets with per-segment durations and styles.
+
+    PLAN.json: {"context": "CLIP.bvh:FRAME", "segments": [{"target": "CLIP.bvh:FRAME", "frames": N,
+    "style": "STYLE.bvh", "offset": [X, Z] (optional)}, ...]}; paths relative to the plan's folder.
+    """
+    import json
+
+    from rsmt.inference.transition import CONTEXT_FRAMES, MAX_FRAMES, Segment, Transition
+
+    plan_path = Path(args.plan)
+    try:
+        plan = json.loads(plan_path.read_text())
+        context, segs = plan["context"], plan["segments"]
+        if not isinstance(segs, list) or not segs:
+            raise KeyError("segments")
+    except FileNotFoundError:
+        raise RsmtError(f"{plan_path}: no such plan file") from None
+    except (json.JSONDecodeError, UnicodeDecodeError) as e:
+        raise RsmtError(f"{plan_path}: not valid JSON ({e})") from None
+    except (KeyError, TypeError) as e:
+        raise RsmtError(f"{plan_path}: a plan needs \"context\" and a non-empty \"segments\" list (missing {e})") from None
+    check_output_path(args.out)
+    if args.preview:
+        check_output_path(args.preview)
+    here = plan_path.parent
+    engine = Transition(args.checkpoint)
+    fps = engine.model.cfg.fps
+    cpath, cframe = parse_clip_frame(context, "plan context")
+    ctx_bvh, ctx = load_for(engine, here / cpath, "context clip")
+    ci = frame_at(ctx, cframe, fps, "plan context")
+    ctx = ctx.resample(fps)
+    if ci + 1 < CONTEXT_FRAMES:
+        raise DataError(f"plan context frame {cframe}: the context needs {CONTEXT_FRAMES} frames up to it")
+    segments, cache = [], {}
+    for k, s in enumerate(segs):
+        try:
+            tpath, tframe = parse_clip_frame(s["target"], f"segment {k + 1} target")
+            frames, style_path = int(s["frames"]), here / s["style"]
+            offset = tuple(float(v) for v in s["offset"]) if s.get("offset") is not None else None
+        except (KeyError, TypeError, ValueError) as e:
+            raise RsmtError(f"{plan_path}: segment {k + 1} needs \"target\", \"frames\" and \"style\" ({e})") from None
+        if not 1 <= frames <= MAX_FRAMES:
+            raise RsmtError(f"{plan_path}: segment {k + 1}: frames must be between 1 and {MAX_FRAMES}, got {frames}")
+        if offset is not None and len(offset) != 2:
+            raise RsmtError(f"{plan_path}: segment {k + 1}: offset must be [X, Z]")
+        for p in (here / tpath, style_path):
+            if p not in cache:
+                cache[p] = load_for(engine, p, "clip")[1]
+        tgt = cache[here / tpath]
+        ti = frame_at(tgt, tframe, fps, f"segment {k + 1} target")
+        tgt = tgt.resample(fps)
+        if ti < 1:
+            raise DataError(f"segment {k + 1} target frame {tframe}: the target needs the frame before it")
+        segments.append(Segment(tgt.slice(0, ti + 1), frames, cache[style_path], offset))
+    phase = engine.phase_of(ctx)
+    out = engine.sequence(ctx.slice(0, ci + 1), segments, context_phase=phase[:ci + 1])
+    write_bvh(args.out, motion_into_template(ctx_bvh, out))
+    lines = [f"wrote {args.out}: {CONTEXT_FRAMES} context + {out.num_frames - CONTEXT_FRAMES} generated frames in "
+             f"{len(segments)} segments at {fps:g} fps"]
+    if args.preview:
+        from rsmt.viz.render import render_motions
+
+        render_motions([out], args.preview, titles=[plan_path.stem], specs=[engine.spec])
+        lines.append(f"wrote {args.preview}")
+    return "\n".join(lines)
