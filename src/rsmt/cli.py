@@ -28,6 +28,7 @@ EXAMPLES = {
     "demo": "rsmt demo --out demo-output",
     "benchmark": "rsmt benchmark --data cache/bandai --json bench.json --report bench.md",
     "sequence": "rsmt sequence --plan plan.json --out long.bvh --preview long.gif",
+    "export-onnx": "rsmt export-onnx --out rsmt.onnx",
     "label-phase": "rsmt label-phase --data cache/bandai [--phase runs/phase]",
     "phase": "rsmt phase tests/data/bandai/dataset-2_walk_normal_001.bvh --plot walk_phase.png --json walk_phase.json",
 }
@@ -127,6 +128,11 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("--out", required=True, help="output BVH")
     s.add_argument("--preview", default=None, help="also write an animated preview (.gif or .mp4)")
     s.set_defaults(func=cmd_sequence)
+
+    s = add("export-onnx", "Export the sampler's per-frame step and once-per-transition encoding as ONNX graphs.")
+    s.add_argument("--checkpoint", default=None, help="sampler run folder (default: the bundled model)")
+    s.add_argument("--out", required=True, help="step graph path (.onnx); .prepare.onnx and .json are written beside")
+    s.set_defaults(func=cmd_export_onnx)
 
     s = add("benchmark", "Evaluate the model, its ablations and the baselines on the same held-out windows.")
     s.add_argument("--data", required=True, help="a cache from `rsmt prepare`, or a folder of BVH files of a known layout")
@@ -272,6 +278,13 @@ def cmd_sequence(args) -> int:
     from rsmt.inference.cli import run_sequence
 
     print(run_sequence(args))
+    return 0
+
+
+def cmd_export_onnx(args) -> int:
+    from rsmt.export.onnx import export_checkpoint
+
+    print(export_checkpoint(args.checkpoint, args.out))
     return 0
 
 
