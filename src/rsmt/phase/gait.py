@@ -56,3 +56,39 @@ def gait_agreement(model, positions: np.ndarray, spec: BoundSpec, fps: float, k:
 
     return {"gait_hz": gait, "channels": top, "fft_hz": [round(float(x), 4) for x in fft],
             "velocity_hz": [round(float(x), 4) for x in vel], "fft_error": err(fft), "velocity_error": err(vel)}
+
+
+def gait_check(model, cache=None, files=(), source: str = "files") -> dict:
+    """:func:`gait_agreement` over clips a model never saw, grouped by (set, content): the cache's held-out source
+    clips (test and unseen splits) and BVH ``files`` (Bandai names ``dataset-N_{content}_{style}_{take}.bvh``).
+    Returns ``{"groups": [...], "clips": [...]}``; a group counts the clips whose best channel is within 25%."""
+    from pathlib import Path
+
+    from rsmt.phase.features import load_clip
+
+    rows = []
+    if cache is not None:
+        spec = cache.spec
+        for i, c in enumerate(cache.clips):
+            if c["split"] != "train" and c["augmentation"] == "none":
+                pos = cache.arrays["positions"][cache.clip_frames(i)].astype(np.float64)
+                rows.append({"set": f"cache-{c['split']}", "content": c["content"], "name": c["name"],
+                             **gait_agreement(model, pos, spec, cache.fps)})
+    for p in files:
+        motion, spec = load_clip(p, model.config.fps)
+        parts = Path(p).stem.split("_")
+        rows.append({"set": source, "content": parts[1] if len(parts) >= 3 else "clip", "name": Path(p).stem,
+                     **gait_agreement(model, motion.positions(), spec, motion.fps)})
+    groups: dict[tuple, list] = {}
+    for r in rows:
+        if r["gait_hz"] is not None and r["fft_error"] is not None:
+            groups.setdefault((r["set"], r["content"]), []).append(r)
+    table = []
+    for (s, c), rs in sorted(groups.items()):
+        fe, ve = np.array([r["fft_error"] for r in rs]), np.array([r["velocity_error"] for r in rs])
+        table.append({"set": s, "content": c, "clips": len(rs),
+                      "median_gait_hz": round(float(np.median([r["gait_hz"] for r in rs])), 3),
+                      "fft_within_25pct": int((fe < 0.25).sum()), "velocity_within_25pct": int((ve < 0.25).sum()),
+                      "median_fft_error": round(float(np.median(fe)), 4),
+                      "median_velocity_error": round(float(np.median(ve)), 4)})
+    return {"groups": table, "clips": rows, "not_measured": [r["name"] for r in rows if r["gait_hz"] is None]}
