@@ -95,6 +95,8 @@ def _parser() -> argparse.ArgumentParser:
         t.add_argument("--steps", type=int, default=None, help="planned updates (sets the LR schedule)")
         t.add_argument("--seed", type=int, default=0)
         t.add_argument("--device", default=None, help="cpu or cuda (default: cuda when available)")
+        if name != "phase":
+            t.add_argument("--checkpoint-every", type=int, default=None, help="updates between checkpoints")
         return t
 
     t = add_train("manifold", "Train the phase-gated mixture-of-experts motion manifold (DESIGN §3).")
@@ -248,7 +250,8 @@ def cmd_train_manifold(args) -> int:
     _positive("--max-steps", args.max_steps)
     _positive("--steps", args.steps)
     result = train_manifold(args.data, args.out, size=args.config, use_phase=not args.no_phase, resume=args.resume,
-                            max_steps=args.max_steps, steps=args.steps, seed=args.seed, device=args.device)
+                            max_steps=args.max_steps, steps=args.steps, seed=args.seed, device=args.device,
+                            checkpoint_every=args.checkpoint_every)
     if result:
         print(json.dumps(result))
     return 0
@@ -261,7 +264,7 @@ def cmd_train_sampler(args) -> int:
     _positive("--steps", args.steps)
     result = train_sampler(args.data, args.manifold, args.out, size=args.config, use_attention=not args.no_attention,
                            resume=args.resume, max_steps=args.max_steps, steps=args.steps, seed=args.seed,
-                           device=args.device)
+                           device=args.device, checkpoint_every=args.checkpoint_every)
     if result:
         print(json.dumps(result))
     return 0

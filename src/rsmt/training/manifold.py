@@ -42,6 +42,11 @@ class ManifoldTrainConfig:
     seed: int = 0
 
 
+def step_seed(seed: int, step: int, rank: int) -> int:
+    """The torch seed of one update: a pure function of (seed, step, rank), so a resumed run draws the same noise."""
+    return (seed * 1_000_003 + step * 7919 + rank * 104_729) % (2 ** 63)
+
+
 def lr_at(step: int, t: ManifoldTrainConfig) -> float:
     start = int(t.decay_start * t.steps)
     if step < start:
@@ -116,12 +121,13 @@ def run_config(cache, model: PhaseManifold, t: ManifoldTrainConfig) -> dict:
 
 def train_manifold(data: str, out: str, size: str = "small", use_phase: bool = True, resume: bool = False,
                    max_steps: int | None = None, steps: int | None = None, seed: int = 0,
-                   device: str | None = None) -> dict:
+                   device: str | None = None, checkpoint_every: int | None = None) -> dict:
     ctx = init_distributed(device)
     try:
         torch.manual_seed(seed)
         cache = load_cache(data)
-        t = ManifoldTrainConfig(seed=seed, **({"steps": steps} if steps else {}))
+        t = ManifoldTrainConfig(seed=seed, **({"steps": steps} if steps else {}),
+                                **({"checkpoint_every": checkpoint_every} if checkpoint_every else {}))
         train = WindowData(cache, "train", t.crop)
         try:
             val = WindowData(cache, "test", t.crop)
@@ -136,6 +142,7 @@ def train_manifold(data: str, out: str, size: str = "small", use_phase: bool = T
         objective = ManifoldObjective(ops, cache.spec, t, steps_per_epoch)
 
         def batch_at(step):
+            torch.manual_seed(step_seed(t.seed, step, ctx.rank))  # dropout and sampling noise resume exactly
             return train.train_batch(step, t.batch_size, t.seed, ctx.rank).to(ctx.device)
 
         def evaluate(module):

@@ -26,7 +26,7 @@ from rsmt.training import checkpoint as ckpt
 from rsmt.training.distributed import cleanup, init_distributed, wrap_model
 from rsmt.training.loop import Trainer
 from rsmt.training.manifold import lr_at as _decay_lr
-from rsmt.training.manifold import skeleton_ops
+from rsmt.training.manifold import skeleton_ops, step_seed
 from rsmt.training.manifold_data import Batch, WindowData
 
 
@@ -173,7 +173,8 @@ def train_sampler(data: str, manifold_run: str, out: str, size: str = "small", u
         torch.manual_seed(seed)
         cache = load_cache(data)
         manifold, mcfg = load_manifold(manifold_run, cache)
-        t = SamplerTrainConfig(seed=seed, **({"steps": steps} if steps else {}))
+        t = SamplerTrainConfig(seed=seed, **({"steps": steps} if steps else {}),
+                               **({"checkpoint_every": checkpoint_every} if checkpoint_every else {}))
         train = SamplerData(cache, "train", t)
         try:
             val = SamplerData(cache, "test", t)
@@ -187,6 +188,7 @@ def train_sampler(data: str, manifold_run: str, out: str, size: str = "small", u
         objective = SamplerObjective(ops, cache.spec, t, 1.0 / cache.fps)
 
         def batch_at(step):
+            torch.manual_seed(step_seed(t.seed, step, ctx.rank))  # dropout and sampling noise resume exactly
             return train.train_batch(step, t.batch_size, t.seed, ctx.rank).to(ctx.device)
 
         def evaluate(module):

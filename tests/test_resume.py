@@ -1,0 +1,49 @@
+"""Interrupted training: kill -9 at a random moment, then --resume continues with the same step counter, optimizer
+state and data order; the loss curve equals an uninterrupted run's. Checkpoints are never half-written."""
+
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+
+from rsmt.training.loop import read_loss_log
+
+
+def _train(args, env):
+    return [sys.executable, "-m", "rsmt", "train", "manifold", *args]
+
+
+def test_kill_minus_9_then_resume_matches_the_uninterrupted_run(phased_cache, tmp_path):
+    env = {**os.environ, "OMP_NUM_THREADS": "1"}
+    common = ["--data", str(phased_cache), "--steps", "24", "--checkpoint-every", "4", "--device", "cpu"]
+    full = tmp_path / "full"
+    r = subprocess.run(_train(common + ["--out", str(full)], env), env=env, capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr[-1500:]
+    reference = {row["step"]: row["loss"] for row in read_loss_log(full / "loss.jsonl") if "loss" in row}
+    assert len(reference) == 24
+
+    run = tmp_path / "killed"
+    p = subprocess.Popen(_train(common + ["--out", str(run)], env), env=env, stdout=subprocess.DEVNULL,
+                         stderr=subprocess.DEVNULL)
+    deadline = time.time() + 240
+    rng = np.random.default_rng()
+    wait_for = int(rng.integers(5, 17))  # a random moment after the first checkpoint
+    while time.time() < deadline:
+        rows = read_loss_log(run / "loss.jsonl") if (run / "loss.jsonl").exists() else []
+        if len(rows) >= wait_for:
+            break
+        time.sleep(0.05)
+    os.kill(p.pid, signal.SIGKILL)
+    p.wait()
+    assert (run / "checkpoint.safetensors").exists()
+    r = subprocess.run(_train(common + ["--out", str(run), "--resume"], env), env=env, capture_output=True, text=True,
+                       timeout=300)
+    assert r.returncode == 0, r.stderr[-1500:]
+    resumed = {row["step"]: row["loss"] for row in read_loss_log(run / "loss.jsonl") if "loss" in row}
+    assert sorted(resumed) == list(range(1, 25))  # one row per step, none lost or doubled
+    for step, loss in reference.items():
+        assert abs(resumed[step] - loss) < 1e-5 * max(1.0, abs(loss)), (step, resumed[step], loss)
+    assert not [f for f in os.listdir(run) if f.endswith(".tmp") or ".tmp." in f]
