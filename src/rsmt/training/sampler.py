@@ -167,7 +167,7 @@ def build_sampler(cache, manifold: PhaseManifold, size: str, use_attention: bool
 
 def train_sampler(data: str, manifold_run: str, out: str, size: str = "small", use_attention: bool = True,
                   resume: bool = False, max_steps: int | None = None, steps: int | None = None, seed: int = 0,
-                  device: str | None = None) -> dict | None:
+                  device: str | None = None, checkpoint_every: int | None = None) -> dict | None:
     ctx = init_distributed(device)
     try:
         torch.manual_seed(seed)
