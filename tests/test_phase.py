@@ -235,3 +235,13 @@ def test_rsmt_phase_bad_inputs_exit_2(tmp_path, capsys):
     (tmp_path / "model.safetensors").write_bytes(bytes(data))
     with pytest.raises(RsmtError, match="checksum"):
         load_phase_model(tmp_path)
+
+
+def test_rsmt_phase_on_a_clip_too_short_for_a_window(tmp_path, walk, capsys):
+    clip = tmp_path / "short.bvh"
+    write_bvh(clip, motion_to_bvh(walk[0].slice(0, 50)))
+    assert main(["phase", str(clip), "--json", str(tmp_path / "s.json")]) == 0
+    assert json.loads((tmp_path / "s.json").read_text())["frames"] == []
+    assert "too few" in capsys.readouterr().out
+    assert main(["phase", str(clip), "--plot", str(tmp_path / "s.png")]) == 2
+    assert "no phase labels to plot" in capsys.readouterr().err

@@ -15,7 +15,7 @@ from rsmt.errors import SkeletonError
 from rsmt.motion import quat
 from rsmt.motion.bvh import read_bvh
 from rsmt.motion.motion import Motion
-from rsmt.motion.spec import BoundSpec, guess_spec
+from rsmt.motion.spec import BoundSpec, SkeletonSpec, guess_spec
 
 
 def root_local_velocities(positions: np.ndarray, spec: BoundSpec) -> np.ndarray:
@@ -42,8 +42,6 @@ def windows(velocities: np.ndarray, starts: np.ndarray, window: int) -> np.ndarr
 
 def load_clip(path, fps: float = 30.0, dataset: str | None = None) -> tuple[Motion, BoundSpec]:
     """A BVH clip at ``fps`` on its dataset's skeleton (re-rooted as the description says) and the bound spec."""
-    from rsmt.motion.spec import SkeletonSpec
-
     bvh = read_bvh(path)
     spec = SkeletonSpec.load(dataset) if dataset else guess_spec(bvh)
     if spec is None:

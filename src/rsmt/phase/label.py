@@ -152,8 +152,8 @@ def describe(report: dict) -> list[str]:
     """A few printable lines: what was labelled and the strongest channels' amplitude and frequencies."""
     f = report["frames"]
     if not f:
-        return [f"{report.get('clip', 'clip')}: {report['num_frames']} frames, too short for a "
-                f"{report['num_frames']}-frame clip to get any phase label (needs more than 61 frames)"]
+        return [f"{report.get('clip', 'clip')}: {report['num_frames']} frames at {report['fps']:g} fps are too few "
+                f"for a phase label (a full centred window needs more than 61)"]
     lines = [f"{report.get('clip', 'clip')}: frames {f[0]}..{f[-1]} of {report['num_frames']} labelled "
              f"({report['channels']} channels, model: {report.get('model', '?')})",
              "channel  amplitude  frequency (FFT, Hz)  phase velocity (Hz)"]

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from rsmt.errors import DataError
 from rsmt.phase.label import ClipPhase
 
 
@@ -28,6 +29,8 @@ def plot_phase(labels: ClipPhase, fps: float, path, title: str = "") -> None:
     from rsmt.io import atomic_path
 
     f = labels.frames
+    if len(f) < 2:
+        raise DataError("the clip has no phase labels to plot: it needs more than 61 frames at 30 fps")
     t = f / fps
     S, A, F = labels.shift[f], labels.amplitude[f], labels.frequency[f]
     M = S.shape[1]
