@@ -9,7 +9,6 @@ epoch). Adam (amsgrad, betas 0.5/0.9), lr 1e-3 constant then linear decay to 1e-
 
 from __future__ import annotations
 
-import json
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
@@ -21,7 +20,7 @@ from rsmt.errors import DataError, RsmtError
 from rsmt.models.manifold import ManifoldConfig, PhaseManifold, SkeletonOps
 from rsmt.motion import quat
 from rsmt.training.distributed import cleanup, init_distributed, wrap_model
-from rsmt.training.loop import Trainer
+from rsmt.training.loop import LOSS_LOG, Trainer, read_loss_log
 from rsmt.training.manifold_data import Batch, WindowData
 
 
@@ -146,28 +145,37 @@ def train_manifold(data: str, out: str, size: str = "small", use_phase: bool = T
             return train.train_batch(step, t.batch_size, t.seed, ctx.rank).to(ctx.device)
 
         def evaluate(module):
-            sums, n = {}, 0
-            for b in val.fixed_batches(64, t.val_windows):
-                parts = objective.losses(module, b.to(ctx.device), project=True, sample=False)
-                for k, v in parts.items():
-                    sums[k] = sums.get(k, 0.0) + float(v) * len(b.style)
-                n += len(b.style)
-            return {f"val_{k}": round(v / n, 6) for k, v in sums.items()}
+            return validation_means(val.fixed_batches(64, t.val_windows), ctx.device,
+                                    lambda b: objective.losses(module, b, project=True, sample=False))
 
         trainer = Trainer(out, ddp, opt, config=config, lr_at=lambda s: lr_at(s, t), ctx=ctx,
                           checkpoint_every=t.checkpoint_every, grad_clip=t.grad_clip,
                           evaluate=evaluate if val is not None else None,
                           desc=f"manifold[{size}{'' if use_phase else ', no phase'}]")
-        trainer.start(resume)
-        until = t.steps if max_steps is None else min(max_steps, 10 ** 9)
-        if trainer.step >= until:
-            raise RsmtError(f"{out}: already trained for {trainer.step} steps (asked for {until})")
-        result = trainer.fit(batch_at, objective, until)
-        if not ctx.is_main:
-            return None
-        rows = [json.loads(r) for r in (Path(out) / "loss.jsonl").read_text().splitlines() if "val_pos" in r]
-        result["validation"] = rows[-1] if rows else None
-        return result
+        return run(trainer, batch_at, objective, resume, t.steps if max_steps is None else max_steps, out)
     finally:
         cleanup()
+
+
+def validation_means(batches, device, losses) -> dict:
+    """Window-weighted means of ``losses(batch)`` (a dict of scalars) over validation batches, keys ``val_*``."""
+    sums, n = {}, 0
+    for b in batches:
+        for k, v in losses(b.to(device)).items():
+            sums[k] = sums.get(k, 0.0) + float(v) * len(b.style)
+        n += len(b.style)
+    return {f"val_{k}": round(v / n, 6) for k, v in sums.items()}
+
+
+def run(trainer: Trainer, batch_at, objective, resume: bool, until: int, out) -> dict | None:
+    """Start or resume, train to ``until`` updates; rank 0 returns the result with the last validation row."""
+    trainer.start(resume)
+    if trainer.step >= until:
+        raise RsmtError(f"{out}: already trained for {trainer.step} steps (asked for {until})")
+    result = trainer.fit(batch_at, objective, until)
+    if not trainer.ctx.is_main:
+        return None
+    rows = [r for r in read_loss_log(Path(out) / LOSS_LOG) if any(k.startswith("val_") for k in r)]
+    result["validation"] = rows[-1] if rows else None
+    return result
 

@@ -10,7 +10,6 @@ with a linear decay over the last half; the manifold is frozen.
 
 from __future__ import annotations
 
-import json
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
@@ -18,7 +17,7 @@ import numpy as np
 import torch
 
 from rsmt.data.cache import load_cache
-from rsmt.errors import DataError, RsmtError
+from rsmt.errors import DataError
 from rsmt.models.manifold import ManifoldConfig, PhaseManifold
 from rsmt.models.sampler import CONTEXT_FRAMES as CONTEXT
 from rsmt.models.sampler import SamplerConfig, StyleSampler
@@ -26,7 +25,7 @@ from rsmt.training import checkpoint as ckpt
 from rsmt.training.distributed import cleanup, init_distributed, wrap_model
 from rsmt.training.loop import Trainer
 from rsmt.training.manifold import lr_at as _decay_lr
-from rsmt.training.manifold import skeleton_ops, step_seed
+from rsmt.training.manifold import run, skeleton_ops, step_seed, validation_means
 from rsmt.training.manifold_data import Batch, WindowData
 
 
@@ -51,15 +50,15 @@ class SamplerTrainConfig:
     seed: int = 0
 
 
-def load_manifold(run: str | Path, cache=None) -> tuple[PhaseManifold, dict]:
+def load_manifold(folder: str | Path, cache=None) -> tuple[PhaseManifold, dict]:
     """A trained manifold from its run/model folder (config.json + model.safetensors)."""
-    config, state, digest = ckpt.load_model_files(run)
+    config, state, digest = ckpt.load_model_files(folder)
     if config.get("kind") != "manifold":
-        raise ckpt.CheckpointError(f"{run}: not a manifold model (kind {config.get('kind')!r})")
+        raise ckpt.CheckpointError(f"{folder}: not a manifold model (kind {config.get('kind')!r})")
     if cache is not None and config["skeleton"]["names"] != cache.meta["skeleton"]["names"]:
-        raise ckpt.CheckpointError(f"{run}: manifold was trained on another skeleton than the cache {cache.root}")
+        raise ckpt.CheckpointError(f"{folder}: manifold was trained on another skeleton than the cache {cache.root}")
     model = PhaseManifold(ManifoldConfig(**config["model"]))
-    ckpt.load_weights(model, state, str(run))
+    ckpt.load_weights(model, state, str(folder))
     model.eval()
     return model, {**config, "digest": digest}
 
@@ -192,28 +191,14 @@ def train_sampler(data: str, manifold_run: str, out: str, size: str = "small", u
             return train.train_batch(step, t.batch_size, t.seed, ctx.rank).to(ctx.device)
 
         def evaluate(module):
-            sums, n = {}, 0
-            for b in val.fixed_batches(32, t.val_windows):
-                parts = objective.losses(module, b.to(ctx.device), t.val_length, noise=False)
-                for k, v in parts.items():
-                    sums[k] = sums.get(k, 0.0) + float(v) * len(b.style)
-                n += len(b.style)
-            return {f"val_{k}": round(v / n, 6) for k, v in sums.items()}
+            return validation_means(val.fixed_batches(32, t.val_windows), ctx.device,
+                                    lambda b: objective.losses(module, b, t.val_length, noise=False))
 
         trainer = Trainer(out, ddp, opt, config=config, lr_at=lambda s: _decay_lr(s, t), ctx=ctx,
                           checkpoint_every=t.checkpoint_every, grad_clip=t.grad_clip,
                           evaluate=evaluate if val is not None else None,
                           desc=f"sampler[{size}{'' if use_attention else ', no ATN'}]")
-        trainer.start(resume)
-        until = t.steps if max_steps is None else max_steps
-        if trainer.step >= until:
-            raise RsmtError(f"{out}: already trained for {trainer.step} steps (asked for {until})")
-        result = trainer.fit(batch_at, objective, until)
-        if not ctx.is_main:
-            return None
-        rows = [json.loads(r) for r in (Path(out) / "loss.jsonl").read_text().splitlines() if "val_pos" in r]
-        result["validation"] = rows[-1] if rows else None
-        return result
+        return run(trainer, batch_at, objective, resume, t.steps if max_steps is None else max_steps, out)
     finally:
         cleanup()
 
