@@ -4,4 +4,12 @@ __version__ = "0.1.0"
 
 from rsmt.errors import BvhError, DataError, RsmtError, SkeletonError  # noqa: E402
 
-__all__ = ["BvhError", "DataError", "RsmtError", "SkeletonError", "__version__"]
+__all__ = ["BvhError", "DataError", "RsmtError", "Segment", "SkeletonError", "Transition", "__version__"]
+
+
+def __getattr__(name):  # the engine pulls in torch: import it on first use only
+    if name in ("Transition", "Segment"):
+        from rsmt.inference import transition
+
+        return getattr(transition, name)
+    raise AttributeError(f"module 'rsmt' has no attribute {name!r}")
