@@ -120,6 +120,7 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("--preview", default=None, help="also write an animated preview (.gif or .mp4)")
     s.add_argument("--offset", nargs=2, type=float, default=None, metavar=("X", "Z"),
                    help="move the target's root by X, Z cm")
+    s.add_argument("--attention", default=None, help="also plot the attention map (.png)")
     s.add_argument("--seed", type=int, default=0)
     s.set_defaults(func=cmd_transition)
 

@@ -48,12 +48,15 @@ def run_transition(args) -> str:
     if not 1 <= args.frames <= MAX_FRAMES:
         raise RsmtError(f"--frames must be between 1 and {MAX_FRAMES}, got {args.frames}")
     check_output_path(args.out)
-    if args.preview:
-        check_output_path(args.preview)
+    for extra in (args.preview, args.attention):
+        if extra:
+            check_output_path(extra)
     ctx_path, ctx_frame = parse_clip_frame(args.context, "--context")
     tgt_path, tgt_frame = parse_clip_frame(args.target, "--target")
     torch.manual_seed(args.seed)
     engine = Transition(args.checkpoint)
+    if args.attention and not engine.model.cfg.use_attention:
+        raise RsmtError("--attention: this checkpoint has no attention (a w/o-ATN model)")
     fps = engine.model.cfg.fps
     ctx_bvh, ctx = load_for(engine, ctx_path, "context clip")
     _, tgt = load_for(engine, tgt_path, "target clip")
@@ -77,6 +80,11 @@ def run_transition(args) -> str:
 
         render_motions([out], args.preview, titles=[f"{Path(args.style).stem}"], specs=[engine.spec])
         lines.append(f"wrote {args.preview}")
+    if args.attention:
+        from rsmt.viz.render import plot_attention
+
+        plot_attention(engine.attention_maps[0], args.attention, f"attention, style {Path(args.style).stem}")
+        lines.append(f"wrote {args.attention}")
     return "\n".join(lines)
 
 

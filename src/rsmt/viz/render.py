@@ -284,3 +284,27 @@ def render_clip(clip_path, out_path, frames: str | None = None, dataset: str | N
     check_output_path(out)  # before the (slower) reading and mirroring
     motions, titles, specs, views = clip_panels(clip_path, frames, dataset, mirror_beside)
     return render_motions(motions, out, titles, specs, views)
+
+
+def plot_attention(weights, path, title: str = "") -> None:
+    """The attention map of a transition (supplemental Figure 1): one column per predicted frame, one row per style
+    token (the style clip's time axis), brighter = more attention."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    from rsmt.io import atomic_path
+
+    w = np.asarray(weights)
+    fig, ax = plt.subplots(figsize=(6, 4))
+    im = ax.imshow(w.T, aspect="auto", origin="lower", cmap="gray", interpolation="nearest")
+    ax.set_xlabel("predicted frame")
+    ax.set_ylabel("style token (style-clip time)")
+    ax.set_title(title or "attention map")
+    fig.colorbar(im, ax=ax, fraction=0.046)
+    fig.tight_layout()
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp, format="png", dpi=110)
+    plt.close(fig)
