@@ -7,7 +7,8 @@ rates, weights and optimizer state the uninterrupted run saw: the loss curves ar
 
 Run folder (``RUN``): ``config.json`` + ``model.safetensors`` (the latest weights, loadable for inference),
 ``checkpoint.safetensors`` (weights + optimizer state + step, for ``--resume``), ``loss.jsonl`` (one JSON object per
-step: ``step``, ``loss``, ``lr``; and ``val_loss`` rows at checkpoints when the trainer evaluates).
+step: ``step``, ``loss``, ``lr``; and ``val_*`` rows at checkpoints when the trainer evaluates), and the same scalars as
+TensorBoard events in ``RUN/tensorboard`` (``tensorboard --logdir RUN``).
 """
 
 from __future__ import annotations
@@ -30,6 +31,16 @@ from rsmt.training import checkpoint as ckpt
 from rsmt.training.distributed import DistContext, all_reduce_mean, barrier, broadcast_flag
 
 LOSS_LOG = "loss.jsonl"
+TENSORBOARD_DIR = "tensorboard"
+
+
+def _tensorboard(run_dir: Path):
+    """A SummaryWriter for the run, or None where tensorboard is not installed."""
+    try:
+        from torch.utils.tensorboard import SummaryWriter
+    except ImportError:
+        return None
+    return SummaryWriter(str(run_dir / TENSORBOARD_DIR))
 
 
 @dataclass
@@ -130,6 +141,7 @@ class Trainer:
         self.lr_at, self.ctx, self.checkpoint_every = lr_at, ctx, max(1, checkpoint_every)
         self.grad_clip, self.evaluate, self.desc = grad_clip, evaluate, desc
         self.step, self.wall_time, self.last_loss = 0, 0.0, float("nan")
+        self.tb = None
 
     @property
     def checkpoint_path(self) -> Path:
@@ -186,6 +198,7 @@ class Trainer:
             until: int) -> dict:
         """Update until ``until`` updates have been done in total; returns the step, last loss and wall time."""
         log = open(self.run_dir / LOSS_LOG, "a") if self.ctx.is_main else None
+        self.tb = _tensorboard(self.run_dir) if self.ctx.is_main else None
         bar = tqdm(total=until, initial=self.step, desc=self.desc, unit="step", dynamic_ncols=True,
                    disable=not self.ctx.is_main, mininterval=1.0 if sys.stderr.isatty() else 30.0)  # a log file too
         self.model.train()
@@ -209,6 +222,9 @@ class Trainer:
                 ema = self.last_loss if ema is None else 0.98 * ema + 0.02 * self.last_loss
                 if log:
                     log.write(json.dumps({"step": self.step, "loss": self.last_loss, "lr": lr}) + "\n")
+                if self.tb:
+                    self.tb.add_scalar("train/loss", self.last_loss, self.step)
+                    self.tb.add_scalar("train/lr", lr, self.step)
                 bar.update(1)
                 bar.set_postfix(loss=f"{ema:.4g}", lr=f"{lr:.2e}", refresh=False)
                 if self.step % self.checkpoint_every == 0 or self.step == until:
@@ -222,6 +238,8 @@ class Trainer:
             bar.close()
             if log:
                 log.close()
+            if self.tb:
+                self.tb.close()
         return {"step": self.step, "loss": self.last_loss, "wall_time_s": round(self.wall_time, 3)}
 
     def _evaluate(self, log) -> None:
@@ -233,3 +251,7 @@ class Trainer:
             row = self.evaluate(module)
         module.train()
         log.write(json.dumps({"step": self.step, **row}) + "\n")
+        if self.tb:
+            for k, v in row.items():
+                if isinstance(v, (int, float)):
+                    self.tb.add_scalar(f"val/{k}", v, self.step)
