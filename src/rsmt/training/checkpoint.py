@@ -217,3 +217,20 @@ def load_checkpoint(path: str | os.PathLike, *, model: torch.nn.Module, config: 
         opt = {k: v for k, v in tensors.items() if k.startswith("optim/")}
         optimizer.load_state_dict(_optimizer_state(optimizer, opt, meta["optimizer"], str(path)))
     return meta
+
+
+def bundle_model(run: str | os.PathLike, dest: str | os.PathLike, half: bool = True, extra: dict | None = None) -> str:
+    """Copy a run's model files into ``dest`` (e.g. ``src/rsmt/assets/NAME``) for shipping: floating-point tensors in
+    float16 when ``half`` (half the size; loading casts them back to the module's float32), the config unchanged
+    plus ``extra`` (e.g. the training summary) in ``summary.json``. Returns the new weights' digest."""
+    config, state, digest = load_model_files(run)
+    if half:
+        state = {k: (v.half() if v.is_floating_point() else v) for k, v in state.items()}
+    dest = Path(dest)
+    dest.mkdir(parents=True, exist_ok=True)
+    new = save_tensors(dest / MODEL_FILE, state, {"config": config})
+    atomic_write_json(dest / CONFIG_FILE, config)
+    if extra is not None:
+        atomic_write_json(dest / "summary.json", {**extra, "source_weights_sha256": digest, "stored_as":
+                                                  "float16" if half else "float32"})
+    return new
