@@ -183,6 +183,14 @@ def test_prepare_bandai_cache_and_reuse(tmp_path, capsys):
     assert "up to date" in capsys.readouterr().out
     assert main(args + ["--force"]) == 0
     assert "up to date" not in capsys.readouterr().out
+    # a damaged cache file is not trusted: loading names it, prepare rebuilds
+    with open(out / "windows.npz", "r+b") as f:
+        f.truncate(100)
+    with pytest.raises(DataError, match="windows.npz"):
+        load_cache(out)
+    assert main(args) == 0
+    assert "up to date" not in capsys.readouterr().out
+    assert load_cache(out).meta["counts"] == cache.meta["counts"]
 
 
 def test_prepare_100style_and_bad_roots(tmp_path, capsys):

@@ -18,7 +18,9 @@ Layout (``CACHE_VERSION``):
 
 from __future__ import annotations
 
+import hashlib
 import json
+import zipfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -34,6 +36,10 @@ WINDOWS = {"pae": (61, 60), "manifold": (61, 40), "style": (120, 120), "benchmar
 SPLITS = ("train", "test", "unseen")
 
 
+def record(path: Path) -> dict:
+    return {"size": path.stat().st_size, "sha256": file_digest(path)}
+
+
 def save_npz(path: Path, arrays: dict) -> None:
     with atomic_path(path) as tmp:
         with open(tmp, "wb") as f:
@@ -44,7 +50,7 @@ def load_npz(path: Path) -> dict:
     try:
         with np.load(path, allow_pickle=False) as z:
             return {k: z[k] for k in z.files}
-    except (OSError, ValueError, EOFError) as e:
+    except (OSError, ValueError, EOFError, zipfile.BadZipFile) as e:
         raise DataError(f"{path}: corrupt cache file ({e}); rebuild it with `rsmt prepare --force`") from None
 
 
@@ -95,9 +101,27 @@ class Cache:
         save_npz(self.root / filename, arrays)
         extra = dict(self.meta.get("extra_arrays", {}))
         extra[filename] = sorted(arrays)
-        self.meta = {**self.meta, **(meta_update or {}), "extra_arrays": extra}
+        files = {**self.meta.get("files", {}), filename: record(self.root / filename)}
+        self.meta = {**self.meta, **(meta_update or {}), "extra_arrays": extra, "files": files}
         atomic_write_json(self.root / "meta.json", self.meta)
         self.arrays.update(arrays)
+
+
+def file_digest(path: Path) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for chunk in iter(lambda: f.read(1 << 20), b""):
+            h.update(chunk)
+    return h.hexdigest()
+
+
+def files_intact(root: Path, meta: dict, deep: bool = False) -> str | None:
+    """The first cache file that is missing or differs from what meta.json recorded (size; sha256 if ``deep``)."""
+    for name, rec in meta.get("files", {}).items():
+        p = root / name
+        if not p.exists() or p.stat().st_size != rec["size"] or (deep and file_digest(p) != rec["sha256"]):
+            return name
+    return None
 
 
 def read_meta(root: Path) -> dict | None:
@@ -118,6 +142,9 @@ def load_cache(path: str | Path) -> Cache:
     meta = read_meta(root)
     if meta is None:
         raise DataError(f"{root}: cache is from another rsmt version or corrupt; rebuild it with `rsmt prepare --force`")
+    bad = files_intact(root, meta)
+    if bad:
+        raise DataError(f"{root}: cache file {bad} is missing or damaged; rebuild it with `rsmt prepare --force`")
     arrays = load_npz(root / "frames.npz")
     for name in meta.get("extra_arrays", {}):
         arrays.update(load_npz(root / name))

@@ -18,7 +18,7 @@ import numpy as np
 from tqdm import tqdm
 
 from rsmt.data import features
-from rsmt.data.cache import CACHE_VERSION, SPLITS, WINDOWS, read_meta, save_npz
+from rsmt.data.cache import CACHE_VERSION, SPLITS, WINDOWS, files_intact, read_meta, record, save_npz
 from rsmt.data.sources import ClipSource, scan
 from rsmt.errors import DataError, RsmtError
 from rsmt.io import atomic_write_json
@@ -158,7 +158,8 @@ def prepare(dataset: str, root: str | os.PathLike, out: str | os.PathLike, conte
     if out.exists() and not out.is_dir():
         raise DataError(f"{out}: cache path exists and is not a folder")
     old = read_meta(out) if out.is_dir() else None
-    if old and not force and old.get("options") == options and old.get("sources") == hashes:
+    if old and not force and old.get("options") == options and old.get("sources") == hashes \
+            and old.get("files") and files_intact(out, old, deep=True) is None:
         return "cache is up to date (sources unchanged): " + old["summary"]
     out.mkdir(parents=True, exist_ok=True)
     (out / "meta.json").unlink(missing_ok=True)  # the folder is not a valid cache until the new meta is written
@@ -214,6 +215,7 @@ def prepare(dataset: str, root: str | os.PathLike, out: str | os.PathLike, conte
             "source_root": str(root), "skeleton": first.skeleton.to_json(), "spec": spec.to_json(),
             "mirror_axes": axes.tolist(), "windows": {k: list(v) for k, v in WINDOWS.items()}, "counts": counts,
             "styles": sorted({c["style"] for c in clips}), "clips": clips, "summary": summary}
+    meta["files"] = {n: record(out / n) for n in ("frames.npz", "windows.npz", "stats.npz")}
     atomic_write_json(out / "meta.json", meta)
     return summary
 
