@@ -71,3 +71,42 @@ def test_same_inputs_give_the_same_motion():
     a = engine.generate(walk.slice(0, 70), walk.slice(0, 110), 40, style)
     b = Transition().generate(walk.slice(0, 70), walk.slice(0, 110), 40, style)
     assert np.array_equal(a.rotations, b.rotations) and np.array_equal(a.root_positions, b.root_positions)
+
+
+def test_last_frame_lands_on_the_target_on_held_out_takes():
+    """The sample clips are held-out takes: the generated last frame is far closer to the target than the context's
+    last frame was."""
+    engine = Transition()
+    ratios = []
+    for name, style in [("normal_023", "elderly_017"), ("active_031", "exhausted_023"), ("feminine_027", "active_031")]:
+        clip = _sample(name)
+        for c, L in [(70, 20), (80, 40), (100, 30)]:
+            out = engine.generate(clip.slice(0, c + 1), clip.slice(0, c + L + 1), L, _sample(style))
+            target = clip.positions()[c + L]
+            gen = np.linalg.norm(out.positions()[-1] - target, axis=-1).mean()
+            ctx = np.linalg.norm(clip.positions()[c] - target, axis=-1).mean()
+            ratios.append(gen / ctx)
+    assert np.median(ratios) < 0.25 and max(ratios) < 0.5, ratios
+
+
+def test_transition_on_a_clip_no_model_saw(tmp_path):
+    """Bandai dataset 1 (another capture session), frame 60 to 90 of the same clip, in the elderly style: an upright
+    body, no root jump, the last root within 25 cm of the target's."""
+    from rsmt.cli import main
+    from conftest import DATA
+
+    clip = DATA / "bandai-ds1" / "dataset-1_walk_old_001.bvh"
+    out = tmp_path / "t.bvh"
+    assert main(["transition", "--context", f"{clip}:60", "--target", f"{clip}:90", "--frames", "30",
+                 "--style", str(samples_dir() / "dataset-2_walk_elderly_017.bvh"), "--out", str(out)]) == 0
+    m = read_bvh(out).to_motion(root="Hips")
+    src = read_bvh(clip).to_motion(root="Hips")
+    p = m.positions()
+    names = m.skeleton.names
+    head, hips = p[:, names.index("Head"), 1], p[:, 0, 1]
+    feet = p[:, [names.index(n) for n in ("Foot_L", "Foot_R", "Toes_L", "Toes_R")], 1].max(axis=1)
+    assert (head > hips + 30).all() and (hips > feet + 15).all()
+    steps = np.linalg.norm(np.diff(p[:, 0], axis=0), axis=-1)
+    ctx_steps = np.linalg.norm(np.diff(src.positions()[51:61, 0], axis=0), axis=-1)
+    assert steps.max() < 3 * ctx_steps.max() + 1.0  # no root jump, at the join or later
+    assert np.linalg.norm(p[-1, 0] - src.positions()[90, 0]) < 25
