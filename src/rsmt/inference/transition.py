@@ -56,7 +56,8 @@ class Segment:
 
 
 class Transition:
-    def __init__(self, checkpoint: str | Path | None = None, phase: str | Path | None = None, device: str = "cpu"):
+    def __init__(self, checkpoint: str | Path | None = None, phase: str | Path | None = None, device: str = "cpu",
+                 height_pull: bool = True):
         folder = Path(checkpoint) if checkpoint else bundled_sampler_dir()
         config, state, self.digest = ckpt.load_model_files(folder)
         if config.get("kind") != "sampler":
@@ -74,6 +75,7 @@ class Transition:
         self.spec = SkeletonSpec.from_json(config["spec"]).bind(self.skeleton)
         self.ops = SkeletonOps(self.skeleton.parents, self.skeleton.offsets, self.spec.position_joints).to(self.device)
         self._phase_dir = phase
+        self.height_pull = height_pull  # see step(): the last frame takes the target's root height
         self._phase_model = None
         self._P = self.spec.position_joints
 
@@ -182,13 +184,22 @@ class Transition:
             raise DataError(f"the transition is complete ({self.frames} frames); call start() again")
         pos, vel, rot6d, phase, h, c = self.state
         o = self.model.step(self.prep, pos, vel, rot6d, phase, h, c, self.tta[self.i], self.noise)
-        self.state = (o.pos, o.vel, o.rot6d, o.phase, o.h, o.c)
+        new_pos, new_vel = o.pos, o.vel
+        if self.height_pull:
+            # The model lands on the target's XZ but lets the root height drift (its training contexts always start
+            # at true heights), so chained transitions would sink: close the remaining height error in equal parts
+            # over the frames left, moving the whole body; the last frame has the target's root height.
+            dy = (self.prep.target_pos[:, 0, 1] - o.pos[:, 0, 1]) / (self.tta[self.i].to(o.pos.dtype) + 1)
+            shift = torch.zeros_like(o.pos[:, :1])
+            shift[..., 1] = dy[:, None]
+            new_pos, new_vel = o.pos + shift, o.vel + shift
+        self.state = (new_pos, new_vel, o.rot6d, o.phase, o.h, o.c)
         i = self.i
-        self.out_pos[:, i], self.out_rot6d[:, i], self.out_phase[:, i] = o.pos, o.rot6d, o.phase
+        self.out_pos[:, i], self.out_rot6d[:, i], self.out_phase[:, i] = new_pos, o.rot6d, o.phase
         if self.attention is not None:
             self.attention[:, i] = o.attention
         self.i += 1
-        return self._world(o.pos[:, None], o.rot6d[:, None])
+        return self._world(new_pos[:, None], o.rot6d[:, None])
 
     def _world(self, pos_p, rot6d) -> Pose:
         """(B, T, P, 3), (B, T, J, 6) window frame -> world Pose (B, T, J, ·), squeezed if T == 1."""
