@@ -32,7 +32,7 @@ def _placed(clip: Motion, frame: int, spec, to_xz: np.ndarray, heading: float) -
 
 
 def test_ten_thousand_frames_stay_finite_grounded_and_rigid():
-    engine = Transition()
+    engine = Transition(height_pull=True)  # chaining from generated frames, as Transition.sequence does
     walk = _sample("normal_023")
     styles = [_sample(s) for s in ("elderly_017", "active_031", "exhausted_023", "feminine_027")]
     lengths = engine.skeleton.bone_lengths()

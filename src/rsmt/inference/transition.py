@@ -57,7 +57,7 @@ class Segment:
 
 class Transition:
     def __init__(self, checkpoint: str | Path | None = None, phase: str | Path | None = None, device: str = "cpu",
-                 height_pull: bool = True):
+                 height_pull: bool = False):
         folder = Path(checkpoint) if checkpoint else bundled_sampler_dir()
         config, state, self.digest = ckpt.load_model_files(folder)
         if config.get("kind") != "sampler":
@@ -75,7 +75,9 @@ class Transition:
         self.spec = SkeletonSpec.from_json(config["spec"]).bind(self.skeleton)
         self.ops = SkeletonOps(self.skeleton.parents, self.skeleton.offsets, self.spec.position_joints).to(self.device)
         self._phase_dir = phase
-        self.height_pull = height_pull  # see step(): the last frame takes the target's root height
+        # see step(): close the root-height error over the frames left. Off for a transition from captured motion (the
+        # raw model, as benchmarked); sequence() turns it on for segments that start from generated frames.
+        self.height_pull = height_pull
         self._phase_model = None
         self._P = self.spec.position_joints
 
@@ -246,22 +248,27 @@ class Transition:
         c_rot, c_pos = self._globals(context, CONTEXT_FRAMES, "context clip")
         pos_hist, rot_hist, phase_hist = [c_pos], [c_rot], [phase[-CONTEXT_FRAMES:]]
         self.attention_maps = []
-        for seg in segments:
-            t_rot, t_pos = self._globals(seg.target, 2, "target clip", seg.offset)
-            style = self.style_features(seg.style)
-            ctx_pos = np.concatenate(pos_hist)[-CONTEXT_FRAMES:]
-            ctx_rot = np.concatenate(rot_hist)[-CONTEXT_FRAMES:]
-            ctx_phase = np.concatenate(phase_hist)[-CONTEXT_FRAMES:]
-            self.start(ctx_pos[None], ctx_rot[None], ctx_phase[None], t_pos[None], t_rot[None], seg.frames,
-                       style[None])
-            while not self.done:
-                self.step()
-            g = self.generated()
-            pos_hist.append(g.positions[0].cpu().numpy().astype(np.float64))
-            rot_hist.append(g.rotations[0].cpu().numpy().astype(np.float64))
-            phase_hist.append(self.out_phase[0].cpu().numpy())
-            if self.attention is not None:
-                self.attention_maps.append(self.attention[0].cpu().numpy())
+        chained = self.height_pull
+        try:
+            for k, seg in enumerate(segments):
+                self.height_pull = chained or k > 0
+                t_rot, t_pos = self._globals(seg.target, 2, "target clip", seg.offset)
+                style = self.style_features(seg.style)
+                ctx_pos = np.concatenate(pos_hist)[-CONTEXT_FRAMES:]
+                ctx_rot = np.concatenate(rot_hist)[-CONTEXT_FRAMES:]
+                ctx_phase = np.concatenate(phase_hist)[-CONTEXT_FRAMES:]
+                self.start(ctx_pos[None], ctx_rot[None], ctx_phase[None], t_pos[None], t_rot[None], seg.frames,
+                           style[None])
+                while not self.done:
+                    self.step()
+                g = self.generated()
+                pos_hist.append(g.positions[0].cpu().numpy().astype(np.float64))
+                rot_hist.append(g.rotations[0].cpu().numpy().astype(np.float64))
+                phase_hist.append(self.out_phase[0].cpu().numpy())
+                if self.attention is not None:
+                    self.attention_maps.append(self.attention[0].cpu().numpy())
+        finally:
+            self.height_pull = chained
         positions, rotations = np.concatenate(pos_hist), np.concatenate(rot_hist)
         local, root = ik(positions, rotations, context.skeleton)
         out = Motion(context.skeleton, quat.unroll(local, 0), root, fps,
