@@ -2,7 +2,7 @@
 
     python tests/data/make_fixtures.py ~/.cache/rsmt-data
 
-expects the archives of ../shared/data unpacked into that folder. Clips are trimmed copies written with rsmt's own
+expects the project's shared mocap archives (see tests/data/README.md) unpacked into that folder. Clips are trimmed copies written with rsmt's own
 BVH writer (hierarchy and channel layout unchanged). Attribution and licences: tests/data/README.md.
 """
 

@@ -8,7 +8,6 @@ the cache (sources are compared by sha256).
 
 from __future__ import annotations
 
-import hashlib
 import os
 import zlib
 from concurrent.futures import ProcessPoolExecutor
@@ -18,7 +17,7 @@ import numpy as np
 from tqdm import tqdm
 
 from rsmt.data import features
-from rsmt.data.cache import CACHE_VERSION, SPLITS, WINDOWS, files_intact, read_meta, record, save_npz
+from rsmt.data.cache import CACHE_VERSION, SPLITS, WINDOWS, file_digest, files_intact, read_meta, record, save_npz
 from rsmt.data.sources import ClipSource, scan
 from rsmt.errors import DataError, RsmtError
 from rsmt.io import atomic_write_json
@@ -87,14 +86,6 @@ def _process(args) -> list[dict]:
     return out
 
 
-def _hash_file(path: Path) -> str:
-    h = hashlib.sha256()
-    with open(path, "rb") as f:
-        for chunk in iter(lambda: f.read(1 << 20), b""):
-            h.update(chunk)
-    return h.hexdigest()
-
-
 def _source_files(root: Path, clips: list[ClipSource]) -> list[Path]:
     files = sorted({c.path for c in clips})
     extras = [p for p in [root / "Frame_Cuts.csv"] if p.exists()]
@@ -151,7 +142,7 @@ def prepare(dataset: str, root: str | os.PathLike, out: str | os.PathLike, conte
     spec = SkeletonSpec.load(dataset)
     sources = scan(dataset, root, contents)
     files = _source_files(root, sources)
-    hashes = {str(p.relative_to(root)): _hash_file(p) for p in tqdm(files, desc="hashing sources", unit="file",
+    hashes = {str(p.relative_to(root)): file_digest(p) for p in tqdm(files, desc="hashing sources", unit="file",
                                                                     leave=False, disable=None)}
     options = {"dataset": dataset, "contents": sorted(contents) if contents else None, "augment": augment,
                "seed": seed, "fps": FPS}
