@@ -36,7 +36,7 @@ class ManifoldTrainConfig:
     contact_weight: float = 0.1
     bone_projection_prob: float = 0.1
     grad_clip: float = 1.0
-    checkpoint_every: int = 500
+    checkpoint_every: int = 0  # updates between checkpoints and validation; 0 = one epoch
     val_windows: int = 256
     seed: int = 0
 
@@ -149,7 +149,7 @@ def train_manifold(data: str, out: str, size: str = "small", use_phase: bool = T
                                     lambda b: objective.losses(module, b, project=True, sample=False))
 
         trainer = Trainer(out, ddp, opt, config=config, lr_at=lambda s: lr_at(s, t), ctx=ctx,
-                          checkpoint_every=t.checkpoint_every, grad_clip=t.grad_clip,
+                          checkpoint_every=t.checkpoint_every or steps_per_epoch, grad_clip=t.grad_clip,
                           evaluate=evaluate if val is not None else None,
                           desc=f"manifold[{size}{'' if use_phase else ', no phase'}]")
         return run(trainer, batch_at, objective, resume, t.steps if max_steps is None else max_steps, out)

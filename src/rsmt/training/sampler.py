@@ -44,7 +44,7 @@ class SamplerTrainConfig:
     phase_weight: float = 0.5
     contact_weight: float = 0.01
     grad_clip: float = 1.0
-    checkpoint_every: int = 250
+    checkpoint_every: int = 0  # updates between checkpoints and validation; 0 = one epoch
     val_windows: int = 128
     val_length: int = 30
     seed: int = 0
@@ -185,6 +185,7 @@ def train_sampler(data: str, manifold_run: str, out: str, size: str = "small", u
         ddp = wrap_model(model, ctx)
         opt = torch.optim.Adam(model.trainable_parameters(), lr=t.lr, betas=(0.5, 0.9), amsgrad=True)
         objective = SamplerObjective(ops, cache.spec, t, 1.0 / cache.fps)
+        steps_per_epoch = max(1, len(train) // (t.batch_size * ctx.world_size))
 
         def batch_at(step):
             torch.manual_seed(step_seed(t.seed, step, ctx.rank))  # dropout and sampling noise resume exactly
@@ -195,7 +196,7 @@ def train_sampler(data: str, manifold_run: str, out: str, size: str = "small", u
                                     lambda b: objective.losses(module, b, t.val_length, noise=False))
 
         trainer = Trainer(out, ddp, opt, config=config, lr_at=lambda s: _decay_lr(s, t), ctx=ctx,
-                          checkpoint_every=t.checkpoint_every, grad_clip=t.grad_clip,
+                          checkpoint_every=t.checkpoint_every or steps_per_epoch, grad_clip=t.grad_clip,
                           evaluate=evaluate if val is not None else None,
                           desc=f"sampler[{size}{'' if use_attention else ', no ATN'}]")
         return run(trainer, batch_at, objective, resume, t.steps if max_steps is None else max_steps, out)
