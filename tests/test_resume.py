@@ -39,6 +39,7 @@ def test_kill_minus_9_then_resume_matches_the_uninterrupted_run(phased_cache, tm
     os.kill(p.pid, signal.SIGKILL)
     p.wait()
     assert (run / "checkpoint.safetensors").exists()
+    (run / ".checkpoint.safetensors.x1y2.tmp.safetensors").write_bytes(b"half a file")  # as if killed mid-write
     r = subprocess.run(_train(common + ["--out", str(run), "--resume"], env), env=env, capture_output=True, text=True,
                        timeout=300)
     assert r.returncode == 0, r.stderr[-1500:]

@@ -175,6 +175,9 @@ class Trainer:
         return self.step
 
     def _check_folder(self, resume: bool) -> None:
+        if self.run_dir.is_dir():  # temporary files of a write that a crash (kill -9) interrupted: never the checkpoint
+            for debris in self.run_dir.glob(".*.tmp*"):
+                debris.unlink(missing_ok=True)
         if resume:
             if not self.checkpoint_path.exists():
                 raise ckpt.CheckpointError(f"{self.run_dir}: nothing to resume (no {ckpt.CHECKPOINT_FILE})")
