@@ -13,7 +13,6 @@ from rsmt.data.cache import load_cache
 from rsmt.data.prepare import load_clip, prepare, time_rescale
 from rsmt.data.sources import ClipSource, scan_100style, scan_bandai
 from rsmt.errors import DataError
-from rsmt.motion import quat
 from rsmt.motion.spec import SkeletonSpec
 
 DATA = Path(__file__).parent / "data"

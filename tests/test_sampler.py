@@ -5,7 +5,6 @@ import math
 import numpy as np
 import pytest
 import torch
-from torch.nn import functional as F
 
 from rsmt.inference.transition import Segment
 from rsmt.models.sampler import StyleEmbedding, phase_update, plu

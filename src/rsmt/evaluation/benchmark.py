@@ -10,7 +10,6 @@ frame (facing +Z at frame 9, origin under its root). Methods: the RSMT model and
 
 from __future__ import annotations
 
-import json
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path

@@ -12,7 +12,6 @@ shapes, the skeleton, and the normalisation-free conventions needed to build the
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import torch

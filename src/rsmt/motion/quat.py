@@ -192,7 +192,6 @@ _AXES = {"X": (1.0, 0.0, 0.0), "Y": (0.0, 1.0, 0.0), "Z": (0.0, 0.0, 1.0)}
 
 def from_euler(angles, order: str):
     """Euler angles (..., 3) in radians, listed in ``order`` (e.g. "ZXY"), -> (..., 4) with R = R_0 R_1 R_2."""
-    xp = _xp(angles)
     q = None
     for i, ax in enumerate(order.upper()):
         axis = angles.new_tensor(_AXES[ax]) if _is_torch(angles) else np.array(_AXES[ax])

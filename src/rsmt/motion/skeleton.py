@@ -80,7 +80,6 @@ class Skeleton:
 
 def fk(local_rot, root_pos, skeleton: Skeleton):
     """Forward kinematics. local_rot (..., J, 4), root_pos (..., 3) -> global rotations (..., J, 4), positions (..., J, 3)."""
-    xp = quat._xp(local_rot)
     offsets = skeleton.offsets
     if quat._is_torch(local_rot):
         import torch
@@ -112,7 +111,6 @@ def ik(positions, global_rot_hint, skeleton: Skeleton):
     over all its child bones, or the one-child rule when their offsets are collinear; a leaf keeps the hint. Bone
     lengths come from the skeleton, so only directions matter.
     """
-    xp = quat._xp(positions)
     J = skeleton.num_joints
     offsets = skeleton.offsets
     if quat._is_torch(positions):

@@ -18,7 +18,7 @@ import numpy as np
 
 from rsmt.errors import SkeletonError
 from rsmt.motion import quat
-from rsmt.motion.skeleton import Skeleton, fk, global_to_local
+from rsmt.motion.skeleton import Skeleton, global_to_local
 
 UP = np.array([0.0, 1.0, 0.0])
 _SIDE_TOKENS = [("Left", "Right"), ("left", "right"), ("_L", "_R"), ("_l", "_r"), (".L", ".R"), ("L_", "R_"),
