@@ -25,20 +25,27 @@ from rsmt.training.manifold_data import Batch, WindowData
 
 
 @dataclass
-class ManifoldTrainConfig:
+class RolloutTrainConfig:
+    """What the manifold and sampler trainers share: Adam (amsgrad) at ``lr``, constant, then a linear decay to
+    ``final_lr`` over the last ``1 − decay_start`` of the planned ``steps``; gradient clipping."""
+
     steps: int = 20000  # planned updates (fixes the LR schedule)
     batch_size: int = 32
-    crop: int = 25
     lr: float = 1e-3
     final_lr: float = 1e-5
     decay_start: float = 0.5  # fraction of the steps at constant LR before the linear decay
+    grad_clip: float = 1.0
+    checkpoint_every: int = 0  # updates between checkpoints and validation; 0 = one epoch
+    seed: int = 0
+
+
+@dataclass
+class ManifoldTrainConfig(RolloutTrainConfig):
+    crop: int = 25
     kl_weight: float = 0.001
     contact_weight: float = 0.1
     bone_projection_prob: float = 0.1
-    grad_clip: float = 1.0
-    checkpoint_every: int = 0  # updates between checkpoints and validation; 0 = one epoch
     val_windows: int = 256
-    seed: int = 0
 
 
 def step_seed(seed: int, step: int, rank: int) -> int:
@@ -46,7 +53,7 @@ def step_seed(seed: int, step: int, rank: int) -> int:
     return (seed * 1_000_003 + step * 7919 + rank * 104_729) % (2 ** 63)
 
 
-def lr_at(step: int, t: ManifoldTrainConfig) -> float:
+def lr_at(step: int, t: RolloutTrainConfig) -> float:
     start = int(t.decay_start * t.steps)
     if step < start:
         return t.lr

@@ -25,29 +25,21 @@ from rsmt.training import checkpoint as ckpt
 from rsmt.training.distributed import cleanup, init_distributed, wrap_model
 from rsmt.training.loop import Trainer
 from rsmt.training.manifold import lr_at as _decay_lr
-from rsmt.training.manifold import run, skeleton_ops, step_seed, validation_means
+from rsmt.training.manifold import RolloutTrainConfig, run, skeleton_ops, step_seed, validation_means
 from rsmt.training.manifold_data import Batch, WindowData
 
 
 
 @dataclass
-class SamplerTrainConfig:
-    steps: int = 20000
-    batch_size: int = 32
+class SamplerTrainConfig(RolloutTrainConfig):
     min_length: int = 20
     max_length: int = 40
     ramp_fraction: float = 0.4  # L_max goes from min_length to max_length over this part of the updates
-    lr: float = 1e-3
-    final_lr: float = 1e-5
-    decay_start: float = 0.5
     target_weight: float = 1.0
     phase_weight: float = 0.5
     contact_weight: float = 0.01
-    grad_clip: float = 1.0
-    checkpoint_every: int = 0  # updates between checkpoints and validation; 0 = one epoch
     val_windows: int = 128
     val_length: int = 30
-    seed: int = 0
 
 
 def load_manifold(folder: str | Path, cache=None) -> tuple[PhaseManifold, dict]:
