@@ -124,3 +124,29 @@ def test_chaining_five_segments_is_continuous(engine):
     inside = np.delete(steps, joins)
     assert steps[joins].max() <= inside.max() + 1e-6
     assert np.isfinite(out.rotations).all()
+
+
+def test_no_phase_sampler_reads_no_phase(phased_cache):
+    """The w/o-phase ablation (DESIGN §5): on a phase-free manifold the sampler takes no phase input, predicts none
+    and has no phase loss; its output is the same whatever phase it is handed."""
+    from rsmt.data.cache import load_cache
+    from rsmt.training.manifold import build_model, skeleton_ops
+    from rsmt.training.sampler import SamplerData, SamplerObjective, SamplerTrainConfig, build_sampler
+
+    torch.manual_seed(0)
+    cache = load_cache(phased_cache)
+    manifold = build_model(cache, "small", False).eval()
+    sampler = build_sampler(cache, manifold, "small", True).eval()
+    assert not sampler.cfg.use_phase and sampler.out.out_features == 3 + 6 + sampler.cfg.latent
+    t = SamplerTrainConfig(max_length=20)
+    b = next(iter(SamplerData(cache, "train", t).fixed_batches(2)))
+    with torch.no_grad():
+        a = sampler(b.style_clip, b.pos, b.vel, b.rot6d, b.phase, 20, noise=False)
+        other = sampler(b.style_clip, b.pos, b.vel, b.rot6d, torch.randn_like(b.phase) * 5, 20, noise=False)
+    assert torch.equal(a["pos"], other["pos"]) and torch.equal(a["rot6d"], other["rot6d"])
+    parts = SamplerObjective(skeleton_ops(cache), cache.spec, t, 1 / 30).losses(sampler, b, 20, noise=False)
+    assert not {"phase_hat", "amplitude", "frequency", "phase"} & set(parts)
+    with pytest.raises(ValueError, match="use_phase"):
+        from rsmt.models.sampler import StyleSampler
+
+        StyleSampler(sampler.cfg, build_model(cache, "small", True))

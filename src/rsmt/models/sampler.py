@@ -34,6 +34,7 @@ class SamplerConfig:
     lstm: int = 512  # (paper 1024)
     decoder: list[int] = field(default_factory=lambda: [512, 256, 256])  # (paper 1024, 512, 512)
     use_attention: bool = True  # False: the "w/o ATN" ablation (FiLM only)
+    use_phase: bool = True  # False: the "w/o phase" ablation (on a phase-free manifold: no phase in, none predicted)
     tta_max: int = 45  # time-to-arrival embedding clamps here
     noise_std: float = 0.5  # target noise (training only)
     offset_scale: float = 0.02  # offset positions (cm) are multiplied by this before the encoder
@@ -209,11 +210,15 @@ class StyleSampler(nn.Module):
         self.state_style = StyleEmbedding(K, C, cfg.use_attention)
         self.lstm = nn.LSTMCell(C + 2 * K, cfg.lstm)
         d1, d2, d3 = cfg.decoder
-        self.dec1 = nn.Linear(cfg.lstm + 2 * M + K, d1)
+        if cfg.use_phase != manifold.cfg.use_phase:
+            raise ValueError(f"sampler use_phase={cfg.use_phase} does not fit a manifold with "
+                             f"use_phase={manifold.cfg.use_phase}")
+        self.dec1 = nn.Linear(cfg.lstm + (2 * M if cfg.use_phase else 0) + K, d1)
         self.dec2 = nn.Linear(d1, d2)
         self.decoder_style = StyleEmbedding(d2, C, cfg.use_attention)
         self.dec3 = nn.Linear(C, d3)
-        self.out_sizes = [2 * M, M, M, 3, 6, cfg.latent]  # P̂, Â, F̂, root velocity, root 6D delta, z
+        # P̂, Â, F̂ (with phase), root velocity, root 6D delta, z
+        self.out_sizes = ([2 * M, M, M] if cfg.use_phase else []) + [3, 6, cfg.latent]
         self.out = nn.Linear(d3, sum(self.out_sizes))
         self.register_buffer("tta_embedding", tta_table(cfg.tta_max, K))
         s = style_stats or {}
@@ -262,14 +267,20 @@ class StyleSampler(nn.Module):
         styled, attention = self.state_style(state, prep.state_style)
         h, c = self.lstm(torch.cat([styled, tgt_code, off_code], dim=1), (h, c))
         mf = self.manifold
-        d = F.elu(self.dec1(torch.cat([h, mf.scale_phase(phase), tgt_code], dim=1)))
+        phase_in = [mf.scale_phase(phase)] if cfg.use_phase else []
+        d = F.elu(self.dec1(torch.cat([h, *phase_in, tgt_code], dim=1)))
         d = F.elu(self.dec2(d))
         d, _ = self.decoder_style(d, prep.decoder_style)
         d = F.elu(self.dec3(d))
-        phase_hat, amp, freq, root_vel, root_d6, z = torch.split(self.out(d), self.out_sizes, dim=1)
-        phase_hat = phase_hat * mf.phase_scale.repeat_interleave(2)  # predictions in the data's units
-        amp = F.softplus(amp) * mf.phase_scale
-        new_phase = phase_update(phase, phase_hat, amp, freq, 1.0 / cfg.fps)
+        if cfg.use_phase:
+            phase_hat, amp, freq, root_vel, root_d6, z = torch.split(self.out(d), self.out_sizes, dim=1)
+            phase_hat = phase_hat * mf.phase_scale.repeat_interleave(2)  # predictions in the data's units
+            amp = F.softplus(amp) * mf.phase_scale
+            new_phase = phase_update(phase, phase_hat, amp, freq, 1.0 / cfg.fps)
+        else:  # w/o phase: the phase is carried through unchanged and never read
+            root_vel, root_d6, z = torch.split(self.out(d), self.out_sizes, dim=1)
+            new_phase = phase_hat = phase
+            amp = freq = phase[:, :cfg.phase_channels] * 0
         root_vel = root_vel * mf.velocity_std[0] + mf.velocity_mean[0]
         root_rot = quat.orthonormalize_6d(rot6d[:, 0] + root_d6)
         npos, nvel, nrot = mf.step(pos, vel, rot6d, z, new_phase, root_vel, root_rot)

@@ -28,6 +28,7 @@ from rsmt.training.manifold import lr_at as _decay_lr
 from rsmt.training.manifold import RolloutTrainConfig, run, skeleton_ops, step_seed, validation_means
 from rsmt.training.manifold_data import Batch, WindowData
 
+PHASE_TERMS = ("phase_hat", "amplitude", "frequency", "phase")
 
 
 @dataclass
@@ -77,28 +78,33 @@ class SamplerObjective:
         sl = slice(CONTEXT, CONTEXT + length)
         L = self.ops.mean_bone_length
         gt_pos, gt_rot, gt_phase = b.positions[:, sl], b.rot6d[:, sl], b.phase[:, sl]
-        gt_amp = gt_phase.reshape(*gt_phase.shape[:-1], -1, 2).norm(dim=-1)
         pos_err = (r["positions"] - gt_pos).abs() / L
         rot_err = (r["rot6d"] - gt_rot).abs()
         speed2 = (r["vel"][:, :, self.feet] ** 2).sum(-1)
-        scale = ckpt.unwrap(model).manifold.phase_scale  # phase errors in units of each channel's mean amplitude
-        sv = scale.repeat_interleave(2)
-        return {
+        parts = {
             "pos": pos_err.mean(), "rot": rot_err.mean(),
             "target": pos_err[:, -1].mean() + rot_err[:, -1].mean(),
-            "phase_hat": ((r["phase_hat"] - gt_phase) / sv).pow(2).mean(),
-            "amplitude": ((r["amplitude"] - gt_amp) / scale).pow(2).mean(),
-            "frequency": (r["frequency"] - b.frequency[:, sl]).pow(2).mean(),
-            "phase": ((r["phase"] - gt_phase) / sv).pow(2).mean(),
             "contact": (b.contacts[:, sl] * speed2).mean() / L ** 2,
             "pos_cm": (r["positions"] - gt_pos).norm(dim=-1).mean(),
             "last_cm": (r["positions"][:, -1] - gt_pos[:, -1]).norm(dim=-1).mean(),
         }
+        sampler = ckpt.unwrap(model)
+        if sampler.cfg.use_phase:  # the w/o-phase ablation predicts no phase and has no phase losses
+            scale = sampler.manifold.phase_scale  # phase errors in units of each channel's mean amplitude
+            sv = scale.repeat_interleave(2)
+            gt_amp = gt_phase.reshape(*gt_phase.shape[:-1], -1, 2).norm(dim=-1)
+            parts.update({
+                "phase_hat": ((r["phase_hat"] - gt_phase) / sv).pow(2).mean(),
+                "amplitude": ((r["amplitude"] - gt_amp) / scale).pow(2).mean(),
+                "frequency": (r["frequency"] - b.frequency[:, sl]).pow(2).mean(),
+                "phase": ((r["phase"] - gt_phase) / sv).pow(2).mean(),
+            })
+        return parts
 
     def total(self, parts: dict) -> torch.Tensor:
         t = self.t
-        return parts["pos"] + parts["rot"] + t.target_weight * parts["target"] + t.phase_weight * (
-            parts["phase_hat"] + parts["amplitude"] + parts["frequency"] + parts["phase"]) + \
+        phase = sum(parts[k] for k in PHASE_TERMS if k in parts)
+        return parts["pos"] + parts["rot"] + t.target_weight * parts["target"] + t.phase_weight * phase + \
             t.contact_weight * parts["contact"]
 
     def __call__(self, model, b: Batch) -> torch.Tensor:
@@ -149,7 +155,8 @@ def run_config(cache, model: StyleSampler, t: SamplerTrainConfig, manifold_cfg: 
 
 def build_sampler(cache, manifold: PhaseManifold, size: str, use_attention: bool) -> StyleSampler:
     spec = cache.spec
-    cfg = SamplerConfig.preset(size, use_attention=use_attention, num_joints=spec.skeleton.num_joints,
+    cfg = SamplerConfig.preset(size, use_attention=use_attention, use_phase=manifold.cfg.use_phase,
+                               num_joints=spec.skeleton.num_joints,
                                num_position_joints=len(spec.position_joints),
                                style_features=int(cache.stats["style_mean"].shape[0]), latent=manifold.cfg.latent,
                                fps=cache.fps)
@@ -190,7 +197,8 @@ def train_sampler(data: str, manifold_run: str, out: str, size: str = "small", u
         trainer = Trainer(out, ddp, opt, config=config, lr_at=lambda s: _decay_lr(s, t), ctx=ctx,
                           checkpoint_every=t.checkpoint_every or steps_per_epoch, grad_clip=t.grad_clip,
                           evaluate=evaluate if val is not None else None,
-                          desc=f"sampler[{size}{'' if use_attention else ', no ATN'}]")
+                          desc=f"sampler[{size}{'' if use_attention else ', no ATN'}"
+                               f"{'' if model.cfg.use_phase else ', no phase'}]")
         return run(trainer, batch_at, objective, resume, t.steps if max_steps is None else max_steps, out)
     finally:
         cleanup()
