@@ -50,3 +50,55 @@ def test_evaluate_layout_and_report(windows, phased_cache, engine, tmp_path):
     assert "| L2P | interpolation |" in md and "ground truth" in md
     B.plot(res, tmp_path / "bench.png")
     assert (tmp_path / "bench.png").stat().st_size > 1000
+
+
+class ConstantClassifier:
+    """Calls every motion its first style: accuracy = the share of windows of that style, agreement = 1."""
+
+    def __init__(self, styles):
+        self.styles = styles
+
+    def predict(self, positions, rotations):
+        return np.zeros(len(positions), dtype=int)
+
+
+def test_style_scores_conditions_and_seed_spread(windows, phased_cache, engine, tmp_path):
+    cache = load_cache(phased_cache)
+    styles = sorted(set(windows.style))
+    methods = {"rsmt": B.ModelMethod(engine), "interpolation": B.interpolation}
+    conditions = {"dt=2, d=1": (2.0, 1.0), "dt=1, d=-1": (1.0, -1.0)}
+    res = B.evaluate(methods, windows, cache.skeleton, cache.spec, lengths=(10,), seeds=2, progress=False,
+                     classifier=ConstantClassifier(styles + ["not-in-data"]), conditions=conditions)
+    share = np.mean([s == styles[0] for s in windows.style])
+    for name in methods:
+        assert res["methods"][name]["10"]["style_accuracy"] == pytest.approx(share, abs=1e-6)
+        assert res["methods"][name]["10"]["style_agreement"] == 1.0
+    assert res["ground_truth"]["10"]["style_accuracy"] == pytest.approx(share, abs=1e-6)
+    # Table 3 for the model only; dt scales the generated frames
+    assert set(res["conditions"]) == {"rsmt"}
+    assert res["conditions"]["rsmt"]["dt=2, d=1"]["frames"] == 20
+    assert res["conditions"]["rsmt"]["dt=1, d=-1"]["frames"] == 10
+    spread = res["seed_spread"]["rsmt"]["10"]
+    assert spread["l2p"]["std"] > 0 and spread["l2p"]["mean"] > 0  # samples with target noise differ
+    md = B.report(res, "test")
+    assert "Style accuracy" in md and "Table 3" in md and "±" in md
+
+
+def test_moved_target_is_where_the_model_is_sent(windows, phased_cache, engine):
+    """d = -1 mirrors the target's root offset through the last context root: an interpolation-free check that the
+    engine is handed that target (its last frame is measured against it)."""
+    L = 10
+    m = B.ModelMethod(engine)
+    m(windows, L, None, distance=-1.0)
+    tgt = B.CONTEXT - 1 + L
+    sent = engine.prep.target_pos[:, 0].cpu().numpy()  # root of the target, window frame
+    expect = windows.root[-len(sent):, tgt] * [-1, 1, -1]
+    assert np.allclose(sent[:, [0, 2]], expect[:, [0, 2]], atol=1e-3)
+
+
+def test_attention_figure(windows, engine, tmp_path):
+    out = tmp_path / "att.png"
+    B.attention_figure(engine, windows, windows.style[0], out, L=10)
+    assert out.stat().st_size > 1000
+    with pytest.raises(Exception, match="no benchmark window of style"):
+        B.attention_figure(engine, windows, "no-such-style", out)

@@ -20,10 +20,11 @@ from tqdm import tqdm
 
 from rsmt.data import features
 from rsmt.data.cache import Cache, load_cache
-from rsmt.errors import DataError
+from rsmt.errors import DataError, SkeletonError
 from rsmt.evaluation import metrics as M
 from rsmt.io import atomic_write_json, atomic_write_text
 from rsmt.motion import quat
+from rsmt.motion.motion import Motion
 from rsmt.motion.skeleton import fk
 
 CONTEXT, WINDOW, STEP = 10, 65, 40
@@ -42,6 +43,8 @@ class Windows:
     style: list[str]
     style_clip: np.ndarray  # (N, 120, 12J) style-clip features, same style, another window
     names: list[str]
+    split: list[str]  # each window's clip split: "test" (held-out take of a training style), "unseen" (a style never
+    # trained on) or "all" (a BVH folder the project never saw)
 
 
 def select_windows(cache: Cache, all_clips: bool = False) -> list[tuple[int, int]]:
@@ -63,8 +66,6 @@ def build_windows(cache: Cache, engine, all_clips: bool = False) -> Windows:
     phases = {}
     for c in sorted({c for c, _ in sel}):
         fr = cache.clip_frames(c)
-        from rsmt.motion.motion import Motion
-
         m = Motion(cache.skeleton, a["rotations"][fr].astype(np.float64), a["root_positions"][fr].astype(np.float64),
                    cache.fps)
         phases[c] = engine.phase_of(m) if engine is not None else np.zeros((fr.stop - fr.start, 20), np.float32)
@@ -79,7 +80,8 @@ def build_windows(cache: Cache, engine, all_clips: bool = False) -> Windows:
     style_clip = _style_clips(cache, sel, styles, all_clips)
     phase = np.stack([phases[c][s:s + WINDOW] for c, s in sel])
     return Windows(wp, quat.unroll(wr, 1), local, wp[:, :, 0].copy(), phase, a["contacts"][idx], styles, style_clip,
-                   [f"{cache.clips[c]['name']}@{s}" for c, s in sel])
+                   [f"{cache.clips[c]['name']}@{s}" for c, s in sel],
+                   ["all" if all_clips else cache.clips[c]["split"] for c, _ in sel])
 
 
 def _style_clips(cache, sel, styles, all_clips) -> np.ndarray:
@@ -127,15 +129,21 @@ class ModelMethod:
     def __init__(self, engine, batch: int = 64):
         self.engine, self.batch = engine, batch
 
-    def __call__(self, w: Windows, L: int, skeleton, noise_seed: int | None = None):
+    def __call__(self, w: Windows, L: int, skeleton, noise_seed: int | None = None, frames: int | None = None,
+                 distance: float = 1.0):
+        """Transitions to the target at frame 9 + L. ``frames`` (default L) changes the duration (Table 3's dt·L);
+        ``distance`` scales the target's root offset from the last context frame (Table 3's d), moving the whole
+        target pose (and the frame before it) in XZ."""
         e = self.engine
+        tgt = CONTEXT - 1 + L
+        target = w.positions[:, tgt - 1:tgt + 1]
+        if distance != 1.0:  # the window's origin is under the last context root: its XZ offset is the root's XZ
+            target = target + (distance - 1.0) * (w.root[:, tgt] * [1.0, 0.0, 1.0])[:, None, None]
         pos_out, rot_out = [], []
         for s in range(0, len(w.positions), self.batch):
             sl = slice(s, s + self.batch)
-            tgt = CONTEXT - 1 + L
-            e.start(w.positions[sl, :CONTEXT], w.rotations[sl, :CONTEXT], w.phase[sl, :CONTEXT],
-                    w.positions[sl, tgt - 1:tgt + 1], w.rotations[sl, tgt - 1:tgt + 1], L, w.style_clip[sl],
-                    noise_seed=noise_seed)
+            e.start(w.positions[sl, :CONTEXT], w.rotations[sl, :CONTEXT], w.phase[sl, :CONTEXT], target[sl],
+                    w.rotations[sl, tgt - 1:tgt + 1], frames or L, w.style_clip[sl], noise_seed=noise_seed)
             while not e.done:
                 e.step()
             g = e.generated()  # world == this window's frame (the context was given in it)
@@ -144,80 +152,197 @@ class ModelMethod:
         return np.concatenate(pos_out).astype(np.float64), np.concatenate(rot_out).astype(np.float64)
 
 
+# Supplemental Table 3: 40-frame transitions with the duration scaled by dt and the target's offset by d.
+CONDITIONS = {"dt=2, d=1": (2.0, 1.0), "dt=0.5, d=1": (0.5, 1.0), "dt=1, d=2": (1.0, 2.0), "dt=1, d=-1": (1.0, -1.0)}
+SPREAD_KEYS = ("l2p", "l2q", "npss", "foot_skate", "last_l2p")
+
+
+class Scorer:
+    """The metrics of one benchmark run, with z-score statistics and foot contact heights from its ground truth."""
+
+    def __init__(self, w: Windows, spec, classifier=None):
+        P = w.positions.reshape(-1, *w.positions.shape[2:])
+        Q = w.rotations.reshape(-1, *w.rotations.shape[2:])
+        self.p_stats, self.q_stats = (P.mean(0), P.std(0) + 1e-6), (Q.mean(0), Q.std(0) + 1e-6)
+        self.feet = spec.feet
+        contact = w.contacts.reshape(-1, len(self.feet)) > 0.5
+        heights = P[:, self.feet, 1]
+        self.floor = np.array([np.median(heights[contact[:, k], k]) if contact[:, k].any() else heights[:, k].min()
+                               for k in range(len(self.feet))])
+        self.w, self.classifier = w, classifier
+        if classifier is not None:  # the class of each window's style (-1: a style the classifier does not know)
+            self.style_class = np.array([classifier.styles.index(s) if s in classifier.styles else -1
+                                         for s in w.style])
+
+    def motion(self, pred_p, pred_q, gt_p, gt_q) -> dict:
+        pred_q = M.align_quaternions(quat.unroll(pred_q, 1), gt_q)
+        flat = lambda q: q.reshape(*q.shape[:2], -1)  # noqa: E731
+        return {"l2p": M.l2p(pred_p, gt_p, *self.p_stats), "l2q": M.l2q(pred_q, gt_q, *self.q_stats),
+                "npss": M.npss(flat(pred_q), flat(gt_q)), "npss_batch_mean": M.npss_batch_mean(flat(pred_q), flat(gt_q)),
+                "foot_skate": self.skate(pred_p), "last_l2p": self.last_l2p(pred_p, gt_p)}
+
+    def skate(self, pred_p) -> float:
+        return M.foot_skate(pred_p, self.feet, self.floor)
+
+    def last_l2p(self, pred_p, gt_p) -> float:
+        return M.l2p(pred_p[:, -1:], gt_p[:, -1:], *self.p_stats)
+
+    def styles(self, pred_p, pred_q, reference: np.ndarray | None) -> dict:
+        """Style accuracy (windows of a style the classifier knows: the share classified as the window's style) and
+        agreement (every window: the share classified as the ground truth of the same frames is)."""
+        if self.classifier is None:
+            return {}
+        got = self.classifier.predict(pred_p, pred_q)
+        known = self.style_class >= 0
+        out = {"style_accuracy": float((got == self.style_class)[known].mean()) if known.any() else float("nan")}
+        if reference is not None:
+            out["style_agreement"] = float((got == reference).mean())
+        return out
+
+
+def _subsets(w: Windows) -> dict[str, np.ndarray]:
+    split = np.array(w.split)
+    return {name: split == name for name in ("test", "unseen") if (split == name).any() and len(set(w.split)) > 1}
+
+
 def evaluate(methods: dict, w: Windows, skeleton, spec, lengths=(10, 20, 40), seeds: int = 3,
-             progress: bool = True) -> dict:
-    P = w.positions.reshape(-1, *w.positions.shape[2:])
-    Q = w.rotations.reshape(-1, *w.rotations.shape[2:])
-    p_mean, p_std = P.mean(0), P.std(0) + 1e-6
-    q_mean, q_std = Q.mean(0), Q.std(0) + 1e-6
-    feet = spec.feet
-    contact = w.contacts.reshape(-1, 4) > 0.5
-    heights = P[:, feet, 1]
-    floor = np.array([np.median(heights[contact[:, k], k]) if contact[:, k].any() else heights[:, k].min()
-                      for k in range(len(feet))])
+             progress: bool = True, classifier=None, conditions: dict | None = None) -> dict:
+    """Every method at every length on the same windows. Model methods (:class:`ModelMethod`) are run once without
+    target noise (the scores) and ``seeds`` times with it (diversity and the spread of the scores over samples);
+    ``conditions`` (name → (dt, d)) adds Table 3 for the model methods at L = 40 (or the longest length)."""
+    sc = Scorer(w, spec, classifier)
+    subsets = _subsets(w)
     result = {"methods": {}, "ground_truth": {}, "windows": int(len(w.positions)), "lengths": list(lengths),
-              "foot_floor_cm": floor.round(3).tolist()}
+              "foot_floor_cm": sc.floor.round(3).tolist()}
+    if subsets:
+        result["subsets"] = {k: {"windows": int(m.sum()), "methods": {}, "ground_truth": {}} for k, m in subsets.items()}
+    models = [n for n, fn in methods.items() if isinstance(fn, ModelMethod)]
     jobs = [(name, L) for name in methods for L in lengths]
+    if conditions and models:
+        jobs += [(name, c) for name in models for c in conditions]
     bar = tqdm(jobs, desc="benchmark", unit="run", disable=not progress or None)
+    gt_style = {}
+    rnd = lambda row: {k: round(float(v), 6) for k, v in row.items()}  # noqa: E731
     for name, L in bar:
-        bar.set_postfix_str(f"{name} L={L}")
+        bar.set_postfix_str(f"{name} {'L=' if isinstance(L, int) else ''}{L}")
         fn = methods[name]
+        if not isinstance(L, int):  # a Table 3 condition
+            dt, d = conditions[L]
+            base = max(lengths)
+            pred_p, _ = fn(w, base, skeleton, frames=int(round(dt * base)), distance=d)
+            target = w.positions[:, CONTEXT - 1 + base:CONTEXT + base].copy()
+            target[..., [0, 2]] += (d - 1.0) * w.root[:, CONTEXT - 1 + base, None, None][..., [0, 2]]
+            row = {"frames": int(round(dt * base)), "last_l2p": sc.last_l2p(pred_p, target),
+                   "foot_skate": sc.skate(pred_p)}
+            result.setdefault("conditions", {}).setdefault(name, {})[L] = rnd(row)
+            continue
         pred_p, pred_q = fn(w, L, skeleton)
         gt_p, gt_q = w.positions[:, CONTEXT:CONTEXT + L], w.rotations[:, CONTEXT:CONTEXT + L]
-        pred_q = M.align_quaternions(quat.unroll(pred_q, 1), gt_q)
-        row = {
-            "l2p": M.l2p(pred_p, gt_p, p_mean, p_std), "l2q": M.l2q(pred_q, gt_q, q_mean, q_std),
-            "npss": M.npss(pred_q.reshape(*pred_q.shape[:2], -1), gt_q.reshape(*gt_q.shape[:2], -1)),
-            "npss_batch_mean": M.npss_batch_mean(pred_q.reshape(*pred_q.shape[:2], -1),
-                                                 gt_q.reshape(*gt_q.shape[:2], -1)),
-            "foot_skate": M.foot_skate(pred_p, feet, floor),
-            "last_l2p": M.l2p(pred_p[:, -1:], gt_p[:, -1:], p_mean, p_std),
-        }
+        if classifier is not None and L not in gt_style:
+            gt_style[L] = classifier.predict(gt_p, gt_q)
+            result["ground_truth"].setdefault(str(L), {}).update(rnd(sc.styles(gt_p, gt_q, None)))
+        row = {**sc.motion(pred_p, pred_q, gt_p, gt_q), **sc.styles(pred_p, pred_q, gt_style.get(L))}
+        sub_rows = {k: sc.motion(pred_p[m], pred_q[m], gt_p[m], gt_q[m]) for k, m in subsets.items()}
+        row["diversity"] = row["apd"] = 0.0
+        for k in sub_rows:
+            sub_rows[k]["diversity"] = sub_rows[k]["apd"] = 0.0
         if isinstance(fn, ModelMethod) and seeds > 1:
-            samples = np.stack([fn(w, L, skeleton, noise_seed=s)[0] for s in range(seeds)])
-            d = M.diversity(samples)
+            samples = [fn(w, L, skeleton, noise_seed=s) for s in range(seeds)]
+            pos = np.stack([p for p, _ in samples])
+            d = M.diversity(pos)
             row["diversity"], row["apd"] = d["rsmt"], d["apd"]
-        else:
-            row["diversity"], row["apd"] = 0.0, 0.0
-        result["methods"].setdefault(name, {})[str(L)] = {k: round(float(v), 6) for k, v in row.items()}
-        if str(L) not in result["ground_truth"]:
-            result["ground_truth"][str(L)] = {"foot_skate": round(M.foot_skate(gt_p, feet, floor), 6)}
+            for k, m in subsets.items():
+                d = M.diversity(pos[:, m])
+                sub_rows[k]["diversity"], sub_rows[k]["apd"] = d["rsmt"], d["apd"]
+            scores = [sc.motion(p, q, gt_p, gt_q) for p, q in samples]
+            result.setdefault("seed_spread", {}).setdefault(name, {})[str(L)] = {
+                key: {"mean": round(float(np.mean([x[key] for x in scores])), 6),
+                      "std": round(float(np.std([x[key] for x in scores])), 6)} for key in SPREAD_KEYS}
+        result["methods"].setdefault(name, {})[str(L)] = rnd(row)
+        result["ground_truth"].setdefault(str(L), {})["foot_skate"] = round(sc.skate(gt_p), 6)
+        for k, m in subsets.items():
+            result["subsets"][k]["methods"].setdefault(name, {})[str(L)] = rnd(sub_rows[k])
+            result["subsets"][k]["ground_truth"][str(L)] = {"foot_skate": round(sc.skate(gt_p[m]), 6)}
+    if "seed_spread" in result:
+        result["seed_spread"]["seeds"] = seeds
     return result
 
 
 ORDER = ["rsmt", "rsmt_no_phase", "rsmt_no_atn", "interpolation", "zero_velocity"]
 
 
+BLOCKS = [("L2P", "l2p"), ("L2Q", "l2q"), ("NPSS (power-weighted)", "npss"),
+          ("NPSS (authors' mean of batch values, 32 windows)", "npss_batch_mean"),
+          ("Foot skate (cm/frame)", "foot_skate"), ("Diversity (RSMT: mean pairwise MSE, cm²)", "diversity"),
+          ("APD (mean pairwise distance, cm)", "apd"), ("Last-frame L2P", "last_l2p"),
+          ("Style accuracy (classifier; windows of a style it knows)", "style_accuracy"),
+          ("Style agreement with ground truth (classifier)", "style_agreement")]
+
+
+def _names(methods: dict) -> list[str]:
+    return [n for n in ORDER if n in methods] + [n for n in methods if n not in ORDER]
+
+
+def _table(part: dict, lengths: list[str]) -> list[str]:
+    """Table 2's layout: one block per metric, a row per method, L in columns."""
+    names = _names(part["methods"])
+    out = ["| metric | method | " + " | ".join(f"L = {L}" for L in lengths) + " |", "|---|---|" + "---|" * len(lengths)]
+    for title, key in BLOCKS:
+        if key not in part["methods"][names[0]][lengths[0]]:
+            continue
+        for n in names:
+            out.append(f"| {title} | {n} | " + " | ".join(_fmt(part["methods"][n][L][key], key) for L in lengths) + " |")
+        gt = part["ground_truth"]
+        if key in gt[lengths[0]]:
+            out.append(f"| {title} | ground truth | " + " | ".join(_fmt(gt[L][key], key) for L in lengths) + " |")
+    return out
+
+
+def _ratios(part: dict, lengths: list[str]) -> list[str]:
+    m = part["methods"]
+    if "interpolation" not in m:
+        return []
+    out = ["", "Ratio to interpolation (NPSS power-weighted; L2P):", ""]
+    for n in _names(m):
+        if n != "interpolation":
+            r = [m[n][L]["npss"] / max(m["interpolation"][L]["npss"], 1e-12) for L in lengths]
+            q = [m[n][L]["l2p"] / max(m["interpolation"][L]["l2p"], 1e-12) for L in lengths]
+            out.append(f"- {n}: NPSS " + " / ".join(f"{x:.2f}" for x in r) + "; L2P " + " / ".join(f"{x:.2f}" for x in q))
+    return out
+
+
 def report(result: dict, title: str) -> str:
-    """A Markdown table laid out like the supplemental's Table 2: one block per metric, L in columns."""
+    """Markdown: Table 2 over all windows (and per split), the spread over noise seeds and Table 3."""
     lengths = [str(L) for L in result["lengths"]]
-    names = [n for n in ORDER if n in result["methods"]] + [n for n in result["methods"] if n not in ORDER]
     out = [f"## {title}", "", f"{result['windows']} windows of 65 frames; 10 context frames; L = transition length.", ""]
-    blocks = [("L2P", "l2p"), ("L2Q", "l2q"), ("NPSS (power-weighted)", "npss"),
-              ("NPSS (authors' mean of batch values, 32 windows)", "npss_batch_mean"), ("Foot skate (cm/frame)", "foot_skate"),
-              ("Diversity (RSMT: mean pairwise MSE, cm²)", "diversity"), ("APD (mean pairwise distance, cm)", "apd"),
-              ("Last-frame L2P", "last_l2p")]
-    out.append("| metric | method | " + " | ".join(f"L = {L}" for L in lengths) + " |")
-    out.append("|---|---|" + "---|" * len(lengths))
-    for title_, key in blocks:
-        for n in names:
-            vals = [result["methods"][n][L][key] for L in lengths]
-            out.append(f"| {title_} | {n} | " + " | ".join(_fmt(v, key) for v in vals) + " |")
-        if key == "foot_skate":
-            out.append(f"| {title_} | ground truth | " +
-                       " | ".join(_fmt(result["ground_truth"][L]["foot_skate"], key) for L in lengths) + " |")
-    if "interpolation" in result["methods"]:
-        out += ["", "Ratio to interpolation (NPSS, power-weighted):", ""]
-        for n in names:
-            if n == "interpolation":
-                continue
-            r = [result["methods"][n][L]["npss"] / max(result["methods"]["interpolation"][L]["npss"], 1e-12)
-                 for L in lengths]
-            out.append(f"- {n}: " + " / ".join(f"{x:.2f}" for x in r))
+    out += _table(result, lengths) + _ratios(result, lengths)
+    labels = {"test": "held-out takes of the training styles", "unseen": "styles never seen in training"}
+    for k, part in result.get("subsets", {}).items():
+        out += ["", f"### {k} windows ({labels.get(k, k)}): {part['windows']}", ""]
+        out += _table(part, lengths) + _ratios(part, lengths)
+    spread = result.get("seed_spread")
+    if spread:
+        out += ["", f"### Mean ± std over {spread['seeds']} samples with target noise N(0, 0.5²)", "",
+                "| method | L | " + " | ".join(SPREAD_KEYS) + " |", "|---|---|" + "---|" * len(SPREAD_KEYS)]
+        for n in _names({k: v for k, v in spread.items() if k != "seeds"}):
+            for L in lengths:
+                cells = [f"{_fmt(spread[n][L][k]['mean'], k)} ± {_fmt(spread[n][L][k]['std'], k)}" for k in SPREAD_KEYS]
+                out.append(f"| {n} | {L} | " + " | ".join(cells) + " |")
+    cond = result.get("conditions")
+    if cond:
+        names = _names(cond)
+        keys = list(cond[names[0]])
+        out += ["", f"### Duration and location (supplemental Table 3; L = {max(result['lengths'])}, duration ×dt, "
+                "target offset ×d)", "", "| metric | method | " + " | ".join(keys) + " |", "|---|---|" + "---|" * len(keys)]
+        for title_, key in [("Last-frame L2P", "last_l2p"), ("Foot skate (cm/frame)", "foot_skate")]:
+            for n in names:
+                out.append(f"| {title_} | {n} | " + " | ".join(_fmt(cond[n][c][key], key) for c in keys) + " |")
     return "\n".join(out) + "\n"
 
 
 def _fmt(v: float, key: str) -> str:
+    if key.startswith("style"):
+        return f"{100 * v:.1f}%"
     return f"{v:.5f}" if key.startswith("npss") else f"{v:.3f}"
 
 
@@ -247,10 +372,28 @@ def plot(result: dict, path) -> None:
     plt.close(fig)
 
 
-def run_benchmark(data: str, checkpoints: dict[str, str | None], json_out: str, report_out: str | None,
-                  lengths=(10, 20, 40), seeds: int = 3, dataset: str | None = None, title: str | None = None) -> str:
-    from rsmt.inference.transition import Transition
+def attention_figure(engine, w: Windows, style: str, path, L: int = 40) -> None:
+    """Supplemental Figure 1: the state embedding's attention over the style tokens (rows) for every predicted frame
+    (columns), for the first benchmark window of ``style``."""
+    from rsmt.viz.render import plot_attention
 
+    if style not in w.style:
+        raise DataError(f"no benchmark window of style {style!r} (styles: {', '.join(sorted(set(w.style)))})")
+    i = w.style.index(style)
+    one = Windows(*(x[i:i + 1] for x in (w.positions, w.rotations, w.local, w.root, w.phase, w.contacts)),
+                  w.style[i:i + 1], w.style_clip[i:i + 1], w.names[i:i + 1], w.split[i:i + 1])
+    ModelMethod(engine)(one, L, None)
+    plot_attention(engine.attention[0].cpu().numpy(), path, f"attention, style {style} ({w.names[i]}), L = {L}")
+
+
+def run_benchmark(data: str, checkpoints: dict[str, str | None], json_out: str, report_out: str | None,
+                  lengths=(10, 20, 40), seeds: int = 3, dataset: str | None = None, title: str | None = None,
+                  classifier: str | None = None, conditions: bool = True, attention_style: str | None = None) -> str:
+    """Evaluate the sampler checkpoints (name → folder, None = bundled) and the baselines on ``data`` (a cache's
+    held-out windows, or every clip of a BVH folder); write the JSON, and with ``report_out`` the Markdown, a plot
+    (.png beside it) and the attention figure (-attention.png). ``classifier``: a style-classifier folder, None for
+    the bundled one, "none" for no style scores."""
+    from rsmt.inference.transition import Transition
     from rsmt.io import check_output_path
 
     check_output_path(json_out)
@@ -258,30 +401,58 @@ def run_benchmark(data: str, checkpoints: dict[str, str | None], json_out: str, 
         check_output_path(report_out)
     engines = {name: Transition(ck) for name, ck in checkpoints.items()}
     first = next(iter(engines.values()), None)
+    scorer = None if classifier == "none" else _classifier(classifier, first)
     path = Path(data)
-    all_clips = False
-    if (path / "meta.json").exists():
-        cache = load_cache(path)
-    else:  # a folder of BVH files of a known layout: evaluate on all of it
-        from rsmt.data.prepare import prepare
+    with tempfile.TemporaryDirectory(prefix="rsmt-bench-") as tmp:
+        if (path / "meta.json").exists():
+            cache, all_clips = load_cache(path), False
+        else:  # a folder of BVH files of a known layout: evaluate on all of it
+            from rsmt.data.prepare import prepare
 
-        tmp = Path(tempfile.mkdtemp(prefix="rsmt-bench-"))
-        prepare(dataset or _guess_layout(path), path, tmp / "cache", augment=False)
-        cache, all_clips = load_cache(tmp / "cache"), True
-    torch.manual_seed(0)
-    w = build_windows(cache, first, all_clips)
+            prepare(dataset or _guess_layout(path), path, Path(tmp) / "cache", augment=False)
+            cache, all_clips = load_cache(Path(tmp) / "cache"), True
+        if first is not None and cache.skeleton.names != first.skeleton.names:
+            raise SkeletonError(f"{data}: its skeleton ({cache.skeleton.num_joints} joints) does not match the "
+                                f"checkpoint's ({first.config['dataset']}, {first.skeleton.num_joints} joints)")
+        torch.manual_seed(0)
+        w = build_windows(cache, first, all_clips)
+        skeleton, spec = cache.skeleton, cache.spec
     methods = {name: ModelMethod(e) for name, e in engines.items()}
     methods["interpolation"] = interpolation
     methods["zero_velocity"] = zero_velocity
-    result = evaluate(methods, w, cache.skeleton, cache.spec, lengths, seeds)
+    result = evaluate(methods, w, skeleton, spec, lengths, seeds, classifier=scorer,
+                      conditions=CONDITIONS if conditions else None)
     result["data"] = str(data)
     result["checkpoints"] = {k: str(v) if v else "bundled" for k, v in checkpoints.items()}
+    if scorer is not None:
+        result["style_classifier"] = {"folder": str(classifier or "bundled"), "styles": scorer.styles}
     atomic_write_json(json_out, result)
     text = report(result, title or f"Benchmark on {data}")
     if report_out:
         atomic_write_text(report_out, text)
         plot(result, Path(report_out).with_suffix(".png"))
+        if first is not None and first.model.cfg.use_attention:
+            style = attention_style or sorted(set(w.style))[0]
+            attention_figure(first, w, style, Path(report_out).with_name(Path(report_out).stem + "-attention.png"),
+                             max(lengths))
     return text
+
+
+def _classifier(folder: str | None, engine):
+    """The style classifier, or None where there is none (not bundled) or it was trained on another skeleton."""
+    from rsmt.evaluation.style import load_style_classifier
+
+    try:
+        c = load_style_classifier(folder)
+    except FileNotFoundError:
+        if folder:
+            raise
+        return None
+    if engine is not None and c.skeleton_names != engine.skeleton.names:
+        if folder:
+            raise DataError(f"style classifier {folder} was trained on another skeleton than the checkpoint's")
+        return None
+    return c
 
 
 def _guess_layout(path: Path) -> str:
