@@ -206,7 +206,7 @@ def _subsets(w: Windows) -> dict[str, np.ndarray]:
 
 
 def evaluate(methods: dict, w: Windows, skeleton, spec, lengths=(10, 20, 40), seeds: int = 3,
-             progress: bool = True, classifier=None, conditions: dict | None = None) -> dict:
+             progress: bool = True, classifier=None, conditions: dict | None = None, desc: str = "") -> dict:
     """Every method at every length on the same windows. Model methods (:class:`ModelMethod`) are run once without
     target noise (the scores) and ``seeds`` times with it (diversity and the spread of the scores over samples);
     ``conditions`` (name → (dt, d)) adds Table 3 for the model methods at L = 40 (or the longest length)."""
@@ -220,7 +220,7 @@ def evaluate(methods: dict, w: Windows, skeleton, spec, lengths=(10, 20, 40), se
     jobs = [(name, L) for name in methods for L in lengths]
     if conditions and models:
         jobs += [(name, c) for name in models for c in conditions]
-    bar = tqdm(jobs, desc="benchmark", unit="run", disable=not progress or None)
+    bar = tqdm(jobs, desc=f"benchmark {desc}".strip(), unit="run", disable=not progress or None)
     gt_style = {}
     rnd = lambda row: {k: round(float(v), 6) for k, v in row.items()}  # noqa: E731
     for name, L in bar:
