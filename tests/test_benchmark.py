@@ -80,8 +80,11 @@ def test_style_scores_conditions_and_seed_spread(windows, phased_cache, engine, 
     assert res["conditions"]["rsmt"]["dt=1, d=-1"]["frames"] == 10
     spread = res["seed_spread"]["rsmt"]["10"]
     assert spread["l2p"]["std"] > 0 and spread["l2p"]["mean"] > 0  # samples with target noise differ
+    st = res["style_transfer"]  # the constant classifier: asked-for = share of windows asked for styles[0]
+    _, asked = B.swap_styles(windows)
+    assert st["rsmt"]["asked_style"] == pytest.approx(np.mean([a == styles[0] for a in asked]), abs=1e-6)
     md = B.report(res, "test")
-    assert "Style accuracy" in md and "Table 3" in md and "±" in md
+    assert "Style accuracy" in md and "Table 3" in md and "±" in md and "Style transfer" in md
 
 
 def test_moved_target_is_where_the_model_is_sent(windows, phased_cache, engine):
@@ -94,6 +97,14 @@ def test_moved_target_is_where_the_model_is_sent(windows, phased_cache, engine):
     sent = engine.prep.target_pos[:, 0].cpu().numpy()  # root of the target, window frame
     expect = windows.root[-len(sent):, tgt] * [-1, 1, -1]
     assert np.allclose(sent[:, [0, 2]], expect[:, [0, 2]], atol=1e-3)
+
+
+def test_swapped_styles_come_from_another_style(windows):
+    swapped, asked = B.swap_styles(windows)
+    assert all(a != s for a, s in zip(asked, windows.style))
+    for i, a in enumerate(asked):  # each style clip is one of a window of the asked-for style
+        donors = [j for j, s in enumerate(windows.style) if s == a]
+        assert any(np.array_equal(swapped.style_clip[i], windows.style_clip[j]) for j in donors)
 
 
 def test_attention_figure(windows, engine, tmp_path):

@@ -265,7 +265,36 @@ def evaluate(methods: dict, w: Windows, skeleton, spec, lengths=(10, 20, 40), se
             result["subsets"][k]["ground_truth"][str(L)] = {"foot_skate": round(sc.skate(gt_p[m]), 6)}
     if "seed_spread" in result:
         result["seed_spread"]["seeds"] = seeds
+    if classifier is not None and models and len(set(w.style)) > 1:
+        result["style_transfer"] = style_transfer({n: methods[n] for n in models}, w, sc, max(lengths), skeleton)
     return result
+
+
+def swap_styles(w: Windows) -> tuple[Windows, list[str]]:
+    """The same windows with the style clip of another style: the next style in sorted order, from a window of it."""
+    styles = sorted(set(w.style))
+    by_style = {s: [i for i, x in enumerate(w.style) if x == s] for s in styles}
+    asked = [styles[(styles.index(s) + 1) % len(styles)] for s in w.style]
+    donors = [by_style[a][i % len(by_style[a])] for i, a in enumerate(asked)]
+    swapped = Windows(w.positions, w.rotations, w.local, w.root, w.phase, w.contacts, w.style,
+                      w.style_clip[donors], w.names, w.split)
+    return swapped, asked
+
+
+def style_transfer(methods: dict, w: Windows, sc: Scorer, L: int, skeleton) -> dict:
+    """Does the style clip steer the motion? Each window's transition is generated with the style clip of another
+    style; the classifier says how often the result is of the asked-for style, and how often of the window's own."""
+    swapped, asked = swap_styles(w)
+    names = sc.classifier.styles
+    asked_cls = np.array([names.index(a) if a in names else -1 for a in asked])
+    out = {"length": L, "windows": int((asked_cls >= 0).sum())}
+    for name, fn in methods.items():
+        got = sc.classifier.predict(*fn(swapped, L, skeleton))
+        k = asked_cls >= 0
+        own = (got == sc.style_class)[k & (sc.style_class >= 0)]
+        out[name] = {"asked_style": round(float((got == asked_cls)[k].mean()), 6),
+                     "own_style": round(float(own.mean()) if own.size else float("nan"), 6)}
+    return out
 
 
 ORDER = ["rsmt", "rsmt_no_phase", "rsmt_no_atn", "interpolation", "zero_velocity"]
@@ -337,6 +366,13 @@ def report(result: dict, title: str) -> str:
         for title_, key in [("Last-frame L2P", "last_l2p"), ("Foot skate (cm/frame)", "foot_skate")]:
             for n in names:
                 out.append(f"| {title_} | {n} | " + " | ".join(_fmt(cond[n][c][key], key) for c in keys) + " |")
+    st = result.get("style_transfer")
+    if st:
+        out += ["", f"### Style transfer (L = {st['length']}; style clip of another style, {st['windows']} windows)", "",
+                "Share of transitions the style classifier calls the asked-for style, and the window's own style:", "",
+                "| method | asked-for style | own style |", "|---|---|---|"]
+        for n in _names({k: v for k, v in st.items() if isinstance(v, dict)}):
+            out.append(f"| {n} | {100 * st[n]['asked_style']:.1f}% | {100 * st[n]['own_style']:.1f}% |")
     return "\n".join(out) + "\n"
 
 
