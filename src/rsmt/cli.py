@@ -23,6 +23,8 @@ EXAMPLES = {
                    "[--resume] [--max-steps N]",
     "train sampler": "torchrun --standalone --nproc_per_node 2 -m rsmt train sampler --config small "
                      "--manifold runs/manifold --data cache/bandai --out runs/sampler [--resume] [--max-steps N]",
+    "train classifier": "rsmt train classifier --data cache/bandai --out runs/style-classifier --steps 1000 "
+                        "[--resume] [--max-steps N]",
     "transition": "rsmt transition --context walk.bvh:60 --target walk.bvh:90 --frames 30 --style elderly.bvh "
                   "--out out.bvh --preview out.gif",
     "demo": "rsmt demo --out demo-output",
@@ -82,7 +84,8 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("--seed", type=int, default=0)
     s.set_defaults(func=cmd_prepare)
 
-    train = add("train", "Train a model (phase, manifold, sampler); runs under torchrun for several processes.")
+    train = add("train", "Train a model (phase, manifold, sampler, classifier); runs under torchrun for several "
+                "processes.")
     train_sub = train.add_subparsers(dest="model", metavar="MODEL", required=True, parser_class=_Parser)
 
     def add_train(name, help_):
@@ -109,6 +112,9 @@ def _parser() -> argparse.ArgumentParser:
     t.add_argument("--manifold", required=True, help="trained manifold run folder")
     t.add_argument("--no-attention", action="store_true", help='the "w/o ATN" ablation: FiLM only')
     t.set_defaults(func=cmd_train_sampler)
+
+    t = add_train("classifier", "Train the style classifier on real clips that scores generated motion (DESIGN §5).")
+    t.set_defaults(func=cmd_train_classifier)
 
     s = add("transition", "Generate a stylized transition from a context frame to a target frame; writes a BVH.")
     s.add_argument("--checkpoint", default=None, help="sampler run folder (default: the bundled model)")
@@ -146,7 +152,11 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("--lengths", nargs="+", type=int, default=[10, 20, 40], help="transition lengths")
     s.add_argument("--seeds", type=int, default=3, help="samples with target noise for diversity")
     s.add_argument("--json", required=True, help="results as JSON")
-    s.add_argument("--report", default=None, help="Markdown table (and a .png plot beside it)")
+    s.add_argument("--report", default=None, help="Markdown tables (and a .png plot and attention figure beside it)")
+    s.add_argument("--classifier", default=None,
+                   help='style classifier for style accuracy (default: the bundled one; "none" for no style scores)')
+    s.add_argument("--no-conditions", action="store_true", help="skip the duration/location study (Table 3)")
+    s.add_argument("--attention-style", default=None, help="style of the attention figure (default: the first)")
     s.set_defaults(func=cmd_benchmark)
 
     t = add_train("phase", "Train the DeepPhase periodic autoencoder that labels every frame with phases (DESIGN §2).")
@@ -271,6 +281,19 @@ def cmd_train_sampler(args) -> int:
     return 0
 
 
+def cmd_train_classifier(args) -> int:
+    from rsmt.training.classifier import train_classifier
+
+    _positive("--max-steps", args.max_steps)
+    _positive("--steps", args.steps)
+    _positive("--checkpoint-every", args.checkpoint_every)
+    result = train_classifier(args.data, args.out, steps=args.steps, resume=args.resume, max_steps=args.max_steps,
+                              seed=args.seed, device=args.device, checkpoint_every=args.checkpoint_every)
+    if result:
+        print(json.dumps(result))
+    return 0
+
+
 def cmd_transition(args) -> int:
     from rsmt.inference.cli import run_transition
 
@@ -306,7 +329,8 @@ def cmd_benchmark(args) -> int:
         if given or (bundled_sampler_dir(ablation) / "model.safetensors").exists():
             checkpoints[name] = given or str(bundled_sampler_dir(ablation))
     print(run_benchmark(args.data, checkpoints, args.json, args.report, tuple(args.lengths), args.seeds,
-                        args.dataset))
+                        args.dataset, classifier=args.classifier, conditions=not args.no_conditions,
+                        attention_style=args.attention_style))
     return 0
 
 

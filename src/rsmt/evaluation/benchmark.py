@@ -476,14 +476,11 @@ def run_benchmark(data: str, checkpoints: dict[str, str | None], json_out: str, 
 
 def _classifier(folder: str | None, engine):
     """The style classifier, or None where there is none (not bundled) or it was trained on another skeleton."""
-    from rsmt.evaluation.style import load_style_classifier
+    from rsmt.evaluation.style import bundled_classifier_dir, load_style_classifier
 
-    try:
-        c = load_style_classifier(folder)
-    except FileNotFoundError:
-        if folder:
-            raise
+    if folder is None and not (bundled_classifier_dir() / "model.safetensors").exists():
         return None
+    c = load_style_classifier(folder)
     if engine is not None and c.skeleton_names != engine.skeleton.names:
         if folder:
             raise DataError(f"style classifier {folder} was trained on another skeleton than the checkpoint's")

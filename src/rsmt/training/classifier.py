@@ -1,0 +1,217 @@
+"""``rsmt train classifier``: a style classifier on real clips, to score generated motion (DESIGN §5).
+
+Classes: the styles of the cache's train split (the split's unseen style is not a class), in ``meta.json`` order,
+recorded as ``config.json``'s ``"styles"``. The style features of every frame of every clip are computed once
+(per clip, :func:`rsmt.data.features.style_features`); a training batch is ``batch_size`` crops of one length
+T ~ U{10..40} (with probability ``long_fraction`` T ~ U{41..120} instead) from the train split's clips (all
+augmentations), each sample's style drawn uniformly over the classes and its crop uniformly over that style's
+crops of T frames, all from (seed, step, rank) alone, so a resumed run sees the same batches. Loss: cross-entropy.
+AdamW, lr 1e-3 constant then a linear decay over the last half. Validation: every crop of 10, 20 and 40 frames tiling
+the ``test`` split's (non-augmented) clips: ``val_acc_<L>``, ``val_loss_<L>`` and their mean ``val_loss``.
+
+The first frame of a crop gets the velocity of its second frame, as :func:`~rsmt.data.features.style_features` gives
+a clip that starts there, so the classifier sees crops exactly as it sees a clip at inference.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, field
+
+import numpy as np
+import torch
+from torch.nn import functional as F
+
+from rsmt.data import features
+from rsmt.data.cache import load_cache
+from rsmt.errors import DataError
+from rsmt.models.classifier import ClassifierConfig, StyleClassifier
+from rsmt.training.distributed import cleanup, init_distributed, wrap_model
+from rsmt.training.loop import Trainer
+from rsmt.training.manifold import RolloutTrainConfig, lr_at, run, step_seed, validation_means
+
+
+@dataclass
+class ClassifierTrainConfig(RolloutTrainConfig):
+    steps: int = 1000
+    batch_size: int = 64
+    weight_decay: float = 1e-4
+    checkpoint_every: int = 250
+    min_length: int = 10
+    max_length: int = 40
+    long_fraction: float = 0.2  # batches of long crops, max_length+1 .. long_length frames
+    long_length: int = 120
+    label_smoothing: float = 0.1  # bounded logits: calibrated probabilities, and no denormal-slow gradients on CPU
+    val_lengths: list[int] = field(default_factory=lambda: [10, 20, 40])
+    val_batch: int = 256
+
+
+def velocity_channels(num_joints: int) -> np.ndarray:
+    """Indices of the velocity features in a (12·J) style-feature frame (per joint: velocity 3, position 3, 6D)."""
+    return (np.arange(num_joints)[:, None] * 12 + np.arange(3)).reshape(-1)
+
+
+@dataclass
+class CropBatch:
+    features: torch.Tensor  # (B, T, 12J) raw style features
+    labels: torch.Tensor  # (B,) class indices
+    style: list[str]
+    step: int = 0
+
+    def to(self, device) -> "CropBatch":
+        if torch.device(device).type == "cpu":
+            return self
+        return CropBatch(self.features.to(device), self.labels.to(device), self.style, self.step)
+
+
+class StyleCrops:
+    """The clips of one split whose style is a class, their per-frame style features, and crops of them."""
+
+    def __init__(self, cache, split: str, classes: list[str], augmented: bool = True):
+        self.classes, self.spec = list(classes), cache.spec
+        a = cache.arrays
+        clips = [i for i in cache.clip_indices(split, augmented) if cache.clips[i]["style"] in self.classes]
+        if not clips:
+            raise DataError(f"{cache.root}: no {split} clips of the styles {', '.join(self.classes)}")
+        feats, starts, lengths, labels, offset = [], [], [], [], 0
+        for i in clips:
+            s = cache.clip_frames(i)
+            f = features.style_features(a["positions"][s].astype(np.float64),
+                                        a["global_rotations"][s].astype(np.float64), self.spec)
+            feats.append(f.astype(np.float32))
+            starts.append(offset), lengths.append(len(f)), labels.append(self.classes.index(cache.clips[i]["style"]))
+            offset += len(f)
+        self.features = np.concatenate(feats)  # (frames, 12J)
+        self.start, self.length, self.label = np.array(starts), np.array(lengths), np.array(labels)
+        self.names = [cache.clips[i]["name"] for i in clips]
+        self.vel = velocity_channels(cache.spec.skeleton.num_joints)
+        self.by_class = {c: np.flatnonzero(self.label == c) for c in range(len(self.classes))}
+        self.present = [c for c, v in self.by_class.items() if len(v)]
+        # the longest crop every present class has a clip for
+        self.longest = int(min(self.length[v].max() for c, v in self.by_class.items() if len(v)))
+
+    def __len__(self) -> int:
+        return len(self.start)
+
+    def gather(self, clips: np.ndarray, offsets: np.ndarray, length: int, step: int = 0) -> CropBatch:
+        idx = (self.start[clips] + offsets)[:, None] + np.arange(length)
+        x = self.features[idx]
+        x[:, 0, self.vel] = x[:, 1, self.vel]  # as style_features gives a clip that starts at the crop
+        return CropBatch(torch.from_numpy(x), torch.as_tensor(self.label[clips], dtype=torch.long),
+                         [self.classes[c] for c in self.label[clips]], step)
+
+    def crop_length(self, rng: np.random.Generator, t: ClassifierTrainConfig) -> int:
+        if rng.random() < t.long_fraction and self.longest > t.max_length:
+            length = int(rng.integers(t.max_length + 1, t.long_length + 1))
+        else:
+            length = int(rng.integers(t.min_length, t.max_length + 1))
+        return min(length, self.longest)
+
+    def train_batch(self, step: int, t: ClassifierTrainConfig, rank: int = 0) -> CropBatch:
+        """Crops of one length, styles uniform over the classes, crops uniform within a style (seed, step, rank)."""
+        rng = np.random.default_rng([t.seed, step, rank])
+        length = self.crop_length(rng, t)
+        cls = np.array(self.present)[rng.integers(0, len(self.present), t.batch_size)]
+        clips = np.empty(t.batch_size, dtype=np.int64)
+        for c in np.unique(cls):
+            pool = self.by_class[int(c)]
+            pool = pool[self.length[pool] >= length]
+            w = (self.length[pool] - length + 1).astype(np.float64)
+            where = np.flatnonzero(cls == c)
+            clips[where] = pool[rng.choice(len(pool), size=len(where), p=w / w.sum())]
+        offsets = rng.integers(0, self.length[clips] - length + 1)
+        return self.gather(clips, offsets, length, step)
+
+    def fixed_batches(self, length: int, batch_size: int = 256):
+        """Every crop of ``length`` frames tiling each clip from its first frame (clips shorter than that: none)."""
+        clips, offsets = [], []
+        for c, n in enumerate(self.length):
+            o = np.arange(0, n - length + 1, length)
+            clips.append(np.full(len(o), c)), offsets.append(o)
+        clips, offsets = np.concatenate(clips), np.concatenate(offsets)
+        for s in range(0, len(clips), batch_size):
+            yield self.gather(clips[s:s + batch_size], offsets[s:s + batch_size], length)
+
+
+class ClassifierObjective:
+    def __init__(self, t: ClassifierTrainConfig):
+        self.t = t
+
+    def metrics(self, model, b: CropBatch) -> dict[str, torch.Tensor]:
+        logits = model(b.features)
+        return {"loss": F.cross_entropy(logits, b.labels), "acc": (logits.argmax(-1) == b.labels).float().mean()}
+
+    def __call__(self, model, b: CropBatch) -> torch.Tensor:
+        return F.cross_entropy(model(b.features), b.labels, label_smoothing=self.t.label_smoothing)
+
+
+def train_styles(cache) -> list[str]:
+    """The classes: styles with train clips, in the cache's style order."""
+    present = {c["style"] for c in cache.clips if c["split"] == "train"}
+    return [s for s in cache.meta["styles"] if s in present]
+
+
+def build_classifier(cache, classes: list[str]) -> StyleClassifier:
+    cfg = ClassifierConfig(features=int(cache.stats["style_mean"].shape[0]), num_styles=len(classes),
+                           num_joints=cache.spec.skeleton.num_joints)
+    return StyleClassifier(cfg, {k: cache.stats[k] for k in ("style_mean", "style_std")})
+
+
+def run_config(cache, model: StyleClassifier, t: ClassifierTrainConfig, classes: list[str]) -> dict:
+    return {"kind": "style-classifier", "model": model.cfg.to_json(), "train": asdict(t), "styles": list(classes),
+            "not_classes": [s for s in cache.meta["styles"] if s not in classes],
+            "skeleton": cache.meta["skeleton"], "spec": cache.meta["spec"], "dataset": cache.meta["dataset"],
+            "data_version": cache.meta["version"], "fps": cache.fps}
+
+
+def train_classifier(data: str, out: str, steps: int | None = None, resume: bool = False,
+                     max_steps: int | None = None, seed: int = 0, device: str | None = None,
+                     checkpoint_every: int | None = None) -> dict | None:
+    """Train (or resume) a style classifier in run folder ``out``; rank 0 returns the step, loss, wall time,
+    parameter count and the last validation row."""
+    ctx = init_distributed(device)
+    try:
+        torch.manual_seed(seed)
+        cache = load_cache(data)
+        classes = train_styles(cache)
+        if len(classes) < 2:
+            raise DataError(f"{cache.root}: a style classifier needs at least 2 styles in the train split, "
+                            f"found {len(classes)}")
+        t = ClassifierTrainConfig(seed=seed, **({"steps": steps} if steps else {}),
+                                  **({"checkpoint_every": checkpoint_every} if checkpoint_every else {}))
+        train = StyleCrops(cache, "train", classes)
+        if train.longest < t.min_length:
+            raise DataError(f"{cache.root}: train clips are too short for {t.min_length}-frame crops")
+        try:
+            val = StyleCrops(cache, "test", classes, augmented=False)
+        except DataError:  # a tiny dataset may hold out nothing: train without validation
+            val = None
+        model = build_classifier(cache, classes)
+        config = run_config(cache, model, t, classes)
+        ddp = wrap_model(model, ctx)
+        opt = torch.optim.AdamW(ddp.parameters(), lr=t.lr, weight_decay=t.weight_decay)
+        objective = ClassifierObjective(t)
+
+        def batch_at(step):
+            torch.manual_seed(step_seed(t.seed, step, ctx.rank))  # dropout resumes exactly
+            return train.train_batch(step, t, ctx.rank).to(ctx.device)
+
+        def evaluate(module):
+            row, losses = {}, []
+            for L in t.val_lengths:
+                if not (val.length >= L).any():  # no clip that long
+                    continue
+                m = validation_means(val.fixed_batches(L, t.val_batch), ctx.device,
+                                     lambda b: objective.metrics(module, b))
+                row[f"val_acc_{L}"], row[f"val_loss_{L}"] = m["val_acc"], m["val_loss"]
+                losses.append(m["val_loss"])
+            return {"val_loss": round(float(np.mean(losses)), 6), **row} if losses else {}
+
+        trainer = Trainer(out, ddp, opt, config=config, lr_at=lambda s: lr_at(s, t), ctx=ctx,
+                          checkpoint_every=t.checkpoint_every, grad_clip=t.grad_clip,
+                          evaluate=evaluate if val is not None else None, desc=f"style classifier[{len(classes)}]")
+        result = run(trainer, batch_at, objective, resume, t.steps if max_steps is None else max_steps, out)
+        if result is not None:
+            result["parameters"] = sum(p.numel() for p in model.parameters())
+        return result
+    finally:
+        cleanup()
