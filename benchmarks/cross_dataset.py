@@ -1,7 +1,7 @@
 """Supplemental Table 1: manifold and sampler trained on different datasets, each pair tested on each dataset.
 
     .venv/bin/python benchmarks/cross_dataset.py \
-        --row AA=src/rsmt/assets/sampler --row BA=src/rsmt/assets/sampler-ba \
+        --row AA=src/rsmt/assets/sampler --row BA=benchmarks/models/sampler-ba \
         --test A=cache/bandai --test B=cache/bandai-ds1 \
         --json benchmarks/results/cross-dataset.json --report benchmarks/results/cross-dataset.md
 
