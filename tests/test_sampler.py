@@ -150,3 +150,46 @@ def test_no_phase_sampler_reads_no_phase(phased_cache):
         from rsmt.models.sampler import StyleSampler
 
         StyleSampler(sampler.cfg, build_model(cache, "small", True))
+
+
+def test_mixture_blended_weights_equal_the_all_experts_product():
+    from rsmt.models.manifold import MixtureLinear
+
+    torch.manual_seed(0)
+    layer = MixtureLinear(8, 13, 7)
+    with torch.no_grad():
+        layer.bias.normal_()
+    x, c = torch.randn(5, 13), torch.softmax(torch.randn(5, 8), dim=1)
+    assert torch.allclose(layer(x, c), layer.blended(x, c), atol=1e-5)
+
+
+def test_world_pose_equals_fk_then_window_frame(engine):
+    """The step's world conversion (one FK matrix, yaw as matrices) equals SkeletonOps FK + from_6d + from_window,
+    quaternion signs included."""
+    from rsmt.data import features
+    from rsmt.inference.world import WorldPose
+    from rsmt.motion import quat
+
+    torch.manual_seed(0)
+    B, P, J = 5, len(engine.spec.position_joints), engine.skeleton.num_joints
+    pos, r6 = torch.randn(B, P, 3) * 30, torch.randn(B, J, 6)
+    theta, origin = torch.rand(B) * 6 - 3, torch.randn(B, 3) * 100
+    ref_p, ref_q = features.from_window(engine.ops.full_positions(pos, r6)[:, None], quat.from_6d(r6)[:, None],
+                                        theta, origin)
+    p, q = engine.world(pos, r6, *WorldPose.frame(theta, origin))
+    assert torch.allclose(p, ref_p[:, 0], atol=1e-4) and torch.allclose(q, ref_q[:, 0], atol=1e-5)
+
+
+def test_compiled_step_equals_eager(engine):
+    import copy
+
+    clip = _clip("dataset-2_walk_normal_001")
+    g_rot, g_pos = clip.slice(20, 30).fk()
+    t_rot, t_pos = clip.slice(58, 60).fk()
+    phase = np.random.default_rng(0).normal(size=(10, 20)).astype(np.float32)
+    args = [np.stack([x, x]) for x in (g_pos, g_rot, phase, t_pos, t_rot, engine.style_features(clip))]
+    engine.start(*args[:5], 12, args[5])
+    eager = torch.stack([engine.step().positions for _ in range(12)])
+    compiled = copy.copy(engine).compile()
+    compiled.start(*args[:5], 12, args[5])
+    assert torch.allclose(torch.stack([compiled.step().positions for _ in range(12)]), eager, atol=1e-3)

@@ -30,7 +30,7 @@ EXAMPLES = {
     "demo": "rsmt demo --out demo-output",
     "benchmark": "rsmt benchmark --data cache/bandai --json bench.json --report bench.md",
     "sequence": "rsmt sequence --plan plan.json --out long.bvh --preview long.gif",
-    "export-onnx": "rsmt export-onnx --out rsmt.onnx",
+    "export-onnx": "rsmt export-onnx --out rsmt.onnx [--int8]",
     "label-phase": "rsmt label-phase --data cache/bandai [--phase runs/phase]",
     "phase": "rsmt phase tests/data/bandai/dataset-2_walk_normal_001.bvh --plot walk_phase.png --json walk_phase.json",
 }
@@ -141,6 +141,8 @@ def _parser() -> argparse.ArgumentParser:
     s = add("export-onnx", "Export the sampler's per-frame step and once-per-transition encoding as ONNX graphs.")
     s.add_argument("--checkpoint", default=None, help="sampler run folder (default: the bundled model)")
     s.add_argument("--out", required=True, help="step graph path (.onnx); .prepare.onnx and .json are written beside")
+    s.add_argument("--int8", action="store_true",
+                   help="also write OUT.int8.onnx: the per-frame step in int8 (faster; ~0.06 cm mean joint error)")
     s.set_defaults(func=cmd_export_onnx)
 
     s = add("benchmark", "Evaluate the model, its ablations and the baselines on the same held-out windows.")
@@ -311,7 +313,7 @@ def cmd_sequence(args) -> int:
 def cmd_export_onnx(args) -> int:
     from rsmt.export.onnx import export_checkpoint
 
-    print(export_checkpoint(args.checkpoint, args.out))
+    print(export_checkpoint(args.checkpoint, args.out, int8=args.int8))
     return 0
 
 

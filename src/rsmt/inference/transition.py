@@ -22,6 +22,7 @@ import torch
 
 from rsmt.data import features
 from rsmt.errors import DataError, SkeletonError
+from rsmt.inference.world import WorldPose
 from rsmt.models.manifold import ManifoldConfig, PhaseManifold, SkeletonOps
 from rsmt.models.sampler import CONTEXT_FRAMES, SamplerConfig, StyleSampler
 from rsmt.motion import quat
@@ -74,12 +75,14 @@ class Transition:
         self.skeleton = Skeleton.from_json(config["skeleton"])
         self.spec = SkeletonSpec.from_json(config["spec"]).bind(self.skeleton)
         self.ops = SkeletonOps(self.skeleton.parents, self.skeleton.offsets, self.spec.position_joints).to(self.device)
+        self.world = WorldPose(self.skeleton.parents, self.skeleton.offsets, self.spec.position_joints).to(self.device)
         self._phase_dir = phase
         # see step(): close the root-height error over the frames left. Off for a transition from captured motion (the
         # raw model, as benchmarked); sequence() turns it on for segments that start from generated frames.
         self.height_pull = height_pull
         self._phase_model = None
         self._P = self.spec.position_joints
+        self._compiled = None  # compile(): the compiled _frame_step
 
     # --- inputs ------------------------------------------------------------------------------------------------------
     def check(self, motion: Motion, what: str) -> None:
@@ -161,12 +164,14 @@ class Transition:
             self.noise = (torch.randn(B, 2 * m.cfg.code, generator=g) * m.cfg.noise_std).to(self.device)
         self.frames, self.i = int(frames), 0
         self.tta = (self.frames - 1 - torch.arange(self.frames, device=self.device))[:, None].expand(-1, B)
+        self._tta = self.tta.unbind(0)  # one (B,) view per frame
+        self._frame = self.world.frame(self.theta, self.origin)  # yaw matrices and origin, for step()
         warm = torch.full((B,), self.frames + CONTEXT_FRAMES - 1, dtype=torch.long, device=self.device)
         for k in range(CONTEXT_FRAMES - 1):  # LSTM warm-up on the context (its outputs are not used)
             o = m.step(self.prep, wp[:, k, P], vel[:, k], r6[:, k], ph[:, k], h, c, warm - (k + 1), self.noise)
             h, c = o.h, o.c
         last = CONTEXT_FRAMES - 1
-        self.state = (wp[:, last, P], vel[:, last], r6[:, last], ph[:, last], h, c)
+        self.state = tuple(x.contiguous() for x in (wp[:, last, P], vel[:, last], r6[:, last], ph[:, last], h, c))
         # preallocated outputs (window frame)
         J = self.skeleton.num_joints
         self.out_pos = torch.zeros(B, self.frames, len(P), 3, device=self.device)
@@ -184,33 +189,41 @@ class Transition:
         """The next frame of every transition in the batch, in world coordinates."""
         if self.done:
             raise DataError(f"the transition is complete ({self.frames} frames); call start() again")
-        pos, vel, rot6d, phase, h, c = self.state
-        o = self.model.step(self.prep, pos, vel, rot6d, phase, h, c, self.tta[self.i], self.noise)
+        advance = self._compiled or self._frame_step
+        self.state, attention, pose = advance(self.prep, self.noise, self.state, self._tta[self.i], self._frame)
+        i = self.i
+        self.out_pos[:, i], self.out_rot6d[:, i], self.out_phase[:, i] = self.state[0], self.state[2], self.state[3]
+        if self.attention is not None:
+            self.attention[:, i] = attention
+        self.i += 1
+        return pose
+
+    def _frame_step(self, prep, noise, state, tta, frame):
+        """The per-frame computation of :meth:`step` (what :meth:`compile` compiles): the model's step, the height
+        pull, the world pose. Returns the next state, the attention weights and the world Pose."""
+        pos, vel, rot6d, phase, h, c = state
+        o = self.model.step(prep, pos, vel, rot6d, phase, h, c, tta, noise)
         new_pos, new_vel = o.pos, o.vel
         if self.height_pull:
             # The model lands on the target's XZ but lets the root height drift (its training contexts always start
             # at true heights), so chained transitions would sink: close the remaining height error in equal parts
             # over the frames left, moving the whole body; the last frame has the target's root height.
-            dy = (self.prep.target_pos[:, 0, 1] - o.pos[:, 0, 1]) / (self.tta[self.i].to(o.pos.dtype) + 1)
+            dy = (prep.target_pos[:, 0, 1] - o.pos[:, 0, 1]) / (tta.to(o.pos.dtype) + 1)
             shift = torch.zeros_like(o.pos[:, :1])
             shift[..., 1] = dy[:, None]
             new_pos, new_vel = o.pos + shift, o.vel + shift
-        self.state = (new_pos, new_vel, o.rot6d, o.phase, o.h, o.c)
-        i = self.i
-        self.out_pos[:, i], self.out_rot6d[:, i], self.out_phase[:, i] = new_pos, o.rot6d, o.phase
-        if self.attention is not None:
-            self.attention[:, i] = o.attention
-        self.i += 1
-        return self._world(new_pos[:, None], o.rot6d[:, None])
+        pose = Pose(*self.world(new_pos, o.rot6d, *frame))
+        return (new_pos, new_vel, o.rot6d, o.phase, o.h, o.c), o.attention, pose
 
-    def _world(self, pos_p, rot6d) -> Pose:
-        """(B, T, P, 3), (B, T, J, 6) window frame -> world Pose (B, T, J, ·), squeezed if T == 1."""
-        positions = self.ops.full_positions(pos_p, rot6d)
-        rotations = quat.from_6d(rot6d)
-        wp, wr = features.from_window(positions, rotations, self.theta, self.origin)
-        if wp.shape[1] == 1:
-            wp, wr = wp[:, 0], wr[:, 0]
-        return Pose(wp, wr)
+    def compile(self, **options) -> "Transition":
+        """Compile the per-frame step with ``torch.compile`` (inductor; the weights are frozen into the compiled code,
+        so they must not change afterwards). The first ``step()`` of each new batch size compiles (tens of seconds
+        on a small CPU); then a batch-1 step takes about 0.6× the eager time (``benchmarks/speed.py``). ``options``
+        go to ``torch.compile`` (default: ``dynamic=False``, inductor options ``freezing`` and ``cpp_wrapper``, which
+        measured fastest). Needs a C++ compiler. Returns self."""
+        kw = {"dynamic": False, "options": {"freezing": True, "cpp_wrapper": True}, **options}
+        self._compiled = torch.compile(self._frame_step, **kw)
+        return self
 
     def generated(self) -> Pose:
         """All frames generated so far, (B, i, J, ·) world, with bones projected to the skeleton's lengths."""

@@ -54,8 +54,10 @@ class ManifoldConfig:
 class MixtureLinear(nn.Module):
     """A linear layer whose weights are a per-sample blend of ``experts`` weight sets: y = x (Σ c_k W_k) + Σ c_k b_k.
 
-    Computed as one matrix product of x with all experts' weights followed by the weighted sum, which equals the
-    blend and is one large GEMM instead of a per-sample (in × out) weight construction.
+    Computed as one matrix product of x with all experts' weights (biases added in the same GEMM) followed by the
+    weighted sum over experts as a batched (1 × E) @ (E × out) product. That equals the blend and is cheaper at every
+    batch size: at batch 1 both read all E weight sets (the blend also writes and re-reads one), and at large batches
+    the blend would build a per-sample (in × out) matrix (``benchmarks/speed.py`` measures both).
     """
 
     def __init__(self, experts: int, inp: int, out: int):
@@ -67,8 +69,13 @@ class MixtureLinear(nn.Module):
 
     def forward(self, x: torch.Tensor, coeff: torch.Tensor) -> torch.Tensor:
         """x (B, in), coeff (B, E) -> (B, out)."""
-        y = (x @ self.weight).view(x.shape[0], self.experts, self.out)
-        return torch.einsum("be,beo->bo", coeff, y) + coeff @ self.bias
+        y = torch.addmm(self.bias.view(-1), x, self.weight).view(x.shape[0], self.experts, self.out)
+        return (coeff[:, None] @ y)[:, 0]
+
+    def blended(self, x: torch.Tensor, coeff: torch.Tensor) -> torch.Tensor:
+        """The same output by building each sample's blended weights W = Σ c_k W_k explicitly (for comparison)."""
+        w = torch.einsum("be,ieo->bio", coeff, self.weight.view(self.inp, self.experts, self.out))
+        return (x[:, None] @ w)[:, 0] + coeff @ self.bias
 
     def expert(self, k: int) -> tuple[torch.Tensor, torch.Tensor]:
         """Weights (in, out) and bias (out,) of expert k."""
@@ -158,13 +165,15 @@ class PhaseManifold(nn.Module):
                 h = F.elu(h)
         return h
 
-    def step(self, pos, vel, rot6d, z, next_phase, next_root_vel, next_root_rot6d):
+    def step(self, pos, vel, rot6d, z, next_phase, next_root_vel, next_root_rot6d, pose_in=None):
         """One frame: current state + z + next phase + next root motion -> next (pos, vel, rot6d).
 
         The root's velocity and rotation are the given root motion; the other joints integrate the predicted
-        velocities (pos += v) and 6D deltas (rot6d += Δ)."""
+        velocities (pos += v) and 6D deltas (rot6d += Δ). ``pose_in``: :meth:`pose_input` of the current state, when
+        the caller has it already."""
         B, P, J = pos.shape[0], self.cfg.num_position_joints, self.cfg.num_joints
-        cond = torch.cat([self.pose_input(pos, vel, rot6d), self.root_input(next_root_vel, next_root_rot6d)], dim=1)
+        pose_in = self.pose_input(pos, vel, rot6d) if pose_in is None else pose_in
+        cond = torch.cat([pose_in, self.root_input(next_root_vel, next_root_rot6d)], dim=1)
         out = self.decode(cond, z, self.gate(z, next_phase))
         v = out[:, :P * 3].view(B, P, 3) * self.velocity_std + self.velocity_mean
         d6 = out[:, P * 3:].view(B, J, 6)
@@ -183,14 +192,15 @@ class PhaseManifold(nn.Module):
         cur = (pos[:, 1], vel[:, 1], rot6d[:, 1])
         outs, kl = [], 0.0
         for t in range(1, T - 1):
-            mu, logvar = self.encode(self.pose_input(*cur), self.pose_input(pos[:, t + 1], vel[:, t + 1], rot6d[:, t + 1]))
+            cur_in = self.pose_input(*cur)
+            mu, logvar = self.encode(cur_in, self.pose_input(pos[:, t + 1], vel[:, t + 1], rot6d[:, t + 1]))
             if sample:
                 eps = torch.randn_like(mu) if noise is None else noise[:, t]
                 z = mu + torch.exp(0.5 * logvar) * eps
             else:
                 z = mu
             kl = kl + (-0.5 * (1 + logvar - mu.pow(2) - logvar.exp()).sum(1)).mean()
-            cur = self.step(*cur, z, phase[:, t + 1], vel[:, t + 1, 0], rot6d[:, t + 1, 0])
+            cur = self.step(*cur, z, phase[:, t + 1], vel[:, t + 1, 0], rot6d[:, t + 1, 0], pose_in=cur_in)
             outs.append(cur)
         stacked = [torch.stack(x, dim=1) for x in zip(*outs)]
         return stacked[0], stacked[1], stacked[2], kl / (T - 2)

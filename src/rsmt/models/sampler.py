@@ -60,8 +60,10 @@ class SamplerConfig:
 
 
 def plu(x: torch.Tensor, alpha: float = 0.1, c: float = 1.0) -> torch.Tensor:
-    """Piecewise linear unit: max(α(x+c)−c, min(α(x−c)+c, x))."""
-    return torch.maximum(alpha * (x + c) - c, torch.minimum(alpha * (x - c) + c, x))
+    """Piecewise linear unit: max(α(x+c)−c, min(α(x−c)+c, x)), computed as
+    clamp(x, −c, c) + α(x − clamp(x, −c, c)) (the same values in fewer operations)."""
+    inner = x.clamp(-c, c)
+    return inner + alpha * (x - inner)
 
 
 class PLU(nn.Module):
@@ -139,9 +141,10 @@ class StyleEmbedding(nn.Module):
 
     def attend(self, x: torch.Tensor, ctx: StyleContext) -> tuple[torch.Tensor, torch.Tensor]:
         """x (B, C) -> (x + attention read-out (B, C), attention weights (B, T'))."""
-        scores = torch.einsum("bc,btc->bt", self.query(x), ctx.keys) / math.sqrt(self.channels)
+        # batched (1 × C) @ (C × T') and (1 × T') @ (T' × C) products (the keys' transpose is a view)
+        scores = (self.query(x)[:, None] @ ctx.keys.transpose(1, 2))[:, 0] / math.sqrt(self.channels)
         weights = torch.softmax(scores, dim=1)
-        return x + torch.einsum("bt,btc->bc", weights, ctx.values), weights
+        return x + (weights[:, None] @ ctx.values)[:, 0], weights
 
     def forward(self, x: torch.Tensor, ctx: StyleContext) -> tuple[torch.Tensor, torch.Tensor | None]:
         h = F.elu(self.film(self.proj(x), ctx))
@@ -174,6 +177,14 @@ class StepOut(NamedTuple):
     attention: torch.Tensor | None  # (B, T') weights of the state embedding's attention
 
 
+def orthonormalize_6d(d: torch.Tensor) -> torch.Tensor:
+    """:func:`rsmt.motion.quat.orthonormalize_6d` (Gram-Schmidt on the two columns, the same arithmetic) without
+    building the third column."""
+    a = quat.normalize(d[..., :3])
+    b = d[..., 3:]
+    return torch.cat([a, quat.normalize(b - quat._dot(a, b) * a)], dim=-1)
+
+
 def phase_update(prev: torch.Tensor, phase_hat: torch.Tensor, amplitude: torch.Tensor, frequency: torch.Tensor,
                  dt: float) -> torch.Tensor:
     """Rotate the normalised previous phase by 2π·F̂·dt per channel and scale it by Â (P_rot); the new phase is the
@@ -182,9 +193,9 @@ def phase_update(prev: torch.Tensor, phase_hat: torch.Tensor, amplitude: torch.T
     p = prev.reshape(*shape[:-1], -1, 2)
     ph = phase_hat.reshape(*shape[:-1], -1, 2)
     d = p / p.norm(dim=-1, keepdim=True).clamp_min(1e-6)
-    ang = 2 * math.pi * frequency * dt
-    cos, sin = torch.cos(ang), torch.sin(ang)
-    d_rot = torch.stack([d[..., 0] * cos - d[..., 1] * sin, d[..., 0] * sin + d[..., 1] * cos], dim=-1)
+    ang = (2 * math.pi * frequency * dt)[..., None]
+    # (d0 cos − d1 sin, d1 cos + d0 sin) = d·cos + (−d1, d0)·sin
+    d_rot = d * torch.cos(ang) + d.flip(-1) * d.new_tensor([-1.0, 1.0]) * torch.sin(ang)
     amp_hat = ph.norm(dim=-1)
     d_hat = ph / amp_hat[..., None].clamp_min(1e-6)
     d_new = d_rot + d_hat
@@ -256,7 +267,8 @@ class StyleSampler(nn.Module):
         cfg = self.cfg
         K = cfg.code
         emb = self.tta_embedding[tta.clamp(0, cfg.tta_max)]
-        state = self.state_encoder(self.manifold.pose_input(pos, vel, rot6d)) + emb
+        pose_in = self.manifold.pose_input(pos, vel, rot6d)  # the manifold's condition reuses it
+        state = self.state_encoder(pose_in) + emb
         offset = torch.cat([((prep.target_pos - pos) * cfg.offset_scale).flatten(1),
                             (prep.target_rot6d - rot6d).flatten(1)], dim=1)
         off_code = self.offset_encoder(offset) + emb
@@ -282,8 +294,8 @@ class StyleSampler(nn.Module):
             new_phase = phase_hat = phase
             amp = freq = phase[:, :cfg.phase_channels] * 0
         root_vel = root_vel * mf.velocity_std[0] + mf.velocity_mean[0]
-        root_rot = quat.orthonormalize_6d(rot6d[:, 0] + root_d6)
-        npos, nvel, nrot = mf.step(pos, vel, rot6d, z, new_phase, root_vel, root_rot)
+        root_rot = orthonormalize_6d(rot6d[:, 0] + root_d6)
+        npos, nvel, nrot = mf.step(pos, vel, rot6d, z, new_phase, root_vel, root_rot, pose_in=pose_in)
         return StepOut(npos, nvel, nrot, new_phase, h, c, phase_hat, amp, freq, attention)
 
     def forward(self, style_clip, pos, vel, rot6d, phase, length: int, noise: bool = True,
