@@ -25,6 +25,8 @@ def test_mixture_equals_per_sample_weighted_experts():
         w = sum(c[b, k] * layer.expert(k)[0] for k in range(8))
         bias = sum(c[b, k] * layer.expert(k)[1] for k in range(8))
         assert torch.allclose(y[b], x[b] @ w + bias, atol=1e-5)
+    # the explicit per-sample blend (speed.py's comparison) gives the same output
+    assert torch.allclose(y, layer.blended(x, c), atol=1e-5)
 
 
 @pytest.mark.parametrize("size,J,P,expected", [("paper", 23, 14, (3.8e6, 5.5e6)), ("small", 21, 14, (1.0e6, 2.5e6))])

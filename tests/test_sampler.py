@@ -152,17 +152,6 @@ def test_no_phase_sampler_reads_no_phase(phased_cache):
         StyleSampler(sampler.cfg, build_model(cache, "small", True))
 
 
-def test_mixture_blended_weights_equal_the_all_experts_product():
-    from rsmt.models.manifold import MixtureLinear
-
-    torch.manual_seed(0)
-    layer = MixtureLinear(8, 13, 7)
-    with torch.no_grad():
-        layer.bias.normal_()
-    x, c = torch.randn(5, 13), torch.softmax(torch.randn(5, 8), dim=1)
-    assert torch.allclose(layer(x, c), layer.blended(x, c), atol=1e-5)
-
-
 def test_world_pose_equals_fk_then_window_frame(engine):
     """The step's world conversion (one FK matrix, yaw as matrices) equals SkeletonOps FK + from_6d + from_window,
     quaternion signs included."""
