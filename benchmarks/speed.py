@@ -6,7 +6,7 @@ Measures one frame for every character of a batch (sampler + manifold decoder + 
 
 - PyTorch: eager as the engine runs by default, inference mode on 1 and on all cores, bf16 autocast, and
   ``Transition.compile()`` (torch.compile, inductor, frozen weights);
-- ONNX Runtime (:class:`rsmt.export.onnx.OnnxRunner` over the exported step and world graphs, I/O bound to
+- ONNX Runtime (:class:`rsmt.export.onnx.OnnxRunner` over the exported prepare and step graphs, I/O bound to
   preallocated buffers): float32 and the int8 step graph (dynamic quantization), on 1 and on all cores.
 
 For each: batch-1 latency (median, p95), throughput in character-frames per second at batches 1, 16 and 128 (the

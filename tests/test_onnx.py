@@ -1,42 +1,87 @@
-"""The exported ONNX graphs run in onnxruntime and match PyTorch over 40 autoregressive frames."""
+"""The exported ONNX graphs run in onnxruntime and match PyTorch over 40 autoregressive frames; the folded step they
+are exported from computes the sampler's step and world pose."""
+
+import copy
 
 import numpy as np
 import torch
 
-from rsmt.export.onnx import PrepareGraph, StepGraph, example_inputs, export
+from rsmt.export.fused import pose_vector, window_inputs
+from rsmt.export.onnx import STATE, example_inputs, export, fused
 
-STATE = ["pos", "vel", "rot6d", "phase", "h", "c"]
+
+def _frame(batch):
+    theta = np.linspace(-2.0, 2.5, batch)
+    origin = np.stack([np.linspace(-50, 80, batch), np.zeros(batch), np.linspace(30, -10, batch)], 1)
+    return theta, origin
 
 
-def test_onnx_step_matches_pytorch_over_40_frames(engine, tmp_path):
+def test_onnx_graphs_match_the_folded_step_in_pytorch_over_40_frames(engine, tmp_path):
     import onnxruntime as ort
 
     sidecar = export(engine.model, tmp_path / "m.onnx", engine.config)
-    prep = ort.InferenceSession(str(tmp_path / "m.prepare.onnx"))
-    step = ort.InferenceSession(str(tmp_path / "m.onnx"))
-    prep_in, state, (h, c) = example_inputs(engine.model, 3)
-    onnx_prep = dict(zip(sidecar["prepare_outputs"],
-                         prep.run(None, {n: t.numpy() for n, t in zip(sidecar["prepare_inputs"], prep_in)})))
+    prepare, step = fused(engine.model, engine.config)
+    prep_sess = ort.InferenceSession(str(tmp_path / "m.prepare.onnx"))
+    step_sess = ort.InferenceSession(str(tmp_path / "m.onnx"))
+    prep_in, (pos, vel, rot6d, phase), (h, c) = example_inputs(engine.model, 3)
+    onnx_consts = prep_sess.run(None, {n: t.numpy() for n, t in zip(sidecar["prepare_inputs"], prep_in)})
     with torch.no_grad():
-        torch_prep = PrepareGraph(engine.model)(*prep_in)
-    for name, t in zip(sidecar["prepare_outputs"], torch_prep):
-        assert np.abs(t.numpy() - onnx_prep[name]).max() < 1e-4
-    graph = StepGraph(engine.model)
-    ts = dict(zip(STATE, [*state, h, c]))
-    os_ = {k: v.numpy() for k, v in ts.items()}
+        consts = prepare(*prep_in)
+    assert [tuple(t.shape) for t in consts] == [x.shape for x in onnx_consts]
+    for t, x in zip(consts, onnx_consts):
+        assert np.abs(t.numpy() - x).max() < 1e-4
+    frame = window_inputs(*_frame(3))
+    ts = [pose_vector(pos, vel, rot6d), phase, h, c]
+    xs = [t.numpy() for t in ts]
     worst = 0.0
     for i in range(40):
         tta = torch.full((3,), 39 - i, dtype=torch.long)
         with torch.no_grad():
-            out = graph(*torch_prep[:5], prep_in[1], prep_in[3], *[ts[k] for k in STATE], tta, *torch_prep[5:])
-        ts = dict(zip(STATE, out[:6]))
-        feeds = {**{n: onnx_prep[n] for n in sidecar["prepare_outputs"]}, "target_pos": prep_in[1].numpy(),
-                 "target_rot6d": prep_in[3].numpy(), **os_, "tta": tta.numpy()}
-        res = step.run(None, feeds)
-        os_ = dict(zip(STATE, res[:6]))
-        worst = max(worst, max(float(np.abs(ts[k].numpy() - os_[k]).max()) for k in STATE))
+            out = step(*ts, tta, *map(torch.from_numpy, frame), *consts)
+        ts = list(out[:4])
+        feeds = {**dict(zip(sidecar["prepare_outputs"], onnx_consts)), **dict(zip(STATE, xs)), "tta": tta.numpy(),
+                 **dict(zip(["window_to_world", "window_quat", "window_origin"], frame))}
+        res = step_sess.run(None, feeds)
+        xs = res[:4]
+        worst = max(worst, max(float(np.abs(t.numpy() - x).max()) for t, x in zip(out, res)))
     assert worst < 1e-4
     assert sidecar["feedback"]["next_h"] == "h" and (tmp_path / "m.json").exists()
+    assert [n for n in sidecar["step_outputs"] if n.startswith("next_")] == [f"next_{n}" for n in STATE]
+
+
+def test_the_folded_step_is_the_samplers_step_and_world_pose(engine):
+    """Over 40 frames the folded step follows sampler.step + WorldPose to float rounding: it is no further from the
+    float64 model than the float32 model itself is (its state and world pose; positions in cm)."""
+    m = engine.model.eval()
+    prepare, step = fused(m, engine.config)
+    ref64 = copy.deepcopy(m).double()
+    world = engine.world
+    prep_in, state, (h, c) = example_inputs(m, 3)
+    theta, origin = _frame(3)
+    frame = [torch.from_numpy(x) for x in window_inputs(theta, origin)]
+    yaw = world.frame(torch.tensor(theta, dtype=torch.float32), torch.tensor(origin, dtype=torch.float32))
+    with torch.no_grad():
+        p32, p64, consts = m.prepare(*prep_in), ref64.prepare(*[x.double() for x in prep_in]), prepare(*prep_in)
+        s32 = [*state, h, c]
+        s64 = [x.double() for x in s32]
+        sf = [pose_vector(*state[:3]), state[3], h, c]
+        err32 = errf = diff = 0.0
+        for i in range(40):
+            tta = torch.full((3,), 39 - i, dtype=torch.long)
+            o32, o64 = m.step(p32, *s32, tta), ref64.step(p64, *s64, tta)
+            s32 = [o32.pos, o32.vel, o32.rot6d, o32.phase, o32.h, o32.c]
+            s64 = [o64.pos, o64.vel, o64.rot6d, o64.phase, o64.h, o64.c]
+            out = step(*sf, tta, *frame, *consts)
+            sf = list(out[:4])
+            ref = [pose_vector(o64.pos, o64.vel, o64.rot6d), o64.phase, o64.h, o64.c]
+            mine = [pose_vector(o32.pos, o32.vel, o32.rot6d), o32.phase, o32.h, o32.c]
+            err32 = max(err32, max(float((a.double() - b).abs().max()) for a, b in zip(mine, ref)))
+            errf = max(errf, max(float((a.double() - b).abs().max()) for a, b in zip(sf, ref)))
+            wp, wq = world(o32.pos, o32.rot6d, *yaw)
+            diff = max(diff, float((out[4] - wp).abs().max()), float((out[5] - wq).abs().max()),
+                       float((out[6][:, 0] - o32.attention).abs().max()))
+    assert errf < 1.5 * err32, (errf, err32)
+    assert diff < 1e-3, diff
 
 
 def _transitions(engine, batch):
@@ -62,7 +107,7 @@ def _rollout(runner, args, frames):
 
 
 def test_onnx_runner_matches_the_engine_in_world_coordinates(engine, tmp_path):
-    """The game loop over the exported prepare, step and world graphs gives the engine's world poses."""
+    """The game loop over the exported prepare and step graphs gives the engine's world poses."""
     import pytest
 
     from rsmt.errors import DataError

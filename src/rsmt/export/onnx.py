@@ -2,20 +2,22 @@
 in Python (onnxruntime).
 
 - ``prepare``: once per transition — style clip (B, 120, 12J) and target pose (window frame) in; the FiLM vectors,
-  attention keys/values of both style embeddings and the target code out.
-- ``step``: once per frame — those tensors plus the state (pose, phase, LSTM h and c) and the frames remaining
-  (``tta``, int64) in; the next state (and the attention weights) out. Feed the outputs back as the next inputs.
-- ``world``: once per frame — the state's pose (``pos``, ``rot6d``) and the window frame (``theta``, ``origin``) in;
-  world joint positions (B, J, 3) and rotations (B, J, 4) out (forward kinematics of the rotation-represented joints,
-  then the window frame's yaw and shift; :class:`rsmt.inference.world.WorldPose`).
+  attention keys/values of both style embeddings, the target's contributions to the LSTM and the decoder, and the
+  target offset out (:class:`rsmt.export.fused.FusedPrepare`).
+- ``step``: once per frame — those tensors, the window frame (``window_to_world``, ``window_quat``,
+  ``window_origin``: :func:`rsmt.export.fused.window_inputs`), the state (``pose``, ``phase``, LSTM ``h`` and ``c``)
+  and the frames remaining (``tta``, int64) in; the next state, the world pose (joint positions (B, J, 3) and
+  rotations (B, J, 4), (w, x, y, z)) and the attention weights (B, 1, T') out. Feed ``next_*`` back as the next
+  inputs. The graph is :class:`rsmt.export.fused.FusedStep`: the sampler's step and the world conversion with every
+  normalisation and per-transition constant folded in (about 180 operations after onnxruntime's own fusions).
 - ``step`` in int8 (``export(..., int8=True)``): the step graph with its weight matrices quantized to int8
-  (onnxruntime dynamic quantization, per output channel; activations quantized per frame), except the two layers that
+  (onnxruntime dynamic quantization, per output channel; activations quantized per frame), except the layers that
   carry most of the quantization error (see :data:`INT8_KEEP_FLOAT`). Faster, less exact: ``benchmarks/speed.py``
   reports its error.
 
-Everything is in the transition's window frame (see ``docs`` in the README: facing +Z at the last context frame,
-origin under its root) until the ``world`` graph. A JSON sidecar lists the inputs and outputs with their shapes, the
-skeleton, and the normalisation-free conventions needed to build the inputs.
+The state is in the transition's window frame (see ``docs`` in the README: facing +Z at the last context frame,
+origin under its root); only the world pose outputs are in world coordinates. A JSON sidecar lists the inputs and
+outputs with their shapes, the skeleton, and the conventions needed to build the inputs.
 """
 
 from __future__ import annotations
@@ -26,70 +28,27 @@ from pathlib import Path
 
 import numpy as np
 import torch
-from torch import nn
 
 from rsmt.errors import DataError, RsmtError
+from rsmt.export.fused import FusedPrepare, FusedStep, pose_vector, window_inputs
 from rsmt.inference.world import WorldPose
 from rsmt.io import atomic_path, atomic_write_json
-from rsmt.models.sampler import CONTEXT_FRAMES, Prepared, StyleContext, StyleSampler
+from rsmt.models.sampler import CONTEXT_FRAMES, StyleSampler
 
 STYLE_FRAMES = 120
-
-
-class PrepareGraph(nn.Module):
-    def __init__(self, sampler: StyleSampler):
-        super().__init__()
-        self.sampler = sampler
-
-    def forward(self, style_clip, target_pos, target_vel, target_rot6d):
-        p = self.sampler.prepare(style_clip, target_pos, target_vel, target_rot6d)
-        outs = [p.state_style.gamma, p.state_style.beta, p.decoder_style.gamma, p.decoder_style.beta, p.target_code]
-        if self.sampler.cfg.use_attention:
-            outs += [p.state_style.keys, p.state_style.values, p.decoder_style.keys, p.decoder_style.values]
-        return tuple(outs)
-
-
-class StepGraph(nn.Module):
-    def __init__(self, sampler: StyleSampler):
-        super().__init__()
-        self.sampler = sampler
-
-    def forward(self, s_gamma, s_beta, d_gamma, d_beta, target_code, target_pos, target_rot6d, pos, vel, rot6d, phase,
-                h, c, tta, s_keys=None, s_values=None, d_keys=None, d_values=None):
-        empty = s_gamma[:, None, :0]
-        s_ctx = StyleContext(s_gamma, s_beta, s_keys if s_keys is not None else empty, s_values if s_values is not None else empty)
-        d_ctx = StyleContext(d_gamma, d_beta, d_keys if d_keys is not None else empty, d_values if d_values is not None else empty)
-        o = self.sampler.step(Prepared(s_ctx, d_ctx, target_code, target_pos, target_rot6d), pos, vel, rot6d, phase,
-                              h, c, tta)
-        outs = (o.pos, o.vel, o.rot6d, o.phase, o.h, o.c)
-        return outs + ((o.attention,) if o.attention is not None else ())
-
-
-class WorldGraph(nn.Module):
-    def __init__(self, world: WorldPose):
-        super().__init__()
-        self.world = world
-
-    def forward(self, pos, rot6d, theta, origin):
-        return self.world(pos, rot6d, *WorldPose.frame(theta, origin))
-
-
 PREPARE_IN = ["style_clip", "target_pos", "target_vel", "target_rot6d"]
-PREPARE_OUT = ["s_gamma", "s_beta", "d_gamma", "d_beta", "target_code"]
-ATTN = ["s_keys", "s_values", "d_keys", "d_values"]
-STEP_IN = ["s_gamma", "s_beta", "d_gamma", "d_beta", "target_code", "target_pos", "target_rot6d", "pos", "vel",
-           "rot6d", "phase", "h", "c", "tta"]
-STEP_OUT = ["next_pos", "next_vel", "next_rot6d", "next_phase", "next_h", "next_c"]
-STATE = ["pos", "vel", "rot6d", "phase", "h", "c"]
-WORLD_IN = ["pos", "rot6d", "theta", "origin"]
-WORLD_OUT = ["positions", "rotations"]
-# Layers left in float32 by the int8 export: on the bundled sampler, quantizing either of them alone moves the joints
-# by ~0.75 cm over 40 frames, any other layer alone by < 0.2 cm (one feeds a LayerNorm, the other reads the attention
-# output). With them in float32 the int8 step moves joints by 0.05–0.08 cm on average, at most ~0.5–0.9 cm.
-INT8_KEEP_FLOAT = ("decoder_style.proj", "dec3")
+STATE = ["pose", "phase", "h", "c"]
+FRAME_IN = ["tta", "window_to_world", "window_quat", "window_origin"]
+STEP_OUT = ["next_pose", "next_phase", "next_h", "next_c", "positions", "rotations"]
+# Layers left in float32 by the int8 export. pose_norm reads the raw state (centimetres next to unit 6D columns: one
+# int8 scale cannot hold both). On the bundled sampler, quantizing either of the other two alone moves the joints by
+# ~0.75 cm over 40 frames, any other layer alone by < 0.2 cm (one feeds a LayerNorm, the other reads the attention
+# output).
+INT8_KEEP_FLOAT = ("pose_norm", "decoder_style.proj", "dec3")
 
 
 def example_inputs(sampler: StyleSampler, batch: int = 1):
+    """Random (prepare inputs, (pos, vel, rot6d, phase), (h, c)) of the sampler's sizes."""
     cfg = sampler.cfg
     P, J, M = cfg.num_position_joints, cfg.num_joints, cfg.phase_channels
     g = torch.Generator().manual_seed(0)
@@ -112,53 +71,49 @@ def world_pose(config: dict) -> WorldPose:
     return WorldPose(skeleton.parents, skeleton.offsets, spec.position_joints)
 
 
+def fused(sampler: StyleSampler, config: dict) -> tuple[FusedPrepare, FusedStep]:
+    """The once-per-transition and per-frame modules that ``export`` writes (eval mode, float32)."""
+    step = FusedStep(sampler.eval(), world_pose(config)).eval()
+    return FusedPrepare(sampler, step).eval(), step
+
+
 def export(sampler: StyleSampler, out: str | Path, config: dict, int8: bool = False) -> dict:
-    """Write ``out`` (the step graph), ``out``.prepare.onnx, ``out``.world.onnx, with ``int8`` also ``out``.int8.onnx
-    (the quantized step graph), and ``out``.json; returns the sidecar."""
+    """Write ``out`` (the step graph), ``out``.prepare.onnx, with ``int8`` also ``out``.int8.onnx (the quantized step
+    graph), and ``out``.json; returns the sidecar."""
     out = Path(out)
     if out.suffix != ".onnx":
         raise RsmtError(f"{out}: the output must end in .onnx")
-    sampler = sampler.eval()
-    attn = sampler.cfg.use_attention
-    prep_in, state, (h, c) = example_inputs(sampler, 2)
+    prepare, step = fused(sampler, config)
+    prep_in, (pos, vel, rot6d, phase), (h, c) = example_inputs(sampler, 2)
     with torch.no_grad():
-        prepared = PrepareGraph(sampler)(*prep_in)
-    tta = torch.tensor([20, 20], dtype=torch.long)
-    base = list(prepared[:5]) + [prep_in[1], prep_in[3], *state, h, c, tta]
-    step_inputs = tuple(base + (list(prepared[5:]) if attn else []))
-    step_in_names = STEP_IN + (ATTN if attn else [])
-    prep_out_names = PREPARE_OUT + (ATTN if attn else [])
-    step_out_names = STEP_OUT + (["attention"] if attn else [])
-    dyn = {n: {0: "batch"} for n in step_in_names + step_out_names}
-    prep_path, world_path = out.with_suffix(".prepare.onnx"), out.with_suffix(".world.onnx")
-    int8_path = out.with_suffix(".int8.onnx")
+        constants = prepare(*prep_in)
+    frame = [torch.from_numpy(x) for x in window_inputs(np.array([0.3, -2.0]), np.array([[10.0, 0, -5], [0, 0, 0]]))]
+    step_inputs = (pose_vector(pos, vel, rot6d), phase, h, c, torch.tensor([20, 20]), *frame, *constants)
+    step_in = STATE + FRAME_IN + list(step.constant_names)
+    step_out = STEP_OUT + (["attention"] if sampler.cfg.use_attention else [])
+    prep_path, int8_path = out.with_suffix(".prepare.onnx"), out.with_suffix(".int8.onnx")
     with atomic_path(prep_path) as tmp:
-        torch.onnx.export(PrepareGraph(sampler), prep_in, str(tmp), input_names=PREPARE_IN, output_names=prep_out_names,
-                          dynamic_axes={n: {0: "batch"} for n in PREPARE_IN + prep_out_names},
+        torch.onnx.export(prepare, prep_in, str(tmp), input_names=PREPARE_IN, output_names=list(step.constant_names),
+                          dynamic_axes={n: {0: "batch"} for n in PREPARE_IN + list(step.constant_names)},
                           opset_version=17, dynamo=False)
     with atomic_path(out) as tmp:
-        torch.onnx.export(StepGraph(sampler), step_inputs, str(tmp), input_names=step_in_names,
-                          output_names=step_out_names, dynamic_axes=dyn, opset_version=17, dynamo=False)
-    world_inputs = (state[0], state[2], torch.tensor([0.3, -2.0]), torch.tensor([[10.0, 0.0, -5.0], [0.0, 0.0, 0.0]]))
-    with atomic_path(world_path) as tmp:
-        torch.onnx.export(WorldGraph(world_pose(config)), world_inputs, str(tmp), input_names=WORLD_IN,
-                          output_names=WORLD_OUT, dynamic_axes={n: {0: "batch"} for n in WORLD_IN + WORLD_OUT},
-                          opset_version=17, dynamo=False)
+        torch.onnx.export(step, step_inputs, str(tmp), input_names=step_in, output_names=step_out,
+                          dynamic_axes={n: {0: "batch"} for n in step_in + step_out}, opset_version=17, dynamo=False)
     if int8:
         with atomic_path(int8_path) as tmp:
             quantize_step(out, tmp)
-    shapes = {n: list(t.shape[1:]) for n, t in zip(step_in_names, step_inputs)}
-    sidecar = {"step": out.name, "prepare": prep_path.name, "world": world_path.name,
-               "step_int8": int8_path.name if int8 else None,
-               "step_inputs": step_in_names, "step_outputs": step_out_names,
-               "prepare_inputs": PREPARE_IN, "prepare_outputs": prep_out_names,
-               "world_inputs": WORLD_IN, "world_outputs": WORLD_OUT, "shapes_without_batch": shapes,
-               "feedback": {"next_pos": "pos", "next_vel": "vel", "next_rot6d": "rot6d", "next_phase": "phase",
-                            "next_h": "h", "next_c": "c"},
+    P, J = sampler.cfg.num_position_joints, sampler.cfg.num_joints
+    sidecar = {"step": out.name, "prepare": prep_path.name, "step_int8": int8_path.name if int8 else None,
+               "step_inputs": step_in, "step_outputs": step_out,
+               "prepare_inputs": PREPARE_IN, "prepare_outputs": list(step.constant_names),
+               "shapes_without_batch": {n: list(t.shape[1:]) for n, t in zip(step_in, step_inputs)},
+               "feedback": {f"next_{n}": n for n in STATE},
                "fps": sampler.cfg.fps, "skeleton": config.get("skeleton"), "spec": config.get("spec"),
-               "position_joints_first": "pos/vel rows follow spec position joints; rot6d rows all joints",
-               "world_frame": "theta: yaw (radians about +Y) of the window frame, origin: its origin (world cm); "
-                              "world rotations are (w, x, y, z)"}
+               "pose_layout": f"window frame, flattened: positions of the {P} spec position joints (3 each), 6D "
+                              f"rotations of all {J} joints (6 each), the position joints' velocities (3 each)",
+               "window_frame": "yaw theta (radians about +Y) and origin (world cm) of the last context frame; "
+                               "window_to_world, window_quat and window_origin as rsmt.export.fused.window_inputs "
+                               "builds them; world rotations are (w, x, y, z)"}
     atomic_write_json(out.with_suffix(".json"), sidecar)
     return sidecar
 
@@ -208,9 +163,13 @@ def quantize_step(src: str | Path, dst: str | Path) -> None:
     from onnxruntime.quantization import QuantType, quantize_dynamic
 
     model = _gemm_to_matmul(onnx.load(str(src)))
-    # node names carry the module path: "/decoder_style/proj/Gemm_matmul", "/experts.0/Gemm_matmul"
-    keep = [n.name for n in model.graph.node if n.op_type == "MatMul"
-            and any(f"/{m}/" in n.name or f"/{m.replace('.', '/')}/" in n.name for m in INT8_KEEP_FLOAT)]
+    # the layers: MatMuls of a module's constant weight, named by its path ("/decoder_style/proj/Gemm_matmul",
+    # "/lstm/MatMul"). The graph's other MatMuls (attention, expert mixing, the constant phase and world-pose maps at
+    # the top level: "/MatMul_4") stay float.
+    inits = {i.name for i in model.graph.initializer}
+    layers = [n.name for n in model.graph.node if n.op_type == "MatMul" and n.input[1] in inits
+              and n.name.count("/") >= 2]
+    keep = [n for n in layers if any(f"/{m}/" in n or f"/{m.replace('.', '/')}/" in n for m in INT8_KEEP_FLOAT)]
     if len(keep) != len(INT8_KEEP_FLOAT):
         raise RsmtError(f"int8 export: expected one layer each for {', '.join(INT8_KEEP_FLOAT)}, found {keep}")
     with tempfile.TemporaryDirectory() as d:
@@ -220,7 +179,8 @@ def quantize_step(src: str | Path, dst: str | Path) -> None:
         logging.getLogger().setLevel(logging.ERROR)  # the quantizer logs every node it skips
         try:
             quantize_dynamic(str(mm), str(dst), weight_type=QuantType.QInt8, per_channel=True,
-                             op_types_to_quantize=["MatMul"], nodes_to_exclude=keep)
+                             op_types_to_quantize=["MatMul"],
+                             nodes_to_quantize=[n for n in layers if n not in keep])
         finally:
             logging.getLogger().setLevel(level)
 
@@ -231,11 +191,11 @@ class OnnxRunner:
     """The exported graphs in onnxruntime, driven like :class:`rsmt.inference.transition.Transition`: ``start(...)``
     once per transition (the same arguments, numpy arrays), ``step()`` per frame for the whole batch, world poses out.
 
-    Per frame it runs the step graph and the world graph through I/O bindings set up in ``start``: the state lives in
-    two preallocated buffer sets that the two graphs read and write in turn, so a frame allocates nothing and copies
-    only the world pose into the transition's history (:attr:`positions`, :attr:`rotations`, :attr:`attention`).
-    ``int8=True`` runs the quantized step graph (exported with ``int8=True``). Like the exported step, it generates
-    without target noise and without ``height_pull``.
+    Per frame it runs the step graph once through an I/O binding set up in ``start``: the state lives in two
+    preallocated buffer sets that frames read and write in turn, so a frame allocates nothing and copies only the world
+    pose into the transition's history (:attr:`positions`, :attr:`rotations`, :attr:`attention`). ``int8=True`` runs
+    the quantized step graph (exported with ``int8=True``). Like the exported step, it generates without target noise
+    and without ``height_pull``.
     """
 
     def __init__(self, path: str | Path, threads: int | None = None, int8: bool = False):
@@ -245,20 +205,19 @@ class OnnxRunner:
         self.sidecar = sc = json.loads(path.with_suffix(".json").read_text())
         if int8 and not sc.get("step_int8"):
             raise RsmtError(f"{path}: exported without the int8 step graph (export it with int8=True)")
-        if not sc.get("world"):
-            raise RsmtError(f"{path}: exported without the world graph; export it again")
+        if "pose" not in sc.get("step_inputs", []):
+            raise RsmtError(f"{path}: exported by an older rsmt (a separate world graph); export it again")
         self.threads = threads or os.cpu_count() or 1
 
-        def session(name, threads):
+        def session(name):
             opts = ort.SessionOptions()
-            opts.intra_op_num_threads, opts.inter_op_num_threads = threads, 1
+            opts.intra_op_num_threads, opts.inter_op_num_threads = self.threads, 1
             opts.graph_optimization_level = ort.GraphOptimizationLevel.ORT_ENABLE_ALL
             return ort.InferenceSession(str(path.parent / name), opts, providers=["CPUExecutionProvider"])
 
         self._ort = ort
-        self.prepare_session = session(sc["prepare"], self.threads)
-        self.step_session = session(sc["step_int8"] if int8 else sc["step"], self.threads)
-        self.world_session = session(sc["world"], 1)  # a few hundred flops: one thread
+        self.prepare_session = session(sc["prepare"])
+        self.step_session = session(sc["step_int8"] if int8 else sc["step"])
         from rsmt.motion.skeleton import Skeleton
         from rsmt.motion.spec import SkeletonSpec
 
@@ -290,32 +249,32 @@ class OnnxRunner:
         vel = np.concatenate([wp[:, :1, P] * 0, wp[:, 1:, P] - wp[:, :-1, P]], axis=1)
         vel[:, CONTEXT_FRAMES] = 0.0  # the context's end and the target are not neighbours
         vel[:, -1] = wp[:, -1, P] - wp[:, -2, P]
-        pos, r6 = wp[:, :, P], quat.to_6d(wr)
+        pose = f32(pose_vector(wp[:, :, P].reshape(-1, len(P), 3), vel.reshape(-1, len(P), 3),
+                               quat.to_6d(wr).reshape(-1, wr.shape[2], 6)).reshape(B, wp.shape[1], -1))
         sc = self.sidecar
-        prep = self.prepare_session.run(None, {"style_clip": f32(style_clip), "target_pos": f32(pos[:, -1]),
-                                               "target_vel": f32(vel[:, -1]), "target_rot6d": f32(r6[:, -1])})
-        consts = {**dict(zip(sc["prepare_outputs"], prep)), "target_pos": f32(pos[:, -1]),
-                  "target_rot6d": f32(r6[:, -1])}
+        t_pos, t_vel = f32(wp[:, -1, P]), f32(vel[:, -1])
+        prep = self.prepare_session.run(None, {"style_clip": f32(style_clip), "target_pos": t_pos,
+                                               "target_vel": t_vel, "target_rot6d": f32(quat.to_6d(wr[:, -1]))})
+        consts = dict(zip(sc["prepare_outputs"], prep))
+        consts.update(zip(["window_to_world", "window_quat", "window_origin"], window_inputs(theta, origin)))
         lstm = sc["shapes_without_batch"]["h"][0]
         h = c = np.zeros((B, lstm), np.float32)
         for k in range(CONTEXT_FRAMES - 1):  # LSTM warm-up on the context (its outputs are not used)
             warm = np.full(B, int(frames) + CONTEXT_FRAMES - 2 - k, np.int64)
-            res = self.step_session.run(["next_h", "next_c"], {**consts, "pos": f32(pos[:, k]), "vel": f32(vel[:, k]),
-                                                               "rot6d": f32(r6[:, k]), "phase": ph[:, k], "h": h,
-                                                               "c": c, "tta": warm})
-            h, c = res
+            h, c = self.step_session.run(["next_h", "next_c"], {**consts, "pose": pose[:, k], "phase": ph[:, k],
+                                                                "h": h, "c": c, "tta": warm})
         last = CONTEXT_FRAMES - 1
-        first = dict(zip(STATE, [f32(pos[:, last]), f32(vel[:, last]), f32(r6[:, last]), f32(ph[:, last]), h, c]))
+        first = dict(zip(STATE, [f32(pose[:, last]), f32(ph[:, last]), h, c]))
         # two state buffer sets: frame i reads set i % 2 and writes the other
         self._state = [{k: v.copy() for k, v in first.items()}, {k: np.empty_like(v) for k, v in first.items()}]
         self._tta = np.zeros(B, np.int64)
-        T = consts["s_keys"].shape[1] if "s_keys" in consts else 0
-        self._attention = np.zeros((B, T), np.float32) if "attention" in sc["step_outputs"] else None
-        self._world = (np.zeros((B, self.skeleton.num_joints, 3), np.float32),
-                       np.zeros((B, self.skeleton.num_joints, 4), np.float32))
+        J = self.skeleton.num_joints
+        self._world = (np.zeros((B, J, 3), np.float32), np.zeros((B, J, 4), np.float32))
+        T = consts["s_keys"].shape[-1] if "s_keys" in consts else 0
+        self._attention = np.zeros((B, 1, T), np.float32) if "attention" in sc["step_outputs"] else None
         ov = self._ort.OrtValue.ortvalue_from_numpy
-        self._keep = [consts, theta.astype(np.float32), f32(origin)]  # the bound buffers must stay alive
-        self._step_bind, self._world_bind = [], []
+        self._keep = consts  # the bound buffers must stay alive
+        self._bind = []
         for k in (0, 1):
             src, dst = self._state[k], self._state[1 - k]
             b = self.step_session.io_binding()
@@ -325,20 +284,14 @@ class OnnxRunner:
                 b.bind_ortvalue_input(name, ov(src[name]))
                 b.bind_ortvalue_output("next_" + name, ov(dst[name]))
             b.bind_ortvalue_input("tta", ov(self._tta))
+            b.bind_ortvalue_output("positions", ov(self._world[0]))
+            b.bind_ortvalue_output("rotations", ov(self._world[1]))
             if self._attention is not None:
                 b.bind_ortvalue_output("attention", ov(self._attention))
-            self._step_bind.append(b)
-            w = self.world_session.io_binding()
-            w.bind_ortvalue_input("pos", ov(dst["pos"]))
-            w.bind_ortvalue_input("rot6d", ov(dst["rot6d"]))
-            w.bind_ortvalue_input("theta", ov(self._keep[1]))
-            w.bind_ortvalue_input("origin", ov(self._keep[2]))
-            w.bind_ortvalue_output("positions", ov(self._world[0]))
-            w.bind_ortvalue_output("rotations", ov(self._world[1]))
-            self._world_bind.append(w)
+            self._bind.append(b)
         self.frames, self.i = int(frames), 0
-        self.positions = np.zeros((self.frames, *self._world[0].shape), np.float32)  # (frames, B, J, 3) world
-        self.rotations = np.zeros((self.frames, *self._world[1].shape), np.float32)
+        self.positions = np.zeros((self.frames, B, J, 3), np.float32)  # world
+        self.rotations = np.zeros((self.frames, B, J, 4), np.float32)
         self.attention = np.zeros((self.frames, B, T), np.float32) if self._attention is not None else None
 
     @property
@@ -352,13 +305,12 @@ class OnnxRunner:
 
         if self.done:
             raise DataError(f"the transition is complete ({self.frames} frames); call start() again")
-        i, k = self.i, self.i % 2
+        i = self.i
         self._tta[:] = self.frames - 1 - i
-        self.step_session.run_with_iobinding(self._step_bind[k])
-        self.world_session.run_with_iobinding(self._world_bind[k])
+        self.step_session.run_with_iobinding(self._bind[i % 2])
         self.positions[i], self.rotations[i] = self._world
         if self.attention is not None:
-            self.attention[i] = self._attention
+            self.attention[i] = self._attention[:, 0]
         self.i += 1
         return Pose(self.positions[i], self.rotations[i])
 
@@ -369,6 +321,6 @@ def export_checkpoint(checkpoint: str | None, out: str, int8: bool = False) -> s
     e = Transition(checkpoint)
     s = export(e.model, out, e.config, int8=int8)
     extra = f", {Path(out).with_suffix('.int8.onnx')} (per-frame step, int8)" if int8 else ""
-    return f"wrote {out} (per-frame step), {Path(out).with_suffix('.prepare.onnx')} (once per transition), " \
-           f"{Path(out).with_suffix('.world.onnx')} (world pose per frame){extra} and " \
+    return f"wrote {out} (per-frame step), {Path(out).with_suffix('.prepare.onnx')} (once per transition)" \
+           f"{extra} and " \
            f"{Path(out).with_suffix('.json')}; inputs: {', '.join(s['step_inputs'])}"
