@@ -31,7 +31,7 @@ def test_onnx_graphs_match_the_folded_step_in_pytorch_over_40_frames(engine, tmp
     for t, x in zip(consts, onnx_consts):
         assert np.abs(t.numpy() - x).max() < 1e-4
     frame = window_inputs(*_frame(3))
-    ts = [pose_vector(pos, vel, rot6d), phase, h, c]
+    ts = [pose_vector(pos, vel, rot6d), phase / torch.tensor(step.phase_scale), h, c]
     xs = [t.numpy() for t in ts]
     worst = 0.0
     for i in range(40):
@@ -64,7 +64,8 @@ def test_the_folded_step_is_the_samplers_step_and_world_pose(engine):
         p32, p64, consts = m.prepare(*prep_in), ref64.prepare(*[x.double() for x in prep_in]), prepare(*prep_in)
         s32 = [*state, h, c]
         s64 = [x.double() for x in s32]
-        sf = [pose_vector(*state[:3]), state[3], h, c]
+        scale = torch.tensor(step.phase_scale)
+        sf = [pose_vector(*state[:3]), state[3] / scale, h, c]
         err32 = errf = diff = 0.0
         for i in range(40):
             tta = torch.full((3,), 39 - i, dtype=torch.long)
@@ -76,7 +77,8 @@ def test_the_folded_step_is_the_samplers_step_and_world_pose(engine):
             ref = [pose_vector(o64.pos, o64.vel, o64.rot6d), o64.phase, o64.h, o64.c]
             mine = [pose_vector(o32.pos, o32.vel, o32.rot6d), o32.phase, o32.h, o32.c]
             err32 = max(err32, max(float((a.double() - b).abs().max()) for a, b in zip(mine, ref)))
-            errf = max(errf, max(float((a.double() - b).abs().max()) for a, b in zip(sf, ref)))
+            mine = [sf[0], sf[1] * scale, sf[2], sf[3]]
+            errf = max(errf, max(float((a.double() - b).abs().max()) for a, b in zip(mine, ref)))
             wp, wq = world(o32.pos, o32.rot6d, *yaw)
             diff = max(diff, float((out[4] - wp).abs().max()), float((out[5] - wq).abs().max()),
                        float((out[6][:, 0] - o32.attention).abs().max()))

@@ -17,7 +17,8 @@ within float rounding), rearranged so that a graph runtime runs about 190 small 
   maps of ``[a, b, a bᵀ]`` (the two 6D columns and their outer product).
 
 State: ``pose`` (B, 3P + 6J + 3P) = positions of the position joints, 6D rotations of all joints, the position joints'
-velocities, all in the window frame and flattened; ``phase`` (B, 2M); the LSTM's ``h`` and ``c``. The graph returns the
+velocities, all in the window frame and flattened; ``phase`` (B, 2M), the phase vectors divided by the manifold's
+per-channel scale (:attr:`FusedStep.phase_scale`; the networks read them so); the LSTM's ``h`` and ``c``. The graph returns the
 next state, then world joint positions (B, J, 3) and rotations (B, J, 4, (w, x, y, z)), then (with attention) the
 state embedding's attention weights (B, 1, T'). Like the exported step it runs without target noise and without the
 engine's ``height_pull``.
@@ -142,24 +143,24 @@ class FusedStep(nn.Module):
             w_ih, w_hh = s.lstm.weight_ih, s.lstm.weight_hh
             w_sty, w_tgt, w_off = w_ih.split([C, K, K], dim=1)
             self.lstm = _linear(_lstm_rows(torch.cat([w_sty, _plu_next(w_off), w_hh], 1), H))
-            # dec1 on [h, phase / scale] (the phase scaled explicitly, not in the weights: int8 quantizes the whole
-            # input with one scale, and raw phases are ~10× the LSTM's h)
+            # dec1 on [h, phase] (the state's phase is already divided by the channel scale)
             ph_rep = mf.phase_scale.repeat_interleave(2)
-            self.register_buffer("phase_inv_scale", (1.0 / ph_rep).float())
+            self.phase_scale = ph_rep.float().tolist()
             parts = [H] + ([2 * M] if cfg.use_phase else []) + [K]
             w1 = s.dec1.weight.split(parts, dim=1)
             self.dec1 = _linear(torch.cat(w1[:-1], 1))
             self.dec2 = _linear(s.dec2.weight, s.dec2.bias)
             self.decoder_style = _Style(s.decoder_style, s.decoder_style.proj.weight)
             self.dec3 = _linear(s.dec3.weight, s.dec3.bias)
-            # the output head: P̂·½·scale, Â raw (softplus, then ·½·scale), angle 2π·F̂·dt, root velocity normalised
+            # the output head: P̂·½ (in the state's phase units), Â raw (softplus, then ·½), angle 2π·F̂·dt, root
+            # velocity normalised
             # (the manifold's input) and in cm (the pose update), root 6D delta, z
             w_out, b_out = s.out.weight, s.out.bias
             sizes = s.out_sizes
             rows_w, rows_b = list(w_out.split(sizes, 0)), list(b_out.split(sizes, 0))
             vs, vm = mf.velocity_std[0], mf.velocity_mean[0]
             if cfg.use_phase:
-                rows_w[0], rows_b[0] = rows_w[0] * (0.5 * ph_rep)[:, None], rows_b[0] * 0.5 * ph_rep
+                rows_w[0], rows_b[0] = rows_w[0] * 0.5, rows_b[0] * 0.5
                 ang = 2 * math.pi / cfg.fps
                 rows_w[2], rows_b[2] = rows_w[2] * ang, rows_b[2] * ang
             r = len(sizes) - 3  # root velocity's block
@@ -167,11 +168,10 @@ class FusedStep(nn.Module):
             rows_b.insert(r + 1, rows_b[r] * vs + vm)
             self.head_sizes = ([2 * M, M, M] if cfg.use_phase else []) + [3, 3, 6, cfg.latent]
             self.out = _linear(torch.cat(rows_w, 0), torch.cat(rows_b, 0))
-            self.register_buffer("amp_scale", (0.5 * mf.phase_scale).float())
             self.register_buffer("rot90", torch.tensor([[0.0, 1.0], [-1.0, 0.0]]))  # (d0, d1) @ R = (−d1, d0)
             self.register_buffer("root_rot_mean", mf.rot6d_mean[0].float())
             self.register_buffer("root_rot_inv_std", (1.0 / mf.rot6d_std[0]).float())
-            # gating on [next phase / scale, z]
+            # gating on [next phase, z]
             g0, g3, g6 = s.manifold.gating[0], s.manifold.gating[3], s.manifold.gating[6]
             self.gate0, self.gate1, self.gate2 = (_linear(g.weight, g.bias) for g in (g0, g3, g6))
             # experts: y = coeff @ (x W_all + b_all); the last one drops the root's rows (the root motion is the
@@ -263,8 +263,7 @@ class FusedStep(nn.Module):
         i, f, o = torch.sigmoid(sig).split(H, dim=1)
         c = f * c + i * torch.tanh(g)
         h = o * torch.tanh(c)
-        d = F.elu(self.dec1(torch.cat([h, phase * self.phase_inv_scale], 1) if self.use_phase else h)
-                  + k["dec1_bias"] + e_dec1)
+        d = F.elu(self.dec1(torch.cat([h, phase], 1) if self.use_phase else h) + k["dec1_bias"] + e_dec1)
         d = F.elu(self.dec2(d))
         att = [k["d_keys"], k["d_kbias"], k["d_values"]] if self.use_attention else []
         d, _ = self.decoder_style(d, None, k["d_gamma"], k["d_beta"], *att)
@@ -275,12 +274,11 @@ class FusedStep(nn.Module):
         else:
             root_vel_n, root_vel, root_d6, z = head
         # the root's rotation: Gram-Schmidt of (current + delta), as orthonormalize_6d
-        ra, rb = (rot_root + root_d6).reshape(-1, 2, 3).split(1, dim=1)
+        ra, rb = (rot_root + root_d6).split(3, dim=1)
         ra = _normalize(ra, 1e-8)
-        rb = _normalize(rb - (ra * rb).sum(-1, keepdim=True) * ra, 1e-8)
-        root_rot = torch.cat([ra, rb], 2).reshape(-1, 6)
+        root_rot = torch.cat([ra, _normalize(rb - (ra * rb).sum(-1, keepdim=True) * ra, 1e-8)], 1)
         # the manifold's decoder: gating, then three mixture layers
-        gx = torch.cat([phase * self.phase_inv_scale, z], 1) if self.use_phase else z
+        gx = torch.cat([phase, z], 1) if self.use_phase else z
         coeff = torch.softmax(self.gate2(F.elu(self.gate1(F.elu(self.gate0(gx))))), dim=1).unsqueeze(1)
         root_n = (root_rot - self.root_rot_mean) * self.root_rot_inv_std
         y = F.elu(self._mix(self.expert0, torch.cat([xn, root_vel_n, root_n, z], 1), coeff, 0))
@@ -297,7 +295,8 @@ class FusedStep(nn.Module):
         return (coeff @ layer(x).reshape(-1, self.E, self.expert_out[i])).reshape(-1, self.expert_out[i])
 
     def _phase(self, prev, phase_hat, amp, ang):
-        """rsmt.models.sampler.phase_update with the head's folded outputs (P̂ and Â already halved)."""
+        """rsmt.models.sampler.phase_update in the state's units (each channel divided by its scale, which leaves
+        directions as they are), with the head's P̂ already halved."""
         M = self.M
         d = _normalize(prev.reshape(-1, M, 2), EPS_DIR)
         ang = ang.unsqueeze(-1)
@@ -305,7 +304,7 @@ class FusedStep(nn.Module):
         ph = phase_hat.reshape(-1, M, 2)
         amp_hat = ph.norm(dim=-1, keepdim=True)
         d_new = _normalize(d_rot + ph / amp_hat.clamp_min(0.5 * EPS_DIR), EPS_DIR)
-        return (d_new * ((F.softplus(amp) * self.amp_scale).unsqueeze(-1) + amp_hat)).reshape(-1, 2 * M)
+        return (d_new * (0.5 * F.softplus(amp).unsqueeze(-1) + amp_hat)).reshape(-1, 2 * M)
 
 
 class FusedPrepare(nn.Module):

@@ -108,9 +108,11 @@ def export(sampler: StyleSampler, out: str | Path, config: dict, int8: bool = Fa
                "prepare_inputs": PREPARE_IN, "prepare_outputs": list(step.constant_names),
                "shapes_without_batch": {n: list(t.shape[1:]) for n, t in zip(step_in, step_inputs)},
                "feedback": {f"next_{n}": n for n in STATE},
+               "phase_scale": step.phase_scale,
                "fps": sampler.cfg.fps, "skeleton": config.get("skeleton"), "spec": config.get("spec"),
                "pose_layout": f"window frame, flattened: positions of the {P} spec position joints (3 each), 6D "
                               f"rotations of all {J} joints (6 each), the position joints' velocities (3 each)",
+               "phase": "the phase vectors (interleaved A·cos, A·sin per channel) divided by phase_scale",
                "window_frame": "yaw theta (radians about +Y) and origin (world cm) of the last context frame; "
                                "window_to_world, window_quat and window_origin as rsmt.export.fused.window_inputs "
                                "builds them; world rotations are (w, x, y, z)"}
@@ -225,6 +227,9 @@ class OnnxRunner:
         self.spec = SkeletonSpec.from_json(sc["spec"]).bind(self.skeleton)
         self.fps = sc["fps"]
         self.frames = self.i = 0
+        from rsmt.inference.transition import Pose
+
+        self._pose = Pose
 
     def start(self, context_positions, context_rotations, context_phase, target_positions, target_rotations,
               frames: int, style_clip) -> None:
@@ -238,7 +243,7 @@ class OnnxRunner:
             raise DataError(f"transition length must be 1..{MAX_FRAMES} frames, got {frames}")
         f64 = lambda x: np.asarray(x, dtype=np.float64)  # noqa: E731  (window conversion in float64, fed as float32)
         cp, cr, tp, tr = map(f64, (context_positions, context_rotations, target_positions, target_rotations))
-        ph = np.asarray(context_phase, dtype=np.float32)
+        ph = np.asarray(context_phase, dtype=np.float32) / np.asarray(self.sidecar["phase_scale"], np.float32)
         if cp.shape[1] != CONTEXT_FRAMES:
             raise DataError(f"the context must be {CONTEXT_FRAMES} frames, got {cp.shape[1]}")
         B, P = cp.shape[0], self.spec.position_joints
@@ -301,18 +306,16 @@ class OnnxRunner:
     def step(self):
         """The next frame of every transition in the batch: a ``Pose`` of numpy arrays (B, J, 3) and (B, J, 4),
         world (views of :attr:`positions` / :attr:`rotations`)."""
-        from rsmt.inference.transition import Pose
-
-        if self.done:
-            raise DataError(f"the transition is complete ({self.frames} frames); call start() again")
         i = self.i
+        if i >= self.frames:
+            raise DataError(f"the transition is complete ({self.frames} frames); call start() again")
         self._tta[:] = self.frames - 1 - i
-        self.step_session.run_with_iobinding(self._bind[i % 2])
+        self.step_session.run_with_iobinding(self._bind[i & 1])
         self.positions[i], self.rotations[i] = self._world
         if self.attention is not None:
             self.attention[i] = self._attention[:, 0]
-        self.i += 1
-        return Pose(self.positions[i], self.rotations[i])
+        self.i = i + 1
+        return self._pose(self.positions[i], self.rotations[i])
 
 
 def export_checkpoint(checkpoint: str | None, out: str, int8: bool = False) -> str:
