@@ -277,7 +277,9 @@ def floors(e: Transition, clip: Clip, onnx_path: Path, cores: int) -> dict:
     n_macs = macs["n"] + attn_macs
 
     def graph_bytes(path: Path) -> int:
-        return sum(numpy_helper.to_array(t).nbytes for t in onnx.load(str(path)).graph.initializer)
+        """Bytes of the graph's constants that a step reads: all, but one row of the time-to-arrival table."""
+        inits = onnx.load(str(path)).graph.initializer
+        return sum(numpy_helper.to_array(t).nbytes // (t.dims[0] if t.name == "tta_table" else 1) for t in inits)
 
     sc = json.loads(onnx_path.with_suffix(".json").read_text())
     fp32_bytes = graph_bytes(onnx_path.parent / sc["step"])

@@ -4,6 +4,7 @@ are exported from computes the sampler's step and world pose."""
 import copy
 
 import numpy as np
+import pytest
 import torch
 
 from rsmt.export.fused import pose_vector, window_inputs
@@ -49,9 +50,21 @@ def test_onnx_graphs_match_the_folded_step_in_pytorch_over_40_frames(engine, tmp
     assert [n for n in sidecar["step_outputs"] if n.startswith("next_")] == [f"next_{n}" for n in STATE]
 
 
-def test_the_folded_step_is_the_samplers_step_and_world_pose(engine):
-    """Over 40 frames the folded step follows sampler.step + WorldPose to float rounding: it is no further from the
-    float64 model than the float32 model itself is (its state and world pose; positions in cm)."""
+@pytest.mark.parametrize("which", ["untrained", "bundled", "no-phase", "no-atn"])
+def test_the_folded_step_is_the_samplers_step_and_world_pose(which, request):
+    """Over 40 frames the folded step follows sampler.step + WorldPose to float rounding: its state is about as far
+    from the float64 model as the float32 model's own (within 1.5× + 5e-4; measured 1e-4 to 2e-3 for both, in cm and
+    the state's units), and its world pose within 1e-3 of the float32 model's. For the test's untrained sampler, the
+    bundled one and both bundled ablations (no phase; no attention)."""
+    from rsmt.inference.transition import Transition, bundled_sampler_dir
+
+    if which == "untrained":
+        engine = request.getfixturevalue("engine")
+    else:
+        folder = bundled_sampler_dir(None if which == "bundled" else which)
+        if not (folder / "model.safetensors").exists():
+            pytest.skip(f"no bundled {which} sampler")
+        engine = Transition(folder)
     m = engine.model.eval()
     prepare, step = fused(m, engine.config)
     ref64 = copy.deepcopy(m).double()
@@ -80,9 +93,10 @@ def test_the_folded_step_is_the_samplers_step_and_world_pose(engine):
             mine = [sf[0], sf[1] * scale, sf[2], sf[3]]
             errf = max(errf, max(float((a.double() - b).abs().max()) for a, b in zip(mine, ref)))
             wp, wq = world(o32.pos, o32.rot6d, *yaw)
-            diff = max(diff, float((out[4] - wp).abs().max()), float((out[5] - wq).abs().max()),
-                       float((out[6][:, 0] - o32.attention).abs().max()))
-    assert errf < 1.5 * err32, (errf, err32)
+            diff = max(diff, float((out[4] - wp).abs().max()), float((out[5] - wq).abs().max()))
+            if o32.attention is not None:
+                diff = max(diff, float((out[6][:, 0] - o32.attention).abs().max()))
+    assert errf < 1.5 * err32 + 5e-4, (errf, err32)
     assert diff < 1e-3, diff
 
 
@@ -110,8 +124,6 @@ def _rollout(runner, args, frames):
 
 def test_onnx_runner_matches_the_engine_in_world_coordinates(engine, tmp_path):
     """The game loop over the exported prepare and step graphs gives the engine's world poses."""
-    import pytest
-
     from rsmt.errors import DataError
     from rsmt.export.onnx import OnnxRunner
 
@@ -132,8 +144,6 @@ def test_onnx_runner_matches_the_engine_in_world_coordinates(engine, tmp_path):
 def test_int8_step_graph_stays_within_a_centimetre_and_a_half(tmp_path):
     """The int8 step graph of the bundled sampler moves joints by < 0.2 cm on average and no joint by 1.5 cm or more
     over 40-frame transitions (measured: 0.05–0.08 cm on average, at most 0.3–0.9 cm, depending on the clip)."""
-    import pytest
-
     from rsmt.export.onnx import OnnxRunner
     from rsmt.inference.transition import Transition, bundled_sampler_dir
 

@@ -1,27 +1,33 @@
 """The per-frame step folded for deployment: :class:`FusedStep` and :class:`FusedPrepare`.
 
 They compute what ``StyleSampler.step`` followed by ``WorldPose`` computes for one frame (the same function, equal
-within float rounding), rearranged so that a graph runtime runs about 190 small operations per frame instead of about
-300 in two graphs. At batch 1 the step is a chain of tiny kernels, so every operation removed is time saved:
+within float rounding), rearranged so that a graph runtime runs about 180 small operations per frame instead of about
+300 in two graphs (counted after onnxruntime's own fusions). At batch 1 the step is a chain of tiny kernels, so every
+operation removed is time saved:
 
-- every input normalisation (the manifold's z-scoring, the root-relative positions, phase amplitudes, the offset
-  encoder's scale) is folded into the weights of the layer that reads it, every output de-normalisation into the layer
-  that writes it, and the PLU's slope into the next layer;
+- the input normalisations (the manifold's z-scoring and root-relative positions, the offset encoder's scale) are
+  folded into the layer that reads them, the output de-normalisations (root velocity, joint velocities, the phase
+  head's scales, 2π·dt) into the layer that writes them, and the PLU's slope into the next layer;
 - what depends only on the transition is computed once by :class:`FusedPrepare`: the target code's contribution to the
   LSTM and the decoder, the attention query folded into the keys (``score = x · (W_qᵀ k) + b_q · k``), the target
   offset; what depends only on the frames remaining (the time-to-arrival embedding's contribution to three layers) is
   one table row;
 - the LSTM's two matrix products are one, with its gates reordered so that one sigmoid covers three of them;
-- the world pose comes out of the same graph: the window frame's yaw is applied to the raw 6D columns (Gram-Schmidt
-  commutes with a rotation), and forward kinematics, the cross product and Shepperd's candidates are constant linear
-  maps of ``[a, b, a bᵀ]`` (the two 6D columns and their outer product).
+- the world pose comes out of the same graph: forward kinematics, the cross product and Shepperd's quaternion
+  candidates are constant linear maps of ``[a, b, a bᵀ]`` (a joint's two Gram-Schmidt columns and their outer
+  product), then the window frame's yaw is one batched product for the positions and one for the quaternions (as the
+  engine computes them, so the quaternion signs match).
+
+Layers that int8 quantizes see inputs of one scale: the phase enters the networks divided by each channel's scale,
+so the state carries it so, and the root rotation is z-scored explicitly (its folded weights would amplify the
+rounding of an int8 input by up to 1/std).
 
 State: ``pose`` (B, 3P + 6J + 3P) = positions of the position joints, 6D rotations of all joints, the position joints'
 velocities, all in the window frame and flattened; ``phase`` (B, 2M), the phase vectors divided by the manifold's
-per-channel scale (:attr:`FusedStep.phase_scale`; the networks read them so); the LSTM's ``h`` and ``c``. The graph returns the
-next state, then world joint positions (B, J, 3) and rotations (B, J, 4, (w, x, y, z)), then (with attention) the
-state embedding's attention weights (B, 1, T'). Like the exported step it runs without target noise and without the
-engine's ``height_pull``.
+per-channel scale (:attr:`FusedStep.phase_scale`); the LSTM's ``h`` and ``c``. The graph returns the next state, then
+world joint positions (B, J, 3) and rotations (B, J, 4, (w, x, y, z)), then (with attention) the state embedding's
+attention weights (B, 1, T'). Like the exported step it runs without target noise and without the engine's
+``height_pull``.
 """
 
 from __future__ import annotations
@@ -101,8 +107,8 @@ class _Style(nn.Module):
 
 class FusedStep(nn.Module):
     """One frame, folded (see the module docstring). Build it from an eval-mode sampler and the skeleton's
-    :class:`WorldPose`; ``forward(pose, phase, h, c, tta, window_to_world, window_quat, window_origin, *constants)`` with the
-    constants of :class:`FusedPrepare` in the order of :attr:`constant_names`."""
+    :class:`WorldPose`; call it as ``(pose, phase, h, c, tta, window_to_world, window_quat, window_origin,
+    *constants)`` with the constants of :class:`FusedPrepare` in the order of :attr:`constant_names`."""
 
     def __init__(self, sampler: StyleSampler, world: WorldPose):
         super().__init__()
@@ -114,8 +120,8 @@ class FusedStep(nn.Module):
         self.use_phase, self.use_attention = cfg.use_phase, cfg.use_attention
         self.tta_max = cfg.tta_max
         self.pose_dim = 6 * P + 6 * J
-        self.constant_names = (["s_gamma", "s_beta"] + (["s_keys", "s_kbias", "s_values"] if self.use_attention else [])
-                               + ["d_gamma", "d_beta"] + (["d_keys", "d_kbias", "d_values"] if self.use_attention else [])
+        style = ["gamma", "beta"] + (["keys", "kbias", "values"] if self.use_attention else [])
+        self.constant_names = ([f"s_{n}" for n in style] + [f"d_{n}" for n in style]
                                + ["lstm_bias", "dec1_bias", "target_offset"])
         n_pos, n_rot = 3 * P, 6 * J
 
@@ -152,9 +158,8 @@ class FusedStep(nn.Module):
             self.dec2 = _linear(s.dec2.weight, s.dec2.bias)
             self.decoder_style = _Style(s.decoder_style, s.decoder_style.proj.weight)
             self.dec3 = _linear(s.dec3.weight, s.dec3.bias)
-            # the output head: P̂·½ (in the state's phase units), Â raw (softplus, then ·½), angle 2π·F̂·dt, root
-            # velocity normalised
-            # (the manifold's input) and in cm (the pose update), root 6D delta, z
+            # the output head: P̂·½ (in the state's phase units), Â raw (softplus, then ·½), angle 2π·F̂·dt,
+            # root velocity normalised (the manifold's input) and in cm (the pose update), root 6D delta, z
             w_out, b_out = s.out.weight, s.out.bias
             sizes = s.out_sizes
             rows_w, rows_b = list(w_out.split(sizes, 0)), list(b_out.split(sizes, 0))
@@ -313,11 +318,12 @@ class FusedPrepare(nn.Module):
 
     def __init__(self, sampler: StyleSampler, step: FusedStep):
         super().__init__()
-        self.sampler, self.step_names = sampler, step.constant_names
+        self.sampler = sampler
         s, H, C, K = sampler, sampler.cfg.lstm, sampler.cfg.style_channels, sampler.cfg.code
         with torch.no_grad():
             w_tgt = s.lstm.weight_ih.split([C, K, K], dim=1)[1]
-            self.lstm_tgt = _linear(_lstm_rows(w_tgt.double(), H), _lstm_rows((s.lstm.bias_ih + s.lstm.bias_hh).double(), H))
+            bias = (s.lstm.bias_ih + s.lstm.bias_hh).double()
+            self.lstm_tgt = _linear(_lstm_rows(w_tgt.double(), H), _lstm_rows(bias, H))
             w1 = s.dec1.weight
             self.dec1_tgt = _linear(w1[:, w1.shape[1] - K:].double(), s.dec1.bias.double())
         self.register_buffer("offset_scale", step.offset_scale.clone())
