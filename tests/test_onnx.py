@@ -143,7 +143,7 @@ def test_onnx_runner_matches_the_engine_in_world_coordinates(engine, tmp_path):
 
 def test_int8_step_graph_stays_within_a_centimetre_and_a_half(tmp_path):
     """The int8 step graph of the bundled sampler moves joints by < 0.2 cm on average and no joint by 1.5 cm or more
-    over 40-frame transitions (measured: 0.05–0.08 cm on average, at most 0.3–0.9 cm, depending on the clip)."""
+    over 40-frame transitions (measured: 0.06 cm on average, at most 0.49 cm)."""
     from rsmt.export.onnx import OnnxRunner
     from rsmt.inference.transition import Transition, bundled_sampler_dir
 

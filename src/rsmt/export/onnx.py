@@ -41,9 +41,9 @@ STATE = ["pose", "phase", "h", "c"]
 FRAME_IN = ["tta", "window_to_world", "window_quat", "window_origin"]
 STEP_OUT = ["next_pose", "next_phase", "next_h", "next_c", "positions", "rotations"]
 # Layers left in float32 by the int8 export. pose_norm reads the raw state (centimetres next to unit 6D columns: one
-# int8 scale cannot hold both). On the bundled sampler, quantizing either of the other two alone moves the joints by
-# ~0.75 cm over 40 frames, any other layer alone by < 0.2 cm (one feeds a LayerNorm, the other reads the attention
-# output).
+# int8 scale cannot hold both). The other two (one feeds a LayerNorm, the other reads the attention output) carry the
+# most quantization error of the rest: over the int8 test's 4 transitions of the bundled sampler, keeping them float
+# gives 0.061 cm mean / 0.49 cm max joint error, quantizing them too 0.067 / 0.56 cm, at no measurable speed gain.
 INT8_KEEP_FLOAT = ("pose_norm", "decoder_style.proj", "dec3")
 
 
