@@ -141,6 +141,23 @@ def test_onnx_runner_matches_the_engine_in_world_coordinates(engine, tmp_path):
     assert np.abs(single[:, 0] - p[:, 1]).max() < 1e-3
 
 
+@pytest.mark.parametrize("which", ["no-phase", "no-atn"])
+def test_onnx_runner_runs_the_bundled_ablations(which, tmp_path):
+    """The export covers the ablations' graphs (no phase input or update; no attention output)."""
+    from rsmt.export.onnx import OnnxRunner
+    from rsmt.inference.transition import Transition, bundled_sampler_dir
+
+    if not (bundled_sampler_dir(which) / "model.safetensors").exists():
+        pytest.skip(f"no bundled {which} sampler")
+    engine = Transition(bundled_sampler_dir(which))
+    sidecar = export(engine.model, tmp_path / "m.onnx", engine.config)
+    assert ("attention" in sidecar["step_outputs"]) == (which != "no-atn")
+    args = _transitions(engine, 2)
+    ref_p, ref_q = _rollout(engine, args, 20)
+    p, q = _rollout(OnnxRunner(tmp_path / "m.onnx", threads=1), args, 20)
+    assert np.abs(p - ref_p).max() < 1e-3 and np.abs(q - ref_q).max() < 1e-4
+
+
 def test_int8_step_graph_stays_within_a_centimetre_and_a_half(tmp_path):
     """The int8 step graph of the bundled sampler moves joints by < 0.2 cm on average and no joint by 1.5 cm or more
     over 40-frame transitions (measured: 0.06 cm on average, at most 0.49 cm)."""
