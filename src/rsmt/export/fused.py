@@ -340,9 +340,7 @@ class FusedPrepare(nn.Module):
     def forward(self, style_clip, target_pos, target_vel, target_rot6d):
         s = self.sampler
         p = s.prepare(style_clip, target_pos, target_vel, target_rot6d)
-        n = target_pos.shape[0]
-        target = torch.cat([target_pos.reshape(n, -1), target_rot6d.reshape(n, -1), torch.zeros_like(target_pos)
-                           .reshape(n, -1)], 1)
+        target = pose_vector(target_pos, torch.zeros_like(target_pos), target_rot6d)
         return tuple(self._style(s.state_style, p.state_style) + self._style(s.decoder_style, p.decoder_style)
                      + [self.lstm_tgt(p.target_code), self.dec1_tgt(p.target_code), target * self.offset_scale])
 
