@@ -4,8 +4,9 @@
 
 Measures one frame for every character of a batch (sampler + manifold decoder + conversion to world coordinates) on:
 
-- PyTorch: eager as the engine runs by default, inference mode on 1 and on all cores, bf16 autocast, and
-  ``Transition.compile()`` (torch.compile, inductor, frozen weights);
+- PyTorch: eager as the engine runs by default, inference mode on 1 and on all cores, bf16 autocast,
+  ``Transition.compile()`` (torch.compile, inductor, frozen weights), and the folded step that the ONNX export writes
+  (:class:`rsmt.export.fused.FusedRunner`), eager and compiled;
 - ONNX Runtime (:class:`rsmt.export.onnx.OnnxRunner` over the exported prepare and step graphs, I/O bound to
   preallocated buffers): float32 and the int8 step graph (dynamic quantization), on 1 and on all cores.
 
@@ -39,6 +40,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from rsmt.export.fused import FusedRunner
 from rsmt.export.onnx import OnnxRunner, export
 from rsmt.inference.transition import Transition, bundled_sampler_dir
 from rsmt.models.manifold import ManifoldConfig, MixtureLinear, PhaseManifold
@@ -161,6 +163,39 @@ class OrtBackend:
         return np.asarray(x, dtype=np.float32)
 
 
+class FusedBackend:
+    """The folded step (the exported graph's computation) in PyTorch: :class:`rsmt.export.fused.FusedRunner`."""
+
+    kind = "pytorch"
+
+    def __init__(self, e: Transition, threads: int, compiled: bool, dynamic: bool = False):
+        self.e, self.threads, self.compiled = e, threads, compiled
+        self.runner = FusedRunner(e.model, e.config, compile=compiled, dynamic=dynamic)
+
+    def describe(self) -> dict:
+        return {"kind": self.kind, "threads": self.threads, "precision": "float32", "grad_mode": "inference_mode",
+                "torch_compile": self.compiled, "step": "folded (rsmt.export.fused.FusedStep)"}
+
+    @contextlib.contextmanager
+    def active(self):
+        torch.set_num_threads(self.threads)
+        with torch.inference_mode():
+            yield
+
+    def for_batch_search(self):
+        return FusedBackend(self.e, self.threads, True, dynamic=True) if self.compiled else self
+
+    def start(self, args, frames: int):
+        self.runner.start(*args[:5], frames, args[5])
+
+    def step(self):
+        return self.runner.step().positions
+
+    @staticmethod
+    def numpy(x) -> np.ndarray:
+        return x.float().numpy()
+
+
 def backends_for(e: Transition, onnx_path: Path, cores: int) -> dict:
     threads = sorted({1, cores})
     out = {"eager": TorchBackend(e, torch.get_num_threads(), inference_mode=False)}
@@ -169,6 +204,10 @@ def backends_for(e: Transition, onnx_path: Path, cores: int) -> dict:
     out[f"bf16_{cores}_threads"] = TorchBackend(e, cores, bf16=True)
     for n in threads:
         out[f"compiled_{n}_thread{'s' if n > 1 else ''}"] = TorchBackend(e, n, compiled=True)
+    for n in threads:
+        s = "s" if n > 1 else ""
+        out[f"folded_{n}_thread{s}"] = FusedBackend(e, n, compiled=False)
+        out[f"folded_compiled_{n}_thread{s}"] = FusedBackend(e, n, compiled=True)
     for n in threads:
         s = "s" if n > 1 else ""
         out[f"onnxruntime_{n}_thread{s}"] = OrtBackend(onnx_path, n, int8=False)
@@ -424,6 +463,9 @@ def main():
     p.add_argument("--json", required=True)
     a = p.parse_args()
     cores = os.cpu_count() or 1
+    # every compiled backend compiles once per batch size and thread count: past dynamo's default of 8 compiles of
+    # one function it would fall back to eager silently
+    torch._dynamo.config.recompile_limit = 64
     load_before = os.getloadavg()
     t_start = time.perf_counter()
     e = engine_for(a.config, a.checkpoint)

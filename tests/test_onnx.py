@@ -141,6 +141,18 @@ def test_onnx_runner_matches_the_engine_in_world_coordinates(engine, tmp_path):
     assert np.abs(single[:, 0] - p[:, 1]).max() < 1e-3
 
 
+def test_fused_runner_in_pytorch_gives_the_engines_world_poses(engine):
+    """The folded step without onnxruntime (FusedRunner, eager) gives the engine's world poses and attention."""
+    from rsmt.export.fused import FusedRunner
+
+    args = _transitions(engine, 3)
+    ref_p, ref_q = _rollout(engine, args, 30)
+    runner = FusedRunner(engine.model, engine.config)
+    p, q = _rollout(runner, args, 30)
+    assert np.abs(p - ref_p).max() < 1e-3 and np.abs(q - ref_q).max() < 1e-4
+    assert (runner.attention.permute(1, 0, 2) - engine.attention).abs().max() < 1e-4
+
+
 @pytest.mark.parametrize("which", ["no-phase", "no-atn"])
 def test_onnx_runner_runs_the_bundled_ablations(which, tmp_path):
     """The export covers the ablations' graphs (no phase input or update; no attention output)."""

@@ -34,6 +34,7 @@ from __future__ import annotations
 
 import copy
 import math
+from typing import NamedTuple
 
 import numpy as np
 import torch
@@ -360,3 +361,116 @@ def window_inputs(theta, origin):
                                         torch.as_tensor(np.asarray(origin, dtype=np.float64)))
     f32 = lambda t: np.ascontiguousarray(t.numpy(), dtype=np.float32)  # noqa: E731
     return f32(yaw.transpose(1, 2)), f32(quat.transpose(1, 2)), f32(origin[:, None])
+
+
+class TransitionInputs(NamedTuple):
+    """A batch of transitions as the folded step reads them (numpy float32)."""
+
+    pose: np.ndarray  # (B, 12, D) window-frame poses: the 10 context frames, the frame before the target, the target
+    phase: np.ndarray  # (B, 10, 2M) context phases in the state's units
+    prepare: tuple  # the prepare inputs: style clip (B, 120, 12J), target pos, vel (B, P, 3), rot6d (B, J, 6)
+    window: tuple  # window_to_world, window_quat, window_origin
+
+
+def transition_inputs(spec, phase_scale, context_positions, context_rotations, context_phase, target_positions,
+                      target_rotations, frames: int, style_clip) -> TransitionInputs:
+    """What :class:`FusedPrepare` and :class:`FusedStep` need for a batch of transitions, from the arguments of
+    :meth:`rsmt.inference.transition.Transition.start` (world coordinates; the window frame in float64, as the
+    engine). ``spec``: the checkpoint's bound skeleton spec; ``phase_scale`` (2M,): :attr:`FusedStep.phase_scale`."""
+    from rsmt.data import features
+    from rsmt.errors import DataError
+    from rsmt.inference.transition import MAX_FRAMES
+    from rsmt.models.sampler import CONTEXT_FRAMES
+    from rsmt.motion import quat
+
+    if not 1 <= int(frames) <= MAX_FRAMES:
+        raise DataError(f"transition length must be 1..{MAX_FRAMES} frames, got {frames}")
+    f64 = lambda x: np.asarray(x, dtype=np.float64)  # noqa: E731
+    f32 = lambda x: np.ascontiguousarray(x, dtype=np.float32)  # noqa: E731
+    cp, cr, tp, tr = map(f64, (context_positions, context_rotations, target_positions, target_rotations))
+    if cp.ndim != 4 or cp.shape[1] != CONTEXT_FRAMES:
+        raise DataError(f"the context must be (batch, {CONTEXT_FRAMES}, joints, 3), got {cp.shape}")
+    P = spec.position_joints
+    theta = features.heading_angle(spec.facing(cp[:, -1]))
+    origin = cp[:, -1, 0] * np.array([1.0, 0.0, 1.0])
+    wp, wr = features.to_window(np.concatenate([cp, tp], 1), np.concatenate([cr, tr], 1), theta, origin)
+    vel = np.concatenate([wp[:, :1, P] * 0, wp[:, 1:, P] - wp[:, :-1, P]], axis=1)
+    vel[:, CONTEXT_FRAMES] = 0.0  # the context's end and the target are not neighbours
+    vel[:, -1] = wp[:, -1, P] - wp[:, -2, P]
+    B, T = wp.shape[:2]
+    r6 = quat.to_6d(wr)
+    pose = pose_vector(wp[:, :, P].reshape(B * T, len(P), 3), vel.reshape(B * T, len(P), 3),
+                       r6.reshape(B * T, -1, 6)).reshape(B, T, -1)
+    phase = np.asarray(context_phase, dtype=np.float32) / np.asarray(phase_scale, dtype=np.float32)
+    prepare = (f32(style_clip), f32(wp[:, -1, P]), f32(vel[:, -1]), f32(r6[:, -1]))
+    return TransitionInputs(f32(pose), f32(phase), prepare, window_inputs(theta, origin))
+
+
+class FusedRunner:
+    """The folded step in PyTorch, driven like :class:`rsmt.inference.transition.Transition` (``start(...)`` once per
+    transition, ``step()`` per frame for the batch, world poses out): what the exported graphs compute, without
+    onnxruntime. ``compile=True`` compiles the step with ``torch.compile`` (frozen weights; each new batch size
+    compiles first unless ``dynamic=True``). Like the exported step: no target noise, no ``height_pull``."""
+
+    def __init__(self, sampler: StyleSampler, config: dict, compile: bool = False, dynamic: bool = False):
+        from rsmt.motion.skeleton import Skeleton
+        from rsmt.motion.spec import SkeletonSpec
+
+        skeleton = Skeleton.from_json(config["skeleton"])
+        self.spec = SkeletonSpec.from_json(config["spec"]).bind(skeleton)
+        self.num_joints = skeleton.num_joints
+        self.step_module = FusedStep(sampler.eval(), WorldPose(skeleton.parents, skeleton.offsets,
+                                                               self.spec.position_joints)).eval()
+        self.prepare_module = FusedPrepare(sampler, self.step_module).eval()
+        self._step = self.step_module
+        if compile:
+            self._step = torch.compile(self.step_module, dynamic=dynamic,
+                                       options={"freezing": True, "cpp_wrapper": True})
+        self.frames = self.i = 0
+
+    @torch.no_grad()
+    def start(self, context_positions, context_rotations, context_phase, target_positions, target_rotations,
+              frames: int, style_clip) -> None:
+        """As :meth:`rsmt.export.onnx.OnnxRunner.start`."""
+        from rsmt.models.sampler import CONTEXT_FRAMES
+
+        x = transition_inputs(self.spec, self.step_module.phase_scale, context_positions, context_rotations,
+                              context_phase, target_positions, target_rotations, frames, style_clip)
+        t = torch.from_numpy
+        self._consts = self.prepare_module(*map(t, x.prepare))
+        self._window = tuple(map(t, x.window))
+        pose, phase = t(x.pose), t(x.phase)
+        B = pose.shape[0]
+        h = c = torch.zeros(B, self.step_module.H)
+        for k in range(CONTEXT_FRAMES - 1):  # LSTM warm-up on the context (eager: its outputs are not used)
+            warm = torch.full((B,), int(frames) + CONTEXT_FRAMES - 2 - k, dtype=torch.long)
+            _, _, h, c, *_ = self.step_module(pose[:, k], phase[:, k], h, c, warm, *self._window, *self._consts)
+        last = CONTEXT_FRAMES - 1
+        self.state = (pose[:, last].contiguous(), phase[:, last].contiguous(), h, c)
+        self.frames, self.i = int(frames), 0
+        self._tta = (self.frames - 1 - torch.arange(self.frames))[:, None].expand(-1, B).contiguous().unbind(0)
+        self.positions = torch.zeros(self.frames, B, self.num_joints, 3)  # world
+        self.rotations = torch.zeros(self.frames, B, self.num_joints, 4)
+        T = self._consts[2].shape[-1] if self.step_module.use_attention else 0  # s_keys (B, C, T')
+        self.attention = torch.zeros(self.frames, B, T) if self.step_module.use_attention else None
+
+    @property
+    def done(self) -> bool:
+        return self.i >= self.frames
+
+    @torch.no_grad()
+    def step(self):
+        """The next frame of every transition in the batch: a ``Pose`` of (B, J, 3) and (B, J, 4) world tensors."""
+        from rsmt.errors import DataError
+        from rsmt.inference.transition import Pose
+
+        i = self.i
+        if i >= self.frames:
+            raise DataError(f"the transition is complete ({self.frames} frames); call start() again")
+        out = self._step(*self.state, self._tta[i], *self._window, *self._consts)
+        self.state = out[:4]
+        self.positions[i], self.rotations[i] = out[4], out[5]
+        if self.attention is not None:
+            self.attention[i] = out[6][:, 0]
+        self.i = i + 1
+        return Pose(self.positions[i], self.rotations[i])

@@ -30,7 +30,7 @@ import numpy as np
 import torch
 
 from rsmt.errors import DataError, RsmtError
-from rsmt.export.fused import FusedPrepare, FusedStep, pose_vector, window_inputs
+from rsmt.export.fused import FusedPrepare, FusedStep, pose_vector, transition_inputs, window_inputs
 from rsmt.inference.world import WorldPose
 from rsmt.io import atomic_path, atomic_write_json
 from rsmt.models.sampler import CONTEXT_FRAMES, StyleSampler
@@ -235,33 +235,12 @@ class OnnxRunner:
               frames: int, style_clip) -> None:
         """As :meth:`Transition.start` (no target noise): world context (B, 10, J, ·), phase (B, 10, 2M), target and
         the frame before it (B, 2, J, ·), ``frames`` to generate, style-clip features (B, 120, 12J)."""
-        from rsmt.data import features
-        from rsmt.inference.transition import MAX_FRAMES
-        from rsmt.motion import quat
-
-        if not 1 <= int(frames) <= MAX_FRAMES:
-            raise DataError(f"transition length must be 1..{MAX_FRAMES} frames, got {frames}")
-        f64 = lambda x: np.asarray(x, dtype=np.float64)  # noqa: E731  (window conversion in float64, fed as float32)
-        cp, cr, tp, tr = map(f64, (context_positions, context_rotations, target_positions, target_rotations))
-        ph = np.asarray(context_phase, dtype=np.float32) / np.asarray(self.sidecar["phase_scale"], np.float32)
-        if cp.shape[1] != CONTEXT_FRAMES:
-            raise DataError(f"the context must be {CONTEXT_FRAMES} frames, got {cp.shape[1]}")
-        B, P = cp.shape[0], self.spec.position_joints
-        f32 = lambda x: np.ascontiguousarray(x, dtype=np.float32)  # noqa: E731
-        theta = features.heading_angle(self.spec.facing(cp[:, -1]))
-        origin = cp[:, -1, 0] * np.array([1.0, 0.0, 1.0])
-        wp, wr = features.to_window(np.concatenate([cp, tp], 1), np.concatenate([cr, tr], 1), theta, origin)
-        vel = np.concatenate([wp[:, :1, P] * 0, wp[:, 1:, P] - wp[:, :-1, P]], axis=1)
-        vel[:, CONTEXT_FRAMES] = 0.0  # the context's end and the target are not neighbours
-        vel[:, -1] = wp[:, -1, P] - wp[:, -2, P]
-        pose = f32(pose_vector(wp[:, :, P].reshape(-1, len(P), 3), vel.reshape(-1, len(P), 3),
-                               quat.to_6d(wr).reshape(-1, wr.shape[2], 6)).reshape(B, wp.shape[1], -1))
-        sc = self.sidecar
-        t_pos, t_vel = f32(wp[:, -1, P]), f32(vel[:, -1])
-        prep = self.prepare_session.run(None, {"style_clip": f32(style_clip), "target_pos": t_pos,
-                                               "target_vel": t_vel, "target_rot6d": f32(quat.to_6d(wr[:, -1]))})
+        x = transition_inputs(self.spec, self.sidecar["phase_scale"], context_positions, context_rotations,
+                              context_phase, target_positions, target_rotations, frames, style_clip)
+        sc, pose, ph, B = self.sidecar, x.pose, x.phase, x.pose.shape[0]
+        prep = self.prepare_session.run(None, dict(zip(PREPARE_IN, x.prepare)))
         consts = dict(zip(sc["prepare_outputs"], prep))
-        consts.update(zip(["window_to_world", "window_quat", "window_origin"], window_inputs(theta, origin)))
+        consts.update(zip(["window_to_world", "window_quat", "window_origin"], x.window))
         lstm = sc["shapes_without_batch"]["h"][0]
         h = c = np.zeros((B, lstm), np.float32)
         for k in range(CONTEXT_FRAMES - 1):  # LSTM warm-up on the context (its outputs are not used)
@@ -269,7 +248,7 @@ class OnnxRunner:
             h, c = self.step_session.run(["next_h", "next_c"], {**consts, "pose": pose[:, k], "phase": ph[:, k],
                                                                 "h": h, "c": c, "tta": warm})
         last = CONTEXT_FRAMES - 1
-        first = dict(zip(STATE, [f32(pose[:, last]), f32(ph[:, last]), h, c]))
+        first = dict(zip(STATE, [pose[:, last].copy(), ph[:, last].copy(), h, c]))
         # two state buffer sets: frame i reads set i % 2 and writes the other
         self._state = [{k: v.copy() for k, v in first.items()}, {k: np.empty_like(v) for k, v in first.items()}]
         self._tta = np.zeros(B, np.int64)
