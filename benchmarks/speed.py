@@ -90,13 +90,32 @@ class Clip:
 
 # --- backends --------------------------------------------------------------------------------------------------------
 
-class TorchBackend:
+class Backend:
+    """One way of running the per-frame step: ``runner`` has the engine's ``start(...)`` / ``step()``."""
+
+    runner = None
+
+    def for_batch_search(self):
+        return self
+
+    def start(self, args, frames: int):
+        self.runner.start(*args[:5], frames, args[5])
+
+    def step(self):
+        return self.runner.step().positions
+
+    @staticmethod
+    def numpy(x) -> np.ndarray:
+        return x if isinstance(x, np.ndarray) else x.float().numpy()
+
+
+class TorchBackend(Backend):
     kind = "pytorch"
 
     def __init__(self, engine: Transition, threads: int, inference_mode: bool = True, bf16: bool = False,
                  compiled: bool = False):
         self.threads, self.inference_mode, self.bf16, self.compiled = threads, inference_mode, bf16, compiled
-        self.engine = copy.copy(engine).compile() if compiled else engine
+        self.runner = copy.copy(engine).compile() if compiled else engine
         self.precision = "bf16 autocast" if bf16 else "float32"
 
     def describe(self) -> dict:
@@ -116,54 +135,11 @@ class TorchBackend:
         if not self.compiled:
             return self
         b = copy.copy(self)
-        b.engine = copy.copy(self.engine).compile(dynamic=True)
+        b.runner = copy.copy(self.runner).compile(dynamic=True)
         return b
 
-    def start(self, args, frames: int):
-        self.engine.start(*args[:5], frames, args[5])
 
-    def step(self):
-        return self.engine.step().positions
-
-    @staticmethod
-    def numpy(x) -> np.ndarray:
-        return x.float().numpy()
-
-
-class OrtBackend:
-    kind = "onnxruntime"
-
-    def __init__(self, path: Path, threads: int, int8: bool):
-        import onnxruntime
-
-        self.runner, self.threads, self.int8 = OnnxRunner(path, threads=threads, int8=int8), threads, int8
-        self.precision = "int8 weights and activations (dynamic quantization)" if int8 else "float32"
-        self.version = onnxruntime.__version__
-
-    def describe(self) -> dict:
-        return {"kind": self.kind, "threads": self.threads, "precision": self.precision,
-                "onnxruntime": self.version}
-
-    @contextlib.contextmanager
-    def active(self):
-        torch.set_num_threads(1)
-        yield
-
-    def for_batch_search(self):
-        return self
-
-    def start(self, args, frames: int):
-        self.runner.start(*args[:5], frames, args[5])
-
-    def step(self):
-        return self.runner.step().positions
-
-    @staticmethod
-    def numpy(x) -> np.ndarray:
-        return np.asarray(x, dtype=np.float32)
-
-
-class FusedBackend:
+class FusedBackend(Backend):
     """The folded step (the exported graph's computation) in PyTorch: :class:`rsmt.export.fused.FusedRunner`."""
 
     kind = "pytorch"
@@ -185,15 +161,25 @@ class FusedBackend:
     def for_batch_search(self):
         return FusedBackend(self.e, self.threads, True, dynamic=True) if self.compiled else self
 
-    def start(self, args, frames: int):
-        self.runner.start(*args[:5], frames, args[5])
 
-    def step(self):
-        return self.runner.step().positions
+class OrtBackend(Backend):
+    kind = "onnxruntime"
 
-    @staticmethod
-    def numpy(x) -> np.ndarray:
-        return x.float().numpy()
+    def __init__(self, path: Path, threads: int, int8: bool):
+        import onnxruntime
+
+        self.runner, self.threads, self.int8 = OnnxRunner(path, threads=threads, int8=int8), threads, int8
+        self.precision = "int8 weights and activations (dynamic quantization)" if int8 else "float32"
+        self.version = onnxruntime.__version__
+
+    def describe(self) -> dict:
+        return {"kind": self.kind, "threads": self.threads, "precision": self.precision,
+                "onnxruntime": self.version}
+
+    @contextlib.contextmanager
+    def active(self):
+        torch.set_num_threads(1)
+        yield
 
 
 def backends_for(e: Transition, onnx_path: Path, cores: int) -> dict:
