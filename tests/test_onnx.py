@@ -187,3 +187,19 @@ def test_int8_step_graph_stays_within_a_centimetre_and_a_half(tmp_path):
     with pytest.raises(Exception, match="int8"):
         export(engine.model, tmp_path / "f.onnx", engine.config)
         OnnxRunner(tmp_path / "f.onnx", int8=True)
+
+
+def test_export_command_writes_the_graphs_and_rejects_a_bad_path(engine, capsys, tmp_path):
+    from rsmt.cli import main
+    from rsmt.export.onnx import OnnxRunner
+
+    out = tmp_path / "m.onnx"
+    assert main(["export-onnx", "--checkpoint", str(engine.folder), "--out", str(out)]) == 0
+    assert "m.prepare.onnx (once per transition)" in capsys.readouterr().out
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["m.json", "m.onnx", "m.prepare.onnx"]
+    args = _transitions(engine, 1)
+    assert _rollout(OnnxRunner(out, threads=1), args, 5)[0].shape == (5, 1, engine.skeleton.num_joints, 3)
+    assert main(["export-onnx", "--checkpoint", str(engine.folder), "--out", str(tmp_path / "m.txt")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.startswith("rsmt: error:") and "must end in .onnx" in err and "\n" not in err
+    assert not (tmp_path / "m.txt").exists()

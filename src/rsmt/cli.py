@@ -138,7 +138,8 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("--preview", default=None, help="also write an animated preview (.gif or .mp4)")
     s.set_defaults(func=cmd_sequence)
 
-    s = add("export-onnx", "Export the sampler's per-frame step and once-per-transition encoding as ONNX graphs.")
+    s = add("export-onnx", "Export the sampler's per-frame step (world pose included) and once-per-transition "
+                           "encoding as ONNX graphs.")
     s.add_argument("--checkpoint", default=None, help="sampler run folder (default: the bundled model)")
     s.add_argument("--out", required=True, help="step graph path (.onnx); .prepare.onnx and .json are written beside")
     s.add_argument("--int8", action="store_true",
