@@ -31,6 +31,7 @@ import torch
 
 from rsmt.errors import DataError, RsmtError
 from rsmt.export.fused import FusedPrepare, FusedStep, pose_vector, transition_inputs, window_inputs
+from rsmt.inference.transition import Pose
 from rsmt.inference.world import WorldPose
 from rsmt.io import atomic_path, atomic_write_json
 from rsmt.models.sampler import CONTEXT_FRAMES, StyleSampler
@@ -227,9 +228,6 @@ class OnnxRunner:
         self.spec = SkeletonSpec.from_json(sc["spec"]).bind(self.skeleton)
         self.fps = sc["fps"]
         self.frames = self.i = 0
-        from rsmt.inference.transition import Pose
-
-        self._pose = Pose
 
     def start(self, context_positions, context_rotations, context_phase, target_positions, target_rotations,
               frames: int, style_clip) -> None:
@@ -294,7 +292,7 @@ class OnnxRunner:
         if self.attention is not None:
             self.attention[i] = self._attention[:, 0]
         self.i = i + 1
-        return self._pose(self.positions[i], self.rotations[i])
+        return Pose(self.positions[i], self.rotations[i])
 
 
 def export_checkpoint(checkpoint: str | None, out: str, int8: bool = False) -> str:

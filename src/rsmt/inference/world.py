@@ -12,8 +12,8 @@ transition's window frame. :class:`WorldPose` turns it into world joint position
 
 It computes what ``SkeletonOps.full_positions``, ``quat.from_6d`` and ``features.from_window`` compute together (the
 same values within float rounding, the same quaternion signs) in about a sixth of the tensor operations. The engine
-(:class:`rsmt.inference.transition.Transition`) uses it in ``step()``, and ``rsmt export-onnx`` writes it as the
-``world`` graph.
+(:class:`rsmt.inference.transition.Transition`) uses it in ``step()``; the exported step
+(:class:`rsmt.export.fused.FusedStep`) folds the same conversion into constant maps built from it.
 """
 
 from __future__ import annotations
