@@ -33,6 +33,7 @@ attention weights (B, 1, T'). Like the exported step it runs without target nois
 from __future__ import annotations
 
 import copy
+import inspect
 import math
 from typing import NamedTuple
 
@@ -42,9 +43,9 @@ from torch import nn
 from torch.nn import functional as F
 
 from rsmt.inference.world import WorldPose, _shepperd_map
-from rsmt.models.sampler import StyleSampler, StyleEmbedding
+from rsmt.models.sampler import StyleEmbedding, StyleSampler, plu
 
-PLU_ALPHA, PLU_C = 0.1, 1.0  # rsmt.models.sampler.plu's defaults
+PLU_ALPHA, PLU_C = (inspect.signature(plu).parameters[n].default for n in ("alpha", "c"))  # the model's PLU
 EPS_DIR = 1e-6  # the phase update's clamp
 
 
