@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 import torch
 
-from rsmt.export.fused import pose_vector, window_inputs
-from rsmt.export.onnx import STATE, example_inputs, export, fused
+from rsmt.export.fused import fused, pose_vector, window_inputs
+from rsmt.export.onnx import STATE, example_inputs, export
 
 
 def _frame(batch):

@@ -118,10 +118,9 @@ class FusedStep(nn.Module):
         cfg, mf = s.cfg, s.manifold
         J, P, M, C, K, H = (cfg.num_joints, cfg.num_position_joints, cfg.phase_channels, cfg.style_channels,
                             cfg.code, cfg.lstm)
-        self.J, self.P, self.M, self.C, self.H = J, P, M, C, H
+        self.J, self.P, self.M, self.H = J, P, M, H
         self.use_phase, self.use_attention = cfg.use_phase, cfg.use_attention
         self.tta_max = cfg.tta_max
-        self.pose_dim = 6 * P + 6 * J
         style = ["gamma", "beta"] + (["keys", "kbias", "values"] if self.use_attention else [])
         self.constant_names = ([f"s_{n}" for n in style] + [f"d_{n}" for n in style]
                                + ["lstm_bias", "dec1_bias", "target_offset"])
@@ -133,7 +132,7 @@ class FusedStep(nn.Module):
 
         with torch.no_grad():
             # z-scored pose input (root-relative positions, velocities, rotations): one affine map of the state
-            A, a0 = _affine(lambda x: mf.pose_input(*unpack(x)), self.pose_dim)
+            A, a0 = _affine(lambda x: mf.pose_input(*unpack(x)), 6 * P + 6 * J)
             self.pose_norm = _linear(A, a0)
             se0, se2 = s.state_encoder[0], s.state_encoder[2]
             self.state_enc0 = _linear(se0.weight, se0.bias)
@@ -364,6 +363,23 @@ def window_inputs(theta, origin):
     return f32(yaw.transpose(1, 2)), f32(quat.transpose(1, 2)), f32(origin[:, None])
 
 
+def world_pose(config: dict) -> WorldPose:
+    """The :class:`WorldPose` of a checkpoint's skeleton and spec (``config`` as saved beside the weights)."""
+    from rsmt.motion.skeleton import Skeleton
+    from rsmt.motion.spec import SkeletonSpec
+
+    skeleton = Skeleton.from_json(config["skeleton"])
+    spec = SkeletonSpec.from_json(config["spec"]).bind(skeleton)
+    return WorldPose(skeleton.parents, skeleton.offsets, spec.position_joints)
+
+
+def fused(sampler: StyleSampler, config: dict) -> tuple[FusedPrepare, FusedStep]:
+    """The once-per-transition and per-frame modules of a sampler (eval mode, float32): what ``rsmt export-onnx``
+    writes and :class:`FusedRunner` runs."""
+    step = FusedStep(sampler.eval(), world_pose(config)).eval()
+    return FusedPrepare(sampler, step).eval(), step
+
+
 class TransitionInputs(NamedTuple):
     """A batch of transitions as the folded step reads them (numpy float32)."""
 
@@ -420,9 +436,7 @@ class FusedRunner:
         skeleton = Skeleton.from_json(config["skeleton"])
         self.spec = SkeletonSpec.from_json(config["spec"]).bind(skeleton)
         self.num_joints = skeleton.num_joints
-        self.step_module = FusedStep(sampler.eval(), WorldPose(skeleton.parents, skeleton.offsets,
-                                                               self.spec.position_joints)).eval()
-        self.prepare_module = FusedPrepare(sampler, self.step_module).eval()
+        self.prepare_module, self.step_module = fused(sampler, config)
         self._step = self.step_module
         if compile:
             self._step = torch.compile(self.step_module, dynamic=dynamic,

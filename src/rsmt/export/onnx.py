@@ -30,9 +30,8 @@ import numpy as np
 import torch
 
 from rsmt.errors import DataError, RsmtError
-from rsmt.export.fused import FusedPrepare, FusedStep, pose_vector, transition_inputs, window_inputs
+from rsmt.export.fused import fused, pose_vector, transition_inputs, window_inputs
 from rsmt.inference.transition import Pose
-from rsmt.inference.world import WorldPose
 from rsmt.io import atomic_path, atomic_write_json
 from rsmt.models.sampler import CONTEXT_FRAMES, StyleSampler
 
@@ -60,22 +59,6 @@ def example_inputs(sampler: StyleSampler, batch: int = 1):
              torch.randn(batch, J, 6, generator=g), torch.randn(batch, 2 * M, generator=g) * 10)
     h = torch.zeros(batch, cfg.lstm)
     return (style, tp, tv, tr), state, (h, h.clone())
-
-
-def world_pose(config: dict) -> WorldPose:
-    """The :class:`WorldPose` of a checkpoint's skeleton and spec (``config`` as saved beside the weights)."""
-    from rsmt.motion.skeleton import Skeleton
-    from rsmt.motion.spec import SkeletonSpec
-
-    skeleton = Skeleton.from_json(config["skeleton"])
-    spec = SkeletonSpec.from_json(config["spec"]).bind(skeleton)
-    return WorldPose(skeleton.parents, skeleton.offsets, spec.position_joints)
-
-
-def fused(sampler: StyleSampler, config: dict) -> tuple[FusedPrepare, FusedStep]:
-    """The once-per-transition and per-frame modules that ``export`` writes (eval mode, float32)."""
-    step = FusedStep(sampler.eval(), world_pose(config)).eval()
-    return FusedPrepare(sampler, step).eval(), step
 
 
 def export(sampler: StyleSampler, out: str | Path, config: dict, int8: bool = False) -> dict:
