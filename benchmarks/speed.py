@@ -40,9 +40,10 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from rsmt.checkpoint import bundled
 from rsmt.export.fused import FusedRunner
 from rsmt.export.onnx import OnnxRunner, export
-from rsmt.inference.transition import Transition, bundled_sampler_dir
+from rsmt.inference.transition import Transition
 from rsmt.models.manifold import ManifoldConfig, MixtureLinear, PhaseManifold
 from rsmt.models.sampler import SamplerConfig, StyleSampler
 
@@ -55,7 +56,7 @@ CLI_CLIP = REPO / "tests" / "data" / "bandai-ds1" / "dataset-1_walk_old_001.bvh"
 
 
 def engine_for(config: str, checkpoint: str | None) -> Transition:
-    e = Transition(checkpoint or bundled_sampler_dir())
+    e = Transition(checkpoint or bundled("sampler"))
     if config == "paper":
         m_cfg = ManifoldConfig.preset("paper", **{k: v for k, v in e.model.manifold.cfg.to_json().items()
                                                   if k not in ("size", "expert_hidden")})

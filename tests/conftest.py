@@ -55,7 +55,7 @@ def engine(phased_cache, tmp_path_factory):
 
     from rsmt.data.cache import load_cache
     from rsmt.inference.transition import Transition
-    from rsmt.training import checkpoint as ckpt
+    from rsmt import checkpoint as ckpt
     from rsmt.training.manifold import build_model
     from rsmt.training.sampler import SamplerTrainConfig, build_sampler, run_config
 

@@ -4,13 +4,14 @@ the skeleton; the same inputs give the same motion."""
 import numpy as np
 import pytest
 
+from rsmt.checkpoint import bundled
 from rsmt.inference.demo import samples_dir
-from rsmt.inference.transition import Transition, bundled_sampler_dir
+from rsmt.inference.transition import Transition
 from rsmt.motion import quat
 from rsmt.motion.bvh import read_bvh
 from rsmt.motion.motion import Motion
 
-pytestmark = pytest.mark.skipif(not (bundled_sampler_dir() / "model.safetensors").exists(),
+pytestmark = pytest.mark.skipif(not (bundled("sampler") / "model.safetensors").exists(),
                                 reason="no bundled sampler checkpoint")
 
 

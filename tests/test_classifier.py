@@ -11,9 +11,9 @@ import torch
 from rsmt.cli import main
 from rsmt.data.cache import load_cache
 from rsmt.errors import DataError, SkeletonError
-from rsmt.evaluation.style import bundled_classifier_dir, load_style_classifier
+from rsmt.checkpoint import CheckpointError, bundled
+from rsmt.evaluation.style import load_style_classifier
 from rsmt.models.classifier import ClassifierConfig, StyleClassifier
-from rsmt.training.checkpoint import CheckpointError
 from rsmt.training.classifier import ClassifierTrainConfig, StyleCrops, train_classifier
 from rsmt.training.loop import read_loss_log
 
@@ -123,10 +123,8 @@ def test_wrong_skeleton_or_input_gives_one_line_errors(trained, bandai_cache):
 
 
 def test_loading_refuses_other_model_kinds(tmp_path):
-    from rsmt.inference.transition import bundled_sampler_dir
-
     with pytest.raises(CheckpointError, match="not a style classifier"):
-        load_style_classifier(bundled_sampler_dir())
+        load_style_classifier(bundled("sampler"))
     with pytest.raises(CheckpointError):
         load_style_classifier(tmp_path / "nothing-here")
 
@@ -152,7 +150,7 @@ def test_cli_trains_writes_the_run_and_resumes(bandai_cache, tmp_path, capsys):
     assert err.startswith("rsmt: error: --steps") and err.count("\n") == 1
 
 
-@pytest.mark.skipif(not (bundled_classifier_dir() / "model.safetensors").exists(), reason="no bundled classifier")
+@pytest.mark.skipif(not (bundled("style-classifier") / "model.safetensors").exists(), reason="no bundled classifier")
 def test_bundled_classifier_recognises_the_committed_clips(bandai_cache):
     """The shipped classifier (Bandai dataset 2, 6 styles) names the style of 40-frame crops of the committed clips
     (these clips were in its training split: a sanity check of the asset, not a held-out score)."""

@@ -56,12 +56,13 @@ def test_the_folded_step_is_the_samplers_step_and_world_pose(which, request):
     from the float64 model as the float32 model's own (within 1.5× + 5e-4; measured 1e-4 to 2e-3 for both, in cm and
     the state's units), and its world pose within 1e-3 of the float32 model's. For the test's untrained sampler, the
     bundled one and both bundled ablations (no phase; no attention)."""
-    from rsmt.inference.transition import Transition, bundled_sampler_dir
+    from rsmt.checkpoint import bundled
+    from rsmt.inference.transition import Transition
 
     if which == "untrained":
         engine = request.getfixturevalue("engine")
     else:
-        folder = bundled_sampler_dir(None if which == "bundled" else which)
+        folder = bundled("sampler" if which == "bundled" else f"sampler-{which}")
         if not (folder / "model.safetensors").exists():
             pytest.skip(f"no bundled {which} sampler")
         engine = Transition(folder)
@@ -157,11 +158,12 @@ def test_fused_runner_in_pytorch_gives_the_engines_world_poses(engine):
 def test_onnx_runner_runs_the_bundled_ablations(which, tmp_path):
     """The export covers the ablations' graphs (no phase input or update; no attention output)."""
     from rsmt.export.onnx import OnnxRunner
-    from rsmt.inference.transition import Transition, bundled_sampler_dir
+    from rsmt.checkpoint import bundled
+    from rsmt.inference.transition import Transition
 
-    if not (bundled_sampler_dir(which) / "model.safetensors").exists():
+    if not (bundled(f"sampler-{which}") / "model.safetensors").exists():
         pytest.skip(f"no bundled {which} sampler")
-    engine = Transition(bundled_sampler_dir(which))
+    engine = Transition(bundled(f"sampler-{which}"))
     sidecar = export(engine.model, tmp_path / "m.onnx", engine.config)
     assert ("attention" in sidecar["step_outputs"]) == (which != "no-atn")
     args = _transitions(engine, 2)
@@ -174,9 +176,10 @@ def test_int8_step_graph_stays_within_a_centimetre_and_a_half(tmp_path):
     """The int8 step graph of the bundled sampler moves joints by < 0.2 cm on average and no joint by 1.5 cm or more
     over 40-frame transitions (measured: 0.06 cm on average, at most 0.49 cm)."""
     from rsmt.export.onnx import OnnxRunner
-    from rsmt.inference.transition import Transition, bundled_sampler_dir
+    from rsmt.checkpoint import bundled
+    from rsmt.inference.transition import Transition
 
-    if not (bundled_sampler_dir() / "model.safetensors").exists():
+    if not (bundled("sampler") / "model.safetensors").exists():
         pytest.skip("no bundled sampler checkpoint")
     engine = Transition()
     export(engine.model, tmp_path / "m.onnx", engine.config, int8=True)

@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 import torch
 
+from rsmt import checkpoint as ckpt
 from rsmt.cli import main
 from rsmt.errors import RsmtError, SkeletonError
 from rsmt.motion import quat
@@ -17,8 +18,7 @@ from rsmt.phase.features import load_clip, root_local_velocities, window_starts,
 from rsmt.phase.gait import gait_check, gait_frequency
 from rsmt.phase.label import (from_phase_vector, label_motion, label_velocities, phase_vector, strongest_channels,
                               wrap)
-from rsmt.phase.model import PhaseAutoencoder, PhaseConfig, fft_parameters, load_phase_model
-from rsmt.training import checkpoint as ckpt
+from rsmt.models.phase import PhaseAutoencoder, PhaseConfig, fft_parameters, load_phase_model
 
 WALK = "tests/data/bandai/dataset-2_walk_normal_001.bvh"
 DS1_WALK = "tests/data/bandai-ds1/dataset-1_walk_old_001.bvh"

@@ -12,7 +12,7 @@ import pytest
 from rsmt.cli import main
 from rsmt.data.cache import load_cache
 from rsmt.data.prepare import prepare
-from rsmt.phase.model import load_phase_model
+from rsmt.models.phase import load_phase_model
 from rsmt.training.loop import LOSS_LOG, read_loss_log
 
 

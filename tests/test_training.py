@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 import torch
 
+from rsmt import checkpoint as ckpt
 from rsmt.errors import RsmtError
-from rsmt.training import checkpoint as ckpt
 from rsmt.training.distributed import DistContext
 from rsmt.training.loop import LOSS_LOG, EpochSampler, Trainer, cosine_restarts, read_loss_log
 

@@ -18,7 +18,7 @@ import numpy as np
 import torch
 
 from rsmt.inference.transition import Transition
-from rsmt.training.checkpoint import bundle_model, load_tensors
+from rsmt.checkpoint import bundle_model, load_tensors
 from rsmt.training.loop import read_loss_log
 
 LICENCE = "trained on the Bandai-Namco-Research-Motiondataset (CC BY-NC 4.0): non-commercial use only"

@@ -320,7 +320,7 @@ def cmd_export_onnx(args) -> int:
 
 def cmd_benchmark(args) -> int:
     from rsmt.evaluation.benchmark import run_benchmark
-    from rsmt.inference.transition import bundled_sampler_dir
+    from rsmt.checkpoint import bundled
 
     if any(L < 1 or L > 45 for L in args.lengths):
         raise RsmtError(f"--lengths must be between 1 and 45 frames (65-frame windows), got {args.lengths}")
@@ -329,8 +329,8 @@ def cmd_benchmark(args) -> int:
     checkpoints = {"rsmt": args.checkpoint}
     for name, given, ablation in [("rsmt_no_phase", args.no_phase_checkpoint, "no-phase"),
                                   ("rsmt_no_atn", args.no_atn_checkpoint, "no-atn")]:
-        if given or (bundled_sampler_dir(ablation) / "model.safetensors").exists():
-            checkpoints[name] = given or str(bundled_sampler_dir(ablation))
+        if given or (bundled(f"sampler-{ablation}") / "model.safetensors").exists():
+            checkpoints[name] = given or str(bundled(f"sampler-{ablation}"))
     print(run_benchmark(args.data, checkpoints, args.json, args.report, tuple(args.lengths), args.seeds,
                         args.dataset, classifier=args.classifier, conditions=not args.no_conditions,
                         attention_style=args.attention_style))
@@ -347,7 +347,7 @@ def cmd_prepare(args) -> int:
 
 
 def cmd_train_phase(args) -> int:
-    from rsmt.phase.train import train_phase
+    from rsmt.training.phase import train_phase
 
     _positive("--max-steps", args.max_steps)
     _positive("--steps", args.steps)
@@ -366,7 +366,7 @@ def cmd_train_phase(args) -> int:
 def cmd_label_phase(args) -> int:
     from rsmt.data.cache import load_cache
     from rsmt.phase.label import label_cache
-    from rsmt.phase.model import load_phase_model
+    from rsmt.models.phase import load_phase_model
 
     cache = load_cache(args.data)
     model, config, digest = load_phase_model(args.phase, device=args.device)
@@ -382,7 +382,7 @@ def cmd_phase(args) -> int:
     from rsmt.io import atomic_write_text
     from rsmt.phase.features import load_clip
     from rsmt.phase.label import describe, label_motion, phase_report
-    from rsmt.phase.model import load_phase_model
+    from rsmt.models.phase import load_phase_model
 
     model, _, _ = load_phase_model(args.phase)
     motion, spec = load_clip(args.clip, model.config.fps, args.dataset)

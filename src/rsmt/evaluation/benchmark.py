@@ -476,9 +476,10 @@ def run_benchmark(data: str, checkpoints: dict[str, str | None], json_out: str, 
 
 def _classifier(folder: str | None, engine):
     """The style classifier, or None where there is none (not bundled) or it was trained on another skeleton."""
-    from rsmt.evaluation.style import bundled_classifier_dir, load_style_classifier
+    from rsmt.checkpoint import bundled
+    from rsmt.evaluation.style import KIND, load_style_classifier
 
-    if folder is None and not (bundled_classifier_dir() / "model.safetensors").exists():
+    if folder is None and not (bundled(KIND) / "model.safetensors").exists():
         return None
     c = load_style_classifier(folder)
     if engine is not None and c.skeleton_names != engine.skeleton.names:

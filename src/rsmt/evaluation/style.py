@@ -8,24 +8,19 @@ of global joint positions and rotations (DESIGN §5).
 
 from __future__ import annotations
 
-from importlib import resources
 from pathlib import Path
 
 import numpy as np
 import torch
 
+from rsmt import checkpoint as ckpt
 from rsmt.data import features
 from rsmt.errors import DataError, SkeletonError
-from rsmt.models.classifier import ClassifierConfig, StyleClassifier
+from rsmt.models.classifier import StyleClassifier
 from rsmt.motion.skeleton import Skeleton
 from rsmt.motion.spec import SkeletonSpec
-from rsmt.training import checkpoint as ckpt
 
 KIND = "style-classifier"
-
-
-def bundled_classifier_dir() -> Path:
-    return Path(str(resources.files("rsmt").joinpath("assets", "style-classifier")))
 
 
 def _array(x, name: str, last: int) -> np.ndarray:
@@ -92,14 +87,9 @@ class StyleScorer:
 
 def load_style_classifier(folder: str | Path | None = None, device: str = "cpu") -> StyleScorer:
     """The style classifier in a run or model folder (config.json + model.safetensors); default: the bundled one."""
-    folder = Path(folder) if folder else bundled_classifier_dir()
-    config, state, digest = ckpt.load_model_files(folder)
-    if config.get("kind") != KIND:
-        raise ckpt.CheckpointError(f"{folder}: not a style classifier (kind {config.get('kind')!r})")
+    folder = Path(folder) if folder else ckpt.bundled(KIND)
+    model, config = ckpt.load(folder, KIND)
     try:
-        model = StyleClassifier(ClassifierConfig.from_json(config["model"]))
-        scorer = StyleScorer(model, config, folder, digest, device)
+        return StyleScorer(model, config, folder, model.weights_digest, device)
     except (KeyError, TypeError, ValueError) as e:
         raise ckpt.CheckpointError(f"{folder}: style classifier config is incomplete ({e})") from None
-    ckpt.load_weights(model, state, str(folder))
-    return scorer

@@ -4,7 +4,6 @@ comparison."""
 
 from __future__ import annotations
 
-from importlib import resources
 from pathlib import Path
 
 import numpy as np
@@ -17,16 +16,19 @@ STYLES = ["active", "elderly", "exhausted", "feminine", "masculine", "youthful"]
 
 
 def samples_dir() -> Path:
-    return Path(str(resources.files("rsmt").joinpath("assets", "samples")))
+    from rsmt.checkpoint import bundled  # imports torch: only when asked
+
+    return bundled("samples")
 
 
 def run_demo(out: str | Path, checkpoint: str | Path | None = None, preview: bool = True) -> str:
-    from rsmt.inference.transition import Transition, bundled_sampler_dir
+    from rsmt.checkpoint import bundled
+    from rsmt.inference.transition import Transition
     from rsmt.viz.render import render_motions
 
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    if checkpoint is None and not (bundled_sampler_dir() / "model.safetensors").exists():
+    if checkpoint is None and not (bundled("sampler") / "model.safetensors").exists():
         return _render_samples(out)
     engine = Transition(checkpoint)
     fps = engine.model.cfg.fps

@@ -13,31 +13,25 @@ durations and styles; the last generated frames become the next context).
 from __future__ import annotations
 
 from dataclasses import dataclass
-from importlib import resources
 from pathlib import Path
 from typing import NamedTuple
 
 import numpy as np
 import torch
 
+from rsmt import checkpoint as ckpt
 from rsmt.data import features
 from rsmt.errors import DataError, SkeletonError
 from rsmt.inference.world import WorldPose
-from rsmt.models.manifold import ManifoldConfig, PhaseManifold, SkeletonOps
-from rsmt.models.sampler import CONTEXT_FRAMES, SamplerConfig, StyleSampler
+from rsmt.models.manifold import SkeletonOps
+from rsmt.models.sampler import CONTEXT_FRAMES
 from rsmt.motion import quat
 from rsmt.motion.motion import Motion
 from rsmt.motion.skeleton import Skeleton, ik
 from rsmt.motion.spec import SkeletonSpec
-from rsmt.training import checkpoint as ckpt
 
 STYLE_FRAMES = 120
 MAX_FRAMES = 1000  # one transition; longer motions chain segments
-
-
-def bundled_sampler_dir(ablation: str | None = None) -> Path:
-    name = "sampler" if ablation is None else f"sampler-{ablation}"
-    return Path(str(resources.files("rsmt").joinpath("assets", name)))
 
 
 class Pose(NamedTuple):
@@ -59,16 +53,9 @@ class Segment:
 class Transition:
     def __init__(self, checkpoint: str | Path | None = None, phase: str | Path | None = None, device: str = "cpu",
                  height_pull: bool = False):
-        folder = Path(checkpoint) if checkpoint else bundled_sampler_dir()
-        config, state, self.digest = ckpt.load_model_files(folder)
-        if config.get("kind") != "sampler":
-            raise ckpt.CheckpointError(f"{folder}: not a sampler checkpoint (kind {config.get('kind')!r})")
-        try:
-            manifold = PhaseManifold(ManifoldConfig(**config["manifold"]["model"]))
-            self.model = StyleSampler(SamplerConfig(**config["model"]), manifold)
-        except (KeyError, TypeError, ValueError) as e:
-            raise ckpt.CheckpointError(f"{folder}: sampler config is incomplete ({e})") from None
-        ckpt.load_weights(self.model, state, str(folder))
+        folder = Path(checkpoint) if checkpoint else ckpt.bundled("sampler")
+        self.model, config = ckpt.load(folder, "sampler")
+        self.digest = self.model.weights_digest
         self.device = torch.device(device)
         self.model.to(self.device).eval()
         self.config, self.folder = config, folder
@@ -94,7 +81,7 @@ class Transition:
     @property
     def phase_model(self):
         if self._phase_model is None:
-            from rsmt.phase.model import load_phase_model
+            from rsmt.models.phase import load_phase_model
 
             self._phase_model = load_phase_model(self._phase_dir)[0]
         return self._phase_model

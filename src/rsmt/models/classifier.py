@@ -69,3 +69,8 @@ class StyleClassifier(nn.Module):
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
         return self.head(self.embed(x))
+
+
+def from_config(config: dict) -> StyleClassifier:
+    """The (untrained) classifier a saved ``kind: style-classifier`` config describes (:func:`rsmt.checkpoint.load`)."""
+    return StyleClassifier(ClassifierConfig.from_json(config["model"]))

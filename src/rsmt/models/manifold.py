@@ -206,6 +206,11 @@ class PhaseManifold(nn.Module):
         return stacked[0], stacked[1], stacked[2], kl / (T - 2)
 
 
+def from_config(config: dict) -> PhaseManifold:
+    """The (untrained) manifold a saved ``kind: manifold`` config describes (:func:`rsmt.checkpoint.load`)."""
+    return PhaseManifold(ManifoldConfig(**config["model"]))
+
+
 # --- skeleton-side post-processing shared by training and inference ------------------------------------------------
 
 class SkeletonOps(nn.Module):

@@ -20,7 +20,7 @@ import torch
 from torch import nn
 from torch.nn import functional as F
 
-from rsmt.models.manifold import PhaseManifold
+from rsmt.models.manifold import ManifoldConfig, PhaseManifold
 from rsmt.motion import quat
 
 CONTEXT_FRAMES = 10  # frames of context before a transition (DESIGN §4)
@@ -327,3 +327,9 @@ class StyleSampler(nn.Module):
         if keep_attention and outs[0].attention is not None:
             res["attention"] = torch.stack([o.attention for o in outs], dim=1)
         return res
+
+
+def from_config(config: dict) -> StyleSampler:
+    """The (untrained) sampler and its manifold a saved ``kind: sampler`` config describes
+    (:func:`rsmt.checkpoint.load`)."""
+    return StyleSampler(SamplerConfig(**config["model"]), PhaseManifold(ManifoldConfig(**config["manifold"]["model"])))

@@ -21,7 +21,7 @@ from tqdm import tqdm
 
 from rsmt.errors import DataError, SkeletonError
 from rsmt.phase.features import root_local_velocities, window_starts, windows
-from rsmt.phase.model import PhaseAutoencoder
+from rsmt.models.phase import PhaseAutoencoder
 
 AMPLITUDE_SCALE = 0.1  # the phase vector holds A / 0.1 (DESIGN §2)
 BATCH = 1024

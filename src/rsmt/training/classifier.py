@@ -26,8 +26,7 @@ from rsmt.data.cache import load_cache
 from rsmt.errors import DataError
 from rsmt.models.classifier import ClassifierConfig, StyleClassifier
 from rsmt.training.distributed import cleanup, init_distributed, wrap_model
-from rsmt.training.loop import Trainer
-from rsmt.training.manifold import RolloutTrainConfig, lr_at, run, step_seed, validation_means
+from rsmt.training.loop import RolloutTrainConfig, Trainer, rollout_lr, run, step_seed, validation_means
 
 
 @dataclass
@@ -206,7 +205,7 @@ def train_classifier(data: str, out: str, steps: int | None = None, resume: bool
                 losses.append(m["val_loss"])
             return {"val_loss": round(float(np.mean(losses)), 6), **row} if losses else {}
 
-        trainer = Trainer(out, ddp, opt, config=config, lr_at=lambda s: lr_at(s, t), ctx=ctx,
+        trainer = Trainer(out, ddp, opt, config=config, lr_at=lambda s: rollout_lr(s, t), ctx=ctx,
                           checkpoint_every=t.checkpoint_every, grad_clip=t.grad_clip,
                           evaluate=evaluate if val is not None else None, desc=f"style classifier[{len(classes)}]")
         result = run(trainer, batch_at, objective, resume, t.steps if max_steps is None else max_steps, out)

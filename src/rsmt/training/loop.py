@@ -1,5 +1,8 @@
 """The training loop every model shares: reproducible data order, LR schedule as a function of the step, loss log,
-progress bar, checkpoints and ``--resume``.
+progress bar, checkpoints and ``--resume``; and what several trainers share on top of it (:class:`TrainConfig` and
+:func:`cosine_restarts` for the phase model, :class:`RolloutTrainConfig` and :func:`rollout_lr` for the manifold,
+sampler and classifier, :func:`step_seed`, :func:`validation_means`, :func:`run`). Model files and checkpoints are
+:mod:`rsmt.checkpoint`'s.
 
 Reproducibility: the data order of epoch ``e`` is a permutation drawn from ``(seed, e)`` alone and the learning rate is
 a pure function of the step, so a run resumed from its checkpoint at step ``s`` sees exactly the batches, learning
@@ -25,9 +28,9 @@ import numpy as np
 import torch
 from tqdm import tqdm
 
+from rsmt import checkpoint as ckpt
 from rsmt.errors import RsmtError
 from rsmt.io import atomic_write_json, atomic_write_text
-from rsmt.training import checkpoint as ckpt
 from rsmt.training.distributed import DistContext, all_reduce_mean, barrier, broadcast_flag
 
 LOSS_LOG = "loss.jsonl"
@@ -76,6 +79,36 @@ def cosine_restarts(step: int, base: float, period: int, mult: int = 2, floor: f
             t -= T
             T *= mult
     return floor + (base - floor) * (1 + math.cos(math.pi * t / T)) / 2
+
+
+@dataclass
+class RolloutTrainConfig:
+    """What the manifold, sampler and classifier trainers share: Adam (amsgrad) at ``lr``, constant, then a linear decay to
+    ``final_lr`` over the last ``1 − decay_start`` of the planned ``steps``; gradient clipping."""
+
+    steps: int = 20000  # planned updates (fixes the LR schedule)
+    batch_size: int = 32
+    lr: float = 1e-3
+    final_lr: float = 1e-5
+    decay_start: float = 0.5  # fraction of the steps at constant LR before the linear decay
+    grad_clip: float = 1.0
+    checkpoint_every: int = 0  # updates between checkpoints and validation; 0 = one epoch
+    seed: int = 0
+
+
+def step_seed(seed: int, step: int, rank: int) -> int:
+    """The torch seed of one update: a pure function of (seed, step, rank), so a resumed run draws the same noise."""
+    return (seed * 1_000_003 + step * 7919 + rank * 104_729) % (2 ** 63)
+
+
+def rollout_lr(step: int, t: RolloutTrainConfig) -> float:
+    """The learning rate of :class:`RolloutTrainConfig` at ``step``: ``lr`` up to ``decay_start·steps``, then linear to
+    ``final_lr`` at ``steps``."""
+    start = int(t.decay_start * t.steps)
+    if step < start:
+        return t.lr
+    frac = min(1.0, (step - start) / max(1, t.steps - start))
+    return t.lr + (t.final_lr - t.lr) * frac
 
 
 class EpochSampler:
@@ -258,3 +291,26 @@ class Trainer:
             for k, v in row.items():
                 if isinstance(v, (int, float)):
                     self.tb.add_scalar(f"val/{k}", v, self.step)
+
+
+def validation_means(batches, device, losses) -> dict:
+    """Window-weighted means of ``losses(batch)`` (a dict of scalars) over validation batches, keys ``val_*``."""
+    sums, n = {}, 0
+    for b in batches:
+        for k, v in losses(b.to(device)).items():
+            sums[k] = sums.get(k, 0.0) + float(v) * len(b.style)
+        n += len(b.style)
+    return {f"val_{k}": round(v / n, 6) for k, v in sums.items()}
+
+
+def run(trainer: Trainer, batch_at, objective, resume: bool, until: int, out) -> dict | None:
+    """Start or resume, train to ``until`` updates; rank 0 returns the result with the last validation row."""
+    trainer.start(resume)
+    if trainer.step >= until:
+        raise RsmtError(f"{out}: already trained for {trainer.step} steps (asked for {until})")
+    result = trainer.fit(batch_at, objective, until)
+    if not trainer.ctx.is_main:
+        return None
+    rows = [r for r in read_loss_log(Path(out) / LOSS_LOG) if any(k.startswith("val_") for k in r)]
+    result["validation"] = rows[-1] if rows else None
+    return result

@@ -10,33 +10,17 @@ epoch). Adam (amsgrad, betas 0.5/0.9), lr 1e-3 constant then linear decay to 1e-
 from __future__ import annotations
 
 from dataclasses import asdict, dataclass
-from pathlib import Path
 
 import numpy as np
 import torch
 
 from rsmt.data.cache import load_cache
-from rsmt.errors import DataError, RsmtError
+from rsmt.errors import DataError
 from rsmt.models.manifold import ManifoldConfig, PhaseManifold, SkeletonOps
 from rsmt.motion import quat
 from rsmt.training.distributed import cleanup, init_distributed, wrap_model
-from rsmt.training.loop import LOSS_LOG, Trainer, read_loss_log
+from rsmt.training.loop import RolloutTrainConfig, Trainer, rollout_lr, run, step_seed, validation_means
 from rsmt.training.manifold_data import Batch, WindowData
-
-
-@dataclass
-class RolloutTrainConfig:
-    """What the manifold and sampler trainers share: Adam (amsgrad) at ``lr``, constant, then a linear decay to
-    ``final_lr`` over the last ``1 − decay_start`` of the planned ``steps``; gradient clipping."""
-
-    steps: int = 20000  # planned updates (fixes the LR schedule)
-    batch_size: int = 32
-    lr: float = 1e-3
-    final_lr: float = 1e-5
-    decay_start: float = 0.5  # fraction of the steps at constant LR before the linear decay
-    grad_clip: float = 1.0
-    checkpoint_every: int = 0  # updates between checkpoints and validation; 0 = one epoch
-    seed: int = 0
 
 
 @dataclass
@@ -46,19 +30,6 @@ class ManifoldTrainConfig(RolloutTrainConfig):
     contact_weight: float = 0.1
     bone_projection_prob: float = 0.1
     val_windows: int = 256
-
-
-def step_seed(seed: int, step: int, rank: int) -> int:
-    """The torch seed of one update: a pure function of (seed, step, rank), so a resumed run draws the same noise."""
-    return (seed * 1_000_003 + step * 7919 + rank * 104_729) % (2 ** 63)
-
-
-def lr_at(step: int, t: RolloutTrainConfig) -> float:
-    start = int(t.decay_start * t.steps)
-    if step < start:
-        return t.lr
-    frac = min(1.0, (step - start) / max(1, t.steps - start))
-    return t.lr + (t.final_lr - t.lr) * frac
 
 
 class ManifoldObjective:
@@ -155,34 +126,10 @@ def train_manifold(data: str, out: str, size: str = "small", use_phase: bool = T
             return validation_means(val.fixed_batches(64, t.val_windows), ctx.device,
                                     lambda b: objective.losses(module, b, project=True, sample=False))
 
-        trainer = Trainer(out, ddp, opt, config=config, lr_at=lambda s: lr_at(s, t), ctx=ctx,
+        trainer = Trainer(out, ddp, opt, config=config, lr_at=lambda s: rollout_lr(s, t), ctx=ctx,
                           checkpoint_every=t.checkpoint_every or steps_per_epoch, grad_clip=t.grad_clip,
                           evaluate=evaluate if val is not None else None,
                           desc=f"manifold[{size}{'' if use_phase else ', no phase'}]")
         return run(trainer, batch_at, objective, resume, t.steps if max_steps is None else max_steps, out)
     finally:
         cleanup()
-
-
-def validation_means(batches, device, losses) -> dict:
-    """Window-weighted means of ``losses(batch)`` (a dict of scalars) over validation batches, keys ``val_*``."""
-    sums, n = {}, 0
-    for b in batches:
-        for k, v in losses(b.to(device)).items():
-            sums[k] = sums.get(k, 0.0) + float(v) * len(b.style)
-        n += len(b.style)
-    return {f"val_{k}": round(v / n, 6) for k, v in sums.items()}
-
-
-def run(trainer: Trainer, batch_at, objective, resume: bool, until: int, out) -> dict | None:
-    """Start or resume, train to ``until`` updates; rank 0 returns the result with the last validation row."""
-    trainer.start(resume)
-    if trainer.step >= until:
-        raise RsmtError(f"{out}: already trained for {trainer.step} steps (asked for {until})")
-    result = trainer.fit(batch_at, objective, until)
-    if not trainer.ctx.is_main:
-        return None
-    rows = [r for r in read_loss_log(Path(out) / LOSS_LOG) if any(k.startswith("val_") for k in r)]
-    result["validation"] = rows[-1] if rows else None
-    return result
-

@@ -16,16 +16,15 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from rsmt import checkpoint as ckpt
 from rsmt.data.cache import load_cache
 from rsmt.errors import DataError
-from rsmt.models.manifold import ManifoldConfig, PhaseManifold
+from rsmt.models.manifold import PhaseManifold
 from rsmt.models.sampler import CONTEXT_FRAMES as CONTEXT
 from rsmt.models.sampler import SamplerConfig, StyleSampler
-from rsmt.training import checkpoint as ckpt
 from rsmt.training.distributed import cleanup, init_distributed, wrap_model
-from rsmt.training.loop import Trainer
-from rsmt.training.manifold import lr_at as _decay_lr
-from rsmt.training.manifold import RolloutTrainConfig, run, skeleton_ops, step_seed, validation_means
+from rsmt.training.loop import RolloutTrainConfig, Trainer, rollout_lr, run, step_seed, validation_means
+from rsmt.training.manifold import skeleton_ops
 from rsmt.training.manifold_data import Batch, WindowData
 
 PHASE_TERMS = ("phase_hat", "amplitude", "frequency", "phase")
@@ -45,15 +44,10 @@ class SamplerTrainConfig(RolloutTrainConfig):
 
 def load_manifold(folder: str | Path, cache=None) -> tuple[PhaseManifold, dict]:
     """A trained manifold from its run/model folder (config.json + model.safetensors)."""
-    config, state, digest = ckpt.load_model_files(folder)
-    if config.get("kind") != "manifold":
-        raise ckpt.CheckpointError(f"{folder}: not a manifold model (kind {config.get('kind')!r})")
+    model, config = ckpt.load(folder, "manifold")
     if cache is not None and config["skeleton"]["names"] != cache.meta["skeleton"]["names"]:
         raise ckpt.CheckpointError(f"{folder}: manifold was trained on another skeleton than the cache {cache.root}")
-    model = PhaseManifold(ManifoldConfig(**config["model"]))
-    ckpt.load_weights(model, state, str(folder))
-    model.eval()
-    return model, {**config, "digest": digest}
+    return model, {**config, "digest": model.weights_digest}
 
 
 class SamplerObjective:
@@ -194,7 +188,7 @@ def train_sampler(data: str, manifold_run: str, out: str, size: str = "small", u
             return validation_means(val.fixed_batches(32, t.val_windows), ctx.device,
                                     lambda b: objective.losses(module, b, t.val_length, noise=False))
 
-        trainer = Trainer(out, ddp, opt, config=config, lr_at=lambda s: _decay_lr(s, t), ctx=ctx,
+        trainer = Trainer(out, ddp, opt, config=config, lr_at=lambda s: rollout_lr(s, t), ctx=ctx,
                           checkpoint_every=t.checkpoint_every or steps_per_epoch, grad_clip=t.grad_clip,
                           evaluate=evaluate if val is not None else None,
                           desc=f"sampler[{size}{'' if use_attention else ', no ATN'}"

@@ -11,13 +11,20 @@ Two files formats, both plain safetensors whose header metadata carries JSON:
 Every file records a sha256 over its tensors (names, dtypes, shapes, bytes), checked on load, so a truncated or tampered
 file raises :class:`CheckpointError` instead of loading garbage. Loading goes through ``safetensors.safe_open`` only:
 nothing is ever unpickled.
+
+Every model folder is loaded through :func:`load`, which reads the config's ``kind`` and builds the module with that
+kind's builder in :data:`KINDS` (one entry per kind; each model module provides its ``from_config``); the models
+shipped with the package live in ``rsmt/assets/<name>`` (:func:`bundled`).
 """
 
 from __future__ import annotations
 
 import hashlib
+import importlib
 import json
 import os
+from dataclasses import dataclass
+from importlib import resources
 from pathlib import Path
 
 import torch
@@ -36,6 +43,36 @@ CHECKPOINT_FILE = "checkpoint.safetensors"
 
 class CheckpointError(RsmtError):
     """A checkpoint or model file that is missing, truncated, tampered with, or does not fit the model or config."""
+
+
+def bundled(name: str) -> Path:
+    """The folder ``rsmt/assets/<name>`` shipped with the package: a bundled model (``"sampler"``,
+    ``"sampler-no-phase"``, ``"phase"``, ``"style-classifier"``, ...; it may hold no weights in a checkout without the
+    assets) or the sample clips (``"samples"``)."""
+    return Path(str(resources.files("rsmt").joinpath("assets", name)))
+
+
+@dataclass(frozen=True)
+class Kind:
+    """How :func:`load` builds one kind of model: ``builder`` is ``"module:function"``, a function of the saved config
+    returning the (untrained) module, imported on first use; ``what`` and ``name`` word the errors ("not a sampler
+    checkpoint", "sampler config is incomplete")."""
+
+    builder: str
+    what: str
+    name: str
+
+    def build(self, config: dict) -> torch.nn.Module:
+        module, function = self.builder.split(":")
+        return getattr(importlib.import_module(module), function)(config)
+
+
+KINDS: dict[str, Kind] = {
+    "sampler": Kind("rsmt.models.sampler:from_config", "a sampler checkpoint", "sampler"),
+    "manifold": Kind("rsmt.models.manifold:from_config", "a manifold model", "manifold"),
+    "phase": Kind("rsmt.models.phase:from_config", "a phase model", "phase model"),
+    "style-classifier": Kind("rsmt.models.classifier:from_config", "a style classifier", "style classifier"),
+}
 
 
 def tensor_digest(tensors: dict[str, torch.Tensor]) -> str:
@@ -153,6 +190,28 @@ def load_model_files(folder: str | os.PathLike) -> tuple[dict, dict[str, torch.T
 def load_weights(module: torch.nn.Module, state: dict[str, torch.Tensor], where: str = "model") -> None:
     """Load ``state`` into ``module`` strictly; CheckpointError naming the first mismatch."""
     _load_state(module, state, where)
+
+
+def load(folder: str | os.PathLike, kind: str | None = None) -> tuple[torch.nn.Module, dict]:
+    """(module in eval mode on the CPU, its config) of a model or run folder, built by the config's ``kind``'s
+    builder (:data:`KINDS`) and loaded strictly; with ``kind`` given the folder must hold that kind. The weights'
+    sha256 is the module's ``weights_digest``."""
+    folder = Path(folder)
+    config, state, digest = load_model_files(folder)
+    found = config.get("kind")
+    if kind is not None and found != kind:
+        raise CheckpointError(f"{folder}: not {KINDS[kind].what} (kind {found!r})")
+    if found not in KINDS:
+        raise CheckpointError(f"{folder}: unknown model kind {found!r} (known: {', '.join(KINDS)})")
+    entry = KINDS[found]
+    try:
+        module = entry.build(config)
+    except (KeyError, TypeError, ValueError) as e:
+        raise CheckpointError(f"{folder}: {entry.name} config is incomplete ({e})") from None
+    _load_state(module, state, str(folder))
+    module.eval()
+    module.weights_digest = digest
+    return module, config
 
 
 # --- training checkpoints ----------------------------------------------------------------------------------------------

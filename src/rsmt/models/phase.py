@@ -21,16 +21,15 @@ from __future__ import annotations
 
 import math
 from dataclasses import asdict, dataclass
-from importlib import resources
 from pathlib import Path
 from typing import NamedTuple
 
 import torch
 from torch import nn
 
-from rsmt.training import checkpoint as ckpt
+from rsmt import checkpoint as ckpt
 
-BUNDLED = ("assets", "phase")  # package-relative folder of the default model
+BUNDLED = "phase"  # the default model: rsmt/assets/phase
 
 
 @dataclass
@@ -122,31 +121,17 @@ class PhaseAutoencoder(nn.Module):
         return self.decoder(params.signal), params
 
 
-def model_config(config: dict) -> PhaseConfig:
-    if config.get("kind") != "phase":
-        raise ckpt.CheckpointError(f"not a phase model (its config says kind={config.get('kind')!r})")
-    return PhaseConfig.from_json(config["model"])
-
-
-def bundled_model_dir() -> Path:
-    return Path(str(resources.files("rsmt").joinpath(*BUNDLED)))
+def from_config(config: dict) -> PhaseAutoencoder:
+    """The (untrained) autoencoder a saved ``kind: phase`` config describes (:func:`rsmt.checkpoint.load`)."""
+    return PhaseAutoencoder(PhaseConfig.from_json(config["model"]))
 
 
 def load_phase_model(folder: str | Path | None = None, device: str | torch.device = "cpu"
                      ) -> tuple[PhaseAutoencoder, dict, str]:
     """(model in eval mode, full config, weights sha256) from a run or model folder; ``None`` = the bundled model."""
     if folder is None:
-        folder = bundled_model_dir()
+        folder = ckpt.bundled(BUNDLED)
         if not (folder / ckpt.MODEL_FILE).exists():
             raise ckpt.CheckpointError(f"the bundled phase model is missing ({folder}); pass --phase RUN")
-    folder = Path(folder)
-    config, state, digest = ckpt.load_model_files(folder)
-    try:
-        cfg = model_config(config)
-    except (KeyError, TypeError, ValueError) as e:
-        raise ckpt.CheckpointError(f"{folder}: phase model config is incomplete ({e})") from None
-    except ckpt.CheckpointError as e:
-        raise ckpt.CheckpointError(f"{folder}: {e}") from None
-    model = PhaseAutoencoder(cfg)
-    ckpt.load_weights(model, state, str(folder))
-    return model.to(device).eval(), config, digest
+    model, config = ckpt.load(folder, "phase")
+    return model.to(device), config, model.weights_digest
