@@ -44,6 +44,7 @@ from rsmt.checkpoint import bundled
 from rsmt.export.fused import FusedRunner
 from rsmt.export.onnx import OnnxRunner, export
 from rsmt.inference.transition import Transition
+from rsmt.models.constants import CONTEXT_FRAMES
 from rsmt.models.manifold import ManifoldConfig, MixtureLinear, PhaseManifold
 from rsmt.models.sampler import SamplerConfig, StyleSampler
 
@@ -72,10 +73,10 @@ class Clip:
     """The bundled sample walk with its phase labels: the source of every batch of transitions."""
 
     def __init__(self, e: Transition):
+        from rsmt.data.clips import load_clip
         from rsmt.inference.demo import samples_dir
-        from rsmt.motion.bvh import read_bvh
 
-        clip = read_bvh(samples_dir() / "dataset-2_walk_normal_023.bvh").to_motion(root=e.spec.spec.root)
+        clip, _ = load_clip(samples_dir() / "dataset-2_walk_normal_023.bvh", spec=e.spec.spec)
         self.rot, self.pos = clip.fk()
         self.phase = e.phase_of(clip)
         self.style = e.style_features(clip)
@@ -85,8 +86,9 @@ class Clip:
         frames, the target 40 frames after the context."""
         starts = rng.integers(0, 60, batch)
         pick = lambda a, lo, hi: np.stack([a[s + lo:s + hi] for s in starts])  # noqa: E731
-        return (pick(self.pos, 0, 10), pick(self.rot, 0, 10), pick(self.phase, 0, 10), pick(self.pos, 48, 50),
-                pick(self.rot, 48, 50), np.repeat(self.style[None], batch, 0))
+        C, T = CONTEXT_FRAMES, CONTEXT_FRAMES + 40  # the target: the two frames ending 40 after the context
+        return (pick(self.pos, 0, C), pick(self.rot, 0, C), pick(self.phase, 0, C), pick(self.pos, T - 2, T),
+                pick(self.rot, T - 2, T), np.repeat(self.style[None], batch, 0))
 
 
 # --- backends --------------------------------------------------------------------------------------------------------

@@ -10,7 +10,8 @@ import pytest
 from rsmt.cli import main
 from rsmt.data import features
 from rsmt.data.cache import load_cache
-from rsmt.data.prepare import load_clip, prepare, time_rescale
+from rsmt.data.clips import load_clip
+from rsmt.data.prepare import prepare, time_rescale
 from rsmt.data.sources import ClipSource, scan_100style, scan_bandai
 from rsmt.errors import DataError
 from rsmt.motion.spec import SkeletonSpec
@@ -46,7 +47,7 @@ def test_100style_layout_and_split(tmp_path):
     assert [c.split for c in train] == ["train", "test"]
     (a, b), (c, d) = train[0].frames, train[1].frames
     assert a == 20 and b == c and d == 460 and (d - c) == 2 * round(220 * 0.1)
-    m = load_clip(train[0], SkeletonSpec.load("100style"))
+    m, _ = load_clip(train[0], spec=SkeletonSpec.load("100style"), fps=30)
     assert m.fps == 30 and m.num_frames == (b - a) // 2 and m.skeleton.num_joints == 23
 
 
@@ -86,14 +87,13 @@ def test_bandai_split_is_deterministic_with_unseen_style(tmp_path):
 def test_bandai_real_labels():
     clips = scan_bandai(DATA / "bandai")
     assert {(c.content, c.style) for c in clips} >= {("walk", "normal"), ("run", "normal"), ("walk-turn-left", "normal")}
-    m = load_clip(clips[0], SkeletonSpec.load("bandai"))
+    m, _ = load_clip(clips[0], spec=SkeletonSpec.load("bandai"), fps=30)
     assert m.skeleton.names[0] == "Hips" and m.skeleton.num_joints == 21 and m.fps == 30
 
 
 def _walk(name="dataset-2_walk_normal_001"):
     spec = SkeletonSpec.load("bandai")
-    m = load_clip(ClipSource(DATA / "bandai" / f"{name}.bvh", name, "normal", "walk"), spec)
-    return m, spec.bind(m.skeleton)
+    return load_clip(ClipSource(DATA / "bandai" / f"{name}.bvh", name, "normal", "walk"), spec=spec, fps=30)
 
 
 def test_foot_contacts_weights_and_real_gait():

@@ -14,7 +14,8 @@ from rsmt.errors import RsmtError, SkeletonError
 from rsmt.motion import quat
 from rsmt.motion.bvh import motion_to_bvh, write_bvh
 from rsmt.motion.motion import Motion
-from rsmt.phase.features import load_clip, root_local_velocities, window_starts, windows
+from rsmt.data.clips import load_clip
+from rsmt.phase.features import root_local_velocities, window_starts, windows
 from rsmt.phase.gait import gait_check, gait_frequency
 from rsmt.phase.label import (from_phase_vector, label_motion, label_velocities, phase_vector, strongest_channels,
                               wrap)
@@ -26,7 +27,7 @@ DS1_WALK = "tests/data/bandai-ds1/dataset-1_walk_old_001.bvh"
 
 @pytest.fixture(scope="module")
 def walk():
-    return load_clip(WALK)
+    return load_clip(WALK, fps=30)
 
 
 @pytest.fixture(scope="module")
@@ -161,7 +162,7 @@ def test_synthetic_oscillation_frequency_within_5_percent(tmp_path, walk, f):
 
 
 def _gait_check(path, model):
-    motion, spec = load_clip(path)
+    motion, spec = load_clip(path, fps=30)
     gait = gait_frequency(motion.positions(), spec, motion.fps)
     lab = label_motion(model, motion, spec)
     top = strongest_channels(lab, 3)
@@ -228,7 +229,7 @@ def test_rsmt_phase_bad_inputs_exit_2(tmp_path, capsys):
     assert main(["phase", WALK, "--phase", str(tmp_path)]) == 2
     assert "skeleton" in capsys.readouterr().err
     with pytest.raises(SkeletonError):
-        label_motion(other, *load_clip(WALK))
+        label_motion(other, *load_clip(WALK, fps=30))
     # tampered weights
     data = bytearray((tmp_path / "model.safetensors").read_bytes())
     data[-5] ^= 0x55

@@ -28,11 +28,13 @@ import numpy as np
 
 from rsmt.errors import DataError
 from rsmt.io import atomic_path, atomic_write_json
+from rsmt.models.constants import STYLE_FRAMES
 from rsmt.motion.skeleton import Skeleton
 from rsmt.motion.spec import BoundSpec, SkeletonSpec
 
 CACHE_VERSION = 1
-WINDOWS = {"pae": (61, 60), "manifold": (61, 40), "style": (120, 120), "benchmark": (65, 40)}  # (length, step)
+WINDOWS = {"pae": (61, 60), "manifold": (61, 40), "style": (STYLE_FRAMES, STYLE_FRAMES),
+           "benchmark": (65, 40)}  # (length, step)
 SPLITS = ("train", "test", "unseen")
 
 

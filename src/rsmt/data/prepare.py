@@ -16,30 +16,18 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
-from rsmt.data import features
+from rsmt.data import features, sources as registry
 from rsmt.data.cache import CACHE_VERSION, SPLITS, WINDOWS, file_digest, files_intact, read_meta, record, save_npz
-from rsmt.data.sources import ClipSource, scan
+from rsmt.data.clips import load_clip
+from rsmt.data.sources import ClipSource
 from rsmt.errors import DataError, RsmtError
 from rsmt.io import atomic_write_json
 from rsmt.motion import quat
-from rsmt.motion.bvh import read_bvh
 from rsmt.motion.motion import Motion
 from rsmt.motion.spec import BoundSpec, SkeletonSpec, mirror, mirror_frames
 
 FPS = 30.0
 RESCALE_SHORT = 122  # clips shorter than two 61-frame windows are lengthened (factor 1..2), others shortened (0.5..1)
-
-
-def load_clip(src: ClipSource, spec: SkeletonSpec) -> Motion:
-    """A source clip at 30 fps on ``spec``'s root, trimmed to its frame range."""
-    bvh = read_bvh(src.path)
-    if src.frames is not None:
-        a, b = src.frames
-        if not 0 <= a < b <= bvh.num_frames:
-            raise DataError(f"{src.path}: frame cut {a}:{b} is outside the clip's {bvh.num_frames} frames")
-        bvh.motion = bvh.motion[a:b]
-    m = bvh.to_motion(root=spec.root).resample(FPS)
-    return m.with_meta(name=src.name, style=src.style, content=src.content, split=src.split, augmentation="none")
 
 
 def time_rescale(motion: Motion, rng: np.random.Generator) -> Motion:
@@ -63,12 +51,9 @@ def _process(args) -> list[dict]:
     src, spec_json, mirror_axes, augment, seed, skeleton_names = args
     spec = SkeletonSpec.from_json(spec_json)
     try:
-        m = load_clip(src, spec)
+        m, bound = load_clip(src, spec=spec, fps=FPS, check=_same_skeleton(src, skeleton_names))
     except RsmtError as e:
         return [{"error": str(e)}]
-    if m.skeleton.names != skeleton_names:
-        return [{"error": f"{src.path}: skeleton differs from the dataset's first clip"}]
-    bound = spec.bind(m.skeleton)
     motions = [m]
     if augment and src.split == "train":
         mm = mirror(m, bound, mirror_axes).with_meta(augmentation="mirror")
@@ -86,11 +71,16 @@ def _process(args) -> list[dict]:
     return out
 
 
-def _source_files(root: Path, clips: list[ClipSource]) -> list[Path]:
-    files = sorted({c.path for c in clips})
-    extras = [p for p in [root / "Frame_Cuts.csv"] if p.exists()]
-    extras += [p.with_suffix(".json") for p in files if p.with_suffix(".json").exists()]
-    return files + sorted(extras)
+def _same_skeleton(src: ClipSource, names: list[str]):
+    def check(motion: Motion) -> None:
+        if motion.skeleton.names != names:
+            raise DataError(f"{src.path}: skeleton differs from the dataset's first clip")
+    return check
+
+
+def _source_files(source: registry.Source, root: Path, clips: list[ClipSource]) -> list[Path]:
+    """The BVH files and the label files that the scan read (hashed to notice a changed source)."""
+    return sorted({c.path for c in clips}) + sorted(source.label_files(root, clips))
 
 
 def _windows(lengths: np.ndarray, eligible: np.ndarray, length: int, step: int):
@@ -139,9 +129,10 @@ def prepare(dataset: str, root: str | os.PathLike, out: str | os.PathLike, conte
             augment: bool = True, force: bool = False, seed: int = 0, workers: int | None = None) -> str:
     """Build (or reuse) the cache; returns a printable summary with clip/window counts per split."""
     root, out = Path(root).expanduser(), Path(out).expanduser()
-    spec = SkeletonSpec.load(dataset)
-    sources = scan(dataset, root, contents)
-    files = _source_files(root, sources)
+    source = registry.get(dataset)
+    sources = source.scan(root, contents)
+    spec = source.spec(sources)
+    files = _source_files(source, root, sources)
     hashes = {str(p.relative_to(root)): file_digest(p) for p in tqdm(files, desc="hashing sources", unit="file",
                                                                     leave=False, disable=None)}
     options = {"dataset": dataset, "contents": sorted(contents) if contents else None, "augment": augment,
@@ -155,10 +146,10 @@ def prepare(dataset: str, root: str | os.PathLike, out: str | os.PathLike, conte
     out.mkdir(parents=True, exist_ok=True)
     (out / "meta.json").unlink(missing_ok=True)  # the folder is not a valid cache until the new meta is written
 
-    first = load_clip(sources[0], spec)
-    bound = spec.bind(first.skeleton)
+    first, bound = load_clip(sources[0], spec=spec, fps=FPS)
     ref = next((s for s in sources if s.split == "train"), sources[0])
-    axes = mirror_frames(load_clip(ref, spec), bound)  # one reflection per joint for the whole dataset
+    ref_motion, _ = load_clip(ref, spec=spec, fps=FPS, check=_same_skeleton(ref, first.skeleton.names))
+    axes = mirror_frames(ref_motion, bound)  # one reflection per joint for the whole dataset
     jobs = [(s, spec.to_json(), axes, augment, seed, first.skeleton.names) for s in sources]
     results = []
     workers = workers or min(2, os.cpu_count() or 1)

@@ -19,15 +19,17 @@ import torch
 from tqdm import tqdm
 
 from rsmt.data import features
-from rsmt.data.cache import Cache, load_cache
+from rsmt.data import sources
+from rsmt.data.cache import WINDOWS, Cache, load_cache
 from rsmt.errors import DataError, SkeletonError
 from rsmt.evaluation import metrics as M
 from rsmt.io import atomic_write_json, atomic_write_text
 from rsmt.motion import quat
 from rsmt.motion.motion import Motion
+from rsmt.models.constants import CONTEXT_FRAMES as CONTEXT, STYLE_FRAMES
 from rsmt.motion.skeleton import fk
 
-CONTEXT, WINDOW, STEP = 10, 65, 40
+WINDOW, STEP = WINDOWS["benchmark"]  # (65, 40): the windows the cache marks for the benchmark
 
 
 @dataclass
@@ -86,7 +88,7 @@ def build_windows(cache: Cache, engine, all_clips: bool = False) -> Windows:
 
 def _style_clips(cache, sel, styles, all_clips) -> np.ndarray:
     """For each window, 120 frames of the same style from another held-out clip where there is one."""
-    L = 120
+    L = STYLE_FRAMES
     pool: dict[str, list[tuple[int, int]]] = {}
     for i, c in enumerate(cache.clips):
         if c["augmentation"] == "none" and (all_clips or c["split"] != "train"):
@@ -490,8 +492,9 @@ def _classifier(folder: str | None, engine):
 
 
 def _guess_layout(path: Path) -> str:
-    if (path / "Frame_Cuts.csv").exists():
-        return "100style"
-    if next(path.rglob("dataset-*_*.bvh"), None) is not None:
-        return "bandai"
-    raise DataError(f"{path}: unknown dataset layout (neither a cache, a Bandai-Namco folder nor a 100STYLE release)")
+    """The registered dataset source whose layout the folder has."""
+    source = sources.detect(path)
+    if source is None:
+        kinds = ["a cache"] + [s.described for s in sources.sources()]
+        raise DataError(f"{path}: unknown dataset layout (neither {', '.join(kinds[:-1])} nor {kinds[-1]})")
+    return source.name

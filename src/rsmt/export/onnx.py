@@ -33,9 +33,9 @@ from rsmt.errors import DataError, RsmtError
 from rsmt.export.fused import fused, pose_vector, transition_inputs, window_inputs
 from rsmt.inference.transition import Pose
 from rsmt.io import atomic_path, atomic_write_json
+from rsmt.models.constants import STYLE_FRAMES
 from rsmt.models.sampler import CONTEXT_FRAMES, StyleSampler
 
-STYLE_FRAMES = 120
 PREPARE_IN = ["style_clip", "target_pos", "target_vel", "target_rot6d"]
 STATE = ["pose", "phase", "h", "c"]
 FRAME_IN = ["tta", "window_to_world", "window_quat", "window_origin"]

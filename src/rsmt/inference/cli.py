@@ -7,6 +7,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from rsmt.data.clips import load_clip
 from rsmt.errors import DataError, RsmtError
 from rsmt.io import check_output_path
 from rsmt.motion.bvh import motion_into_template, read_bvh, write_bvh
@@ -24,15 +25,15 @@ def parse_clip_frame(text: str, what: str) -> tuple[Path, int]:
 
 
 def load_for(engine, path: Path, what: str):
-    """(BvhFile, Motion at the model's fps on the checkpoint's skeleton) of a clip."""
+    """(BvhFile, Motion at the file's fps on the checkpoint's skeleton) of a clip; the checkpoint's messages for a
+    clip of another skeleton."""
     bvh = read_bvh(path)
     root = engine.spec.spec.root
     if root not in bvh.names:
         raise RsmtError(f"{path}: {what} has no joint {root!r}: its skeleton does not match the checkpoint's "
                         f"({engine.config['dataset']}, {engine.skeleton.num_joints} joints)")
-    motion = bvh.to_motion(root=root)
-    engine.check(motion, f"{path}: {what}")
-    return bvh, motion.with_meta(name=path.stem)
+    motion, _ = load_clip(bvh, spec=engine.spec.spec, check=lambda m: engine.check(m, f"{path}: {what}"))
+    return bvh, motion
 
 
 def frame_at(motion: Motion, frame: int, fps: float, what: str) -> int:

@@ -8,6 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
+from rsmt.data.clips import load_clip
 from rsmt.motion.bvh import motion_into_template, read_bvh, write_bvh
 
 CONTEXT_CLIP = "dataset-2_walk_normal_023"
@@ -33,14 +34,14 @@ def run_demo(out: str | Path, checkpoint: str | Path | None = None, preview: boo
     engine = Transition(checkpoint)
     fps = engine.model.cfg.fps
     src = read_bvh(samples_dir() / f"{CONTEXT_CLIP}.bvh")
-    clip = src.to_motion(root=engine.spec.spec.root).resample(fps)
+    clip, _ = load_clip(src, spec=engine.spec.spec, fps=fps)
     phase = engine.phase_of(clip)
     context, target = clip.slice(0, CONTEXT_FRAME + 1), clip.slice(0, TARGET_FRAME + 1)
     target_root = clip.positions()[TARGET_FRAME, 0]
     lines, motions, titles = [], [], []
     for style in STYLES:
         path = next(samples_dir().glob(f"dataset-2_walk_{style}_*.bvh"))
-        style_clip = read_bvh(path).to_motion(root=engine.spec.spec.root)
+        style_clip, _ = load_clip(path, spec=engine.spec.spec)
         motion = engine.generate(context, target, FRAMES, style_clip, context_phase=phase[:CONTEXT_FRAME + 1])
         bvh_path = out / f"transition_{style}.bvh"
         write_bvh(bvh_path, motion_into_template(src, motion))
@@ -63,9 +64,9 @@ def run_demo(out: str | Path, checkpoint: str | Path | None = None, preview: boo
 
 def _render_samples(out: Path) -> str:
     """Before a sampler is bundled: the sample clips themselves, side by side."""
-    from rsmt.viz.render import load_clip, render_motions
+    from rsmt.viz.render import render_motions
 
-    clips = [load_clip(p, None) for p in sorted(samples_dir().glob("*.bvh"))[:4]]
+    clips = [load_clip(p, generic=True) for p in sorted(samples_dir().glob("*.bvh"))[:4]]
     path = render_motions([m for m, _ in clips], out / "samples.gif", titles=[m.meta.get("name", "") for m, _ in clips],
                           specs=[s for _, s in clips], progress=False)
     return f"no trained sampler is bundled yet: rendered the sample clips to {path}"

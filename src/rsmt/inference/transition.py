@@ -23,14 +23,13 @@ from rsmt import checkpoint as ckpt
 from rsmt.data import features
 from rsmt.errors import DataError, SkeletonError
 from rsmt.inference.world import WorldPose
+from rsmt.models.constants import CONTEXT_FRAMES, STYLE_FRAMES
 from rsmt.models.manifold import SkeletonOps
-from rsmt.models.sampler import CONTEXT_FRAMES
 from rsmt.motion import quat
 from rsmt.motion.motion import Motion
 from rsmt.motion.skeleton import Skeleton, ik
 from rsmt.motion.spec import SkeletonSpec
 
-STYLE_FRAMES = 120
 MAX_FRAMES = 1000  # one transition; longer motions chain segments
 
 

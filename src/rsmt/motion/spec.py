@@ -13,6 +13,7 @@ import itertools
 import json
 from dataclasses import dataclass, field
 from importlib import resources
+from pathlib import Path
 
 import numpy as np
 
@@ -50,9 +51,13 @@ class SkeletonSpec:
 
     @classmethod
     def load(cls, dataset: str) -> "SkeletonSpec":
-        """The bundled description for ``dataset`` (``bandai`` or ``100style``)."""
+        """The bundled description ``rsmt/data/skeletons/<dataset>.json`` (the registered sources' descriptions are
+        listed by :func:`rsmt.data.sources.skeleton_names`), or the description in a ``.json`` file."""
         try:
-            text = resources.files("rsmt.data").joinpath("skeletons", f"{dataset}.json").read_text()
+            if str(dataset).endswith(".json"):
+                text = Path(dataset).read_text()
+            else:
+                text = resources.files("rsmt.data").joinpath("skeletons", f"{dataset}.json").read_text()
         except FileNotFoundError:
             raise SkeletonError(f"no skeleton description for dataset {dataset!r}") from None
         return cls.from_json(json.loads(text))
@@ -186,11 +191,17 @@ def mirror(motion, spec: BoundSpec, frames: np.ndarray | None = None):
 
 # --- guessing a clip's description -----------------------------------------------------------------------------------
 
-def guess_spec(bvh, datasets=("bandai", "100style")) -> SkeletonSpec | None:
-    """The bundled description that fits ``bvh``'s skeleton once re-rooted at the description's root, or None.
+def guess_spec(bvh, datasets=None) -> SkeletonSpec | None:
+    """The first description (of ``datasets``; default: the registered sources' bundled ones, in registration order)
+    that fits ``bvh``'s skeleton once re-rooted at the description's root, or None.
 
     ``bvh`` is a :class:`~rsmt.motion.BvhFile` or a :class:`Skeleton`. Load the clip with
-    ``bvh.to_motion(root=spec.root)`` (Bandai-Namco files have a static ``joint_Root`` above ``Hips``)."""
+    ``bvh.to_motion(root=spec.root)`` (Bandai-Namco files have a static ``joint_Root`` above ``Hips``), or use
+    :func:`rsmt.data.clips.load_clip`, which does both."""
+    if datasets is None:
+        from rsmt.data.sources import skeleton_names
+
+        datasets = skeleton_names()
     sk = bvh if isinstance(bvh, Skeleton) else bvh.skeleton()
     for dataset in datasets:
         spec = SkeletonSpec.load(dataset)
@@ -207,3 +218,13 @@ def guess_spec(bvh, datasets=("bandai", "100style")) -> SkeletonSpec | None:
             continue
         return spec
     return None
+
+
+def generic_spec(names: list[str]) -> SkeletonSpec | None:
+    """A minimal description for an unknown skeleton: its root and the left/right pairs found from the names (the pair
+    nearest the root stands in for the hips, which mirroring uses for the side axis). None without any pair."""
+    pairs = find_pairs(names)
+    if not pairs:
+        return None
+    return SkeletonSpec(name="generic", root=names[0], hips=pairs[0], feet={"left": [pairs[0][0]], "right": [pairs[0][1]]},
+                        rotation_represented=[], pairs=pairs)

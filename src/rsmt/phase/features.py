@@ -11,11 +11,8 @@ from __future__ import annotations
 import numpy as np
 
 from rsmt.data.features import heading_angle, yaw_quat
-from rsmt.errors import SkeletonError
 from rsmt.motion import quat
-from rsmt.motion.bvh import read_bvh
-from rsmt.motion.motion import Motion
-from rsmt.motion.spec import BoundSpec, SkeletonSpec, guess_spec
+from rsmt.motion.spec import BoundSpec
 
 
 def root_local_velocities(positions: np.ndarray, spec: BoundSpec) -> np.ndarray:
@@ -38,13 +35,3 @@ def windows(velocities: np.ndarray, starts: np.ndarray, window: int) -> np.ndarr
     w = velocities[idx]  # (W, window, C)
     w = w - w.mean(axis=1, keepdims=True)
     return np.ascontiguousarray(w.transpose(0, 2, 1), dtype=np.float32)
-
-
-def load_clip(path, fps: float = 30.0, dataset: str | None = None) -> tuple[Motion, BoundSpec]:
-    """A BVH clip at ``fps`` on its dataset's skeleton (re-rooted as the description says) and the bound spec."""
-    bvh = read_bvh(path)
-    spec = SkeletonSpec.load(dataset) if dataset else guess_spec(bvh)
-    if spec is None:
-        raise SkeletonError(f"{path}: skeleton matches none of the bundled descriptions (bandai, 100style)")
-    motion = bvh.to_motion(root=spec.root).resample(fps)
-    return motion, spec.bind(motion.skeleton)

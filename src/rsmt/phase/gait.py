@@ -64,7 +64,7 @@ def gait_check(model, cache=None, files=(), source: str = "files") -> dict:
     Returns ``{"groups": [...], "clips": [...]}``; a group counts the clips whose best channel is within 25%."""
     from pathlib import Path
 
-    from rsmt.phase.features import load_clip
+    from rsmt.data.clips import load_clip
 
     rows = []
     if cache is not None:
@@ -75,7 +75,7 @@ def gait_check(model, cache=None, files=(), source: str = "files") -> dict:
                 rows.append({"set": f"cache-{c['split']}", "content": c["content"], "name": c["name"],
                              **gait_agreement(model, pos, spec, cache.fps)})
     for p in files:
-        motion, spec = load_clip(p, model.config.fps)
+        motion, spec = load_clip(p, fps=model.config.fps)
         parts = Path(p).stem.split("_")
         rows.append({"set": source, "content": parts[1] if len(parts) >= 3 else "clip", "name": Path(p).stem,
                      **gait_agreement(model, motion.positions(), spec, motion.fps)})

@@ -15,10 +15,11 @@ from pathlib import Path
 
 import numpy as np
 
+from rsmt.data.clips import load_clip
 from rsmt.errors import RsmtError
 from rsmt.io import atomic_path, check_output_path
 from rsmt.motion.motion import Motion, frame_range
-from rsmt.motion.spec import BoundSpec, SkeletonSpec, find_pairs, guess_spec, mirror
+from rsmt.motion.spec import BoundSpec, SkeletonSpec, find_pairs, generic_spec, mirror  # noqa: F401 (generic_spec)
 
 LEFT, RIGHT, CENTRE = "#1f77b4", "#d62728", "#555555"
 MAX_DISPLAY_FPS = 30.0
@@ -30,34 +31,6 @@ VIEW = (12.0, -60.0)  # camera (elevation, azimuth) in degrees
 def mirrored_view(view: tuple[float, float] = VIEW) -> tuple[float, float]:
     """The camera that sees a world-mirrored (x -> -x) scene as the exact left-right flip of ``view``'s picture."""
     return view[0], 180.0 - view[1]
-
-
-# --- loading -----------------------------------------------------------------------------------------------------------
-
-def generic_spec(names: list[str]) -> SkeletonSpec | None:
-    """A minimal description for an unknown skeleton: its root and the left/right pairs found from the names (the pair
-    nearest the root stands in for the hips, which mirroring uses for the side axis). None without any pair."""
-    pairs = find_pairs(names)
-    if not pairs:
-        return None
-    return SkeletonSpec(name="generic", root=names[0], hips=pairs[0], feet={"left": [pairs[0][0]], "right": [pairs[0][1]]},
-                        rotation_represented=[], pairs=pairs)
-
-
-def load_clip(path, dataset: str | None = None) -> tuple[Motion, BoundSpec | None]:
-    """Read a BVH clip with the right root: ``dataset``'s description if given, else the guessed one (Bandai-Namco,
-    100STYLE), else the file's root with left/right pairs from the joint names (the spec is None if there are none)."""
-    from rsmt.motion.bvh import read_bvh
-
-    bvh = read_bvh(path)
-    spec = SkeletonSpec.load(dataset) if dataset else guess_spec(bvh)
-    if spec is None:
-        motion = bvh.to_motion()
-        spec = generic_spec(motion.skeleton.names)
-    else:
-        motion = bvh.to_motion(root=spec.root)
-    motion.meta.setdefault("name", Path(path).stem)
-    return motion, (spec.bind(motion.skeleton) if spec is not None else None)
 
 
 def joint_sides(names: list[str], spec: BoundSpec | SkeletonSpec | None = None) -> np.ndarray:
@@ -264,7 +237,7 @@ def render_frame_png(motions: list[Motion], out, frame: int = 0, titles: list[st
 def clip_panels(clip_path, frames: str | None = None, dataset: str | None = None, mirror_beside: bool = False):
     """The motions, titles, specs and views that ``rsmt render`` shows for a clip: the clip, and if asked its mirror
     beside it, seen by the mirrored camera so that the second panel is the picture of the first flipped left-right."""
-    motion, spec = load_clip(clip_path, dataset)
+    motion, spec = load_clip(clip_path, dataset, generic=True)  # an unknown skeleton: its own root and left/right names
     sel = frame_range(frames, motion.num_frames)
     name = Path(clip_path).stem
     motions, titles, specs, views = [motion], [name], [spec], [VIEW]
