@@ -45,6 +45,13 @@ class _Parser(argparse.ArgumentParser):
 
 def _parser() -> argparse.ArgumentParser:
     from rsmt import __version__
+    from rsmt.data import sources
+    from rsmt.models.constants import CONTEXT_FRAMES
+
+    datasets = sources.names()  # the registered dataset sources
+    skeletons = f"skeleton description ({', '.join(sources.skeleton_names())}); default: guessed"
+    contents = "; ".join(f"{s.name}{' default' if i == 0 else ''}: {s.default_contents}"
+                         for i, s in enumerate(sources.sources()))
 
     p = _Parser(prog="rsmt", description="Real-time stylized motion transitions (RSMT).")
     p.add_argument("--version", action="version", version=f"rsmt {__version__}")
@@ -69,16 +76,16 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("clip", help="BVH file")
     s.add_argument("--out", required=True, help="output .gif or .mp4")
     s.add_argument("--frames", default=None, help="frame range A:B (Python slice, end exclusive)")
-    s.add_argument("--dataset", default=None, help="skeleton description (bandai, 100style); default: guessed")
+    s.add_argument("--dataset", default=None, help=skeletons)
     s.add_argument("--mirror-beside", action="store_true", help="render the mirrored clip next to the original")
     s.set_defaults(func=cmd_render)
 
     s = add("prepare", "Build a training cache (30 fps, augmentation, features, statistics) from a dataset folder.")
-    s.add_argument("--dataset", required=True, choices=["bandai", "100style"])
+    s.add_argument("--dataset", required=True, choices=datasets)
     s.add_argument("--root", required=True, help="dataset folder (an unpacked archive)")
     s.add_argument("--out", required=True, help="cache folder to write")
     s.add_argument("--content", nargs="*", default=None,
-                   help="contents to keep (bandai default: the locomotion contents; 100style: all)")
+                   help=f"contents to keep ({contents})")
     s.add_argument("--no-augment", action="store_true", help="skip the mirrored and time-rescaled copies")
     s.add_argument("--force", action="store_true", help="rebuild even if the cache is up to date")
     s.add_argument("--seed", type=int, default=0)
@@ -118,7 +125,7 @@ def _parser() -> argparse.ArgumentParser:
 
     s = add("transition", "Generate a stylized transition from a context frame to a target frame; writes a BVH.")
     s.add_argument("--checkpoint", default=None, help="sampler run folder (default: the bundled model)")
-    s.add_argument("--context", required=True, metavar="CLIP.bvh:FRAME", help="the 10 frames ending at FRAME")
+    s.add_argument("--context", required=True, metavar="CLIP.bvh:FRAME", help=f"the {CONTEXT_FRAMES} frames ending at FRAME")
     s.add_argument("--target", required=True, metavar="CLIP.bvh:FRAME", help="the pose to reach")
     s.add_argument("--frames", required=True, type=int, help="frames to generate (the last one is the target)")
     s.add_argument("--style", required=True, help="style clip (BVH, at least 4 s)")
@@ -148,7 +155,7 @@ def _parser() -> argparse.ArgumentParser:
 
     s = add("benchmark", "Evaluate the model, its ablations and the baselines on the same held-out windows.")
     s.add_argument("--data", required=True, help="a cache from `rsmt prepare`, or a folder of BVH files of a known layout")
-    s.add_argument("--dataset", default=None, choices=["bandai", "100style"], help="layout of a BVH folder (guessed)")
+    s.add_argument("--dataset", default=None, choices=datasets, help="layout of a BVH folder (guessed)")
     s.add_argument("--checkpoint", default=None, help="RSMT sampler (default: the bundled one)")
     s.add_argument("--no-phase-checkpoint", default=None, help='the "w/o phase" sampler (default: bundled, if any)')
     s.add_argument("--no-atn-checkpoint", default=None, help='the "w/o ATN" sampler (default: bundled, if any)')
@@ -179,7 +186,7 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("--phase", default=None, help="phase run or model folder (default: the bundled model)")
     s.add_argument("--plot", default=None, help="write the figure (PNG, PDF or SVG)")
     s.add_argument("--json", default=None, help="write per-frame phase, amplitude and frequency (Hz) as JSON")
-    s.add_argument("--dataset", default=None, help="skeleton description (bandai, 100style); default: guessed")
+    s.add_argument("--dataset", default=None, help=skeletons)
     s.set_defaults(func=cmd_phase)
     return p
 
@@ -214,12 +221,12 @@ def cmd_demo(args) -> int:
 
 
 def cmd_info(args) -> int:
+    from rsmt.data.clips import load_clip
     from rsmt.motion.bvh import read_bvh
-    from rsmt.motion.spec import guess_spec
 
     bvh = read_bvh(args.clip)
-    spec = guess_spec(bvh)  # Bandai-Namco files: the height of Hips, not of the static joint_Root above it
-    motion = bvh.to_motion(root=spec.root if spec else None)
+    # Bandai-Namco files: the height of Hips, not of the static joint_Root above it
+    motion, spec = load_clip(bvh, generic=True)
     pos = motion.positions()
     info = {
         "path": args.clip,
@@ -230,7 +237,7 @@ def cmd_info(args) -> int:
         "duration_s": round(bvh.num_frames / bvh.fps, 6),  # with the snapped rate: 480 frames at 0.016667 s = 8 s
         "channels": int(bvh.motion.shape[1]),
         "end_sites": len(bvh.end_sites),
-        "skeleton": spec.name if spec else "generic",
+        "skeleton": spec.spec.name if spec else "generic",
         "root": motion.skeleton.names[0],
         "root_height_range": [round(float(pos[:, 0, 1].min()), 3), round(float(pos[:, 0, 1].max()), 3)],
     }
@@ -380,12 +387,12 @@ def cmd_phase(args) -> int:
     from pathlib import Path
 
     from rsmt.io import atomic_write_text
-    from rsmt.phase.features import load_clip
+    from rsmt.data.clips import load_clip
     from rsmt.phase.label import describe, label_motion, phase_report
     from rsmt.models.phase import load_phase_model
 
     model, _, _ = load_phase_model(args.phase)
-    motion, spec = load_clip(args.clip, model.config.fps, args.dataset)
+    motion, spec = load_clip(args.clip, args.dataset, fps=model.config.fps)
     labels = label_motion(model, motion, spec)
     report = phase_report(labels, model.config.fps, clip=args.clip, model=args.phase or "bundled")
     if args.json:

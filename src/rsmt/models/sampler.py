@@ -20,10 +20,10 @@ import torch
 from torch import nn
 from torch.nn import functional as F
 
+from rsmt.models.constants import CONTEXT_FRAMES
 from rsmt.models.manifold import ManifoldConfig, PhaseManifold
 from rsmt.motion import quat
 
-CONTEXT_FRAMES = 10  # frames of context before a transition (DESIGN §4)
 
 @dataclass
 class SamplerConfig:
