@@ -252,7 +252,14 @@ def sources() -> list[Source]:
 
 
 def skeleton_names() -> list[str]:
-    """The bundled skeleton descriptions of the registered sources, in registration order, without repeats."""
+    """The registered sources that have a skeleton description: the names ``--dataset`` takes for a clip's skeleton
+    (``rsmt render``, ``rsmt phase``), in registration order."""
+    return [s.name for s in _REGISTRY.values() if s.skeleton is not None]
+
+
+def skeletons() -> list[str]:
+    """The skeleton descriptions of the registered sources (bundled names or .json paths), in registration order,
+    without repeats: the candidates of the skeleton guess."""
     return list(dict.fromkeys(s.skeleton for s in _REGISTRY.values() if s.skeleton is not None))
 
 

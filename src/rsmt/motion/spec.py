@@ -199,9 +199,9 @@ def guess_spec(bvh, datasets=None) -> SkeletonSpec | None:
     ``bvh.to_motion(root=spec.root)`` (Bandai-Namco files have a static ``joint_Root`` above ``Hips``), or use
     :func:`rsmt.data.clips.load_clip`, which does both."""
     if datasets is None:
-        from rsmt.data.sources import skeleton_names
+        from rsmt.data.sources import skeletons
 
-        datasets = skeleton_names()
+        datasets = skeletons()
     sk = bvh if isinstance(bvh, Skeleton) else bvh.skeleton()
     for dataset in datasets:
         spec = SkeletonSpec.load(dataset)
