@@ -125,7 +125,8 @@ def _parser() -> argparse.ArgumentParser:
 
     s = add("transition", "Generate a stylized transition from a context frame to a target frame; writes a BVH.")
     s.add_argument("--checkpoint", default=None, help="sampler run folder (default: the bundled model)")
-    s.add_argument("--context", required=True, metavar="CLIP.bvh:FRAME", help=f"the {CONTEXT_FRAMES} frames ending at FRAME")
+    s.add_argument("--context", required=True, metavar="CLIP.bvh:FRAME",
+                   help=f"the {CONTEXT_FRAMES} frames ending at FRAME")
     s.add_argument("--target", required=True, metavar="CLIP.bvh:FRAME", help="the pose to reach")
     s.add_argument("--frames", required=True, type=int, help="frames to generate (the last one is the target)")
     s.add_argument("--style", required=True, help="style clip (BVH, at least 4 s)")

@@ -18,15 +18,14 @@ import numpy as np
 import torch
 from tqdm import tqdm
 
-from rsmt.data import features
-from rsmt.data import sources
+from rsmt.data import features, sources
 from rsmt.data.cache import WINDOWS, Cache, load_cache
 from rsmt.errors import DataError, SkeletonError
 from rsmt.evaluation import metrics as M
 from rsmt.io import atomic_write_json, atomic_write_text
+from rsmt.models.constants import CONTEXT_FRAMES as CONTEXT, STYLE_FRAMES
 from rsmt.motion import quat
 from rsmt.motion.motion import Motion
-from rsmt.models.constants import CONTEXT_FRAMES as CONTEXT, STYLE_FRAMES
 from rsmt.motion.skeleton import fk
 
 WINDOW, STEP = WINDOWS["benchmark"]  # (65, 40): the windows the cache marks for the benchmark
@@ -345,7 +344,8 @@ def _ratios(part: dict, lengths: list[str]) -> list[str]:
 def report(result: dict, title: str) -> str:
     """Markdown: Table 2 over all windows (and per split), the spread over noise seeds and Table 3."""
     lengths = [str(L) for L in result["lengths"]]
-    out = [f"## {title}", "", f"{result['windows']} windows of 65 frames; 10 context frames; L = transition length.", ""]
+    out = [f"## {title}", "",
+           f"{result['windows']} windows of {WINDOW} frames; {CONTEXT} context frames; L = transition length.", ""]
     out += _table(result, lengths) + _ratios(result, lengths)
     labels = {"test": "held-out takes of the training styles", "unseen": "styles never seen in training"}
     for k, part in result.get("subsets", {}).items():

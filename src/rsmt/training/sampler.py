@@ -20,7 +20,7 @@ from rsmt import checkpoint as ckpt
 from rsmt.data.cache import load_cache
 from rsmt.errors import DataError
 from rsmt.models.manifold import PhaseManifold
-from rsmt.models.sampler import CONTEXT_FRAMES as CONTEXT
+from rsmt.models.constants import CONTEXT_FRAMES as CONTEXT, STYLE_FRAMES
 from rsmt.models.sampler import SamplerConfig, StyleSampler
 from rsmt.training.distributed import cleanup, init_distributed, wrap_model
 from rsmt.training.loop import RolloutTrainConfig, Trainer, rollout_lr, run, step_seed, validation_means
@@ -117,7 +117,7 @@ class SamplerData(WindowData):
         self.style_starts = {s: styles.get(s, fallback.get(s)) for s in self.style_names}
         missing = [s for s, v in self.style_starts.items() if v is None or len(v) == 0]
         if missing:
-            raise DataError(f"{cache.root}: no 120-frame style clip for style {missing[0]!r}")
+            raise DataError(f"{cache.root}: no {STYLE_FRAMES}-frame style clip for style {missing[0]!r}")
 
     def with_style(self, b: Batch, rng: np.random.Generator | None) -> Batch:
         starts = np.array([self.style_starts[s][0 if rng is None else rng.integers(len(self.style_starts[s]))]
