@@ -10,15 +10,13 @@ loss over the last 100 updates, every validation row, the trainable parameters a
 from __future__ import annotations
 
 import argparse
-import json
 import platform
 from pathlib import Path
 
 import numpy as np
 import torch
 
-from rsmt.inference.transition import Transition
-from rsmt.checkpoint import bundle_model, load_tensors
+from rsmt.checkpoint import bundle_model, load, load_tensors
 from rsmt.training.loop import read_loss_log
 
 LICENCE = "trained on the Bandai-Namco-Research-Motiondataset (CC BY-NC 4.0): non-commercial use only"
@@ -29,13 +27,13 @@ def summary(run: Path, what: str, command: str, machine: str) -> dict:
     losses = [r["loss"] for r in rows if "loss" in r and "validation" not in r]
     vals = [r for r in rows if any(k.startswith("val_") for k in r) and "validation" not in r]
     meta = load_tensors(run / "checkpoint.safetensors")[1]  # the trainer keeps its wall time there
-    engine = Transition(run)
+    model, config = load(run, "sampler")
     return {"what": what, "command": command, "steps": max(r["step"] for r in rows),
             "wall_time_s": round(meta["extra"]["wall_time_s"], 1),
             "final_loss_mean_last_100": round(float(np.mean(losses[-100:])), 6),
             "validation": vals[-1] if vals else None, "validation_curve": vals,
-            "parameters": sum(p.numel() for p in engine.model.trainable_parameters()),
-            "manifold": json.loads((run / "config.json").read_text())["manifold"]["run"],
+            "parameters": sum(p.numel() for p in model.trainable_parameters()),
+            "manifold": config["manifold"]["run"],
             "machine": machine, "torch": torch.__version__, "platform": platform.machine(), "licence": LICENCE}
 
 
