@@ -60,7 +60,10 @@ class SkeletonSpec:
                 text = resources.files("rsmt.data").joinpath("skeletons", f"{dataset}.json").read_text()
         except FileNotFoundError:
             raise SkeletonError(f"no skeleton description for dataset {dataset!r}") from None
-        return cls.from_json(json.loads(text))
+        try:
+            return cls.from_json(json.loads(text))
+        except (KeyError, TypeError, ValueError, AttributeError) as e:
+            raise SkeletonError(f"{dataset}: not a skeleton description ({type(e).__name__}: {e})") from None
 
     @classmethod
     def from_json(cls, d: dict) -> "SkeletonSpec":
