@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: test demo setup clean
+.PHONY: test demo setup clean studio-build
 
 setup: $(STAMP)
 
@@ -19,6 +19,10 @@ test: $(STAMP)
 
 demo: $(STAMP)
 	$(BIN)/rsmt demo --out demo-output
+
+# the studio page (src/rsmt/studio/static, committed) from studio/ with the npm versions pinned in its lock file
+studio-build:
+	cd studio && npm ci --no-audit --no-fund && node build.mjs
 
 clean:
 	rm -rf $(VENV) demo-output .pytest_cache

@@ -31,6 +31,7 @@ EXAMPLES = {
     "benchmark": "rsmt benchmark --data cache/bandai --json bench.json --report bench.md",
     "sequence": "rsmt sequence --plan plan.json --out long.bvh --preview long.gif",
     "export-onnx": "rsmt export-onnx --out rsmt.onnx [--int8]",
+    "studio": "rsmt studio [--port 8000] [--clips my-clips/] [--checkpoint runs/sampler] [--no-browser]",
     "label-phase": "rsmt label-phase --data cache/bandai [--phase runs/phase]",
     "phase": "rsmt phase tests/data/bandai/dataset-2_walk_normal_001.bvh --plot walk_phase.png --json walk_phase.json",
 }
@@ -153,6 +154,13 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("--int8", action="store_true",
                    help="also write OUT.int8.onnx: the per-frame step in int8 (faster; ~0.06 cm mean joint error)")
     s.set_defaults(func=cmd_export_onnx)
+
+    s = add("studio", "The transition editor in the browser: a local web page running the exported per-frame step.")
+    s.add_argument("--port", type=int, default=0, help="port on 127.0.0.1 (default 0: a free one; the URL is printed)")
+    s.add_argument("--clips", default=None, help="a folder of BVH clips to list beside the bundled samples")
+    s.add_argument("--checkpoint", default=None, help="sampler run folder (default: the bundled model)")
+    s.add_argument("--no-browser", action="store_true", help="print the URL only, open no browser")
+    s.set_defaults(func=cmd_studio)
 
     s = add("benchmark", "Evaluate the model, its ablations and the baselines on the same held-out windows.")
     s.add_argument("--data", required=True, help="a cache from `rsmt prepare`, or a folder of BVH files of a known layout")
@@ -324,6 +332,12 @@ def cmd_export_onnx(args) -> int:
 
     print(export_checkpoint(args.checkpoint, args.out, int8=args.int8))
     return 0
+
+
+def cmd_studio(args) -> int:
+    from rsmt.studio.server import run
+
+    return run(args)
 
 
 def cmd_benchmark(args) -> int:

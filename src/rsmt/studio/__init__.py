@@ -1,0 +1,1 @@
+"""rsmt studio: the transition editor in the browser (see rsmt.studio.server)."""

@@ -1,0 +1,319 @@
+// rsmt studio: the page. Plain modules: engine.js (the ONNX game loop), view.js (three.js), this file (the UI).
+import { View, Skeletons } from './view.js';
+import { loadModel, Runner, decode } from './engine.js';
+
+const $ = (id) => document.getElementById(id);
+const base = new URL('./', import.meta.url); // /static/
+
+const app = {
+  info: null, model: null, clips: [], clipCache: new Map(), runner: null, result: null, error: null,
+  playing: false, frameMs: [],
+};
+window.studio = app; // the browser tests and the benchmark drive the page through this object
+
+function message(text, kind = 'error') {
+  const m = $('message');
+  m.textContent = text;
+  m.className = text ? kind : '';
+  if (kind === 'error' && text) app.error = text;
+}
+
+async function api(path, body, headers = {}) {
+  const init = body === undefined ? {} : { method: 'POST', body: typeof body === 'string' ? body : JSON.stringify(body),
+    headers: { 'Content-Type': 'application/json', ...headers } };
+  const r = await fetch(path, init);
+  const type = r.headers.get('Content-Type') || '';
+  const data = type.startsWith('application/json') ? await r.json() : await r.text();
+  if (!r.ok) throw new Error((data && data.error) || `${path}: HTTP ${r.status}`);
+  return data;
+}
+
+async function clipData(id) {
+  if (!app.clipCache.has(id)) {
+    const c = await api(`/api/clip/${encodeURIComponent(id)}`);
+    c.positions = Float32Array.from(c.positions);
+    app.clipCache.set(id, c);
+  }
+  return app.clipCache.get(id);
+}
+
+function fillSelect(sel, clips, keep) {
+  const old = keep ?? sel.value;
+  sel.innerHTML = '';
+  for (const c of clips) {
+    const o = document.createElement('option');
+    o.value = c.id; o.textContent = `${c.name} (${c.frames} f, ${c.source})`;
+    sel.appendChild(o);
+  }
+  if (clips.some((c) => c.id === old)) sel.value = old;
+}
+
+async function refreshClips(select) {
+  app.clips = (await api('/api/clips')).clips;
+  const list = $('clip-list');
+  list.innerHTML = '';
+  for (const c of app.clips) {
+    const li = document.createElement('li');
+    li.textContent = `${c.name}`;
+    li.title = `${c.frames} frames at ${app.info.fps} fps (${c.source})`;
+    li.dataset.source = c.source;
+    for (const role of ['context', 'target', 'style']) {
+      const b = document.createElement('button');
+      b.textContent = role[0].toUpperCase(); b.title = `use as the ${role} clip`;
+      b.onclick = () => { $(`${role}-clip`).value = c.id; onClipChange(role); };
+      li.appendChild(b);
+    }
+    list.appendChild(li);
+  }
+  for (const role of ['context', 'target', 'style']) fillSelect($(`${role}-clip`), app.clips, select?.[role]);
+}
+
+function setRange(el, min, max, value) {
+  el.min = min; el.max = max;
+  el.value = Math.max(min, Math.min(max, value));
+}
+
+async function onClipChange(role) {
+  const C = app.info.context_frames;
+  if (role === 'context') {
+    const c = await clipData($('context-clip').value);
+    setRange($('context-frame'), C - 1, c.frames - 1, $('context-frame').value);
+  } else if (role === 'target') {
+    const c = await clipData($('target-clip').value);
+    setRange($('target-frame'), 1, c.frames - 1, $('target-frame').value);
+  }
+  await drawStill();
+}
+
+function labels() {
+  $('context-frame-v').textContent = $('context-frame').value;
+  $('target-frame-v').textContent = $('target-frame').value;
+  $('frames-v').textContent = `${$('frames').value} (${(+$('frames').value / app.info.fps).toFixed(2)} s)`;
+  $('turn-v').textContent = `${$('turn').value}°`;
+}
+
+// the target pose at its frame, turned about its root and moved by the handle: (J, 3)
+function ghostPose(c, frame, turnDeg, dx, dz) {
+  const J = app.info.parents.length, o = frame * J * 3;
+  const p = c.positions.subarray(o, o + J * 3);
+  const out = new Float32Array(J * 3), a = (turnDeg * Math.PI) / 180, cs = Math.cos(a), sn = Math.sin(a);
+  const rx = p[0], rz = p[2];
+  for (let j = 0; j < J; j++) {
+    const x = p[j * 3] - rx, z = p[j * 3 + 2] - rz;
+    out[j * 3] = x * cs + z * sn + rx + dx;
+    out[j * 3 + 1] = p[j * 3 + 1];
+    out[j * 3 + 2] = -x * sn + z * cs + rz + dz;
+  }
+  return out;
+}
+
+async function drawStill() {
+  labels();
+  if (app.playing) return;
+  const J = app.info.parents.length;
+  const ctx = await clipData($('context-clip').value), tgt = await clipData($('target-clip').value);
+  const cf = +$('context-frame').value, tf = +$('target-frame').value;
+  app.characters.update(ctx.positions, 1, cf * J * 3);
+  const g = ghostPose(tgt, tf, +$('turn').value, +$('offset-x').value, +$('offset-z').value);
+  app.ghost.update(g, 1);
+  app.ghost.visible = true;
+  app.baseline.setCount(0);
+  app.view.handle.position.set(g[0], 0.5, g[2]);
+  app.view.handle.rotation.y = (+$('turn').value * Math.PI) / 180;
+}
+
+function request() {
+  const crowd = Math.max(1, +$('crowd').value || 1);
+  const styleId = $('style-clip').value;
+  const long = app.clips.filter((c) => c.frames >= app.info.style_frames).map((c) => c.id);
+  return {
+    context: { clip: $('context-clip').value, frame: +$('context-frame').value },
+    target: { clip: $('target-clip').value, frame: +$('target-frame').value,
+      offset: [+$('offset-x').value, +$('offset-z').value], turn: +$('turn').value },
+    style: crowd > 1 ? [styleId, ...long.filter((s) => s !== styleId)] : styleId,
+    frames: +$('frames').value, crowd, baseline: $('baseline').checked && crowd === 1,
+  };
+}
+
+// fetch the once-per-transition inputs and start the runner; returns the server's answer
+async function begin(req) {
+  const x = await api('/api/transition', req);
+  x.context_frames = app.info.context_frames;
+  app.runner = new Runner(app.model);
+  await app.runner.start(x);
+  app.x = x;
+  app.request = req;
+  return x;
+}
+
+function finish() {
+  const r = app.runner;
+  app.result = { frames: r.frames, batch: r.B, joints: r.J, positions: Array.from(r.positions),
+    rotations: Array.from(r.rotations), stepMs: r.stepMs.slice() };
+  $('download').disabled = r.B < 1;
+}
+
+function showFrame(i) {
+  const r = app.runner, J = r.J, B = r.B;
+  app.characters.update(r.positions, B, i * B * J * 3);
+  if (app.x.baseline_positions) {
+    if (!app.x._baseline) {
+      const bp = decode(app.x.baseline_positions);
+      for (let k = 0; k < bp.length; k += 3) bp[k] += 150; // side by side, 1.5 m to the right
+      app.x._baseline = bp;
+    }
+    app.baseline.update(app.x._baseline, 1, i * J * 3);
+  } else app.baseline.setCount(0);
+}
+
+// all frames as fast as the step runs (each frame one step-graph run fed its own state), for tests and benchmarks
+app.generate = async (req = request()) => {
+  message('');
+  try {
+    await begin(req);
+    while (!app.runner.done) await app.runner.step();
+    finish();
+    showFrame(app.runner.frames - 1);
+    app.view.render();
+    return { ok: true, frames: app.result.frames, batch: app.result.batch, stepMs: app.result.stepMs };
+  } catch (e) {
+    message(e.message);
+    return { ok: false, error: e.message };
+  }
+};
+
+// play: one step per displayed frame at the model's fps; a crowd loops its transitions
+async function play() {
+  if (app.playing) { app.playing = false; return; }
+  message('');
+  let req = request();
+  try { await begin(req); } catch (e) { message(e.message); return; }
+  app.playing = true;
+  $('play').textContent = 'stop';
+  app.ghost.visible = req.crowd === 1;
+  const dt = 1000 / app.info.fps;
+  let last = performance.now() - dt;
+  const times = [];
+  while (app.playing) {
+    await new Promise((res) => requestAnimationFrame(res));
+    const now = performance.now();
+    if (now - last < dt - 2) continue;
+    last = now;
+    const t0 = performance.now();
+    if (app.runner.done) {
+      finish();
+      if (req.crowd === 1) break;
+      req = { ...req, seed: (req.seed || 0) + 1 }; // the crowd goes on: new targets for everyone
+      await begin(req);
+      continue;
+    }
+    await app.runner.step();
+    const t1 = performance.now();
+    showFrame(app.runner.i - 1);
+    app.view.render();
+    times.push([t1 - t0, performance.now() - t0]);
+    if (times.length > 30) times.shift();
+    const med = (k) => times.map((t) => t[k]).sort((a, b) => a - b)[times.length >> 1];
+    $('status').textContent = `${app.runner.B} character${app.runner.B > 1 ? 's' : ''}: step ${med(0).toFixed(2)} ms, ` +
+      `frame ${med(1).toFixed(2)} ms (budget ${dt.toFixed(1)} ms) · frame ${app.runner.i}/${app.runner.frames}`;
+  }
+  app.playing = false;
+  $('play').textContent = 'play';
+}
+
+async function download() {
+  if (!app.result) return;
+  const r = app.runner, J = r.J, F = r.frames, B = r.B;
+  const pos = [], rot = [];
+  for (let i = 0; i < F; i++) { // first character
+    pos.push(...r.positions.subarray(i * B * J * 3, i * B * J * 3 + J * 3));
+    rot.push(...r.rotations.subarray(i * B * J * 4, i * B * J * 4 + J * 4));
+  }
+  try {
+    const r2 = await fetch('/api/bvh', { method: 'POST', headers: { 'Content-Type': 'application/json' },
+      body: JSON.stringify({ ...app.request, crowd: 1, style: [app.request.style].flat()[0], positions: pos, rotations: rot }) });
+    if (!r2.ok) throw new Error((await r2.json()).error);
+    const name = (r2.headers.get('Content-Disposition') || '').match(/filename="(.+)"/)?.[1] || 'transition.bvh';
+    const a = document.createElement('a');
+    a.href = URL.createObjectURL(await r2.blob()); a.download = name; a.click();
+    message(`downloaded ${name}`, 'info');
+  } catch (e) { message(e.message); }
+}
+
+async function upload(file) {
+  try {
+    const c = await api('/api/upload', await file.text(), { 'Content-Type': 'text/plain', 'X-Name': encodeURIComponent(file.name) });
+    await refreshClips();
+    message(`added ${c.name} (${c.frames} frames)`, 'info');
+    return { ok: true, clip: c };
+  } catch (e) {
+    message(e.message);
+    return { ok: false, error: e.message };
+  }
+}
+app.upload = upload;
+
+function dragHandle(view) {
+  const canvas = view.renderer.domElement;
+  let mode = null;
+  canvas.addEventListener('pointerdown', (ev) => {
+    const { hit } = view.pick(ev);
+    if (!hit || app.playing) return;
+    mode = hit; view.controls.enabled = false; canvas.setPointerCapture(ev.pointerId);
+  });
+  canvas.addEventListener('pointermove', async (ev) => {
+    if (!mode) return;
+    const { point } = view.pick(ev);
+    const tgt = await clipData($('target-clip').value), J = app.info.parents.length;
+    const o = +$('target-frame').value * J * 3;
+    if (mode === 'ring') {
+      $('offset-x').value = (point.x - tgt.positions[o]).toFixed(1);
+      $('offset-z').value = (point.z - tgt.positions[o + 2]).toFixed(1);
+    } else {
+      const h = view.handle.position;
+      $('turn').value = Math.round((Math.atan2(point.x - h.x, point.z - h.z) * 180) / Math.PI);
+    }
+    drawStill();
+  });
+  const up = () => { mode = null; view.controls.enabled = true; };
+  canvas.addEventListener('pointerup', up);
+  canvas.addEventListener('pointercancel', up);
+}
+
+async function init() {
+  app.info = await api('/api/info');
+  const view = (app.view = new View($('view')));
+  const P = app.info.parents;
+  app.characters = new Skeletons(view.scene, P, app.info.max_crowd, 0x2a6fdb);
+  app.ghost = new Skeletons(view.scene, P, 1, 0xe07a10, 0.35);
+  app.baseline = new Skeletons(view.scene, P, 1, 0x888888);
+  await refreshClips();
+  const ids = app.clips.map((c) => c.id);
+  $('style-clip').value = ids[Math.min(1, ids.length - 1)];
+  $('frames').max = Math.min(app.info.max_frames, 120);
+  for (const role of ['context', 'target']) await onClipChange(role);
+  $('context-frame').value = Math.min(60, +$('context-frame').max);
+  $('target-frame').value = Math.min(100, +$('target-frame').max);
+  for (const id of ['context-clip', 'target-clip', 'style-clip']) $(id).onchange = () => onClipChange(id.split('-')[0]);
+  for (const id of ['context-frame', 'target-frame', 'frames', 'turn', 'offset-x', 'offset-z']) $(id).oninput = drawStill;
+  $('play').onclick = play;
+  $('download').onclick = download;
+  $('upload').onchange = (ev) => { for (const f of ev.target.files) upload(f); ev.target.value = ''; };
+  document.addEventListener('dragover', (ev) => { ev.preventDefault(); document.body.classList.add('drop'); });
+  document.addEventListener('dragleave', () => document.body.classList.remove('drop'));
+  document.addEventListener('drop', (ev) => {
+    ev.preventDefault(); document.body.classList.remove('drop');
+    for (const f of ev.dataTransfer.files) upload(f);
+  });
+  dragHandle(view);
+  await drawStill();
+  const loop = () => { if (!app.playing) view.render(); requestAnimationFrame(loop); };
+  loop();
+  message('loading the model…', 'info');
+  app.model = await loadModel(app.info, base);
+  message('', 'info');
+  $('play').disabled = false;
+  $('engine').textContent = `onnxruntime-web (WASM, ${app.model.threads} thread${app.model.threads > 1 ? 's' : ''})`;
+}
+
+app.ready = init().then(() => true, (e) => { message(`studio failed to start: ${e.message}`); return false; });

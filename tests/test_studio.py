@@ -1,0 +1,335 @@
+"""``rsmt studio``: the server's endpoints and errors (no browser), then the page in headless Chromium: a transition
+generated in the page by onnxruntime-web matches the Python loop over the same graphs, the view shows the skeleton,
+and a malformed BVH dropped on the page shows the server's message."""
+
+import base64
+import io
+import json
+import os
+import shutil
+import subprocess
+import sys
+import threading
+import time
+import urllib.error
+import urllib.request
+
+import numpy as np
+import pytest
+
+from conftest import DATA
+
+SAMPLE = "dataset-2_walk_active_031"
+OTHER_SAMPLE = "dataset-2_walk_normal_023"
+STYLE = "dataset-2_walk_elderly_017"
+MALFORMED = "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 abc\n"
+# the page's transition: another clip as target, the target moved and turned with the handle
+REQUEST = {"context": {"clip": SAMPLE, "frame": 60},
+           "target": {"clip": OTHER_SAMPLE, "frame": 90, "offset": [40.0, -25.0], "turn": 30.0},
+           "style": STYLE, "frames": 30}
+
+
+@pytest.fixture(scope="module")
+def studio(tmp_path_factory):
+    from rsmt.studio.server import Studio
+
+    return Studio(cache_dir=str(tmp_path_factory.mktemp("studio-cache")))
+
+
+@pytest.fixture(scope="module")
+def url(studio):
+    from rsmt.studio.server import make_server
+
+    server = make_server(studio, 0)
+    threading.Thread(target=server.serve_forever, daemon=True).start()
+    yield f"http://127.0.0.1:{server.server_address[1]}/"
+    server.shutdown()
+    server.server_close()
+
+
+def call(url, path, body=None, headers=None):
+    """(status, headers, body as JSON or bytes) of a GET (body None) or POST."""
+    data = body if body is None or isinstance(body, bytes) else json.dumps(body).encode()
+    req = urllib.request.Request(url + path.lstrip("/"), data=data, headers=headers or {})
+    try:
+        with urllib.request.urlopen(req, timeout=60) as r:
+            status, h, raw = r.status, r.headers, r.read()
+    except urllib.error.HTTPError as e:
+        status, h, raw = e.code, e.headers, e.read()
+    return status, h, json.loads(raw) if h.get("Content-Type", "").startswith("application/json") else raw
+
+
+def decode(a):
+    return np.frombuffer(base64.b64decode(a["b64"]), "<f4").reshape(a["dims"])
+
+
+def python_loop(studio, request):
+    """The Python game loop (rsmt.export.onnx.OnnxRunner) over the studio's exported float32 graphs, on the inputs the
+    server builds for ``request``: world positions and rotations (frames, B, J, ·)."""
+    from rsmt.export.onnx import OnnxRunner
+
+    runner = OnnxRunner(studio.model_dir / "rsmt.onnx", threads=1)
+    runner.start(*studio.arrays(request))
+    while not runner.done:
+        runner.step()
+    return runner.positions.copy(), runner.rotations.copy()
+
+
+# --- the server, without a browser -----------------------------------------------------------------------------------
+
+def test_page_model_and_clips_are_served(url, studio):
+    status, h, body = call(url, "/")
+    assert status == 200 and b"rsmt studio" in body and b"/static/app.js" in body
+    assert h["Cross-Origin-Opener-Policy"] == "same-origin" and h["Cross-Origin-Embedder-Policy"] == "require-corp"
+    for path in ("/static/app.js", "/static/ort/ort-wasm-simd-threaded.wasm", "/static/ort/ort-wasm-simd-threaded.mjs"):
+        status, h, body = call(url, path)
+        assert status == 200 and len(body) > 1000, path
+    assert call(url, "/static/../server.py")[0] == 404
+    status, _, step = call(url, "/model/step.onnx")
+    assert status == 200 and step == (studio.model_dir / "rsmt.onnx").read_bytes()
+    _, _, sidecar = call(url, "/model/sidecar.json")
+    assert "pose" in sidecar["step_inputs"] and sidecar["feedback"]["next_h"] == "h"
+    _, _, info = call(url, "/api/info")
+    J = len(info["names"])
+    assert info["fps"] == 30 and len(info["parents"]) == J and info["context_frames"] == 10
+    _, _, clips = call(url, "/api/clips")
+    samples = [c["id"] for c in clips["clips"] if c["source"] == "sample"]
+    assert SAMPLE in samples and STYLE in samples and len(samples) == 7
+    _, _, clip = call(url, f"/api/clip/{SAMPLE}")
+    pos = np.array(clip["positions"]).reshape(clip["frames"], J, 3)
+    assert np.allclose(pos, studio.clips[SAMPLE].motion.positions(), atol=1e-3)
+
+
+def test_transition_inputs_are_the_python_loops(url, studio):
+    """The page's once-per-transition inputs are folded_inputs of the same world arrays (float32, exact), and the
+    interpolation baseline ends on the moved, turned target."""
+    from rsmt.studio.server import step_inputs
+
+    status, _, x = call(url, "/api/transition", {**REQUEST, "baseline": True})
+    assert status == 200, x
+    assert x["batch"] == 1 and x["frames"] == 30 and x["styles"] == [STYLE] and x["style_index"] == [0]
+    sc = json.loads((studio.model_dir / "rsmt.json").read_text())
+    cp, cr, ph, tp, tr, _, style = studio.arrays(REQUEST)
+    ref = step_inputs(studio.engine.spec, sc["phase_scale"], cp, cr, ph, tp, tr, style)
+    assert np.array_equal(decode(x["inputs"]["pose"]), ref.pose)
+    assert np.array_equal(decode(x["inputs"]["phase"]), ref.phase)
+    assert np.array_equal(decode(x["inputs"]["styles"]), ref.prepare[0])
+    for name, a in zip(sc["prepare_inputs"][1:], ref.prepare[1:]):
+        assert np.array_equal(decode(x["inputs"][name]), a), name
+    for name, a in zip(["window_to_world", "window_quat", "window_origin"], ref.window):
+        assert np.array_equal(decode(x["inputs"][name]), a), name
+    base = decode(x["baseline_positions"])
+    target = decode(x["target_positions"])[0]
+    assert base.shape == (30, target.shape[0], 3) and np.abs(base[-1] - target).max() < 1e-2
+    # the handle: the target root moved by the offset, the pose turned 30° about its root
+    t = studio.clips[OTHER_SAMPLE].motion.positions()[90]
+    assert np.allclose(target[0] - t[0], [40.0, 0.0, -25.0], atol=1e-3)
+    a, b = t[1:] - t[0], target[1:] - target[0]
+    ang = np.degrees(np.arctan2(b[:, 0], b[:, 2]) - np.arctan2(a[:, 0], a[:, 2]))
+    far = np.hypot(a[:, 0], a[:, 2]) > 5
+    assert np.allclose((ang[far] + 180) % 360 - 180, 30.0, atol=0.1)
+
+
+def test_crowd_has_its_own_styles_and_targets(url):
+    status, _, x = call(url, "/api/transition", {**REQUEST, "style": [STYLE, SAMPLE], "crowd": 5})
+    assert status == 200, x
+    assert x["batch"] == 5 and x["styles"] == [STYLE, SAMPLE] and x["style_index"] == [0, 1, 0, 1, 0]
+    assert decode(x["inputs"]["pose"]).shape[0] == 5 and decode(x["inputs"]["styles"]).shape[0] == 2
+    roots = decode(x["target_positions"])[:, 0]
+    assert len({tuple(np.round(r, 1)) for r in roots}) == 5
+
+
+@pytest.mark.parametrize("change, words", [
+    ({"context": {"clip": SAMPLE, "frame": 3}}, "context frame 3"),
+    ({"context": {"clip": SAMPLE, "frame": 150}}, "context frame 150"),
+    ({"target": {"clip": SAMPLE, "frame": 0}}, "target frame 0"),
+    ({"frames": 0}, "transition length must be 1..1000"),
+    ({"frames": 5000}, "transition length must be 1..1000"),
+    ({"style": "nope"}, "no clip 'nope'"),
+    ({"crowd": 0}, "crowd must be"),
+    ({"target": {"clip": SAMPLE, "frame": 90, "offset": ["x", 0]}}, "a transition request needs"),
+])
+def test_impossible_requests_get_a_json_error(url, change, words):
+    status, _, body = call(url, "/api/transition", {**REQUEST, **change})
+    assert status == 400 and words in body["error"], body
+
+
+def test_bad_uploads_get_a_message_and_the_server_keeps_serving(url, studio):
+    text = (DATA / "bandai" / "dataset-2_walk_normal_001.bvh").read_text()
+    cases = {
+        "broken.bvh": (MALFORMED.encode(), "broken.bvh"),
+        "cut.bvh": (text[: len(text) // 2].encode(), "cut.bvh"),
+        "blob.bvh": (bytes(range(256)) * 8, "binary data"),
+        "Angry_FW.bvh": ((DATA / "100style" / "Angry_FW.bvh").read_bytes(), "does not match the checkpoint"),
+    }
+    for name, (body, words) in cases.items():
+        status, _, err = call(url, "/api/upload", body, {"X-Name": name})
+        assert status == 400 and words in err["error"], (name, err)
+        assert "\n" not in err["error"]
+        status, _, clips = call(url, "/api/clips")  # still serving
+        assert status == 200 and all(c["name"] != name for c in clips["clips"])
+    status, _, err = call(url, "/api/transition", b"{not json")
+    assert status == 400 and "not valid JSON" in err["error"]
+    status, _, clip = call(url, "/api/upload", text.encode(), {"X-Name": "walk.bvh"})
+    assert status == 200 and clip["source"] == "upload" and clip["frames"] > 100
+    status, _, x = call(url, "/api/transition", {**REQUEST, "context": {"clip": clip["id"], "frame": 50}})
+    assert status == 200 and x["batch"] == 1
+
+
+def test_download_bvh(url, studio):
+    import torch
+
+    from rsmt.motion.bvh import parse_bvh
+
+    pos, rot = python_loop(studio, REQUEST)
+    status, h, body = call(url, "/api/bvh", {**REQUEST, "positions": pos[:, 0].tolist(), "rotations": rot[:, 0].tolist()})
+    assert status == 200 and "attachment" in h["Content-Disposition"]
+    bvh = parse_bvh(body.decode(), "out.bvh")
+    template = studio.clips[SAMPLE].bvh
+    assert bvh.names == template.names and bvh.num_frames == 10 + 30
+    motion = bvh.to_motion(root=studio.engine.spec.spec.root)
+    out = motion.positions()
+    assert np.abs(out[:10] - studio.arrays(REQUEST)[0][0]).max() < 1e-3  # the context as it was
+    # the page's poses with the bones set to the skeleton's lengths (as the engine does before its IK), then IK
+    projected = studio.engine.ops.project_bones(torch.from_numpy(pos[:, 0]).to(studio.engine.ops.lengths)).numpy()
+    assert np.abs(out[10:] - projected).max() < 1e-3
+    assert np.abs(out[10:] - pos[:, 0]).max() < 5.0
+    status, _, err = call(url, "/api/bvh", {**REQUEST, "positions": [1.0, 2.0], "rotations": []})
+    assert status == 400 and "generated positions" in err["error"]
+
+
+def test_cli_serves_and_reports_bad_arguments(studio, tmp_path):
+    from rsmt.cli import main
+
+    assert main(["studio", "--clips", str(tmp_path / "missing"), "--no-browser"]) == 2
+    assert main(["studio", "--port", "70000", "--no-browser"]) == 2
+    env = {**os.environ, "RSMT_STUDIO_CACHE": str(studio.model_dir.parent), "OMP_NUM_THREADS": "1"}
+    clips = tmp_path / "clips"
+    clips.mkdir()
+    shutil.copy(DATA / "bandai" / "dataset-2_walk_normal_001.bvh", clips)
+    shutil.copy(DATA / "100style" / "Angry_FW.bvh", clips)
+    p = subprocess.Popen([sys.executable, "-m", "rsmt", "studio", "--port", "0", "--no-browser", "--clips", str(clips)],
+                         stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env)
+    try:
+        lines = []
+        deadline = time.time() + 60
+        while time.time() < deadline:
+            line = p.stdout.readline()
+            lines.append(line)
+            if "http://" in line or not line:
+                break
+        out = "".join(lines)
+        assert "skipped" in out and "Angry_FW.bvh" in out, out
+        served = out.split("http://", 1)[1].split("/", 1)[0]
+        assert served.startswith("127.0.0.1:")
+        status, _, clips_ = call(f"http://{served}/", "/api/clips")
+        assert status == 200 and any(c["source"] == "folder" for c in clips_["clips"])
+        assert call(f"http://{served}/", "/")[0] == 200
+    finally:
+        p.terminate()
+        p.wait(10)
+
+
+# --- the page in headless Chromium -----------------------------------------------------------------------------------
+
+def _chromium():
+    """(chromium, chromedriver) paths, or skip naming what is missing."""
+    try:
+        import selenium  # noqa: F401
+    except ImportError:
+        pytest.skip("selenium is not installed (pip install -e '.[test]')")
+    browser = shutil.which("chromium") or shutil.which("chromium-browser")
+    driver = shutil.which("chromedriver")
+    if not browser or not driver:
+        pytest.skip("headless Chromium is not installed (apt-get install chromium chromium-driver; .ci/run does it)")
+    return browser, driver
+
+
+@pytest.fixture(scope="module")
+def page(url):
+    browser, driver_path = _chromium()
+    from selenium import webdriver
+    from selenium.webdriver.chrome.service import Service
+
+    opts = webdriver.ChromeOptions()
+    for a in ("--headless=new", "--no-sandbox", "--disable-dev-shm-usage", "--window-size=1200,800",
+              "--use-angle=swiftshader", "--enable-unsafe-swiftshader"):
+        opts.add_argument(a)
+    opts.binary_location = browser
+    driver = webdriver.Chrome(options=opts, service=Service(driver_path))
+    driver.set_script_timeout(120)
+    try:
+        driver.get(url + "?threads=1")
+        assert driver.execute_async_script("window.studio.ready.then(arguments[0])"), \
+            driver.find_element("id", "message").text
+        yield driver
+    finally:
+        driver.quit()
+
+
+def set_controls(driver, request):
+    driver.execute_script("""
+        const r = arguments[0], $ = (id) => document.getElementById(id);
+        $('context-clip').value = r.context.clip; $('target-clip').value = r.target.clip;
+        $('style-clip').value = r.style; $('context-frame').value = r.context.frame;
+        $('target-frame').value = r.target.frame; $('frames').value = r.frames;
+        $('offset-x').value = r.target.offset[0]; $('offset-z').value = r.target.offset[1];
+        $('turn').value = r.target.turn; $('crowd').value = r.crowd || 1;""", request)
+
+
+def test_page_transition_matches_the_python_loop(page, studio):
+    """The page runs prepare, the warm-up and 30 steps in onnxruntime-web (WASM), feeding its own state back; its
+    world poses match OnnxRunner (native onnxruntime, the same float32 graphs, the same inputs) within 1e-3 cm and
+    1e-5 per quaternion component. The two differ only in float32 rounding (WASM SIMD kernels vs native MLAS: other
+    summation orders and fused multiply-adds), which the 40 fed-back frames carry along; measured 1e-4 cm."""
+    set_controls(page, REQUEST)
+    r = page.execute_async_script("window.studio.generate().then(arguments[0])")
+    assert r["ok"], r
+    res = page.execute_script("return window.studio.result")
+    J = len(studio.engine.skeleton.names)
+    pos = np.array(res["positions"], np.float32).reshape(30, 1, J, 3)
+    rot = np.array(res["rotations"], np.float32).reshape(30, 1, J, 4)
+    ref_pos, ref_rot = python_loop(studio, {**REQUEST, "crowd": 1})
+    assert np.isfinite(pos).all()
+    assert np.abs(pos - ref_pos).max() < 1e-3, np.abs(pos - ref_pos).max()
+    assert np.abs(rot - ref_rot).max() < 1e-5, np.abs(rot - ref_rot).max()
+    # and it is a transition: it ends near the moved target
+    target = studio.arrays(REQUEST)[3][0, -1, 0]
+    assert np.linalg.norm(pos[-1, 0, 0] - target) < 10.0
+
+
+def test_page_shows_the_skeleton(page):
+    from PIL import Image
+
+    img = np.asarray(Image.open(io.BytesIO(page.get_screenshot_as_png())).convert("RGB")).astype(int)
+    canvas = img[:, : img.shape[1] - 330]  # the view, left of the panel
+    blue = (canvas[..., 2] - canvas[..., 0] > 60) & (canvas[..., 2] > 120)  # the character's bones (0x2a6fdb, lit)
+    assert blue.sum() > 300, blue.sum()
+    assert canvas.std() > 5  # not blank
+
+
+def test_page_crowd(page, studio):
+    set_controls(page, {**REQUEST, "crowd": 3})
+    r = page.execute_async_script("window.studio.generate().then(arguments[0])")
+    assert r["ok"] and r["batch"] == 3, r
+    res = page.execute_script("return window.studio.result")
+    pos = np.array(res["positions"]).reshape(30, 3, -1, 3)
+    assert np.isfinite(pos).all() and len({tuple(np.round(p[-1, 0], 1)) for p in pos.transpose(1, 0, 2, 3)}) == 3
+
+
+def test_dropping_a_malformed_bvh_shows_the_message(page, url):
+    msg = page.execute_async_script("""
+        const done = arguments[1], dt = new DataTransfer();
+        dt.items.add(new File([arguments[0]], 'broken.bvh', {type: 'text/plain'}));
+        document.dispatchEvent(new DragEvent('drop', {dataTransfer: dt, bubbles: true, cancelable: true}));
+        const t0 = performance.now();
+        (function wait() {
+          const m = document.getElementById('message');
+          if (m.className === 'error' || performance.now() - t0 > 20000) done([m.textContent, m.className]);
+          else setTimeout(wait, 50);
+        })();""", MALFORMED)
+    assert msg[1] == "error" and "broken.bvh" in msg[0], msg
+    assert call(url, "/api/info")[0] == 200
+    # the page still works after it
+    r = page.execute_async_script("window.studio.generate().then(arguments[0])")
+    assert r["ok"], r
