@@ -34,6 +34,8 @@ EXAMPLES = {
     "studio": "rsmt studio [--port 8000] [--clips my-clips/] [--checkpoint runs/sampler] [--no-browser]",
     "label-phase": "rsmt label-phase --data cache/bandai [--phase runs/phase]",
     "phase": "rsmt phase tests/data/bandai/dataset-2_walk_normal_001.bvh --plot walk_phase.png --json walk_phase.json",
+    "retarget": "rsmt retarget tests/data/cmu/01_01.bvh --to tests/data/bandai/dataset-2_walk_normal_001.bvh "
+                "--out cmu_on_bandai.bvh [--map map.json] [--fps 30]",
 }
 
 
@@ -197,6 +199,17 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("--json", default=None, help="write per-frame phase, amplitude and frequency (Hz) as JSON")
     s.add_argument("--dataset", default=None, help=skeletons)
     s.set_defaults(func=cmd_phase)
+
+    s = add("retarget", "Retarget a clip onto another humanoid skeleton (the hierarchy and channel layout of a template "
+                        "BVH); see docs/retarget.md.")
+    s.add_argument("clip", help="source BVH file")
+    s.add_argument("--to", required=True, metavar="TEMPLATE.bvh", help="a BVH file of the destination skeleton")
+    s.add_argument("--out", required=True, help="output BVH")
+    s.add_argument("--map", default=None, metavar="MAP.json",
+                   help='joint roles by hand: {"source": {"left_knee": "LKnee", ...}, "target": {...}}')
+    s.add_argument("--fps", type=float, default=None, help="output frame rate (default: the template's)")
+    s.add_argument("--no-feet", action="store_true", help="do not pin the feet on the source's contact frames")
+    s.set_defaults(func=cmd_retarget)
     return p
 
 
@@ -418,4 +431,11 @@ def cmd_phase(args) -> int:
         plot_phase(labels, model.config.fps, args.plot, title=Path(args.clip).name)
     for line in describe(report):
         print(line)
+    return 0
+
+
+def cmd_retarget(args) -> int:
+    from rsmt.motion.retarget import run_retarget
+
+    print(run_retarget(args))
     return 0

@@ -26,6 +26,9 @@ CLIPS = [  # (source, destination, first frame, frame count or None for the whol
     ("bandai-namco-ds1/data/dataset-1_walk_old_001.bvh", "bandai-ds1/dataset-1_walk_old_001.bvh", 0, 150),
     ("100style-samples/Angry_FW.bvh", "100style/Angry_FW.bvh", 600, 480),
     ("100style-samples/Elated_FW.bvh", "100style/Elated_FW.bvh", 600, 480),
+    # loose files of the shared data folder (copy them into the same folder): other skeletons, for retargeting
+    ("cmu-01_01.bvh", "cmu/01_01.bvh", 840, 480),
+    ("mixamo-idle.bvh", "mixamo/idle.bvh", 0, None),
 ]
 # The demo's clips (package data): held-out takes of the Bandai dataset 2 walk, one per style (youthful is the
 # style no model saw in training), 150 frames each.
