@@ -42,7 +42,7 @@ import torch
 
 from rsmt.checkpoint import bundled
 from rsmt.export.fused import FusedRunner
-from rsmt.export.onnx import OnnxRunner, export
+from rsmt.export.onnx import OnnxRunner, cpu_flags, export
 from rsmt.inference.transition import Transition
 from rsmt.models.constants import CONTEXT_FRAMES
 from rsmt.models.manifold import ManifoldConfig, MixtureLinear, PhaseManifold
@@ -490,6 +490,7 @@ def main():
     out = {
         "config": a.config,
         "machine": f"{platform.processor() or platform.machine()}, {cores} cores, torch {torch.__version__}",
+        "cpu_flags": cpu_flags(),  # AVX2 / AVX-512 / VNNI / AMX: which int8 kernels onnxruntime runs
         "load_average_1min": {"start": round(load_before[0], 2), "end": round(os.getloadavg()[0], 2)},
         "frames_per_transition": FRAMES, "rounds": ROUNDS, "onnx_export_s": round(export_s, 2),
         "backends": results,

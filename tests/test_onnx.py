@@ -174,8 +174,10 @@ def test_onnx_runner_runs_the_bundled_ablations(which, tmp_path):
 
 def test_int8_step_graph_stays_within_a_centimetre_and_a_half(tmp_path):
     """The int8 step graph of the bundled sampler moves joints by < 0.2 cm on average and no joint by 1.5 cm or more
-    over 40-frame transitions (measured: 0.06 cm on average, at most 0.49 cm)."""
-    from rsmt.export.onnx import OnnxRunner
+    over 40-frame transitions (measured: 0.10 cm on average, at most 0.56 cm), on every x86-64 CPU: its 7-bit weights
+    keep every u8 x s8 pair sum within int16, so CPUs without VNNI (vpmaddubsw, saturating) compute what VNNI CPUs do
+    (checked on the graph's weights, whatever this CPU is)."""
+    from rsmt.export.onnx import INT8_WEIGHT_MAX, INT16_MAX, OnnxRunner, cpu_flags, u8s8_pair_sum_bound
     from rsmt.checkpoint import bundled
     from rsmt.inference.transition import Transition
 
@@ -183,10 +185,20 @@ def test_int8_step_graph_stays_within_a_centimetre_and_a_half(tmp_path):
         pytest.skip("no bundled sampler checkpoint")
     engine = Transition()
     export(engine.model, tmp_path / "m.onnx", engine.config, int8=True)
+    import onnx
+    from onnx import numpy_helper
+
+    graph = onnx.load(str(tmp_path / "m.int8.onnx")).graph
+    inits = {i.name: numpy_helper.to_array(i) for i in graph.initializer}
+    weights = [inits[n.input[1]] for n in graph.node if n.op_type == "MatMulInteger"]
+    assert len(weights) >= 10 and all(w.dtype == np.int8 for w in weights), [w.dtype for w in weights]
+    # no uint8 activation (0..255) times two weights of one column can pass int16: no CPU saturates
+    assert max(int(np.abs(w.astype(np.int32)).max()) for w in weights) <= INT8_WEIGHT_MAX
+    assert 2 * 255 * INT8_WEIGHT_MAX <= INT16_MAX and 0 < u8s8_pair_sum_bound(tmp_path / "m.int8.onnx") <= INT16_MAX
     args = _transitions(engine, 4)
     ref = _rollout(engine, args, 40)[0]
     err = np.linalg.norm(_rollout(OnnxRunner(tmp_path / "m.onnx", threads=1, int8=True), args, 40)[0] - ref, axis=-1)
-    assert 1e-3 < err.max() < 1.5 and err.mean() < 0.2, (err.max(), err.mean())  # quantized, and close
+    assert 1e-3 < err.max() < 1.5 and err.mean() < 0.2, (err.max(), err.mean(), "cpu flags:", cpu_flags())
     with pytest.raises(Exception, match="int8"):
         export(engine.model, tmp_path / "f.onnx", engine.config)
         OnnxRunner(tmp_path / "f.onnx", int8=True)

@@ -10,10 +10,11 @@ in Python (onnxruntime).
   rotations (B, J, 4), (w, x, y, z)) and the attention weights (B, 1, T') out. Feed ``next_*`` back as the next
   inputs. The graph is :class:`rsmt.export.fused.FusedStep`: the sampler's step and the world conversion with every
   normalisation and per-transition constant folded in (about 180 operations after onnxruntime's own fusions).
-- ``step`` in int8 (``export(..., int8=True)``): the step graph with its weight matrices quantized to int8
-  (onnxruntime dynamic quantization, per output channel; activations quantized per frame), except the layers that
-  carry most of the quantization error (see :data:`INT8_KEEP_FLOAT`). Faster, less exact: ``benchmarks/speed.py``
-  reports its error.
+- ``step`` in int8 (``export(..., int8=True)``): the step graph with its weight matrices quantized to 7-bit int8
+  (onnxruntime dynamic quantization, per output channel; activations quantized per frame to uint8), except the layers
+  that carry most of the quantization error (see :data:`INT8_KEEP_FLOAT`). 7-bit weights make the integer sums exact
+  on every x86-64 CPU, with or without VNNI (see :data:`INT8_WEIGHT_MAX`). Faster, less exact:
+  ``benchmarks/speed.py`` reports its error.
 
 The state is in the transition's window frame (see ``docs`` in the README: facing +Z at the last context frame,
 origin under its root); only the world pose outputs are in world coordinates. A JSON sidecar lists the inputs and
@@ -42,8 +43,9 @@ FRAME_IN = ["tta", "window_to_world", "window_quat", "window_origin"]
 STEP_OUT = ["next_pose", "next_phase", "next_h", "next_c", "positions", "rotations"]
 # Layers left in float32 by the int8 export. pose_norm reads the raw state (centimetres next to unit 6D columns: one
 # int8 scale cannot hold both). The other two (one feeds a LayerNorm, the other reads the attention output) carry the
-# most quantization error of the rest: over the int8 test's 4 transitions of the bundled sampler, keeping them float
-# gives 0.061 cm mean / 0.49 cm max joint error, quantizing them too 0.067 / 0.56 cm, at no measurable speed gain.
+# most quantization error of the rest: over the int8 test's 4 transitions of the bundled sampler (7-bit weights),
+# keeping them float gives 0.10 cm mean / 0.56 cm max joint error, quantizing them too 0.12 / 1.02 cm, at no
+# measurable speed gain.
 INT8_KEEP_FLOAT = ("pose_norm", "decoder_style.proj", "dec3")
 
 
@@ -139,9 +141,64 @@ def _gemm_to_matmul(model):
     return model
 
 
+# onnxruntime runs an int8 MatMul as uint8 activations (the full range 0..255, per frame) times int8 weights. CPUs with
+# AVX2 or AVX-512 but without VNNI multiply them with vpmaddubsw, which adds each pair of u8 x s8 products into int16
+# with saturation: with 8-bit weights (|w| <= 127) a pair can reach 2 * 255 * 127 = 64,770 and is clipped, so the
+# graph moves joints by up to 2.4 cm there (0.49 cm on a VNNI CPU, whose vpdpbusd sums into int32). Emulated in numpy on
+# the int8 test's activations, 4e-4 of the 8-bit graph's pair sums saturate. Weights of 7 bits (onnxruntime's
+# reduce_range: |w| <= 64) keep every pair within 2 * 255 * 64 = 32,640 <= 32,767, so every CPU computes the same
+# exact integer sums (:func:`u8s8_pair_sum_bound` checks the written graph). Over the int8 test's transitions: 0.10 cm
+# mean / 0.56 cm max joint error (8-bit weights without saturation: 0.06 / 0.49), at the same speed. uint8 weights
+# (u8 x u8, which no x86 instruction saturates) measured 0.06 / 0.36 cm but about twice as slow at batch 128.
+INT8_WEIGHT_MAX = 64
+INT16_MAX = 32767
+# the instruction-set flags that decide which int8 kernels onnxruntime runs (and whether u8 x s8 pairs saturate)
+INT8_CPU_FLAGS = ("avx2", "avx512f", "avx512bw", "avx512_vnni", "avx_vnni", "avx_vnni_int8")
+
+
+def cpu_flags() -> list[str]:
+    """This CPU's int8-relevant instruction-set flags (:data:`INT8_CPU_FLAGS` and every ``amx_*``) from
+    ``/proc/cpuinfo``, sorted; empty where there is none (not Linux) or on a CPU with none of them."""
+    try:
+        text = Path("/proc/cpuinfo").read_text()
+    except OSError:
+        return []
+    for line in text.splitlines():
+        if line.startswith("flags"):
+            return sorted(f for f in set(line.split(":", 1)[1].split()) if f in INT8_CPU_FLAGS or f.startswith("amx_"))
+    return []
+
+
+def u8s8_pair_sum_bound(path: str | Path) -> int:
+    """The largest ``|u * w + u' * w'|`` over any two int8 weights ``w, w'`` of one output column of an integer MatMul
+    of the ONNX graph ``path`` and any uint8 activations ``u, u'``: what vpmaddubsw (AVX2 / AVX-512 without VNNI) must
+    hold in int16. At most :data:`INT16_MAX`, no activation can saturate it, on any CPU. 0 if the graph has no int8
+    weights."""
+    import onnx
+    from onnx import numpy_helper
+
+    model = onnx.load(str(path))
+    inits = {i.name: i for i in model.graph.initializer}
+    bound = 0
+    for n in model.graph.node:
+        if n.op_type not in ("MatMulInteger", "DynamicQuantizeMatMul") or n.input[1] not in inits:
+            continue
+        w = numpy_helper.to_array(inits[n.input[1]])
+        if w.dtype != np.int8:
+            continue
+        w = w.reshape(-1, w.shape[-1]).astype(np.int64)  # (K, N): the products of one output column are summed
+        if w.shape[0] < 2:
+            w = np.concatenate([w, np.zeros_like(w)])
+        top2 = lambda a: np.sort(a, axis=0)[-2:].sum(0).max()  # noqa: E731  (largest pair of one column)
+        bound = max(bound, 255 * int(max(top2(np.maximum(w, 0)), top2(np.maximum(-w, 0)))))
+    return bound
+
+
 def quantize_step(src: str | Path, dst: str | Path) -> None:
-    """The float32 step graph ``src`` with int8 weights (per output channel) and per-frame int8 activations
-    (onnxruntime ``quantize_dynamic``), except the layers of :data:`INT8_KEEP_FLOAT`, written to ``dst``."""
+    """The float32 step graph ``src`` with 7-bit int8 weights (per output channel, |w| <= :data:`INT8_WEIGHT_MAX`) and
+    per-frame uint8 activations (onnxruntime ``quantize_dynamic``), except the layers of :data:`INT8_KEEP_FLOAT`,
+    written to ``dst``. Its u8 x s8 pair sums fit in int16 (:func:`u8s8_pair_sum_bound`), so it computes the same on
+    every x86-64 CPU."""
     import logging
     import tempfile
 
@@ -164,11 +221,15 @@ def quantize_step(src: str | Path, dst: str | Path) -> None:
         level = logging.getLogger().level
         logging.getLogger().setLevel(logging.ERROR)  # the quantizer logs every node it skips
         try:
-            quantize_dynamic(str(mm), str(dst), weight_type=QuantType.QInt8, per_channel=True,
+            quantize_dynamic(str(mm), str(dst), weight_type=QuantType.QInt8, per_channel=True, reduce_range=True,
                              op_types_to_quantize=["MatMul"],
                              nodes_to_quantize=[n for n in layers if n not in keep])
         finally:
             logging.getLogger().setLevel(level)
+    bound = u8s8_pair_sum_bound(dst)
+    if not 0 < bound <= INT16_MAX:
+        raise RsmtError(f"int8 export: the u8 x s8 pair sums of {dst} reach {bound} (int16 holds {INT16_MAX}): they "
+                        f"would saturate on CPUs without VNNI")
 
 
 # --- the game loop in Python -----------------------------------------------------------------------------------------
