@@ -208,7 +208,8 @@ def find_roles(skeleton: Skeleton, pose: np.ndarray | None = None, given: dict[s
     # head: named, else the highest joint of the non-leg branches
     head = fixed.get("head")
     if head is None:
-        named = [j for j in sorted(below) if "head" in words[j] and not _is_end(sk.names[j]) and _side(sk.names[j]) is None]
+        named = [j for j in sorted(below)
+                 if "head" in words[j] and not _is_end(sk.names[j]) and _side(sk.names[j]) is None]
         if named:
             head = named[0]
         elif pose is not None:
@@ -218,7 +219,8 @@ def find_roles(skeleton: Skeleton, pose: np.ndarray | None = None, given: dict[s
         raise RetargetError(f"{what} is not a humanoid: no head joint; {MAP_HINT}")
     spine = _path(sk, hips, head)
     if spine is None:
-        raise RetargetError(f"{what}: the head {sk.names[head]!r} is not below the pelvis {sk.names[hips]!r}; {MAP_HINT}")
+        raise RetargetError(f"{what}: the head {sk.names[head]!r} is not below the pelvis {sk.names[hips]!r}; "
+                            f"{MAP_HINT}")
     on_spine = set(spine)
     roles = {"hips": hips, "head": head}
 
@@ -242,16 +244,10 @@ def find_roles(skeleton: Skeleton, pose: np.ndarray | None = None, given: dict[s
                 arms.append(chain)
     arms = sorted(arms, key=lambda ch: -_path_length(sk, ch[0], ch[-1]))
 
-    sided = {}
-    for kind, chains in (("leg", legs), ("arm", arms)):
-        for side, chain in _assign_sides(sk, chains, pose, roles, kind):
-            sided[(kind, side)] = chain
-    for side in SIDES:
-        leg = sided.get(("leg", side))
-        if leg is not None:
-            roles.update({f"{side}_{r}": j for r, j in _leg_roles(sk, leg, words).items()})
-        arm = sided.get(("arm", side))
-        if arm is not None:
+    for side, leg in _assign_sides(sk, legs, pose, roles, "leg"):
+        roles.update({f"{side}_{r}": j for r, j in _leg_roles(sk, leg, words).items()})
+    if "left_hip" in roles and "right_hip" in roles:
+        for side, arm in _assign_sides(sk, arms, pose, roles, "arm"):
             roles.update({f"{side}_{r}": j for r, j in _arm_roles(sk, arm, words, on_spine).items()})
 
     neck = [j for j in spine[1:-1] if "neck" in words[j]]
@@ -326,11 +322,12 @@ def _assign_sides(sk: Skeleton, chains: list[list[int]], pose, roles, kind: str)
     if pose is None:
         return list(named.items())
     a, b = chains[0], chains[1]
-    up = pose[roles["head"]] - pose[roles["hips"]]
     lateral = pose[a[0]] - pose[b[0]]
-    # feet point forward: the chains' last joints ahead of the joints before them
-    fwd = sum(pose[ch[-1]] - pose[ch[-2]] for ch in chains[:2]) if kind == "leg" else quat.cross(lateral, up)
-    left_dir = quat.cross(up, fwd)
+    if kind == "leg":  # feet point forward: the chains' last joints ahead of the joints before them
+        up = pose[roles["head"]] - pose[roles["hips"]]
+        left_dir = quat.cross(up, sum(pose[ch[-1]] - pose[ch[-2]] for ch in chains[:2]))
+    else:  # arms: on the side of the leg of the same side
+        left_dir = pose[roles["left_hip"]] - pose[roles["right_hip"]]
     return [("left", a), ("right", b)] if float(np.dot(lateral, left_dir)) > 0 else [("left", b), ("right", a)]
 
 
@@ -486,7 +483,8 @@ class Retargeter:
         # lower the root where a pinned ankle would be out of the leg's reach (proportions differ)
         drop = np.zeros(F)
         for h, k, a, target, _ in legs:
-            reach = 0.995 * (np.linalg.norm(pos[:, k] - pos[:, h], axis=-1) + np.linalg.norm(pos[:, a] - pos[:, k], axis=-1))
+            reach = 0.995 * (np.linalg.norm(pos[:, k] - pos[:, h], axis=-1)
+                             + np.linalg.norm(pos[:, a] - pos[:, k], axis=-1))
             dv = target - pos[:, h]
             flat = np.minimum(np.linalg.norm(dv[:, [0, 2]], axis=-1), reach)
             drop = np.maximum(drop, -np.sqrt(reach ** 2 - flat ** 2) - dv[:, 1])
