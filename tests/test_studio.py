@@ -277,11 +277,24 @@ def set_controls(driver, request):
         $('turn').value = r.target.turn; $('crowd').value = r.crowd || 1;""", request)
 
 
+def engine_poses(studio, request):
+    """The Python engine's (rsmt.Transition, the sampler in PyTorch) per-frame world poses for the same inputs."""
+    engine = studio.engine
+    engine.start(*studio.arrays(request))
+    poses = []
+    while not engine.done:
+        poses.append(engine.step())
+    return (np.stack([p.positions.numpy() for p in poses]), np.stack([p.rotations.numpy() for p in poses]))
+
+
 def test_page_transition_matches_the_python_loop(page, studio):
     """The page runs prepare, the warm-up and 30 steps in onnxruntime-web (WASM), feeding its own state back; its
-    world poses match OnnxRunner (native onnxruntime, the same float32 graphs, the same inputs) within 1e-3 cm and
-    1e-5 per quaternion component. The two differ only in float32 rounding (WASM SIMD kernels vs native MLAS: other
-    summation orders and fused multiply-adds), which the 40 fed-back frames carry along; measured 1e-4 cm."""
+    world poses match OnnxRunner (native onnxruntime, the same float32 graphs, the same inputs) and the Python engine's
+    per-frame poses (rsmt.Transition in PyTorch) within 1e-3 cm and 1e-5 per quaternion component. Both are float32
+    computations that differ only in rounding (WASM SIMD kernels, MLAS, PyTorch: other summation orders, fused
+    multiply-adds, the engine's unfolded normalisations); measured: 2e-5 cm / 4e-7 against OnnxRunner (one float32 ulp
+    at 250 cm is 1.5e-5 cm), 3e-5 cm against the engine, 8e-5 cm after 120 frames. 1e-3 cm leaves room for other
+    CPUs' kernels while any real difference (a wrong input, a state not fed back) is centimetres."""
     set_controls(page, REQUEST)
     r = page.execute_async_script("window.studio.generate().then(arguments[0])")
     assert r["ok"], r
@@ -289,10 +302,10 @@ def test_page_transition_matches_the_python_loop(page, studio):
     J = len(studio.engine.skeleton.names)
     pos = np.array(res["positions"], np.float32).reshape(30, 1, J, 3)
     rot = np.array(res["rotations"], np.float32).reshape(30, 1, J, 4)
-    ref_pos, ref_rot = python_loop(studio, {**REQUEST, "crowd": 1})
     assert np.isfinite(pos).all()
-    assert np.abs(pos - ref_pos).max() < 1e-3, np.abs(pos - ref_pos).max()
-    assert np.abs(rot - ref_rot).max() < 1e-5, np.abs(rot - ref_rot).max()
+    for ref_pos, ref_rot in (python_loop(studio, REQUEST), engine_poses(studio, REQUEST)):
+        assert np.abs(pos - ref_pos).max() < 1e-3, np.abs(pos - ref_pos).max()
+        assert np.abs(rot - ref_rot).max() < 1e-5, np.abs(rot - ref_rot).max()
     # and it is a transition: it ends near the moved target
     target = studio.arrays(REQUEST)[3][0, -1, 0]
     assert np.linalg.norm(pos[-1, 0, 0] - target) < 10.0

@@ -54,7 +54,7 @@ async function refreshClips(select) {
   list.innerHTML = '';
   for (const c of app.clips) {
     const li = document.createElement('li');
-    li.textContent = `${c.name}`;
+    const label = document.createElement('span'); label.textContent = c.name; li.appendChild(label);
     li.title = `${c.frames} frames at ${app.info.fps} fps (${c.source})`;
     li.dataset.source = c.source;
     for (const role of ['context', 'target', 'style']) {
@@ -82,6 +82,7 @@ async function onClipChange(role) {
     const c = await clipData($('target-clip').value);
     setRange($('target-frame'), 1, c.frames - 1, $('target-frame').value);
   }
+  await frameCamera();
   await drawStill();
 }
 
@@ -107,6 +108,18 @@ function ghostPose(c, frame, turnDeg, dx, dz) {
   return out;
 }
 
+// the orbit camera's centre between the context and the target (on clip changes, not while scrubbing)
+async function frameCamera() {
+  const J = app.info.parents.length;
+  const ctx = await clipData($('context-clip').value), tgt = await clipData($('target-clip').value);
+  const c = +$('context-frame').value * J * 3, t = +$('target-frame').value * J * 3;
+  const x = (ctx.positions[c] + tgt.positions[t] + +$('offset-x').value) / 2;
+  const z = (ctx.positions[c + 2] + tgt.positions[t + 2] + +$('offset-z').value) / 2;
+  const v = app.view, d = v.camera.position.clone().sub(v.controls.target);
+  v.controls.target.set(x, 80, z);
+  v.camera.position.copy(v.controls.target).add(d);
+}
+
 async function drawStill() {
   labels();
   if (app.playing) return;
@@ -118,8 +131,9 @@ async function drawStill() {
   app.ghost.update(g, 1);
   app.ghost.visible = true;
   app.baseline.setCount(0);
+  app.trail.setCount(0);
   app.view.handle.position.set(g[0], 0.5, g[2]);
-  app.view.handle.rotation.y = (+$('turn').value * Math.PI) / 180;
+  app.view.handle.rotation.y = tgt.heading[tf] + (+$('turn').value * Math.PI) / 180; // the knob: the target's facing
 }
 
 function request() {
@@ -135,9 +149,23 @@ function request() {
   };
 }
 
+// a crowd: the camera back far enough to see every character's start and target
+function fitCrowd(x) {
+  const p = [decode(x.context_positions), decode(x.target_positions)];
+  let [x0, x1, z0, z1] = [Infinity, -Infinity, Infinity, -Infinity];
+  for (const a of p) for (let k = 0; k < a.length; k += 3) {
+    x0 = Math.min(x0, a[k]); x1 = Math.max(x1, a[k]); z0 = Math.min(z0, a[k + 2]); z1 = Math.max(z1, a[k + 2]);
+  }
+  const v = app.view, size = Math.max(x1 - x0, z1 - z0, 300);
+  const d = v.camera.position.clone().sub(v.controls.target).normalize().multiplyScalar(size * 1.1 + 300);
+  v.controls.target.set((x0 + x1) / 2, 60, (z0 + z1) / 2);
+  v.camera.position.copy(v.controls.target).add(d);
+}
+
 // fetch the once-per-transition inputs and start the runner; returns the server's answer
 async function begin(req) {
   const x = await api('/api/transition', req);
+  if (req.crowd > 1 && !req.seed) fitCrowd(x);
   x.context_frames = app.info.context_frames;
   app.runner = new Runner(app.model);
   await app.runner.start(x);
@@ -156,6 +184,11 @@ function finish() {
 function showFrame(i) {
   const r = app.runner, J = r.J, B = r.B;
   app.characters.update(r.positions, B, i * B * J * 3);
+  if ($('trail').checked && B === 1) { // every 5th frame so far, faded
+    const n = Math.floor(i / 5) + 1, t = new Float32Array(n * J * 3);
+    for (let k = 0; k < n; k++) t.set(r.positions.subarray(k * 5 * J * 3, (k * 5 + 1) * J * 3), k * J * 3);
+    app.trail.update(t, n);
+  } else app.trail.setCount(0);
   if (app.x.baseline_positions) {
     if (!app.x._baseline) {
       const bp = decode(app.x.baseline_positions);
@@ -180,6 +213,21 @@ app.generate = async (req = request()) => {
     message(e.message);
     return { ok: false, error: e.message };
   }
+};
+
+app.show = (i) => { showFrame(i); app.view.render(); };
+
+// the time to draw the last generated frame of every character (bone matrices, render, a pixel read to wait for it)
+app.drawMs = (repeats = 10) => {
+  const gl = app.view.renderer.getContext(), px = new Uint8Array(4), ts = [];
+  for (let k = 0; k < repeats; k++) {
+    const t0 = performance.now();
+    showFrame(app.runner.frames - 1);
+    app.view.render();
+    gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
+    ts.push(performance.now() - t0);
+  }
+  return ts.sort((a, b) => a - b)[ts.length >> 1];
 };
 
 // play: one step per displayed frame at the model's fps; a crowd loops its transitions
@@ -270,8 +318,9 @@ function dragHandle(view) {
       $('offset-x').value = (point.x - tgt.positions[o]).toFixed(1);
       $('offset-z').value = (point.z - tgt.positions[o + 2]).toFixed(1);
     } else {
-      const h = view.handle.position;
-      $('turn').value = Math.round((Math.atan2(point.x - h.x, point.z - h.z) * 180) / Math.PI);
+      const h = view.handle.position, f = tgt.heading[+$('target-frame').value];
+      const a = ((Math.atan2(point.x - h.x, point.z - h.z) - f) * 180) / Math.PI;
+      $('turn').value = Math.round(((a + 540) % 360) - 180);
     }
     drawStill();
   });
@@ -287,6 +336,7 @@ async function init() {
   app.characters = new Skeletons(view.scene, P, app.info.max_crowd, 0x2a6fdb);
   app.ghost = new Skeletons(view.scene, P, 1, 0xe07a10, 0.35);
   app.baseline = new Skeletons(view.scene, P, 1, 0x888888);
+  app.trail = new Skeletons(view.scene, P, 256, 0x7fa3e0, 0.3);
   await refreshClips();
   const ids = app.clips.map((c) => c.id);
   $('style-clip').value = ids[Math.min(1, ids.length - 1)];
@@ -306,6 +356,7 @@ async function init() {
     for (const f of ev.dataTransfer.files) upload(f);
   });
   dragHandle(view);
+  await frameCamera();
   await drawStill();
   const loop = () => { if (!app.playing) view.render(); requestAnimationFrame(loop); };
   loop();

@@ -55,19 +55,36 @@ export class Skeletons {
   }
 }
 
+// a ground grid (lines every `step` cm over ±half) of short segments: software WebGL (headless Chromium's SwiftShader)
+// drops lines that cross the camera plane, so long lines would vanish near the camera
+function grid(half, step, color) {
+  const v = [], seg = 100;
+  for (let a = -half; a <= half; a += step) {
+    for (let b = -half; b < half; b += seg) {
+      v.push(a, 0, b, a, 0, b + seg, b, 0, a, b + seg, 0, a);
+    }
+  }
+  const g = new THREE.BufferGeometry();
+  g.setAttribute('position', new THREE.Float32BufferAttribute(v, 3));
+  return new THREE.LineSegments(g, new THREE.LineBasicMaterial({ color }));
+}
+
 export class View {
   constructor(canvas) {
     this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
     this.renderer.setPixelRatio(Math.min(2, window.devicePixelRatio || 1));
     this.scene = new THREE.Scene();
-    this.scene.background = new THREE.Color(0xeef0f3);
+    this.scene.background = new THREE.Color(0xf4f5f7);
     this.camera = new THREE.PerspectiveCamera(45, 1, 1, 50000);
     this.camera.position.set(350, 320, 520);
     this.controls = new OrbitControls(this.camera, canvas);
     this.controls.target.set(0, 80, 0);
     this.scene.add(new THREE.HemisphereLight(0xffffff, 0x8899aa, 2.2));
     const sun = new THREE.DirectionalLight(0xffffff, 1.6); sun.position.set(300, 800, 400); this.scene.add(sun);
-    const grid = new THREE.GridHelper(4000, 80, 0x8a8f99, 0xc9ccd3); this.scene.add(grid);
+    const floor = new THREE.Mesh(new THREE.PlaneGeometry(20000, 20000),
+      new THREE.MeshBasicMaterial({ color: 0xe2e5ea, polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1 }));
+    floor.rotation.x = -Math.PI / 2; this.scene.add(floor);
+    this.scene.add(grid(4000, 50, 0xaab0ba), grid(4000, 250, 0x7d8490));
     this.ground = new THREE.Plane(new THREE.Vector3(0, 1, 0), 0);
     // the target handle: a ring to move, a knob on it to turn
     const hm = new THREE.MeshBasicMaterial({ color: 0xe07a10, side: THREE.DoubleSide });

@@ -166,9 +166,13 @@ class Studio:
             raise DataError(f"no clip {cid!r} (known: {', '.join(self.clips)})") from None
 
     def clip_positions(self, cid: str) -> dict:
+        from rsmt.data.features import heading_angle
+
         c = self.clip(cid)
         pos = c.motion.positions()
-        return {**c.info(), "positions": np.round(pos, 3).ravel().tolist()}
+        heading = heading_angle(self.engine.spec.facing(pos))  # yaw of the facing direction, per frame
+        return {**c.info(), "positions": np.round(pos, 3).ravel().tolist(),
+                "heading": np.round(heading, 5).tolist()}
 
     def phase(self, cid: str) -> np.ndarray:
         if cid not in self._phase:
