@@ -1,5 +1,5 @@
-"""The bundled checkpoint over long horizons: chained transitions for 10,000 frames stay finite, on the ground and on
-the skeleton; the same inputs give the same motion."""
+"""The bundled checkpoint over long horizons: chained transitions for 400 frames (10,000 in the slow tier) stay
+finite, on the ground and on the skeleton; the same inputs give the same motion."""
 
 import numpy as np
 import pytest
@@ -32,7 +32,11 @@ def _placed(clip: Motion, frame: int, spec, to_xz: np.ndarray, heading: float) -
     return Motion(part.skeleton, rot, root, part.fps)
 
 
-def test_ten_thousand_frames_stay_finite_grounded_and_rigid():
+@pytest.mark.parametrize("frames", [400, pytest.param(10_000, marks=pytest.mark.slow)])
+def test_chained_frames_stay_finite_grounded_and_rigid(frames):
+    """Transitions of 40 frames chained from generated frames, each to a random target 110 cm ahead: every segment
+    finite, on the skeleton's bone lengths, its root within the sample walk's heights; the feet keep touching the
+    ground. The same checks per segment over 400 frames (fast tier) and 10,000 (slow)."""
     engine = Transition(height_pull=True)  # chaining from generated frames, as Transition.sequence does
     walk = _sample("normal_023")
     styles = [_sample(s) for s in ("elderly_017", "active_031", "exhausted_023", "feminine_027")]
@@ -43,7 +47,7 @@ def test_ten_thousand_frames_stay_finite_grounded_and_rigid():
     total, k = 0, 0
     feet_min = []
     rng = np.random.default_rng(0)
-    while total < 10_000:
+    while total < frames:
         pos = context.positions()
         facing = engine.spec.facing(pos[-1])
         heading = np.arctan2(facing[0], facing[2]) + rng.uniform(-0.6, 0.6)
@@ -61,7 +65,7 @@ def test_ten_thousand_frames_stay_finite_grounded_and_rigid():
         total += 40
         k += 1
         context, phase = out.slice(out.num_frames - 10), engine.last_phase[-10:]
-    assert total >= 10_000
+    assert total >= frames
     feet_min = np.array(feet_min)
     assert np.all(feet_min > -10) and np.median(feet_min) < 15  # the feet keep touching the ground
 
