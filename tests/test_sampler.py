@@ -169,7 +169,11 @@ def test_world_pose_equals_fk_then_window_frame(engine):
     assert torch.allclose(p, ref_p[:, 0], atol=1e-4) and torch.allclose(q, ref_q[:, 0], atol=1e-5)
 
 
-def test_compiled_step_equals_eager(engine):
+@pytest.mark.parametrize("backend", ["eager", pytest.param("inductor", marks=pytest.mark.slow)])
+def test_compiled_step_equals_eager(engine, backend):
+    """Transition.compile()'s step gives the eager positions over 12 frames: with inductor (its default, generated C++,
+    slow tier), and in the fast tier with dynamo's eager backend (the same graph capture and guards, no code
+    generation)."""
     import copy
 
     clip = _clip("dataset-2_walk_normal_001")
@@ -179,6 +183,7 @@ def test_compiled_step_equals_eager(engine):
     args = [np.stack([x, x]) for x in (g_pos, g_rot, phase, t_pos, t_rot, engine.style_features(clip))]
     engine.start(*args[:5], 12, args[5])
     eager = torch.stack([engine.step().positions for _ in range(12)])
-    compiled = copy.copy(engine).compile()
+    torch._dynamo.reset()  # compile afresh for this backend
+    compiled = copy.copy(engine).compile(**({} if backend == "inductor" else {"backend": backend, "options": {}}))
     compiled.start(*args[:5], 12, args[5])
     assert torch.allclose(torch.stack([compiled.step().positions for _ in range(12)]), eager, atol=1e-3)
