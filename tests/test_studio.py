@@ -330,6 +330,30 @@ def test_page_crowd(page, studio):
     assert np.isfinite(pos).all() and len({tuple(np.round(p[-1, 0], 1)) for p in pos.transpose(1, 0, 2, 3)}) == 3
 
 
+def test_play_and_download(page):
+    """play: one step per displayed frame at 30 fps with the frame time shown; download: the BVH from the server."""
+    set_controls(page, {**REQUEST, "frames": 12})
+    page.find_element("id", "play").click()
+    status = page.execute_async_script("""
+        const done = arguments[0], t0 = performance.now();
+        (function wait() {
+          const s = window.studio;
+          if ((!s.playing && s.result && s.result.frames === 12) || performance.now() - t0 > 30000)
+            done(document.getElementById('status').textContent);
+          else setTimeout(wait, 50);
+        })();""")
+    assert "frame 12/12" in status and "step" in status and "ms" in status, status
+    page.find_element("id", "download").click()
+    msg = page.execute_async_script("""
+        const done = arguments[0], t0 = performance.now();
+        (function wait() {
+          const m = document.getElementById('message');
+          if (m.textContent || performance.now() - t0 > 20000) done(m.textContent);
+          else setTimeout(wait, 50);
+        })();""")
+    assert msg == f"downloaded {SAMPLE}-transition.bvh", msg
+
+
 def test_dropping_a_malformed_bvh_shows_the_message(page, url):
     msg = page.execute_async_script("""
         const done = arguments[1], dt = new DataTransfer();
