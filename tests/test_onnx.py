@@ -24,7 +24,7 @@ def test_onnx_graphs_match_the_folded_step_in_pytorch_over_40_frames(engine, tmp
     prepare, step = fused(engine.model, engine.config)
     prep_sess = ort.InferenceSession(str(tmp_path / "m.prepare.onnx"))
     step_sess = ort.InferenceSession(str(tmp_path / "m.onnx"))
-    prep_in, (pos, vel, rot6d, phase), (h, c) = example_inputs(engine.model, 3)
+    prep_in, (pos, vel, rot6d, phase), recurrent = example_inputs(engine.model, 3)
     onnx_consts = prep_sess.run(None, {n: t.numpy() for n, t in zip(sidecar["prepare_inputs"], prep_in)})
     with torch.no_grad():
         consts = prepare(*prep_in)
@@ -32,18 +32,18 @@ def test_onnx_graphs_match_the_folded_step_in_pytorch_over_40_frames(engine, tmp
     for t, x in zip(consts, onnx_consts):
         assert np.abs(t.numpy() - x).max() < 1e-4
     frame = window_inputs(*_frame(3))
-    ts = [pose_vector(pos, vel, rot6d), phase / torch.tensor(step.phase_scale), h, c]
+    ts = [pose_vector(pos, vel, rot6d), phase / torch.tensor(step.phase_scale), *recurrent]
     xs = [t.numpy() for t in ts]
     worst = 0.0
     for i in range(40):
         tta = torch.full((3,), 39 - i, dtype=torch.long)
         with torch.no_grad():
             out = step(*ts, tta, *map(torch.from_numpy, frame), *consts)
-        ts = list(out[:4])
+        ts = list(out[:len(STATE)])
         feeds = {**dict(zip(sidecar["prepare_outputs"], onnx_consts)), **dict(zip(STATE, xs)), "tta": tta.numpy(),
                  **dict(zip(["window_to_world", "window_quat", "window_origin"], frame))}
         res = step_sess.run(None, feeds)
-        xs = res[:4]
+        xs = res[:len(STATE)]
         worst = max(worst, max(float(np.abs(t.numpy() - x).max()) for t, x in zip(out, res)))
     assert worst < 1e-4
     assert sidecar["feedback"]["next_h"] == "h" and (tmp_path / "m.json").exists()
@@ -70,33 +70,34 @@ def test_the_folded_step_is_the_samplers_step_and_world_pose(which, request):
     prepare, step = fused(m, engine.config)
     ref64 = copy.deepcopy(m).double()
     world = engine.world
-    prep_in, state, (h, c) = example_inputs(m, 3)
+    prep_in, state, recurrent = example_inputs(m, 3)
     theta, origin = _frame(3)
     frame = [torch.from_numpy(x) for x in window_inputs(theta, origin)]
     yaw = world.frame(torch.tensor(theta, dtype=torch.float32), torch.tensor(origin, dtype=torch.float32))
     with torch.no_grad():
         p32, p64, consts = m.prepare(*prep_in), ref64.prepare(*[x.double() for x in prep_in]), prepare(*prep_in)
-        s32 = [*state, h, c]
-        s64 = [x.double() for x in s32]
+        s32 = [*state, recurrent]
+        s64 = [*(x.double() for x in state), type(recurrent)(*(x.double() for x in recurrent))]
         scale = torch.tensor(step.phase_scale)
-        sf = [pose_vector(*state[:3]), state[3] / scale, h, c]
+        sf = [pose_vector(*state[:3]), state[3] / scale, *recurrent]
+        n = len(sf)
         err32 = errf = diff = 0.0
         for i in range(40):
             tta = torch.full((3,), 39 - i, dtype=torch.long)
             o32, o64 = m.step(p32, *s32, tta), ref64.step(p64, *s64, tta)
-            s32 = [o32.pos, o32.vel, o32.rot6d, o32.phase, o32.h, o32.c]
-            s64 = [o64.pos, o64.vel, o64.rot6d, o64.phase, o64.h, o64.c]
+            s32 = [o32.pos, o32.vel, o32.rot6d, o32.phase, o32.state]
+            s64 = [o64.pos, o64.vel, o64.rot6d, o64.phase, o64.state]
             out = step(*sf, tta, *frame, *consts)
-            sf = list(out[:4])
-            ref = [pose_vector(o64.pos, o64.vel, o64.rot6d), o64.phase, o64.h, o64.c]
-            mine = [pose_vector(o32.pos, o32.vel, o32.rot6d), o32.phase, o32.h, o32.c]
+            sf = list(out[:n])
+            ref = [pose_vector(o64.pos, o64.vel, o64.rot6d), o64.phase, *o64.state]
+            mine = [pose_vector(o32.pos, o32.vel, o32.rot6d), o32.phase, *o32.state]
             err32 = max(err32, max(float((a.double() - b).abs().max()) for a, b in zip(mine, ref)))
-            mine = [sf[0], sf[1] * scale, sf[2], sf[3]]
+            mine = [sf[0], sf[1] * scale, *sf[2:]]
             errf = max(errf, max(float((a.double() - b).abs().max()) for a, b in zip(mine, ref)))
             wp, wq = world(o32.pos, o32.rot6d, *yaw)
-            diff = max(diff, float((out[4] - wp).abs().max()), float((out[5] - wq).abs().max()))
+            diff = max(diff, float((out[n] - wp).abs().max()), float((out[n + 1] - wq).abs().max()))
             if o32.attention is not None:
-                diff = max(diff, float((out[6][:, 0] - o32.attention).abs().max()))
+                diff = max(diff, float((out[n + 2][:, 0] - o32.attention).abs().max()))
     assert errf < 1.5 * err32 + 5e-4, (errf, err32)
     assert diff < 1e-3, diff
 

@@ -12,7 +12,8 @@ operation removed is time saved:
   LSTM and the decoder, the attention query folded into the keys (``score = x · (W_qᵀ k) + b_q · k``), the target
   offset; what depends only on the frames remaining (the time-to-arrival embedding's contribution to three layers) is
   one table row;
-- the LSTM's two matrix products are one, with its gates reordered so that one sigmoid covers three of them;
+- the recurrent core is its folded form (:func:`folded_core`; the LSTM's: :class:`FoldedLSTM`, its two matrix
+  products one, its gates reordered so that one sigmoid covers three of them);
 - the world pose comes out of the same graph: forward kinematics, the cross product and Shepperd's quaternion
   candidates are constant linear maps of ``[a, b, a bᵀ]`` (a joint's two Gram-Schmidt columns and their outer
   product), then the window frame's yaw is one batched product for the positions and one for the quaternions (as the
@@ -24,7 +25,9 @@ rounding of an int8 input by up to 1/std).
 
 State: ``pose`` (B, 3P + 6J + 3P) = positions of the position joints, 6D rotations of all joints, the position joints'
 velocities, all in the window frame and flattened; ``phase`` (B, 2M), the phase vectors divided by the manifold's
-per-channel scale (:attr:`FusedStep.phase_scale`); the LSTM's ``h`` and ``c``. The graph returns the next state, then
+per-channel scale (:attr:`FusedStep.phase_scale`); the recurrent core's state, one tensor per field of its state
+(:mod:`rsmt.models.recurrent`; the LSTM's ``h`` and ``c``), zeros before the first frame. :attr:`FusedStep.state_names`
+names them all. The graph returns the next state, then
 world joint positions (B, J, 3) and rotations (B, J, 4, (w, x, y, z)), then (with attention) the state embedding's
 attention weights (B, 1, T'). Like the exported step it runs without target noise and without the engine's
 ``height_pull``.
@@ -42,8 +45,12 @@ import torch
 from torch import nn
 from torch.nn import functional as F
 
+from rsmt.errors import RsmtError
+from rsmt.inference.runner import Pose, Runner, Window
 from rsmt.inference.world import WorldPose, _shepperd_map
+from rsmt.models.recurrent import LSTMCore
 from rsmt.models.sampler import StyleEmbedding, StyleSampler, plu
+from rsmt.motion import quat
 
 PLU_ALPHA, PLU_C = (inspect.signature(plu).parameters[n].default for n in ("alpha", "c"))  # the model's PLU
 EPS_DIR = 1e-6  # the phase update's clamp
@@ -80,10 +87,61 @@ def _normalize(x: torch.Tensor, eps: float) -> torch.Tensor:
     return x / x.norm(dim=-1, keepdim=True).clamp_min(eps)
 
 
+def _unit(x: torch.Tensor) -> torch.Tensor:
+    """Unit length for :func:`rsmt.motion.quat.gram_schmidt` in the graph: x / max(|x|, 1e-8), three graph operations
+    (``quat.normalize``'s x / sqrt(x·x + 1e-16) takes five; the two agree to float rounding)."""
+    return _normalize(x, 1e-8)
+
+
 def _lstm_rows(w: torch.Tensor, hidden: int) -> torch.Tensor:
     """PyTorch's gate order (i, f, g, o) -> (i, f, o, g): one sigmoid over the first three."""
     i, f, g, o = w.split(hidden, dim=0)
     return torch.cat([i, f, o, g], dim=0)
+
+
+class FoldedLSTM(nn.Module):
+    """The folded form of :class:`rsmt.models.recurrent.LSTMCore`: gates reordered (i, f, o, g) so that one sigmoid
+    covers three, the input and recurrent products one ``gates`` layer on ``[x, h]``, the rest of the gates' input
+    (biases, the target's and the time-to-arrival's contributions) added as given. ``forward(x, pre, h, c)`` with
+    ``pre`` a list of tensors added to the gates -> (output h, (h, c))."""
+
+    @staticmethod
+    def folding(core: LSTMCore) -> tuple[torch.Tensor, torch.Tensor]:
+        """The core's input weight (4H, in) and constant bias (4H,), float64, in the folded gate order: what the
+        per-frame, per-transition and time-to-arrival inputs' contributions are folded from."""
+        H = core.hidden_size
+        return _lstm_rows(core.weight_ih.double(), H), _lstm_rows((core.bias_ih + core.bias_hh).double(), H)
+
+    def __init__(self, core: LSTMCore, input_weight: torch.Tensor):
+        """``input_weight`` (4H, n): the weight of the per-frame input x, folded from :meth:`folding`'s."""
+        super().__init__()
+        self.H = core.hidden_size
+        self.state_names = tuple(core.State._fields)
+        self.gates = _linear(torch.cat([input_weight, _lstm_rows(core.weight_hh.double(), self.H)], 1))
+
+    def forward(self, x, pre, h, c):
+        gates = self.gates(torch.cat([x, h], 1))
+        for p in pre:
+            gates = gates + p
+        sig, g = gates.split([3 * self.H, self.H], dim=1)
+        i, f, o = torch.sigmoid(sig).split(self.H, dim=1)
+        c = f * c + i * torch.tanh(g)
+        h = o * torch.tanh(c)
+        return h, (h, c)
+
+
+FOLDED_CORES = {LSTMCore: FoldedLSTM}  # recurrent core class -> its folded form (what export and FusedRunner run)
+
+
+def folded_core(core: nn.Module):
+    """The folded class of a sampler's recurrent core (:data:`FOLDED_CORES`)."""
+    try:
+        return FOLDED_CORES[type(core)]
+    except KeyError:
+        raise RsmtError(f"no folded form of the recurrent core {type(core).__name__} (see rsmt.export.fused)") from None
+
+
+STEP_STATE = ("pose", "phase")  # the folded step's state before the recurrent core's
 
 
 class _Style(nn.Module):
@@ -109,8 +167,9 @@ class _Style(nn.Module):
 
 class FusedStep(nn.Module):
     """One frame, folded (see the module docstring). Build it from an eval-mode sampler and the skeleton's
-    :class:`WorldPose`; call it as ``(pose, phase, h, c, tta, window_to_world, window_quat, window_origin,
-    *constants)`` with the constants of :class:`FusedPrepare` in the order of :attr:`constant_names`."""
+    :class:`WorldPose`; call it as ``(pose, phase, *recurrent state, tta, window_to_world, window_quat,
+    window_origin, *constants)`` (the state in the order of :attr:`state_names`; the LSTM's: pose, phase, h, c) with
+    the constants of :class:`FusedPrepare` in the order of :attr:`constant_names`."""
 
     def __init__(self, sampler: StyleSampler, world: WorldPose):
         super().__init__()
@@ -146,10 +205,11 @@ class FusedStep(nn.Module):
                                        oe0.bias)
             self.offset_enc2 = _linear(_plu_next(oe2.weight), oe2.bias)
             self.state_style = _Style(s.state_style, _plu_next(s.state_style.proj.weight))
-            # LSTM on [styled, offset code, h]; the target code's part and both biases come per transition
-            w_ih, w_hh = s.lstm.weight_ih, s.lstm.weight_hh
-            w_sty, w_tgt, w_off = w_ih.split([C, K, K], dim=1)
-            self.lstm = _linear(_lstm_rows(torch.cat([w_sty, _plu_next(w_off), w_hh], 1), H))
+            # the recurrent core on [styled, offset code]; the target code's part and the bias come per transition
+            Core = folded_core(s.lstm)
+            w_sty, w_tgt, w_off = Core.folding(s.lstm)[0].split([C, K, K], dim=1)
+            self.lstm = Core(s.lstm, torch.cat([w_sty, _plu_next(w_off)], 1))
+            self.state_names = STEP_STATE + self.lstm.state_names
             # dec1 on [h, phase] (the state's phase is already divided by the channel scale)
             ph_rep = mf.phase_scale.repeat_interleave(2)
             self.phase_scale = ph_rep.float().tolist()
@@ -198,10 +258,10 @@ class FusedStep(nn.Module):
             # the time-to-arrival embedding's contributions, one row per frames-remaining value
             emb = s.tta_embedding
             e_state = emb @ s.state_style.proj.weight.T
-            e_lstm = emb @ _lstm_rows(w_tgt + w_off, H).T
+            e_lstm = emb @ (w_tgt + w_off).T
             e_dec1 = emb @ w1[-1].T
             self.register_buffer("tta_table", torch.cat([e_state, e_lstm, e_dec1], 1).float())
-            self.tta_sizes = [C, 4 * H, e_dec1.shape[1]]
+            self.tta_sizes = [C, e_lstm.shape[1], e_dec1.shape[1]]
             self._world_maps(world)
 
     def _world_maps(self, world: WorldPose) -> None:
@@ -222,17 +282,14 @@ class FusedStep(nn.Module):
         self.register_buffer("arange4", torch.arange(4))
         # world positions = [p (3P), feat (15J)] @ FK: position joints as they are, every other joint its nearest
         # position ancestor plus the bone vectors R_parent · offset on the way (R's columns a, b, c = o @ cross)
-        fk_t = world.fk_t.double()  # (P + R, J): p_j = Σ over [position joints, bones]
-        parents, offsets = world.bone_parents, world.bone_offsets.double()[..., 0]  # (R,), (R, 3)
+        world64 = copy.deepcopy(world).double()
 
         def positions(x):
             n = x.shape[0]
             p = x[:, :3 * P].reshape(n, P, 3)
             feat = x[:, 3 * P:].reshape(n, J, 15)
             a, b, c = feat[..., :3], feat[..., 3:6], feat[..., 6:] @ cross
-            mats = torch.stack([a, b, c], dim=-1)  # columns
-            bones = (mats[:, parents] @ offsets[..., None])[..., 0]
-            return (torch.cat([p, bones], 1).transpose(1, 2) @ fk_t).transpose(1, 2).reshape(n, 3 * J)
+            return world64.local_positions(p, torch.stack([a, b, c], dim=-1)).reshape(n, 3 * J)  # columns a, b, c
 
         W, _ = _affine(positions, 3 * P + 15 * J)
         self.register_buffer("fk_map", W.T.contiguous().float())  # (3P + 15J, 3J)
@@ -241,9 +298,7 @@ class FusedStep(nn.Module):
         """Flat window-frame pos (B, 3P) and rot6d (B, 6J) -> world positions (B, J, 3), rotations (B, J, 4)
         (``WorldPose``: the window-frame quaternion times the yaw's, as the engine computes it)."""
         J, P = self.J, self.P
-        a, b = rot.reshape(-1, J, 2, 3).split(1, dim=2)  # (B, J, 1, 3) each
-        a = _normalize(a, 1e-8)
-        b = _normalize(b - (a * b).sum(-1, keepdim=True) * a, 1e-8)
+        a, b = quat.gram_schmidt(*rot.reshape(-1, J, 2, 3).split(1, dim=2), unit=_unit)  # (B, J, 1, 3) each
         feat = torch.cat([a, b, (a.transpose(-1, -2) * b).reshape(-1, J, 1, 9)], -1)  # (B, J, 1, 15)
         lin = feat @ self.shepperd + self.shepperd_const
         best = lin[..., 16:].argmax(-1, keepdim=True)  # the largest pivot's candidate is the safest
@@ -253,9 +308,11 @@ class FusedStep(nn.Module):
         local = torch.cat([pos, feat.reshape(-1, 15 * J)], 1) @ self.fk_map
         return local.reshape(-1, J, 3) @ window_to_world + window_origin, q
 
-    def forward(self, pose, phase, h, c, tta, window_to_world, window_quat, window_origin, *constants):
-        k = dict(zip(self.constant_names, constants))
-        P, J, M, H = self.P, self.J, self.M, self.H
+    def forward(self, pose, phase, *inputs):
+        n = len(self.state_names) - len(STEP_STATE)
+        recurrent, (tta, window_to_world, window_quat, window_origin) = inputs[:n], inputs[n:n + 4]
+        k = dict(zip(self.constant_names, inputs[n + 4:]))
+        P, J, M = self.P, self.J, self.M
         e_state, e_lstm, e_dec1 = self.tta_table[tta.clamp(0, self.tta_max)].split(self.tta_sizes, dim=1)
         pos, rot_root, rot_rest, _ = pose.split([3 * P, 6, 6 * J - 6, 3 * P], dim=1)
         xn = self.pose_norm(pose)
@@ -264,12 +321,8 @@ class FusedStep(nn.Module):
         off = _plu_u(self.offset_enc2(_plu_u(self.offset_enc0(off_in))))
         att = [k["s_keys"], k["s_kbias"], k["s_values"]] if self.use_attention else []
         styled, attention = self.state_style(state, e_state, k["s_gamma"], k["s_beta"], *att)
-        gates = self.lstm(torch.cat([styled, off, h], 1)) + k["lstm_bias"] + e_lstm
-        sig, g = gates.split([3 * H, H], dim=1)
-        i, f, o = torch.sigmoid(sig).split(H, dim=1)
-        c = f * c + i * torch.tanh(g)
-        h = o * torch.tanh(c)
-        d = F.elu(self.dec1(torch.cat([h, phase], 1) if self.use_phase else h) + k["dec1_bias"] + e_dec1)
+        core_out, recurrent = self.lstm(torch.cat([styled, off], 1), [k["lstm_bias"], e_lstm], *recurrent)
+        d = F.elu(self.dec1(torch.cat([core_out, phase], 1) if self.use_phase else core_out) + k["dec1_bias"] + e_dec1)
         d = F.elu(self.dec2(d))
         att = [k["d_keys"], k["d_kbias"], k["d_values"]] if self.use_attention else []
         d, _ = self.decoder_style(d, None, k["d_gamma"], k["d_beta"], *att)
@@ -279,10 +332,8 @@ class FusedStep(nn.Module):
             phase = self._phase(phase, phase_hat, amp, ang)
         else:
             root_vel_n, root_vel, root_d6, z = head
-        # the root's rotation: Gram-Schmidt of (current + delta), as orthonormalize_6d
-        ra, rb = (rot_root + root_d6).split(3, dim=1)
-        ra = _normalize(ra, 1e-8)
-        root_rot = torch.cat([ra, _normalize(rb - (ra * rb).sum(-1, keepdim=True) * ra, 1e-8)], 1)
+        # the root's rotation: Gram-Schmidt of (current + delta), as quat.orthonormalize_6d
+        root_rot = torch.cat(quat.gram_schmidt(*(rot_root + root_d6).split(3, dim=1), unit=_unit), 1)
         # the manifold's decoder: gating, then three mixture layers
         gx = torch.cat([phase, z], 1) if self.use_phase else z
         coeff = torch.softmax(self.gate2(F.elu(self.gate1(F.elu(self.gate0(gx))))), dim=1).unsqueeze(1)
@@ -294,7 +345,7 @@ class FusedStep(nn.Module):
         pos = pos + vel
         rot = torch.cat([root_rot, rot_rest + d6_rest], 1)
         positions, rotations = self.world(pos, rot, window_to_world, window_quat, window_origin)
-        out = (torch.cat([pos, rot, vel], 1), phase, h, c, positions, rotations)
+        out = (torch.cat([pos, rot, vel], 1), phase, *recurrent, positions, rotations)
         return out + ((attention,) if attention is not None else ())
 
     def _mix(self, layer, x, coeff, i):
@@ -320,11 +371,10 @@ class FusedPrepare(nn.Module):
     def __init__(self, sampler: StyleSampler, step: FusedStep):
         super().__init__()
         self.sampler = sampler
-        s, H, C, K = sampler, sampler.cfg.lstm, sampler.cfg.style_channels, sampler.cfg.code
+        s, C, K = sampler, sampler.cfg.style_channels, sampler.cfg.code
         with torch.no_grad():
-            w_tgt = s.lstm.weight_ih.split([C, K, K], dim=1)[1]
-            bias = (s.lstm.bias_ih + s.lstm.bias_hh).double()
-            self.lstm_tgt = _linear(_lstm_rows(w_tgt.double(), H), _lstm_rows(bias, H))
+            w_in, bias = folded_core(s.lstm).folding(s.lstm)
+            self.lstm_tgt = _linear(w_in.split([C, K, K], dim=1)[1], bias)
             w1 = s.dec1.weight
             self.dec1_tgt = _linear(w1[:, w1.shape[1] - K:].double(), s.dec1.bias.double())
         self.register_buffer("offset_scale", step.offset_scale.clone())
@@ -389,41 +439,43 @@ class TransitionInputs(NamedTuple):
     window: tuple  # window_to_world, window_quat, window_origin
 
 
-def transition_inputs(spec, phase_scale, context_positions, context_rotations, context_phase, target_positions,
-                      target_rotations, frames: int, style_clip) -> TransitionInputs:
-    """What :class:`FusedPrepare` and :class:`FusedStep` need for a batch of transitions, from the arguments of
-    :meth:`rsmt.inference.transition.Transition.start` (world coordinates; the window frame in float64, as the
-    engine). ``spec``: the checkpoint's bound skeleton spec; ``phase_scale`` (2M,): :attr:`FusedStep.phase_scale`."""
-    from rsmt.data import features
-    from rsmt.errors import DataError
-    from rsmt.inference.transition import MAX_FRAMES
-    from rsmt.models.sampler import CONTEXT_FRAMES
-    from rsmt.motion import quat
-
-    if not 1 <= int(frames) <= MAX_FRAMES:
-        raise DataError(f"transition length must be 1..{MAX_FRAMES} frames, got {frames}")
-    f64 = lambda x: np.asarray(x, dtype=np.float64)  # noqa: E731
+def folded_inputs(window: Window, context_phase, style_clip, phase_scale) -> TransitionInputs:
+    """What :class:`FusedPrepare` and :class:`FusedStep` read of a batch of transitions: their window frame and frames
+    (:func:`rsmt.inference.runner.window_frames`, computed in float64), the context phase, the style-clip features.
+    ``phase_scale`` (2M,): :attr:`FusedStep.phase_scale`."""
     f32 = lambda x: np.ascontiguousarray(x, dtype=np.float32)  # noqa: E731
-    cp, cr, tp, tr = map(f64, (context_positions, context_rotations, target_positions, target_rotations))
-    if cp.ndim != 4 or cp.shape[1] != CONTEXT_FRAMES:
-        raise DataError(f"the context must be (batch, {CONTEXT_FRAMES}, joints, 3), got {cp.shape}")
-    P = spec.position_joints
-    theta = features.heading_angle(spec.facing(cp[:, -1]))
-    origin = cp[:, -1, 0] * np.array([1.0, 0.0, 1.0])
-    wp, wr = features.to_window(np.concatenate([cp, tp], 1), np.concatenate([cr, tr], 1), theta, origin)
-    vel = np.concatenate([wp[:, :1, P] * 0, wp[:, 1:, P] - wp[:, :-1, P]], axis=1)
-    vel[:, CONTEXT_FRAMES] = 0.0  # the context's end and the target are not neighbours
-    vel[:, -1] = wp[:, -1, P] - wp[:, -2, P]
-    B, T = wp.shape[:2]
-    r6 = quat.to_6d(wr)
-    pose = pose_vector(wp[:, :, P].reshape(B * T, len(P), 3), vel.reshape(B * T, len(P), 3),
-                       r6.reshape(B * T, -1, 6)).reshape(B, T, -1)
+    B, T, P = window.pos.shape[:3]
+    pose = pose_vector(window.pos.reshape(B * T, P, 3), window.vel.reshape(B * T, P, 3),
+                       window.rot6d.reshape(B * T, -1, 6)).reshape(B, T, -1)
     phase = np.asarray(context_phase, dtype=np.float32) / np.asarray(phase_scale, dtype=np.float32)
-    prepare = (f32(style_clip), f32(wp[:, -1, P]), f32(vel[:, -1]), f32(r6[:, -1]))
-    return TransitionInputs(f32(pose), f32(phase), prepare, window_inputs(theta, origin))
+    prepare = (f32(style_clip), f32(window.pos[:, -1]), f32(window.vel[:, -1]), f32(window.rot6d[:, -1]))
+    return TransitionInputs(f32(pose), f32(phase), prepare, window_inputs(window.theta, window.origin))
 
 
-class FusedRunner:
+class FoldedRunner(Runner):
+    """What the runners of the folded step share (:class:`FusedRunner` here, :class:`rsmt.export.onnx.OnnxRunner`):
+    the inputs in float64 numpy (as the exported graphs' users build them), then :func:`folded_inputs`. The recurrent
+    state is the step's tensors after ``pose`` and ``phase``, in the order of ``state_names``. A subclass runs the
+    prepare graph in ``_transition`` and one step in ``_warm_up``, ``_ready`` and ``_advance``."""
+
+    def __init__(self, spec, num_joints: int, phase_scale):
+        super().__init__(spec, num_joints)
+        self.phase_scale = np.asarray(phase_scale, dtype=np.float32)
+        self.positions = self.rotations = self.attention = None  # (frames, B, J, ·) world history of the transition
+
+    def _array(self, x) -> np.ndarray:
+        return np.asarray(x, dtype=np.float64)
+
+    def _begin(self, window: Window, phase, style_clip, frames: int):
+        x = folded_inputs(window, phase, style_clip, self.phase_scale)
+        return x, self._transition(x, frames)
+
+    def _transition(self, x: TransitionInputs, frames: int):
+        """The per-transition constants of the inputs ``x`` (stored); returns the initial recurrent state."""
+        raise NotImplementedError
+
+
+class FusedRunner(FoldedRunner):
     """The folded step in PyTorch, driven like :class:`rsmt.inference.transition.Transition` (``start(...)`` once per
     transition, ``step()`` per frame for the batch, world poses out): what the exported graphs compute, without
     onnxruntime. ``compile=True`` compiles the step with ``torch.compile`` (frozen weights; each new batch size
@@ -434,58 +486,54 @@ class FusedRunner:
         from rsmt.motion.spec import SkeletonSpec
 
         skeleton = Skeleton.from_json(config["skeleton"])
-        self.spec = SkeletonSpec.from_json(config["spec"]).bind(skeleton)
-        self.num_joints = skeleton.num_joints
+        self.sampler = sampler
         self.prepare_module, self.step_module = fused(sampler, config)
+        super().__init__(SkeletonSpec.from_json(config["spec"]).bind(skeleton), skeleton.num_joints,
+                         self.step_module.phase_scale)
         self._step = self.step_module
         if compile:
             self._step = torch.compile(self.step_module, dynamic=dynamic,
                                        options={"freezing": True, "cpp_wrapper": True})
-        self.frames = self.i = 0
+        self._n_state = len(self.step_module.state_names)
+        self._consts, self._window, self._tta, self.state = (), (), (), ()
 
     @torch.no_grad()
     def start(self, context_positions, context_rotations, context_phase, target_positions, target_rotations,
               frames: int, style_clip) -> None:
         """As :meth:`rsmt.export.onnx.OnnxRunner.start`."""
-        from rsmt.models.sampler import CONTEXT_FRAMES
+        super().start(context_positions, context_rotations, context_phase, target_positions, target_rotations, frames,
+                      style_clip)
 
-        x = transition_inputs(self.spec, self.step_module.phase_scale, context_positions, context_rotations,
-                              context_phase, target_positions, target_rotations, frames, style_clip)
+    def _transition(self, x: TransitionInputs, frames: int):
         t = torch.from_numpy
         self._consts = self.prepare_module(*map(t, x.prepare))
         self._window = tuple(map(t, x.window))
-        pose, phase = t(x.pose), t(x.phase)
-        B = pose.shape[0]
-        h = c = torch.zeros(B, self.step_module.H)
-        for k in range(CONTEXT_FRAMES - 1):  # LSTM warm-up on the context (eager: its outputs are not used)
-            warm = torch.full((B,), int(frames) + CONTEXT_FRAMES - 2 - k, dtype=torch.long)
-            _, _, h, c, *_ = self.step_module(pose[:, k], phase[:, k], h, c, warm, *self._window, *self._consts)
-        last = CONTEXT_FRAMES - 1
-        self.state = (pose[:, last].contiguous(), phase[:, last].contiguous(), h, c)
-        self.frames, self.i = int(frames), 0
-        self._tta = (self.frames - 1 - torch.arange(self.frames))[:, None].expand(-1, B).contiguous().unbind(0)
-        self.positions = torch.zeros(self.frames, B, self.num_joints, 3)  # world
-        self.rotations = torch.zeros(self.frames, B, self.num_joints, 4)
-        T = self._consts[2].shape[-1] if self.step_module.use_attention else 0  # s_keys (B, C, T')
-        self.attention = torch.zeros(self.frames, B, T) if self.step_module.use_attention else None
+        B = x.pose.shape[0]
+        self._tta = (frames - 1 - torch.arange(frames))[:, None].expand(-1, B).contiguous().unbind(0)
+        return tuple(self.sampler.initial_state(B))
 
-    @property
-    def done(self) -> bool:
-        return self.i >= self.frames
+    def _warm_up(self, x: TransitionInputs, k: int, tta: int, state):  # eager: its outputs are not used
+        t = torch.from_numpy
+        remaining = torch.full((x.pose.shape[0],), tta, dtype=torch.long)
+        out = self.step_module(t(x.pose[:, k]), t(x.phase[:, k]), *state, remaining, *self._window, *self._consts)
+        return out[2:self._n_state]
+
+    def _ready(self, x: TransitionInputs, k: int, state, frames: int) -> None:
+        t = torch.from_numpy
+        self.state = (t(x.pose[:, k]).contiguous(), t(x.phase[:, k]).contiguous(), *state)
+        B, J = x.pose.shape[0], self.num_joints
+        self.positions = torch.zeros(frames, B, J, 3)  # world
+        self.rotations = torch.zeros(frames, B, J, 4)
+        T = self._consts[2].shape[-1] if self.step_module.use_attention else 0  # s_keys (B, C, T')
+        self.attention = torch.zeros(frames, B, T) if self.step_module.use_attention else None
 
     @torch.no_grad()
-    def step(self):
+    def _advance(self, i: int):
         """The next frame of every transition in the batch: a ``Pose`` of (B, J, 3) and (B, J, 4) world tensors."""
-        from rsmt.errors import DataError
-        from rsmt.inference.transition import Pose
-
-        i = self.i
-        if i >= self.frames:
-            raise DataError(f"the transition is complete ({self.frames} frames); call start() again")
         out = self._step(*self.state, self._tta[i], *self._window, *self._consts)
-        self.state = out[:4]
-        self.positions[i], self.rotations[i] = out[4], out[5]
+        n = self._n_state
+        self.state = out[:n]
+        self.positions[i], self.rotations[i] = out[n], out[n + 1]
         if self.attention is not None:
-            self.attention[i] = out[6][:, 0]
-        self.i = i + 1
+            self.attention[i] = out[n + 2][:, 0]
         return Pose(self.positions[i], self.rotations[i])

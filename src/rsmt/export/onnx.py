@@ -30,17 +30,19 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from rsmt.errors import DataError, RsmtError
-from rsmt.export.fused import fused, pose_vector, transition_inputs, window_inputs
-from rsmt.inference.transition import Pose
+from rsmt.errors import RsmtError
+from rsmt.export.fused import STEP_STATE, FoldedRunner, TransitionInputs, fused, pose_vector, window_inputs
+from rsmt.inference.runner import Pose
 from rsmt.io import atomic_path, atomic_write_json
 from rsmt.models.constants import STYLE_FRAMES
-from rsmt.models.sampler import CONTEXT_FRAMES, StyleSampler
+from rsmt.models.recurrent import RecurrentState
+from rsmt.models.sampler import StyleSampler
 
 PREPARE_IN = ["style_clip", "target_pos", "target_vel", "target_rot6d"]
-STATE = ["pose", "phase", "h", "c"]
+# the step graph's state inputs (its outputs are "next_" + each): the folded step's, then the recurrent core's fields
+STATE = [*STEP_STATE, *RecurrentState._fields]
 FRAME_IN = ["tta", "window_to_world", "window_quat", "window_origin"]
-STEP_OUT = ["next_pose", "next_phase", "next_h", "next_c", "positions", "rotations"]
+STEP_OUT = [f"next_{n}" for n in STATE] + ["positions", "rotations"]
 # Layers left in float32 by the int8 export. pose_norm reads the raw state (centimetres next to unit 6D columns: one
 # int8 scale cannot hold both). The other two (one feeds a LayerNorm, the other reads the attention output) carry the
 # most quantization error of the rest: over the int8 test's 4 transitions of the bundled sampler (7-bit weights),
@@ -50,7 +52,7 @@ INT8_KEEP_FLOAT = ("pose_norm", "decoder_style.proj", "dec3")
 
 
 def example_inputs(sampler: StyleSampler, batch: int = 1):
-    """Random (prepare inputs, (pos, vel, rot6d, phase), (h, c)) of the sampler's sizes."""
+    """Random (prepare inputs, (pos, vel, rot6d, phase), initial recurrent state) of the sampler's sizes."""
     cfg = sampler.cfg
     P, J, M = cfg.num_position_joints, cfg.num_joints, cfg.phase_channels
     g = torch.Generator().manual_seed(0)
@@ -59,8 +61,7 @@ def example_inputs(sampler: StyleSampler, batch: int = 1):
     tr = torch.randn(batch, J, 6, generator=g)
     state = (torch.randn(batch, P, 3, generator=g) * 20, torch.randn(batch, P, 3, generator=g),
              torch.randn(batch, J, 6, generator=g), torch.randn(batch, 2 * M, generator=g) * 10)
-    h = torch.zeros(batch, cfg.lstm)
-    return (style, tp, tv, tr), state, (h, h.clone())
+    return (style, tp, tv, tr), state, sampler.initial_state(batch)
 
 
 def export(sampler: StyleSampler, out: str | Path, config: dict, int8: bool = False) -> dict:
@@ -70,13 +71,15 @@ def export(sampler: StyleSampler, out: str | Path, config: dict, int8: bool = Fa
     if out.suffix != ".onnx":
         raise RsmtError(f"{out}: the output must end in .onnx")
     prepare, step = fused(sampler, config)
-    prep_in, (pos, vel, rot6d, phase), (h, c) = example_inputs(sampler, 2)
+    prep_in, (pos, vel, rot6d, phase), recurrent = example_inputs(sampler, 2)
     with torch.no_grad():
         constants = prepare(*prep_in)
     frame = [torch.from_numpy(x) for x in window_inputs(np.array([0.3, -2.0]), np.array([[10.0, 0, -5], [0, 0, 0]]))]
-    step_inputs = (pose_vector(pos, vel, rot6d), phase, h, c, torch.tensor([20, 20]), *frame, *constants)
-    step_in = STATE + FRAME_IN + list(step.constant_names)
-    step_out = STEP_OUT + (["attention"] if sampler.cfg.use_attention else [])
+    step_inputs = (pose_vector(pos, vel, rot6d), phase, *recurrent, torch.tensor([20, 20]), *frame, *constants)
+    state = list(step.state_names)
+    step_in = state + FRAME_IN + list(step.constant_names)
+    step_out = [f"next_{n}" for n in state] + ["positions", "rotations"] + (["attention"] if sampler.cfg.use_attention
+                                                                            else [])
     prep_path, int8_path = out.with_suffix(".prepare.onnx"), out.with_suffix(".int8.onnx")
     with atomic_path(prep_path) as tmp:
         torch.onnx.export(prepare, prep_in, str(tmp), input_names=PREPARE_IN, output_names=list(step.constant_names),
@@ -93,7 +96,8 @@ def export(sampler: StyleSampler, out: str | Path, config: dict, int8: bool = Fa
                "step_inputs": step_in, "step_outputs": step_out,
                "prepare_inputs": PREPARE_IN, "prepare_outputs": list(step.constant_names),
                "shapes_without_batch": {n: list(t.shape[1:]) for n, t in zip(step_in, step_inputs)},
-               "feedback": {f"next_{n}": n for n in STATE},
+               "feedback": {f"next_{n}": n for n in state},
+               "recurrent_state": {"inputs": state[len(STEP_STATE):], "initial": "zeros"},
                "phase_scale": step.phase_scale,
                "fps": sampler.cfg.fps, "skeleton": config.get("skeleton"), "spec": config.get("spec"),
                "pose_layout": f"window frame, flattened: positions of the {P} spec position joints (3 each), 6D "
@@ -234,15 +238,17 @@ def quantize_step(src: str | Path, dst: str | Path) -> None:
 
 # --- the game loop in Python -----------------------------------------------------------------------------------------
 
-class OnnxRunner:
-    """The exported graphs in onnxruntime, driven like :class:`rsmt.inference.transition.Transition`: ``start(...)``
-    once per transition (the same arguments, numpy arrays), ``step()`` per frame for the whole batch, world poses out.
+class OnnxRunner(FoldedRunner):
+    """The exported graphs in onnxruntime, driven like :class:`rsmt.inference.transition.Transition` (the
+    :class:`rsmt.inference.runner.Runner` contract): ``start(...)`` once per transition (the same arguments, numpy
+    arrays), ``step()`` per frame for the whole batch, world poses out.
 
     Per frame it runs the step graph once through an I/O binding set up in ``start``: the state lives in two
     preallocated buffer sets that frames read and write in turn, so a frame allocates nothing and copies only the world
     pose into the transition's history (:attr:`positions`, :attr:`rotations`, :attr:`attention`). ``int8=True`` runs
     the quantized step graph (exported with ``int8=True``). Like the exported step, it generates without target noise
-    and without ``height_pull``.
+    and without ``height_pull``. The state's inputs are the sidecar's ``feedback`` names; the recurrent ones
+    (``recurrent_state``) start at zeros.
     """
 
     def __init__(self, path: str | Path, threads: int | None = None, int8: bool = False):
@@ -268,45 +274,49 @@ class OnnxRunner:
         from rsmt.motion.skeleton import Skeleton
         from rsmt.motion.spec import SkeletonSpec
 
-        self.skeleton = Skeleton.from_json(sc["skeleton"])
-        self.spec = SkeletonSpec.from_json(sc["spec"]).bind(self.skeleton)
+        skeleton = Skeleton.from_json(sc["skeleton"])
+        super().__init__(SkeletonSpec.from_json(sc["spec"]).bind(skeleton), skeleton.num_joints, sc["phase_scale"])
+        self.skeleton = skeleton
         self.fps = sc["fps"]
-        self.frames = self.i = 0
+        self.state_names = list(sc["feedback"].values())  # pose, phase, then the recurrent core's
+        self._recurrent = self.state_names[len(STEP_STATE):]
+        self._consts: dict = {}
+        self._state: list = []
+        self._bind: list = []
+        self._tta = np.zeros(0, np.int64)
+        self._world = self._attention = None
 
-    def start(self, context_positions, context_rotations, context_phase, target_positions, target_rotations,
-              frames: int, style_clip) -> None:
-        """As :meth:`Transition.start` (no target noise): world context (B, 10, J, ·), phase (B, 10, 2M), target and
-        the frame before it (B, 2, J, ·), ``frames`` to generate, style-clip features (B, 120, 12J)."""
-        x = transition_inputs(self.spec, self.sidecar["phase_scale"], context_positions, context_rotations,
-                              context_phase, target_positions, target_rotations, frames, style_clip)
-        sc, pose, ph, B = self.sidecar, x.pose, x.phase, x.pose.shape[0]
+    def _transition(self, x: TransitionInputs, frames: int):
+        sc = self.sidecar
         prep = self.prepare_session.run(None, dict(zip(PREPARE_IN, x.prepare)))
-        consts = dict(zip(sc["prepare_outputs"], prep))
-        consts.update(zip(["window_to_world", "window_quat", "window_origin"], x.window))
-        lstm = sc["shapes_without_batch"]["h"][0]
-        h = c = np.zeros((B, lstm), np.float32)
-        for k in range(CONTEXT_FRAMES - 1):  # LSTM warm-up on the context (its outputs are not used)
-            warm = np.full(B, int(frames) + CONTEXT_FRAMES - 2 - k, np.int64)
-            h, c = self.step_session.run(["next_h", "next_c"], {**consts, "pose": pose[:, k], "phase": ph[:, k],
-                                                                "h": h, "c": c, "tta": warm})
-        last = CONTEXT_FRAMES - 1
-        first = dict(zip(STATE, [pose[:, last].copy(), ph[:, last].copy(), h, c]))
+        self._consts = dict(zip(sc["prepare_outputs"], prep))
+        self._consts.update(zip(["window_to_world", "window_quat", "window_origin"], x.window))
+        B, shapes = x.pose.shape[0], sc["shapes_without_batch"]
+        return [np.zeros((B, *shapes[n]), np.float32) for n in self._recurrent]
+
+    def _warm_up(self, x: TransitionInputs, k: int, tta: int, state):
+        feeds = {**self._consts, "pose": x.pose[:, k], "phase": x.phase[:, k], **dict(zip(self._recurrent, state)),
+                 "tta": np.full(x.pose.shape[0], tta, np.int64)}
+        return self.step_session.run([f"next_{n}" for n in self._recurrent], feeds)
+
+    def _ready(self, x: TransitionInputs, k: int, state, frames: int) -> None:
+        consts, names = self._consts, self.state_names
+        first = dict(zip(names, [x.pose[:, k].copy(), x.phase[:, k].copy(), *state]))
         # two state buffer sets: frame i reads set i % 2 and writes the other
-        self._state = [{k: v.copy() for k, v in first.items()}, {k: np.empty_like(v) for k, v in first.items()}]
+        self._state = [{n: v.copy() for n, v in first.items()}, {n: np.empty_like(v) for n, v in first.items()}]
+        B, J = x.pose.shape[0], self.num_joints
         self._tta = np.zeros(B, np.int64)
-        J = self.skeleton.num_joints
         self._world = (np.zeros((B, J, 3), np.float32), np.zeros((B, J, 4), np.float32))
         T = consts["s_keys"].shape[-1] if "s_keys" in consts else 0
-        self._attention = np.zeros((B, 1, T), np.float32) if "attention" in sc["step_outputs"] else None
+        self._attention = np.zeros((B, 1, T), np.float32) if "attention" in self.sidecar["step_outputs"] else None
         ov = self._ort.OrtValue.ortvalue_from_numpy
-        self._keep = consts  # the bound buffers must stay alive
         self._bind = []
-        for k in (0, 1):
-            src, dst = self._state[k], self._state[1 - k]
+        for s in (0, 1):
+            src, dst = self._state[s], self._state[1 - s]
             b = self.step_session.io_binding()
             for name, arr in consts.items():
                 b.bind_ortvalue_input(name, ov(arr))
-            for name in STATE:
+            for name in names:
                 b.bind_ortvalue_input(name, ov(src[name]))
                 b.bind_ortvalue_output("next_" + name, ov(dst[name]))
             b.bind_ortvalue_input("tta", ov(self._tta))
@@ -315,27 +325,18 @@ class OnnxRunner:
             if self._attention is not None:
                 b.bind_ortvalue_output("attention", ov(self._attention))
             self._bind.append(b)
-        self.frames, self.i = int(frames), 0
-        self.positions = np.zeros((self.frames, B, J, 3), np.float32)  # world
-        self.rotations = np.zeros((self.frames, B, J, 4), np.float32)
-        self.attention = np.zeros((self.frames, B, T), np.float32) if self._attention is not None else None
+        self.positions = np.zeros((frames, B, J, 3), np.float32)  # world
+        self.rotations = np.zeros((frames, B, J, 4), np.float32)
+        self.attention = np.zeros((frames, B, T), np.float32) if self._attention is not None else None
 
-    @property
-    def done(self) -> bool:
-        return self.i >= self.frames
-
-    def step(self):
+    def _advance(self, i: int):
         """The next frame of every transition in the batch: a ``Pose`` of numpy arrays (B, J, 3) and (B, J, 4),
         world (views of :attr:`positions` / :attr:`rotations`)."""
-        i = self.i
-        if i >= self.frames:
-            raise DataError(f"the transition is complete ({self.frames} frames); call start() again")
         self._tta[:] = self.frames - 1 - i
         self.step_session.run_with_iobinding(self._bind[i & 1])
         self.positions[i], self.rotations[i] = self._world
         if self.attention is not None:
             self.attention[i] = self._attention[:, 0]
-        self.i = i + 1
         return Pose(self.positions[i], self.rotations[i])
 
 

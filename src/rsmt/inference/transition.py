@@ -14,7 +14,6 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
-from typing import NamedTuple
 
 import numpy as np
 import torch
@@ -22,6 +21,7 @@ import torch
 from rsmt import checkpoint as ckpt
 from rsmt.data import features
 from rsmt.errors import DataError, SkeletonError
+from rsmt.inference.runner import MAX_FRAMES, Pose, Runner, Window
 from rsmt.inference.world import WorldPose
 from rsmt.models.constants import CONTEXT_FRAMES, STYLE_FRAMES
 from rsmt.models.manifold import SkeletonOps
@@ -30,12 +30,7 @@ from rsmt.motion.motion import Motion
 from rsmt.motion.skeleton import Skeleton, ik
 from rsmt.motion.spec import SkeletonSpec
 
-MAX_FRAMES = 1000  # one transition; longer motions chain segments
-
-
-class Pose(NamedTuple):
-    positions: torch.Tensor  # (B, J, 3) world
-    rotations: torch.Tensor  # (B, J, 4) world (w, x, y, z)
+__all__ = ["CONTEXT_FRAMES", "MAX_FRAMES", "STYLE_FRAMES", "Pose", "Segment", "Transition"]
 
 
 @dataclass
@@ -49,7 +44,10 @@ class Segment:
     offset: tuple[float, float] | None = None  # move the target's root by (dx, dz) cm in world XZ
 
 
-class Transition:
+class Transition(Runner):
+    """The engine (:class:`rsmt.inference.runner.Runner`'s contract) over the sampler in PyTorch, with the motion-level
+    helpers :meth:`generate` and :meth:`sequence` on top."""
+
     def __init__(self, checkpoint: str | Path | None = None, phase: str | Path | None = None, device: str = "cpu",
                  height_pull: bool = False):
         folder = Path(checkpoint) if checkpoint else ckpt.bundled("sampler")
@@ -67,8 +65,13 @@ class Transition:
         # raw model, as benchmarked); sequence() turns it on for segments that start from generated frames.
         self.height_pull = height_pull
         self._phase_model = None
-        self._P = self.spec.position_joints
         self._compiled = None  # compile(): the compiled _frame_step
+        super().__init__(self.spec, self.skeleton.num_joints)
+        # the transition in progress (start()): window frame, per-transition constants, per-frame state and outputs
+        self.theta = self.origin = self.prep = self.noise = self.tta = self.state = None
+        self._tta, self._frame = (), None
+        self.out_pos = self.out_rot6d = self.out_phase = self.attention = None
+        self.attention_maps, self.last_phase = [], None  # sequence()'s
 
     # --- inputs ------------------------------------------------------------------------------------------------------
     def check(self, motion: Motion, what: str) -> None:
@@ -124,71 +127,56 @@ class Transition:
         target; style_clip (B, 120, 12J) style-clip features (:meth:`style_features`); noise_seed: draw the
         target noise N(0, 0.5²) of training (for diverse samples) instead of none.
         """
-        if not 1 <= int(frames) <= MAX_FRAMES:
-            raise DataError(f"transition length must be 1..{MAX_FRAMES} frames, got {frames}")
-        t = lambda x: torch.as_tensor(np.asarray(x), dtype=torch.float32, device=self.device)  # noqa: E731
-        cp, cr, ph, tp, tr, sc = map(t, (context_positions, context_rotations, context_phase, target_positions,
-                                         target_rotations, style_clip))
-        B = cp.shape[0]
-        if cp.shape[1] != CONTEXT_FRAMES:
-            raise DataError(f"the context must be {CONTEXT_FRAMES} frames, got {cp.shape[1]}")
-        # window frame: facing +Z at the last context frame, origin under its root
-        self.theta = features.heading_angle(self.spec.facing(cp[:, -1]))
-        self.origin = cp[:, -1, 0] * cp.new_tensor([1.0, 0.0, 1.0])
-        wp, wr = features.to_window(torch.cat([cp, tp], 1), torch.cat([cr, tr], 1), self.theta, self.origin)
-        P = self._P
-        vel = torch.cat([wp[:, :1, P] * 0, wp[:, 1:, P] - wp[:, :-1, P]], dim=1)
-        vel[:, CONTEXT_FRAMES] = 0.0  # the context's end and the target are not neighbours
-        vel[:, -1] = wp[:, -1, P] - wp[:, -2, P]
-        r6 = quat.to_6d(wr)
-        m = self.model
-        self.prep = m.prepare(sc, wp[:, -1, P], vel[:, -1], r6[:, -1])
-        h, c = m.initial_state(B, self.device)
+        super().start(context_positions, context_rotations, context_phase, target_positions, target_rotations, frames,
+                      style_clip, noise_seed=noise_seed)
+
+    def _array(self, x) -> torch.Tensor:
+        return torch.as_tensor(np.asarray(x), dtype=torch.float32, device=self.device)
+
+    def _begin(self, window: Window, phase, style_clip, frames: int, noise_seed: int | None = None):
+        m, B = self.model, phase.shape[0]
+        self.theta, self.origin = window.theta, window.origin
+        self.prep = m.prepare(style_clip, window.pos[:, -1], window.vel[:, -1], window.rot6d[:, -1])
         self.noise = None
         if noise_seed is not None:
             g = torch.Generator().manual_seed(int(noise_seed))
             self.noise = (torch.randn(B, 2 * m.cfg.code, generator=g) * m.cfg.noise_std).to(self.device)
-        self.frames, self.i = int(frames), 0
-        self.tta = (self.frames - 1 - torch.arange(self.frames, device=self.device))[:, None].expand(-1, B)
+        self.tta = (frames - 1 - torch.arange(frames, device=self.device))[:, None].expand(-1, B)
         self._tta = self.tta.unbind(0)  # one (B,) view per frame
         self._frame = self.world.frame(self.theta, self.origin)  # yaw matrices and origin, for step()
-        warm = torch.full((B,), self.frames + CONTEXT_FRAMES - 1, dtype=torch.long, device=self.device)
-        for k in range(CONTEXT_FRAMES - 1):  # LSTM warm-up on the context (its outputs are not used)
-            o = m.step(self.prep, wp[:, k, P], vel[:, k], r6[:, k], ph[:, k], h, c, warm - (k + 1), self.noise)
-            h, c = o.h, o.c
-        last = CONTEXT_FRAMES - 1
-        self.state = tuple(x.contiguous() for x in (wp[:, last, P], vel[:, last], r6[:, last], ph[:, last], h, c))
-        # preallocated outputs (window frame)
-        J = self.skeleton.num_joints
-        self.out_pos = torch.zeros(B, self.frames, len(P), 3, device=self.device)
-        self.out_rot6d = torch.zeros(B, self.frames, J, 6, device=self.device)
-        self.out_phase = torch.zeros(B, self.frames, ph.shape[-1], device=self.device)
-        T = self.prep.state_style.keys.shape[1]
-        self.attention = torch.zeros(B, self.frames, T, device=self.device) if m.cfg.use_attention else None
+        return (window, phase), m.initial_state(B, self.device)
 
-    @property
-    def done(self) -> bool:
-        return self.i >= self.frames
+    def _warm_up(self, context, k: int, tta: int, state):
+        w, phase = context
+        remaining = torch.full((phase.shape[0],), tta, dtype=torch.long, device=self.device)
+        return self.model.step(self.prep, w.pos[:, k], w.vel[:, k], w.rot6d[:, k], phase[:, k], state, remaining,
+                               self.noise).state
+
+    def _ready(self, context, k: int, state, frames: int) -> None:
+        w, phase = context
+        self.state = (*(x.contiguous() for x in (w.pos[:, k], w.vel[:, k], w.rot6d[:, k], phase[:, k])), state)
+        # preallocated outputs (window frame)
+        B, P = phase.shape[0], w.pos.shape[2]
+        self.out_pos = torch.zeros(B, frames, P, 3, device=self.device)
+        self.out_rot6d = torch.zeros(B, frames, self.num_joints, 6, device=self.device)
+        self.out_phase = torch.zeros(B, frames, phase.shape[-1], device=self.device)
+        T = self.prep.state_style.keys.shape[1]
+        self.attention = torch.zeros(B, frames, T, device=self.device) if self.model.cfg.use_attention else None
 
     @torch.no_grad()
-    def step(self) -> Pose:
-        """The next frame of every transition in the batch, in world coordinates."""
-        if self.done:
-            raise DataError(f"the transition is complete ({self.frames} frames); call start() again")
+    def _advance(self, i: int) -> Pose:
         advance = self._compiled or self._frame_step
-        self.state, attention, pose = advance(self.prep, self.noise, self.state, self._tta[self.i], self._frame)
-        i = self.i
+        self.state, attention, pose = advance(self.prep, self.noise, self.state, self._tta[i], self._frame)
         self.out_pos[:, i], self.out_rot6d[:, i], self.out_phase[:, i] = self.state[0], self.state[2], self.state[3]
         if self.attention is not None:
             self.attention[:, i] = attention
-        self.i += 1
         return pose
 
     def _frame_step(self, prep, noise, state, tta, frame):
         """The per-frame computation of :meth:`step` (what :meth:`compile` compiles): the model's step, the height
         pull, the world pose. Returns the next state, the attention weights and the world Pose."""
-        pos, vel, rot6d, phase, h, c = state
-        o = self.model.step(prep, pos, vel, rot6d, phase, h, c, tta, noise)
+        pos, vel, rot6d, phase, recurrent = state
+        o = self.model.step(prep, pos, vel, rot6d, phase, recurrent, tta, noise)
         new_pos, new_vel = o.pos, o.vel
         if self.height_pull:
             # The model lands on the target's XZ but lets the root height drift (its training contexts always start
@@ -199,7 +187,7 @@ class Transition:
             shift[..., 1] = dy[:, None]
             new_pos, new_vel = o.pos + shift, o.vel + shift
         pose = Pose(*self.world(new_pos, o.rot6d, *frame))
-        return (new_pos, new_vel, o.rot6d, o.phase, o.h, o.c), o.attention, pose
+        return (new_pos, new_vel, o.rot6d, o.phase, o.state), o.attention, pose
 
     def compile(self, **options) -> "Transition":
         """Compile the per-frame step with ``torch.compile`` (inductor; the weights are frozen into the compiled code,
@@ -213,6 +201,7 @@ class Transition:
 
     def generated(self) -> Pose:
         """All frames generated so far, (B, i, J, ·) world, with bones projected to the skeleton's lengths."""
+        self._require_started()
         pos = self.ops.full_positions(self.out_pos[:, :self.i], self.out_rot6d[:, :self.i])
         pos = self.ops.project_bones(pos)
         rot = quat.from_6d(self.out_rot6d[:, :self.i])

@@ -5,7 +5,8 @@ transition's window frame. :class:`WorldPose` turns it into world joint position
 
 - forward kinematics of the rotation-represented joints, ``p_j = p_parent + R_parent · offset_j``, unrolled once (at
   construction) into one constant matrix: every joint is a position joint plus the bone vectors ``u_k = R_parent(k) ·
-  offset_k`` on its way up to it, so ``p = FK · [p_P; u]`` for all joints at once;
+  offset_k`` on its way up to it, so ``p = FK · [p_P; u]`` for all joints at once (``FK`` is what the package's one
+  forward kinematics, :func:`rsmt.motion.skeleton.fk_positions`, does to the unit vectors);
 - the window frame's yaw and origin as a (3 × 3) rotation and a shift, and as the (4 × 4) matrix of the quaternion
   product ``q_yaw ⊗ q`` (both built once per transition by :meth:`WorldPose.frame`);
 - 6D → matrix → quaternion with Shepperd's method, its four candidate quaternions as one (16 × 9) linear map.
@@ -22,6 +23,9 @@ import numpy as np
 import torch
 from torch import nn
 from torch.nn import functional as F
+
+from rsmt.motion import quat
+from rsmt.motion.skeleton import fk_positions
 
 
 def _shepperd_map() -> tuple[np.ndarray, np.ndarray]:
@@ -45,14 +49,6 @@ def _shepperd_map() -> tuple[np.ndarray, np.ndarray]:
     return L, const
 
 
-def matrix_from_6d(d: torch.Tensor) -> torch.Tensor:
-    """(..., 6) -> (..., 3, 3) by Gram-Schmidt on the two columns (as :func:`rsmt.motion.quat.matrix_from_6d`)."""
-    a = F.normalize(d[..., :3], dim=-1, eps=1e-8)
-    b = d[..., 3:]
-    b = F.normalize(b - (a * b).sum(-1, keepdim=True) * a, dim=-1, eps=1e-8)
-    return torch.stack([a, b, torch.linalg.cross(a, b, dim=-1)], dim=-1)
-
-
 class WorldPose(nn.Module):
     def __init__(self, parents, offsets, position_joints):
         super().__init__()
@@ -61,16 +57,10 @@ class WorldPose(nn.Module):
         pos_joints = [int(j) for j in position_joints]
         rot_joints = [j for j in range(J) if j not in set(pos_joints)]
         P, R = len(pos_joints), len(rot_joints)
-        col = {j: i for i, j in enumerate(pos_joints)} | {j: P + i for i, j in enumerate(rot_joints)}
-        fk = np.zeros((J, P + R), dtype=np.float32)
-        for j in range(J):
-            k = j
-            while col[k] >= P:  # climb the rotation joints, adding their bone vectors
-                fk[j, col[k]] = 1.0
-                k = parents[k]
-                if k < 0:
-                    raise ValueError("the root must be a position-represented joint")
-            fk[j, col[k]] = 1.0
+        col = {j: P + i for i, j in enumerate(rot_joints)}
+        # FK's rows: the forward kinematics of the unit vectors (position joint i = e_i, joint j's bone = e_col(j))
+        unit = np.eye(P + R, dtype=np.float32)
+        fk = fk_positions(unit[:P], lambda joints, par: unit[[col[j] for j in joints]], parents, pos_joints)
         offsets = np.asarray(offsets, dtype=np.float32)
         self.register_buffer("fk_t", torch.from_numpy(fk.T.copy()))  # (P + R, J)
         self.register_buffer("bone_parents", torch.tensor([parents[j] for j in rot_joints], dtype=torch.long))
@@ -97,14 +87,18 @@ class WorldPose(nn.Module):
         q = F.normalize(q, dim=-1, eps=1e-8)
         return torch.where(q[..., :1] < 0, -q, q)
 
+    def local_positions(self, pos: torch.Tensor, mats: torch.Tensor) -> torch.Tensor:
+        """Window-frame positions (B, P, 3) of the position joints and rotation matrices (B, J, 3, 3) of all joints ->
+        window-frame positions of all joints (B, J, 3): ``FK · [p_P; u]``."""
+        bones = (mats[:, self.bone_parents] @ self.bone_offsets)[..., 0]  # (B, R, 3)
+        # (B, 3, P + R) @ (P + R, J) runs as one (3B × (P + R)) @ ((P + R) × J) product; (J × ·) @ (B × · × 3) is slow
+        return (torch.cat([pos, bones], dim=1).transpose(1, 2) @ self.fk_t).transpose(1, 2)
+
     def forward(self, pos: torch.Tensor, rot6d: torch.Tensor, yaw: torch.Tensor, yaw_quat: torch.Tensor,
                 origin: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         """pos (B, P, 3), rot6d (B, J, 6) window frame; the frame from :meth:`frame` -> world positions (B, J, 3) and
         rotations (B, J, 4) (w, x, y, z)."""
-        mats = matrix_from_6d(rot6d)  # (B, J, 3, 3)
-        bones = (mats[:, self.bone_parents] @ self.bone_offsets)[..., 0]  # (B, R, 3)
-        # (B, 3, P + R) @ (P + R, J) runs as one (3B × (P + R)) @ ((P + R) × J) product; (J × ·) @ (B × · × 3) is slow
-        local = (torch.cat([pos, bones], dim=1).transpose(1, 2) @ self.fk_t).transpose(1, 2)  # (B, J, 3)
-        positions = torch.baddbmm(origin[:, None], local, yaw.transpose(1, 2))
+        mats = quat.matrix_from_6d(rot6d)  # (B, J, 3, 3)
+        positions = torch.baddbmm(origin[:, None], self.local_positions(pos, mats), yaw.transpose(1, 2))
         rotations = self.quaternions(mats) @ yaw_quat.transpose(1, 2)
         return positions, rotations

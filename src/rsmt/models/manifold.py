@@ -21,6 +21,7 @@ from torch import nn
 from torch.nn import functional as F
 
 from rsmt.motion import quat
+from rsmt.motion.skeleton import fk_levels, fk_positions
 
 PHASE_DIM = 20  # 10 channels × (A·cos, A·sin)
 STD_FLOOR = {"rel_pos": 1.0, "velocity": 0.1, "rot6d": 0.05}  # cm, cm/frame, unitless
@@ -226,27 +227,17 @@ class SkeletonOps(nn.Module):
         self.register_buffer("lengths", torch.as_tensor(lengths.astype(np.float32)))
         self.mean_bone_length = float(lengths[1:].mean())
         # rotation-represented joints grouped by depth among themselves: one batched FK op per level
-        levels: list[list[int]] = []
-        depth = {}
-        for j in self.rotation_joints:
-            p = self.parents[j]
-            depth[j] = depth.get(p, -1) + 1 if p in depth else 0
-            while len(levels) <= depth[j]:
-                levels.append([])
-            levels[depth[j]].append(j)
-        self.levels = levels
+        self.levels = fk_levels(self.parents, self.position_joints)
 
     def full_positions(self, pos_p: torch.Tensor, rot6d: torch.Tensor) -> torch.Tensor:
         """(..., P, 3) predicted positions + (..., J, 6) rotations -> (..., J, 3): rotation-represented joints from FK
-        (p_j = p_parent + R_parent · offset_j, parents first)."""
-        J = len(self.parents)
+        (:func:`rsmt.motion.skeleton.fk_positions`: p_j = p_parent + R_parent · offset_j, parents first)."""
         mats = quat.matrix_from_6d(rot6d)
-        out = pos_p.new_zeros(*pos_p.shape[:-2], J, 3)
-        out[..., self.position_joints, :] = pos_p
-        for level in self.levels:
-            par = [self.parents[j] for j in level]
-            out[..., level, :] = out[..., par, :] + (mats[..., par, :, :] @ self.offsets[level][..., None])[..., 0]
-        return out
+
+        def bone(joints, par):
+            return (mats[..., par, :, :] @ self.offsets[joints][..., None])[..., 0]
+
+        return fk_positions(pos_p, bone, self.parents, self.position_joints, self.levels)
 
     def project_bones(self, positions: torch.Tensor) -> torch.Tensor:
         """Move every joint (parents first) along its bone so that the bone has the skeleton's length."""

@@ -22,6 +22,7 @@ from torch.nn import functional as F
 
 from rsmt.models.constants import CONTEXT_FRAMES
 from rsmt.models.manifold import ManifoldConfig, PhaseManifold
+from rsmt.models.recurrent import RecurrentCore, RecurrentState
 from rsmt.motion import quat
 
 
@@ -137,14 +138,21 @@ class StyleEmbedding(nn.Module):
         return StyleContext(self.film_sigma(pooled), self.film_mu(pooled), keys, values)
 
     def film(self, x: torch.Tensor, ctx: StyleContext) -> torch.Tensor:
-        return self.norm(x) * ctx.gamma + ctx.beta
+        """x (B, C); the context holds S = B style clips, or S < B clips each shared by B / S consecutive rows."""
+        S = ctx.gamma.shape[0]
+        if S == x.shape[0]:
+            return self.norm(x) * ctx.gamma + ctx.beta
+        return (self.norm(x).view(S, -1, x.shape[1]) * ctx.gamma[:, None] + ctx.beta[:, None]).view_as(x)
 
     def attend(self, x: torch.Tensor, ctx: StyleContext) -> tuple[torch.Tensor, torch.Tensor]:
         """x (B, C) -> (x + attention read-out (B, C), attention weights (B, T'))."""
-        # batched (1 × C) @ (C × T') and (1 × T') @ (T' × C) products (the keys' transpose is a view)
-        scores = (self.query(x)[:, None] @ ctx.keys.transpose(1, 2))[:, 0] / math.sqrt(self.channels)
-        weights = torch.softmax(scores, dim=1)
-        return x + (weights[:, None] @ ctx.values)[:, 0], weights
+        # batched (G × C) @ (C × T') and (G × T') @ (T' × C) products, G = B / S rows per style clip (the keys'
+        # transpose is a view); with one clip per row (G = 1, inference) they are vector products
+        S, B = ctx.keys.shape[0], x.shape[0]
+        q = self.query(x).view(S, B // S, -1)
+        scores = (q @ ctx.keys.transpose(1, 2)) / math.sqrt(self.channels)
+        weights = torch.softmax(scores, dim=-1)
+        return x + (weights @ ctx.values).view_as(x), weights.view(B, -1)
 
     def forward(self, x: torch.Tensor, ctx: StyleContext) -> tuple[torch.Tensor, torch.Tensor | None]:
         h = F.elu(self.film(self.proj(x), ctx))
@@ -169,20 +177,11 @@ class StepOut(NamedTuple):
     vel: torch.Tensor
     rot6d: torch.Tensor  # (B, J, 6)
     phase: torch.Tensor  # (B, 2M) updated phase
-    h: torch.Tensor  # LSTM state
-    c: torch.Tensor
+    state: RecurrentState  # the recurrent core's next state
     phase_hat: torch.Tensor  # (B, 2M) predicted phase P̂
     amplitude: torch.Tensor  # (B, M) Â
     frequency: torch.Tensor  # (B, M) F̂ (Hz)
     attention: torch.Tensor | None  # (B, T') weights of the state embedding's attention
-
-
-def orthonormalize_6d(d: torch.Tensor) -> torch.Tensor:
-    """:func:`rsmt.motion.quat.orthonormalize_6d` (Gram-Schmidt on the two columns, the same arithmetic) without
-    building the third column."""
-    a = quat.normalize(d[..., :3])
-    b = d[..., 3:]
-    return torch.cat([a, quat.normalize(b - quat._dot(a, b) * a)], dim=-1)
 
 
 def phase_update(prev: torch.Tensor, phase_hat: torch.Tensor, amplitude: torch.Tensor, frequency: torch.Tensor,
@@ -219,7 +218,7 @@ class StyleSampler(nn.Module):
         self.target_encoder = plu_encoder(pose_dim, cfg.encoder_hidden, K)
         self.offset_encoder = plu_encoder(P * 3 + J * 6, cfg.encoder_hidden, K)
         self.state_style = StyleEmbedding(K, C, cfg.use_attention)
-        self.lstm = nn.LSTMCell(C + 2 * K, cfg.lstm)
+        self.lstm = RecurrentCore(C + 2 * K, cfg.lstm)  # the recurrent core (its weights are "lstm.*" in checkpoints)
         d1, d2, d3 = cfg.decoder
         if cfg.use_phase != manifold.cfg.use_phase:
             raise ValueError(f"sampler use_phase={cfg.use_phase} does not fit a manifold with "
@@ -255,20 +254,21 @@ class StyleSampler(nn.Module):
         return Prepared(self.state_style.prepare(tokens), self.decoder_style.prepare(tokens), code, target_pos,
                         target_rot6d)
 
-    def initial_state(self, batch: int, device=None) -> tuple[torch.Tensor, torch.Tensor]:
-        z = torch.zeros(batch, self.cfg.lstm, device=device)
-        return z, z.clone()
+    def initial_state(self, batch: int, device=None) -> RecurrentState:
+        """The recurrent core's state before the first frame (:mod:`rsmt.models.recurrent`)."""
+        return self.lstm.initial_state(batch, device)
 
     # --- per frame ---------------------------------------------------------------------------------------------------
-    def step(self, prep: Prepared, pos, vel, rot6d, phase, h, c, tta: torch.Tensor,
+    def step(self, prep: Prepared, pos, vel, rot6d, phase, state: RecurrentState, tta: torch.Tensor,
              noise: torch.Tensor | None = None) -> StepOut:
-        """One frame. pos/vel (B, P, 3), rot6d (B, J, 6) current pose, phase (B, 2M) its phase, (h, c) LSTM state,
-        tta (B,) frames remaining to the target *after* this step, noise (B, 2·code) per-sequence target noise."""
+        """One frame. pos/vel (B, P, 3), rot6d (B, J, 6) current pose, phase (B, 2M) its phase, state the recurrent
+        core's (:meth:`initial_state`, then the previous step's ``StepOut.state``), tta (B,) frames remaining to the
+        target *after* this step, noise (B, 2·code) per-sequence target noise."""
         cfg = self.cfg
         K = cfg.code
         emb = self.tta_embedding[tta.clamp(0, cfg.tta_max)]
         pose_in = self.manifold.pose_input(pos, vel, rot6d)  # the manifold's condition reuses it
-        state = self.state_encoder(pose_in) + emb
+        state_code = self.state_encoder(pose_in) + emb
         offset = torch.cat([((prep.target_pos - pos) * cfg.offset_scale).flatten(1),
                             (prep.target_rot6d - rot6d).flatten(1)], dim=1)
         off_code = self.offset_encoder(offset) + emb
@@ -276,11 +276,11 @@ class StyleSampler(nn.Module):
         if noise is not None:
             lam = noise_scale(tta)[:, None]
             tgt_code, off_code = tgt_code + lam * noise[:, :K], off_code + lam * noise[:, K:]
-        styled, attention = self.state_style(state, prep.state_style)
-        h, c = self.lstm(torch.cat([styled, tgt_code, off_code], dim=1), (h, c))
+        styled, attention = self.state_style(state_code, prep.state_style)
+        core_out, state = self.lstm(torch.cat([styled, tgt_code, off_code], dim=1), state)
         mf = self.manifold
         phase_in = [mf.scale_phase(phase)] if cfg.use_phase else []
-        d = F.elu(self.dec1(torch.cat([h, *phase_in, tgt_code], dim=1)))
+        d = F.elu(self.dec1(torch.cat([core_out, *phase_in, tgt_code], dim=1)))
         d = F.elu(self.dec2(d))
         d, _ = self.decoder_style(d, prep.decoder_style)
         d = F.elu(self.dec3(d))
@@ -294,9 +294,9 @@ class StyleSampler(nn.Module):
             new_phase = phase_hat = phase
             amp = freq = phase[:, :cfg.phase_channels] * 0
         root_vel = root_vel * mf.velocity_std[0] + mf.velocity_mean[0]
-        root_rot = orthonormalize_6d(rot6d[:, 0] + root_d6)
+        root_rot = quat.orthonormalize_6d(rot6d[:, 0] + root_d6)
         npos, nvel, nrot = mf.step(pos, vel, rot6d, z, new_phase, root_vel, root_rot, pose_in=pose_in)
-        return StepOut(npos, nvel, nrot, new_phase, h, c, phase_hat, amp, freq, attention)
+        return StepOut(npos, nvel, nrot, new_phase, state, phase_hat, amp, freq, attention)
 
     def forward(self, style_clip, pos, vel, rot6d, phase, length: int, noise: bool = True,
                 keep_attention: bool = False) -> dict[str, torch.Tensor]:
@@ -309,14 +309,14 @@ class StyleSampler(nn.Module):
         B = pos.shape[0]
         tgt = CONTEXT_FRAMES + length - 1
         prep = self.prepare(style_clip, pos[:, tgt], vel[:, tgt], rot6d[:, tgt])
-        h, c = self.initial_state(B, pos.device)
+        state = self.initial_state(B, pos.device)
         z = torch.randn(B, 2 * self.cfg.code, device=pos.device) * self.cfg.noise_std if noise else None
         cur, ph = (pos[:, 0], vel[:, 0], rot6d[:, 0]), phase[:, 0]
         outs = []
         for t in range(tgt):  # the step from frame t produces frame t + 1
             tta = torch.full((B,), tgt - (t + 1), dtype=torch.long, device=pos.device)
-            o = self.step(prep, *cur, ph, h, c, tta, z)
-            h, c = o.h, o.c
+            o = self.step(prep, *cur, ph, state, tta, z)
+            state = o.state
             if t + 1 < CONTEXT_FRAMES:  # warm-up: the ground truth is the next input
                 cur, ph = (pos[:, t + 1], vel[:, t + 1], rot6d[:, t + 1]), phase[:, t + 1]
             else:

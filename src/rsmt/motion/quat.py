@@ -41,11 +41,13 @@ def _cat(xs, axis=-1):
 
 def _dot(a, b):
     """(..., n), (..., n) -> (..., 1)"""
-    return (a * b).sum(-1)[..., None]
+    return (a * b).sum(-1, keepdim=True) if _is_torch(a) else (a * b).sum(-1)[..., None]
 
 
 def cross(a, b):
     """Cross product over the last axis, (..., 3) x (..., 3) -> (..., 3)."""
+    if _is_torch(a) and _is_torch(b) and a.dtype == b.dtype:
+        return torch.linalg.cross(*torch.broadcast_tensors(a, b), dim=-1)  # the same products in one kernel
     ax, ay, az = a[..., 0], a[..., 1], a[..., 2]
     bx, by, bz = b[..., 0], b[..., 1], b[..., 2]
     return _stack([ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx])
@@ -167,13 +169,19 @@ def to_6d(q):
     return _cat([m[..., :, 0], m[..., :, 1]])
 
 
+def gram_schmidt(a, b, unit=normalize):
+    """The 6D representation's two columns a, b (..., 3) -> orthonormal a', b': a' = a / |a|, b' the unit part of b
+    orthogonal to a'. The one Gram-Schmidt of the package (rotation matrices, 6D projection, the engine's world
+    pose, the exported graph); ``unit`` makes a vector unit length (:func:`normalize`; the exported graph passes a
+    form with fewer graph operations)."""
+    a = unit(a)
+    return a, unit(b - _dot(a, b) * a)
+
+
 def matrix_from_6d(d):
     """(..., 6) -> (..., 3, 3) by Gram-Schmidt on the two columns (the 6D need not be orthonormal)."""
-    a = normalize(d[..., :3])
-    b = d[..., 3:]
-    b = normalize(b - _dot(a, b) * a)
-    c = cross(a, b)
-    return _stack([a, b, c], axis=-1)
+    a, b = gram_schmidt(d[..., :3], d[..., 3:])
+    return _stack([a, b, cross(a, b)], axis=-1)
 
 
 def from_6d(d):
@@ -182,9 +190,9 @@ def from_6d(d):
 
 
 def orthonormalize_6d(d):
-    """Project an arbitrary 6D vector back onto a valid rotation's 6D."""
-    m = matrix_from_6d(d)
-    return _cat([m[..., :, 0], m[..., :, 1]])
+    """Project an arbitrary 6D vector back onto a valid rotation's 6D (the first two columns of
+    :func:`matrix_from_6d`, without building the third)."""
+    return _cat(list(gram_schmidt(d[..., :3], d[..., 3:])))
 
 
 _AXES = {"X": (1.0, 0.0, 0.0), "Y": (0.0, 1.0, 0.0), "Z": (0.0, 0.0, 1.0)}

@@ -78,6 +78,43 @@ class Skeleton:
         return Skeleton([self.names[j] for j in keep], np.array(parents), np.array(offsets), ends)
 
 
+def fk_levels(parents, position_joints) -> list[list[int]]:
+    """The joints outside ``position_joints``, grouped by their depth below the nearest position joint (parents
+    first): the order in which :func:`fk_positions` places them, one batched operation per group."""
+    parents = [int(p) for p in parents]
+    known = set(int(j) for j in position_joints)
+    levels: list[list[int]] = []
+    depth: dict[int, int] = {}
+    for j in range(len(parents)):
+        if j in known:
+            continue
+        p = parents[j]
+        if p < 0:
+            raise ValueError("the root must be a position-represented joint")
+        depth[j] = depth[p] + 1 if p in depth else 0
+        while len(levels) <= depth[j]:
+            levels.append([])
+        levels[depth[j]].append(j)
+    return levels
+
+
+def fk_positions(known, bone, parents, position_joints, levels=None):
+    """Forward kinematics of positions, the one of the package: ``p_j = p_parent + bone_j`` for every joint outside
+    ``position_joints``, parents first, where ``bone(joints, their parents)`` returns (..., n, ·) the bone vectors
+    ``G_parent · offset_j`` of those joints and ``known`` (..., P, ·) the positions of ``position_joints``. numpy or
+    torch; the last axis is 3 for positions (any size: a linear map's rows, see ``WorldPose``). Returns (..., J, ·).
+    ``levels``: :func:`fk_levels` of the same joints, when the caller has it already."""
+    parents = [int(p) for p in parents]
+    levels = fk_levels(parents, position_joints) if levels is None else levels
+    shape = (*known.shape[:-2], len(parents), known.shape[-1])
+    out = known.new_zeros(shape) if quat._is_torch(known) else np.zeros(shape, dtype=known.dtype)
+    out[..., list(position_joints), :] = known
+    for level in levels:
+        par = [parents[j] for j in level]
+        out[..., level, :] = out[..., par, :] + bone(level, par)
+    return out
+
+
 def fk(local_rot, root_pos, skeleton: Skeleton):
     """Forward kinematics. local_rot (..., J, 4), root_pos (..., 3) -> global rotations (..., J, 4), positions (..., J, 3)."""
     offsets = skeleton.offsets
@@ -85,13 +122,19 @@ def fk(local_rot, root_pos, skeleton: Skeleton):
         import torch
 
         offsets = torch.as_tensor(offsets, dtype=local_rot.dtype, device=local_rot.device)
+        root = root_pos.to(torch.promote_types(root_pos.dtype, local_rot.dtype))
+    else:
+        root = np.asarray(root_pos).astype(np.result_type(root_pos, local_rot, offsets))
     g_rot = [local_rot[..., 0, :]]
-    g_pos = [root_pos]
     for j in range(1, skeleton.num_joints):
-        p = skeleton.parents[j]
-        g_pos.append(g_pos[p] + quat.mul_vec(g_rot[p], offsets[j] + root_pos * 0))
-        g_rot.append(quat.mul(g_rot[p], local_rot[..., j, :]))
-    return quat._stack(g_rot, axis=-2), quat._stack(g_pos, axis=-2)
+        g_rot.append(quat.mul(g_rot[skeleton.parents[j]], local_rot[..., j, :]))
+    g_rot = quat._stack(g_rot, axis=-2)
+    zero = root[..., None, :] * 0  # the offsets broadcast to the frames
+
+    def bone(joints, par):
+        return quat.mul_vec(g_rot[..., par, :], offsets[joints] + zero)
+
+    return g_rot, fk_positions(root[..., None, :], bone, skeleton.parents, [0])
 
 
 def global_to_local(global_rot, skeleton: Skeleton):
