@@ -5,7 +5,7 @@
 ``models/`` looks inside it: the engine carries it from frame to frame, the exported graphs name its fields (the
 ONNX inputs ``h`` and ``c`` and the outputs ``next_h`` and ``next_c`` are :class:`LSTMState`'s field names) and start
 it at zeros. Another core is a class here with the same three members (``State``, ``initial_state``, ``forward``),
-plus its folded form in :mod:`rsmt.export.fused` (:func:`rsmt.export.fused.fold_core`).
+plus its folded form in :mod:`rsmt.export.fused` (:data:`rsmt.export.fused.FOLDED_CORES`).
 """
 
 from __future__ import annotations
