@@ -110,6 +110,9 @@ def _parser() -> argparse.ArgumentParser:
         t.add_argument("--device", default=None, help="cpu or cuda (default: cuda when available)")
         if name != "phase":
             t.add_argument("--checkpoint-every", type=int, default=None, help="updates between checkpoints")
+        if name in ("manifold", "sampler"):
+            t.add_argument("--batch-size", type=int, default=None, help="windows per process and update (default 32)")
+            t.add_argument("--lr", type=float, default=None, help="peak learning rate (default 1e-3)")
         return t
 
     t = add_train("manifold", "Train the phase-gated mixture-of-experts motion manifold (DESIGN §3).")
@@ -121,6 +124,9 @@ def _parser() -> argparse.ArgumentParser:
     t.add_argument("--config", default="small", choices=["small", "paper"], help="network size")
     t.add_argument("--manifold", required=True, help="trained manifold run folder")
     t.add_argument("--no-attention", action="store_true", help='the "w/o ATN" ablation: FiLM only')
+    t.add_argument("--style-clips", type=int, default=None,
+                   help="distinct style clips per batch, each shared by batch-size / N windows of the batch's style "
+                        "(default 0: one per window; fewer is faster, see benchmarks/train_speed.py)")
     t.set_defaults(func=cmd_train_sampler)
 
     t = add_train("classifier", "Train the style classifier on real clips that scores generated motion (DESIGN §5).")
@@ -287,14 +293,24 @@ def _positive(name: str, value: int | None) -> None:
         raise RsmtError(f"{name} must be a positive number of steps, got {value}")
 
 
+def _train_overrides(args) -> dict:
+    """The training-config fields given on the command line (the rest keep their defaults)."""
+    keys = ("steps", "batch_size", "lr", "seed", "checkpoint_every", "style_clips")
+    _positive("--checkpoint-every", getattr(args, "checkpoint_every", None))
+    for k, least in (("batch_size", 1), ("style_clips", 0), ("lr", 1e-12)):
+        v = getattr(args, k, None)
+        if v is not None and not v >= least:
+            raise RsmtError(f"--{k.replace('_', '-')} must be {'positive' if least else 'non-negative'}, got {v}")
+    return {k: getattr(args, k) for k in keys if getattr(args, k, None) is not None}
+
+
 def cmd_train_manifold(args) -> int:
     from rsmt.training.manifold import train_manifold
 
     _positive("--max-steps", args.max_steps)
     _positive("--steps", args.steps)
     result = train_manifold(args.data, args.out, size=args.config, use_phase=not args.no_phase, resume=args.resume,
-                            max_steps=args.max_steps, steps=args.steps, seed=args.seed, device=args.device,
-                            checkpoint_every=args.checkpoint_every)
+                            max_steps=args.max_steps, device=args.device, overrides=_train_overrides(args))
     if result:
         print(json.dumps(result))
     return 0
@@ -306,8 +322,8 @@ def cmd_train_sampler(args) -> int:
     _positive("--max-steps", args.max_steps)
     _positive("--steps", args.steps)
     result = train_sampler(args.data, args.manifold, args.out, size=args.config, use_attention=not args.no_attention,
-                           resume=args.resume, max_steps=args.max_steps, steps=args.steps, seed=args.seed,
-                           device=args.device, checkpoint_every=args.checkpoint_every)
+                           resume=args.resume, max_steps=args.max_steps, device=args.device,
+                           overrides=_train_overrides(args))
     if result:
         print(json.dumps(result))
     return 0

@@ -18,7 +18,9 @@ from __future__ import annotations
 
 import json
 import math
+import signal
 import sys
+import threading
 import time
 from dataclasses import asdict, dataclass
 from pathlib import Path
@@ -158,6 +160,32 @@ def loss_curve(rows: list[dict], block: int = 1000) -> dict:
             "validation": [[r["step"], round(r["val_loss"], 5)] for r in rows if "val_loss" in r]}
 
 
+class TrainingStopped(RsmtError):
+    """A run asked to stop (SIGTERM, SIGINT) that saved its checkpoint at the step it reached."""
+
+
+class _StopRequest:
+    """Catches SIGTERM and SIGINT while a run trains, so that it stops between two updates with its checkpoint saved
+    (``asked``: the signal's name, or None) instead of losing the updates since the last checkpoint."""
+
+    SIGNALS = (signal.SIGTERM, signal.SIGINT)
+
+    def __init__(self):
+        self.asked, self._previous = None, {}
+        if threading.current_thread() is threading.main_thread():
+            for sig in self.SIGNALS:
+                self._previous[sig] = signal.signal(sig, self._ask)
+
+    def _ask(self, signum, frame) -> None:
+        if self.asked is not None:  # asked twice: stop at once (the last checkpoint stays valid)
+            raise KeyboardInterrupt
+        self.asked = signal.Signals(signum).name
+
+    def restore(self) -> None:
+        for sig, handler in self._previous.items():
+            signal.signal(sig, handler)
+
+
 class Trainer:
     """Runs ``loss_fn(model, batch_at(step))`` updates from the run's current step up to ``until``.
 
@@ -233,12 +261,17 @@ class Trainer:
     def fit(self, batch_at: Callable[[int], Any], loss_fn: Callable[[torch.nn.Module, Any], torch.Tensor],
             until: int) -> dict:
         """Update until ``until`` updates have been done in total; returns the step, last loss and wall time."""
-        log = open(self.run_dir / LOSS_LOG, "a") if self.ctx.is_main else None
+        log = open(self.run_dir / LOSS_LOG, "a", buffering=1) if self.ctx.is_main else None  # a row per line
         self.tb = _tensorboard(self.run_dir) if self.ctx.is_main else None
         bar = tqdm(total=until, initial=self.step, desc=self.desc, unit="step", dynamic_ncols=True,
                    disable=not self.ctx.is_main, mininterval=1.0 if sys.stderr.isatty() else 30.0)  # a log file too
         self.model.train()
+        if self.ctx.device.type == "cpu":
+            # Gradients through the attention's softmax reach denormal floats, which x86 cores compute up to ~100x
+            # slower; flushing them to zero changes the loss by far less than float32 rounding does.
+            torch.set_flush_denormal(True)
         t0, ema = time.perf_counter(), None
+        stop = _StopRequest()
         try:
             while self.step < until:
                 lr = self.lr_at(self.step)
@@ -263,6 +296,13 @@ class Trainer:
                     self.tb.add_scalar("train/lr", lr, self.step)
                 bar.update(1)
                 bar.set_postfix(loss=f"{ema:.4g}", lr=f"{lr:.2e}", refresh=False)
+                if broadcast_flag(stop.asked, self.ctx):  # SIGTERM/SIGINT (e.g. `timeout`): save, then stop
+                    self.wall_time += time.perf_counter() - t0
+                    if log:
+                        log.flush()
+                    self.save()
+                    raise TrainingStopped(f"{self.run_dir}: stopped by {stop.asked or 'a signal to rank 0'} at step {self.step}; the "
+                                          "checkpoint is saved, --resume continues")
                 if self.step % self.checkpoint_every == 0 or self.step == until:
                     self.wall_time += time.perf_counter() - t0
                     t0 = time.perf_counter()
@@ -271,6 +311,7 @@ class Trainer:
                         log.flush()
                     self.save()
         finally:
+            stop.restore()
             bar.close()
             if log:
                 log.close()

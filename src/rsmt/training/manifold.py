@@ -96,40 +96,49 @@ def run_config(cache, model: PhaseManifold, t: ManifoldTrainConfig) -> dict:
             "phase_model": cache.meta.get("phase_model")}
 
 
-def train_manifold(data: str, out: str, size: str = "small", use_phase: bool = True, resume: bool = False,
-                   max_steps: int | None = None, steps: int | None = None, seed: int = 0,
-                   device: str | None = None, checkpoint_every: int | None = None) -> dict:
-    ctx = init_distributed(device)
-    try:
-        torch.manual_seed(seed)
-        cache = load_cache(data)
-        t = ManifoldTrainConfig(seed=seed, **({"steps": steps} if steps else {}),
-                                **({"checkpoint_every": checkpoint_every} if checkpoint_every else {}))
-        train = WindowData(cache, "train", t.crop)
+def manifold_session(data: str, out: str, size: str = "small", use_phase: bool = True, device: str | None = None,
+                     overrides: dict | None = None, ctx=None, validate: bool = True):
+    """Everything one manifold training run needs: (trainer, batch_at, objective, config). ``overrides``: fields of
+    :class:`ManifoldTrainConfig` (steps, batch_size, lr, seed, checkpoint_every, ...)."""
+    ctx = ctx or init_distributed(device)
+    t = ManifoldTrainConfig(**(overrides or {}))
+    torch.manual_seed(t.seed)
+    cache = load_cache(data)
+    train = WindowData(cache, "train", t.crop)
+    val = None
+    if validate:
         try:
             val = WindowData(cache, "test", t.crop)
         except DataError:  # a tiny dataset may hold out nothing: train without validation
-            val = None
-        model = build_model(cache, size, use_phase)
-        config = run_config(cache, model, t)
-        ops = skeleton_ops(cache).to(ctx.device)
-        ddp = wrap_model(model, ctx)
-        opt = torch.optim.Adam(ddp.parameters(), lr=t.lr, betas=(0.5, 0.9), amsgrad=True)
-        steps_per_epoch = max(1, len(train) // (t.batch_size * ctx.world_size))
-        objective = ManifoldObjective(ops, cache.spec, t, steps_per_epoch)
+            pass
+    model = build_model(cache, size, use_phase)
+    config = run_config(cache, model, t)
+    ops = skeleton_ops(cache).to(ctx.device)
+    ddp = wrap_model(model, ctx)
+    opt = torch.optim.Adam(ddp.parameters(), lr=t.lr, betas=(0.5, 0.9), amsgrad=True)
+    steps_per_epoch = max(1, len(train) // (t.batch_size * ctx.world_size))
+    objective = ManifoldObjective(ops, cache.spec, t, steps_per_epoch)
 
-        def batch_at(step):
-            torch.manual_seed(step_seed(t.seed, step, ctx.rank))  # dropout and sampling noise resume exactly
-            return train.train_batch(step, t.batch_size, t.seed, ctx.rank).to(ctx.device)
+    def batch_at(step):
+        torch.manual_seed(step_seed(t.seed, step, ctx.rank))  # dropout and sampling noise resume exactly
+        return train.train_batch(step, t.batch_size, t.seed, ctx.rank).to(ctx.device)
 
-        def evaluate(module):
-            return validation_means(val.fixed_batches(64, t.val_windows), ctx.device,
-                                    lambda b: objective.losses(module, b, project=True, sample=False))
+    def evaluate(module):
+        return validation_means(val.fixed_batches(64, t.val_windows), ctx.device,
+                                lambda b: objective.losses(module, b, project=True, sample=False))
 
-        trainer = Trainer(out, ddp, opt, config=config, lr_at=lambda s: rollout_lr(s, t), ctx=ctx,
-                          checkpoint_every=t.checkpoint_every or steps_per_epoch, grad_clip=t.grad_clip,
-                          evaluate=evaluate if val is not None else None,
-                          desc=f"manifold[{size}{'' if use_phase else ', no phase'}]")
+    trainer = Trainer(out, ddp, opt, config=config, lr_at=lambda s: rollout_lr(s, t), ctx=ctx,
+                      checkpoint_every=t.checkpoint_every or steps_per_epoch, grad_clip=t.grad_clip,
+                      evaluate=evaluate if val is not None else None,
+                      desc=f"manifold[{size}{'' if use_phase else ', no phase'}]")
+    return trainer, batch_at, objective, t
+
+
+def train_manifold(data: str, out: str, size: str = "small", use_phase: bool = True, resume: bool = False,
+                   max_steps: int | None = None, device: str | None = None, overrides: dict | None = None) -> dict:
+    ctx = init_distributed(device)
+    try:
+        trainer, batch_at, objective, t = manifold_session(data, out, size, use_phase, device, overrides, ctx)
         return run(trainer, batch_at, objective, resume, t.steps if max_steps is None else max_steps, out)
     finally:
         cleanup()

@@ -40,6 +40,8 @@ class SamplerTrainConfig(RolloutTrainConfig):
     contact_weight: float = 0.01
     val_windows: int = 128
     val_length: int = 30
+    style_clips: int = 0  # distinct style clips per training batch, each shared by batch_size / style_clips windows
+    # (0: one per window). The batch has one style, so this only thins the clips' variety; it is faster
 
 
 def load_manifold(folder: str | Path, cache=None) -> tuple[PhaseManifold, dict]:
@@ -119,9 +121,12 @@ class SamplerData(WindowData):
         if missing:
             raise DataError(f"{cache.root}: no {STYLE_FRAMES}-frame style clip for style {missing[0]!r}")
 
-    def with_style(self, b: Batch, rng: np.random.Generator | None) -> Batch:
+    def with_style(self, b: Batch, rng: np.random.Generator | None, clips: int = 0) -> Batch:
+        """A style clip of each window's style (the first of the style when ``rng`` is None); with ``clips`` > 0 (a
+        single-style batch) ``clips`` clips, window i reading clip i // (B / clips) (:meth:`StyleSampler.prepare`)."""
+        styles = b.style if not clips else b.style[:clips]
         starts = np.array([self.style_starts[s][0 if rng is None else rng.integers(len(self.style_starts[s]))]
-                           for s in b.style])
+                           for s in styles])
         b.style_clip = self.style_clips(starts)
         return b
 
@@ -131,9 +136,11 @@ class SamplerData(WindowData):
         b.frequency = torch.as_tensor(self.cache.arrays["phase_velocity"][frames], dtype=torch.float32)
         return b
 
-    def train_batch(self, step, batch_size, seed, rank=0):
+    def train_batch(self, step, batch_size, seed, rank=0, style_clips: int = 0):
         b = super().train_batch(step, batch_size, seed, rank)
-        return self.with_style(b, np.random.default_rng([seed, step, rank, 3]))
+        if style_clips and batch_size % style_clips:
+            raise DataError(f"batch size {batch_size} is not a multiple of style_clips={style_clips}")
+        return self.with_style(b, np.random.default_rng([seed, step, rank, 3]), style_clips)
 
     def fixed_batches(self, batch_size, limit=None):
         for b in super().fixed_batches(batch_size, limit):
@@ -157,43 +164,53 @@ def build_sampler(cache, manifold: PhaseManifold, size: str, use_attention: bool
     return StyleSampler(cfg, manifold, {k: cache.stats[k] for k in ("style_mean", "style_std")})
 
 
-def train_sampler(data: str, manifold_run: str, out: str, size: str = "small", use_attention: bool = True,
-                  resume: bool = False, max_steps: int | None = None, steps: int | None = None, seed: int = 0,
-                  device: str | None = None, checkpoint_every: int | None = None) -> dict | None:
-    ctx = init_distributed(device)
-    try:
-        torch.manual_seed(seed)
-        cache = load_cache(data)
-        manifold, mcfg = load_manifold(manifold_run, cache)
-        t = SamplerTrainConfig(seed=seed, **({"steps": steps} if steps else {}),
-                               **({"checkpoint_every": checkpoint_every} if checkpoint_every else {}))
-        train = SamplerData(cache, "train", t)
+def sampler_session(data: str, manifold_run: str, out: str, size: str = "small", use_attention: bool = True,
+                    device: str | None = None, overrides: dict | None = None, ctx=None, validate: bool = True):
+    """Everything one sampler training run needs: (trainer, batch_at, objective, config). ``overrides``: fields of
+    :class:`SamplerTrainConfig` (steps, batch_size, lr, seed, checkpoint_every, style_clips, ...)."""
+    ctx = ctx or init_distributed(device)
+    t = SamplerTrainConfig(**(overrides or {}))
+    torch.manual_seed(t.seed)
+    cache = load_cache(data)
+    manifold, mcfg = load_manifold(manifold_run, cache)
+    train = SamplerData(cache, "train", t)
+    val = None
+    if validate:
         try:
             val = SamplerData(cache, "test", t)
         except DataError:
-            val = None
-        model = build_sampler(cache, manifold, size, use_attention)
-        config = run_config(cache, model, t, mcfg, manifold_run)
-        ops = skeleton_ops(cache).to(ctx.device)
-        ddp = wrap_model(model, ctx)
-        opt = torch.optim.Adam(model.trainable_parameters(), lr=t.lr, betas=(0.5, 0.9), amsgrad=True)
-        objective = SamplerObjective(ops, cache.spec, t, 1.0 / cache.fps)
-        steps_per_epoch = max(1, len(train) // (t.batch_size * ctx.world_size))
+            pass
+    model = build_sampler(cache, manifold, size, use_attention)
+    config = run_config(cache, model, t, mcfg, manifold_run)
+    ops = skeleton_ops(cache).to(ctx.device)
+    ddp = wrap_model(model, ctx)
+    opt = torch.optim.Adam(model.trainable_parameters(), lr=t.lr, betas=(0.5, 0.9), amsgrad=True)
+    objective = SamplerObjective(ops, cache.spec, t, 1.0 / cache.fps)
+    steps_per_epoch = max(1, len(train) // (t.batch_size * ctx.world_size))
 
-        def batch_at(step):
-            torch.manual_seed(step_seed(t.seed, step, ctx.rank))  # dropout and sampling noise resume exactly
-            return train.train_batch(step, t.batch_size, t.seed, ctx.rank).to(ctx.device)
+    def batch_at(step):
+        torch.manual_seed(step_seed(t.seed, step, ctx.rank))  # dropout and sampling noise resume exactly
+        return train.train_batch(step, t.batch_size, t.seed, ctx.rank, t.style_clips).to(ctx.device)
 
-        def evaluate(module):
-            return validation_means(val.fixed_batches(32, t.val_windows), ctx.device,
-                                    lambda b: objective.losses(module, b, t.val_length, noise=False))
+    def evaluate(module):
+        return validation_means(val.fixed_batches(32, t.val_windows), ctx.device,
+                                lambda b: objective.losses(module, b, t.val_length, noise=False))
 
-        trainer = Trainer(out, ddp, opt, config=config, lr_at=lambda s: rollout_lr(s, t), ctx=ctx,
-                          checkpoint_every=t.checkpoint_every or steps_per_epoch, grad_clip=t.grad_clip,
-                          evaluate=evaluate if val is not None else None,
-                          desc=f"sampler[{size}{'' if use_attention else ', no ATN'}"
-                               f"{'' if model.cfg.use_phase else ', no phase'}]")
+    trainer = Trainer(out, ddp, opt, config=config, lr_at=lambda s: rollout_lr(s, t), ctx=ctx,
+                      checkpoint_every=t.checkpoint_every or steps_per_epoch, grad_clip=t.grad_clip,
+                      evaluate=evaluate if val is not None else None,
+                      desc=f"sampler[{size}{'' if use_attention else ', no ATN'}"
+                           f"{'' if model.cfg.use_phase else ', no phase'}]")
+    return trainer, batch_at, objective, t
+
+
+def train_sampler(data: str, manifold_run: str, out: str, size: str = "small", use_attention: bool = True,
+                  resume: bool = False, max_steps: int | None = None, device: str | None = None,
+                  overrides: dict | None = None) -> dict | None:
+    ctx = init_distributed(device)
+    try:
+        trainer, batch_at, objective, t = sampler_session(data, manifold_run, out, size, use_attention, device,
+                                                          overrides, ctx)
         return run(trainer, batch_at, objective, resume, t.steps if max_steps is None else max_steps, out)
     finally:
         cleanup()
-
