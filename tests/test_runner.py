@@ -83,3 +83,40 @@ def test_the_recurrent_state_is_one_object_through_step(engine):
         o = m.step(engine.prep, pos, vel, rot6d, phase, recurrent, engine.tta[0])
     assert isinstance(o.state, RecurrentState)
     assert STATE[2:] == list(RecurrentState._fields)  # the exported graph names the state's fields
+
+
+def test_another_recurrent_core_runs_in_the_engine_unchanged(engine):
+    """The runners carry the recurrent state without looking inside it: a core with a one-field state (a GRU) runs in
+    the engine as it is; the folded export asks for its folded form."""
+    import copy
+    from typing import NamedTuple
+
+    import torch
+
+    from rsmt.errors import RsmtError
+    from rsmt.export.fused import FusedRunner
+    from rsmt.inference.transition import Transition
+
+    class GRUState(NamedTuple):
+        h: torch.Tensor
+
+    class GRUCore(torch.nn.GRUCell):
+        State = GRUState
+
+        def initial_state(self, batch, device=None):
+            return GRUState(torch.zeros(batch, self.hidden_size, device=device))
+
+        def forward(self, x, state):
+            h = super().forward(x, state.h)
+            return h, GRUState(h)
+
+    runner = Transition(engine.folder)
+    runner.model = copy.deepcopy(runner.model)
+    old = runner.model.lstm
+    runner.model.lstm = GRUCore(old.input_size, old.hidden_size).eval()
+    args = _transitions(engine, 2)
+    poses = _rollout(runner, args, 4)[0]
+    assert poses.shape == (4, 2, engine.skeleton.num_joints, 3) and np.isfinite(poses).all()
+    assert isinstance(runner.state[-1], GRUState)
+    with pytest.raises(RsmtError, match="no folded form of the recurrent core GRUCore"):
+        FusedRunner(runner.model, engine.config)
