@@ -94,7 +94,8 @@ class Clip:
 # --- backends --------------------------------------------------------------------------------------------------------
 
 class Backend:
-    """One way of running the per-frame step: ``runner`` has the engine's ``start(...)`` / ``step()``."""
+    """One way of running the per-frame step: ``runner`` is a :class:`rsmt.inference.runner.Runner` (the engine's
+    ``start(...)`` / ``step()``: :class:`Transition`, :class:`FusedRunner` or :class:`OnnxRunner`)."""
 
     runner = None
 
