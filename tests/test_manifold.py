@@ -96,12 +96,15 @@ def test_fk_replacement_gives_bone_lengths(phased_cache):
         assert torch.allclose(d, lengths[j].expand_as(d), atol=1e-3)
 
 
-def test_torchrun_two_gloo_processes(phased_cache, tmp_path):
+@pytest.mark.parametrize("steps", [1, pytest.param(3, marks=pytest.mark.slow)])
+def test_torchrun_two_gloo_processes(phased_cache, tmp_path, steps):
+    """torchrun, two gloo ranks on CPU (DDP, the gradients all-reduced; rank 0 writes): one step in the fast tier,
+    three in the slow one (with the phase trainer's torchrun run, tests/test_phase_train.py)."""
     run = tmp_path / "run"
     env = {**os.environ, "OMP_NUM_THREADS": "1"}
     cmd = [sys.executable, "-m", "torch.distributed.run", "--standalone", "--nproc_per_node", "2", "-m", "rsmt",
            "train", "manifold", "--config", "small", "--data", str(phased_cache), "--out", str(run),
-           "--max-steps", "3", "--device", "cpu"]
+           "--max-steps", str(steps), "--device", "cpu"]
     r = subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=300)
     assert r.returncode == 0, r.stderr[-2000:]
     assert (run / "checkpoint.safetensors").exists() and (run / "model.safetensors").exists()
@@ -110,4 +113,4 @@ def test_torchrun_two_gloo_processes(phased_cache, tmp_path):
         assert f.read(8) != b"\x80\x04\x95" and not f.read(2).startswith(b"PK")  # not pickle / zip
     from rsmt.training.loop import read_loss_log
 
-    assert [r["step"] for r in read_loss_log(run / "loss.jsonl") if "loss" in r] == [1, 2, 3]
+    assert [r["step"] for r in read_loss_log(run / "loss.jsonl") if "loss" in r] == list(range(1, steps + 1))

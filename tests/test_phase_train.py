@@ -57,6 +57,7 @@ def test_train_bad_inputs_exit_2(tmp_path, cache_dir, capsys):
     assert _train(cache_dir, tmp_path / "neg", "--max-steps", "0") == 2
 
 
+@pytest.mark.slow  # the fast tier runs torchrun with the manifold trainer (tests/test_manifold.py), the same DDP path
 def test_torchrun_two_processes_on_cpu(cache_dir, tmp_path):
     run = tmp_path / "ddp"
     env = {**os.environ, "OMP_NUM_THREADS": "1"}
