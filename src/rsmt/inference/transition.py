@@ -149,8 +149,7 @@ class Transition(Runner):
     def _warm_up(self, context, k: int, tta: int, state):
         w, phase = context
         remaining = torch.full((phase.shape[0],), tta, dtype=torch.long, device=self.device)
-        return self.model.step(self.prep, w.pos[:, k], w.vel[:, k], w.rot6d[:, k], phase[:, k], state, remaining,
-                               self.noise).state
+        return self.model.warm_up(self.prep, w.pos[:, k], w.vel[:, k], w.rot6d[:, k], state, remaining, self.noise)
 
     def _ready(self, context, k: int, state, frames: int) -> None:
         w, phase = context

@@ -259,11 +259,9 @@ class StyleSampler(nn.Module):
         return self.lstm.initial_state(batch, device)
 
     # --- per frame ---------------------------------------------------------------------------------------------------
-    def step(self, prep: Prepared, pos, vel, rot6d, phase, state: RecurrentState, tta: torch.Tensor,
-             noise: torch.Tensor | None = None) -> StepOut:
-        """One frame. pos/vel (B, P, 3), rot6d (B, J, 6) current pose, phase (B, 2M) its phase, state the recurrent
-        core's (:meth:`initial_state`, then the previous step's ``StepOut.state``), tta (B,) frames remaining to the
-        target *after* this step, noise (B, 2·code) per-sequence target noise."""
+    def _recur(self, prep: Prepared, pos, vel, rot6d, state: RecurrentState, tta: torch.Tensor, noise):
+        """The frame's encoders, style embedding and recurrent core: (core output, next state, the manifold's pose
+        input, target code, attention weights)."""
         cfg = self.cfg
         K = cfg.code
         emb = self.tta_embedding[tta.clamp(0, cfg.tta_max)]
@@ -278,6 +276,21 @@ class StyleSampler(nn.Module):
             tgt_code, off_code = tgt_code + lam * noise[:, :K], off_code + lam * noise[:, K:]
         styled, attention = self.state_style(state_code, prep.state_style)
         core_out, state = self.lstm(torch.cat([styled, tgt_code, off_code], dim=1), state)
+        return core_out, state, pose_in, tgt_code, attention
+
+    def warm_up(self, prep: Prepared, pos, vel, rot6d, state: RecurrentState, tta: torch.Tensor,
+                noise: torch.Tensor | None = None) -> RecurrentState:
+        """``step(...).state`` without the decoder and the manifold, whose outputs a context frame does not use (the
+        next input is the next context frame): the same state for about half the work."""
+        return self._recur(prep, pos, vel, rot6d, state, tta, noise)[1]
+
+    def step(self, prep: Prepared, pos, vel, rot6d, phase, state: RecurrentState, tta: torch.Tensor,
+             noise: torch.Tensor | None = None) -> StepOut:
+        """One frame. pos/vel (B, P, 3), rot6d (B, J, 6) current pose, phase (B, 2M) its phase, state the recurrent
+        core's (:meth:`initial_state`, then the previous step's ``StepOut.state``), tta (B,) frames remaining to the
+        target *after* this step, noise (B, 2·code) per-sequence target noise."""
+        cfg = self.cfg
+        core_out, state, pose_in, tgt_code, attention = self._recur(prep, pos, vel, rot6d, state, tta, noise)
         mf = self.manifold
         phase_in = [mf.scale_phase(phase)] if cfg.use_phase else []
         d = F.elu(self.dec1(torch.cat([core_out, *phase_in, tgt_code], dim=1)))
@@ -315,11 +328,12 @@ class StyleSampler(nn.Module):
         outs = []
         for t in range(tgt):  # the step from frame t produces frame t + 1
             tta = torch.full((B,), tgt - (t + 1), dtype=torch.long, device=pos.device)
-            o = self.step(prep, *cur, ph, state, tta, z)
-            state = o.state
             if t + 1 < CONTEXT_FRAMES:  # warm-up: the ground truth is the next input
+                state = self.warm_up(prep, *cur, state, tta, z)
                 cur, ph = (pos[:, t + 1], vel[:, t + 1], rot6d[:, t + 1]), phase[:, t + 1]
             else:
+                o = self.step(prep, *cur, ph, state, tta, z)
+                state = o.state
                 cur, ph = (o.pos, o.vel, o.rot6d), o.phase
                 outs.append(o)
         keys = ["pos", "vel", "rot6d", "phase", "phase_hat", "amplitude", "frequency"]
