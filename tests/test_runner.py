@@ -39,6 +39,11 @@ def test_every_runner_keeps_the_contract(which, runners, engine):
         runner.start(*args[:2], args[2][:1], *args[3:5], 5, args[5])
     assert runner.done and runner.frames == 0  # a failed start leaves nothing to step
     runner.start(*args[:5], 3, args[5])
+    runner.step()
+    with pytest.raises(DataError, match="transition length"):
+        runner.start(*args[:5], 1001, args[5])
+    assert runner.done  # not even the transition before it
+    runner.start(*args[:5], 3, args[5])
     assert not runner.done and runner.i == 0
     for _ in range(3):
         pose = runner.step()

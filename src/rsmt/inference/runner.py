@@ -112,11 +112,11 @@ class Runner(ABC):
     def start(self, context_positions, context_rotations, context_phase, target_positions, target_rotations,
               frames: int, style_clip, **options) -> None:
         """Begin a batch of B transitions (see the class docstring); ``options`` go to the runner's ``_begin``."""
+        self.frames = self.i = 0  # a start that fails leaves no transition to step
         frames = check_transition(self.num_joints, context_positions, context_rotations, context_phase,
                                   target_positions, target_rotations, frames, style_clip)
         cp, cr, ph, tp, tr, sc = map(self._array, (context_positions, context_rotations, context_phase,
                                                    target_positions, target_rotations, style_clip))
-        self.frames = self.i = 0  # a start that fails leaves no transition to step
         context, state = self._begin(window_frames(self.spec, cp, cr, tp, tr), ph, sc, frames, **options)
         for k in range(CONTEXT_FRAMES - 1):  # the recurrent state's warm-up on the context (its outputs are not used)
             state = self._warm_up(context, k, frames + CONTEXT_FRAMES - 2 - k, state)
