@@ -160,7 +160,7 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("--checkpoint", default=None, help="sampler run folder (default: the bundled model)")
     s.add_argument("--out", required=True, help="step graph path (.onnx); .prepare.onnx and .json are written beside")
     s.add_argument("--int8", action="store_true",
-                   help="also write OUT.int8.onnx: the per-frame step in int8 (faster; ~0.06 cm mean joint error)")
+                   help="also write OUT.int8.onnx: the per-frame step in int8 (faster; ~0.1 cm mean joint error)")
     s.set_defaults(func=cmd_export_onnx)
 
     s = add("studio", "The transition editor in the browser: a local web page running the exported per-frame step.")
