@@ -1,7 +1,7 @@
 """The studio page's speed in headless Chromium (a benchmark, not a test): the per-frame step in onnxruntime-web (WASM)
 at batch 1, and the largest crowd whose median step stays within 1/30 s, with 1 and 2 WASM threads; beside them the
 same graphs in native onnxruntime (OnnxRunner) measured in the same run, and the draw time of a crowd's frame
-(software WebGL in headless Chromium). Writes benchmarks/results/studio-speed.json.
+(software WebGL in headless Chromium: SwiftShader on the CPU, not what a GPU browser draws). Writes benchmarks/results/studio-speed.json.
 
     OMP_NUM_THREADS=1 .venv/bin/python benchmarks/studio_speed.py [--out benchmarks/results/studio-speed.json]
 
@@ -70,6 +70,11 @@ def native_step(studio, crowd: int, frames: int, styles: list[str], threads: int
             "min_ms": round(float(ms.min()), 3), "character_frames_per_s": round(crowd * 1000 / float(np.median(ms)), 1)}
 
 
+def best_of(measure, n: int = 2) -> dict:
+    """The run with the lowest median of ``n`` (the machine is shared: a run can lose the CPU for a while)."""
+    return min((measure() for _ in range(n)), key=lambda r: r["median_ms"])
+
+
 def search(measure, first: int = 8, limit: int = 1024) -> dict:
     """The largest batch whose median step stays within 1/30 s: doubling, then bisection (as benchmarks/speed.py's
     realtime search, on fewer points)."""
@@ -128,20 +133,22 @@ def main() -> int:
             engine = d.find_element("id", "engine").text
             batch1 = [page_step(d, 1, args.frames, styles) for _ in range(3)]
             best = min(batch1, key=lambda r: r["median_ms"])
-            crowd = search(lambda b: page_step(d, b, 40, styles))
+            crowd = search(lambda b: best_of(lambda: page_step(d, b, 40, styles)))
             # the draw time of the crowd's frame (bone matrices + software WebGL), at the crowd found
+            page_step(d, 1, 10, styles)
+            draw1 = d.execute_script("return window.studio.drawMs(10)")
             page_step(d, max(1, crowd["batch"]), 10, styles)
             draw = d.execute_script("return window.studio.drawMs(10)")
             result["page"][f"{threads}_thread{'s' if threads > 1 else ''}"] = {
                 "engine": engine, "batch1": best, "batch1_rounds": batch1,
                 "realtime_characters_30fps": crowd["batch"], "realtime": crowd,
-                "draw_ms_at_that_crowd": round(draw, 2)}
+                "draw_ms_batch1": round(draw1, 2), "draw_ms_at_that_crowd": round(draw, 2)}
             print(f"page, {threads} WASM thread(s): batch 1 {best['median_ms']} ms, {crowd['batch']} characters "
                   f"within 1/30 s (draw {draw:.1f} ms)", flush=True)
         for threads in (1, 2):
             b1 = min((native_step(studio, 1, args.frames, styles, threads) for _ in range(3)),
                      key=lambda r: r["median_ms"])
-            crowd = search(lambda b: native_step(studio, b, 40, styles, threads), first=64)
+            crowd = search(lambda b: best_of(lambda: native_step(studio, b, 40, styles, threads)), first=64)
             result["native_onnxruntime"][f"{threads}_thread{'s' if threads > 1 else ''}"] = {
                 "batch1": b1, "realtime_characters_30fps": crowd["batch"], "realtime": crowd}
             print(f"native onnxruntime, {threads} thread(s): batch 1 {b1['median_ms']} ms, {crowd['batch']} characters",
@@ -152,7 +159,7 @@ def main() -> int:
     load.append(round(os.getloadavg()[0], 2))
     result["load_average_1min"] = {"start": load[0], "end": load[1]}
     result["method"] = ("median step time over the frames of one transition after 5 warm-up frames (batch 1: best of "
-                        "3 transitions); realtime = largest batch whose median step stays within 1/30 s (doubling, "
+                        "3 transitions, crowds: best of 2); realtime = largest batch whose median step stays within 1/30 s (doubling, "
                         "then bisection); the page's step is session.run of the step graph with the state fed back, "
                         "inputs copied into the WASM heap each frame")
     result["wall_s"] = round(time.time() - t0, 1)

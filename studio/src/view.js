@@ -12,14 +12,14 @@ export class Skeletons {
     this.J = parents.length;
     const mat = new THREE.MeshStandardMaterial({ color, roughness: 0.6, transparent: opacity < 1, opacity,
       depthWrite: opacity >= 1 });
-    this.boneMesh = new THREE.InstancedMesh(new THREE.CylinderGeometry(1, 1, 1, 8), mat, count * this.bones.length);
-    this.jointMesh = new THREE.InstancedMesh(new THREE.SphereGeometry(1, 10, 8), mat, count * this.J);
+    this.boneMesh = new THREE.InstancedMesh(new THREE.CylinderGeometry(1, 1, 1, 6), mat, count * this.bones.length);
+    this.jointMesh = new THREE.InstancedMesh(new THREE.SphereGeometry(1, 8, 6), mat, count * this.J);
     this.boneMesh.frustumCulled = this.jointMesh.frustumCulled = false;
     scene.add(this.boneMesh, this.jointMesh);
     this.capacity = count;
     this.setCount(0);
     this._m = new THREE.Matrix4(); this._q = new THREE.Quaternion(); this._s = new THREE.Vector3();
-    this._a = new THREE.Vector3(); this._b = new THREE.Vector3(); this._d = new THREE.Vector3();
+    this._a = new THREE.Vector3(); this._b = new THREE.Vector3(); this._d = new THREE.Vector3(); this._c = new THREE.Vector3();
   }
 
   setCount(n) {
@@ -33,7 +33,7 @@ export class Skeletons {
   // pos: flat (n, J, 3) in cm
   update(pos, n = 1, offset = 0) {
     this.setCount(n);
-    const { _m: m, _q: q, _s: s, _a: a, _b: b, _d: d } = this;
+    const { _m: m, _q: q, _s: s, _a: a, _b: b, _d: d, _c: c } = this;
     const J = this.J, nb = this.bones.length;
     for (let k = 0; k < this.count; k++) {
       const o = offset + k * J * 3;
@@ -42,7 +42,7 @@ export class Skeletons {
         d.subVectors(b, a); const len = d.length();
         q.setFromUnitVectors(UP, len > 1e-6 ? d.divideScalar(len) : UP);
         s.set(2.2, len, 2.2);
-        m.compose(a.clone().add(b).multiplyScalar(0.5), q, s);
+        m.compose(c.addVectors(a, b).multiplyScalar(0.5), q, s);
         this.boneMesh.setMatrixAt(k * nb + i, m);
       });
       for (let j = 0; j < J; j++) {
