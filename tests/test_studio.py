@@ -170,6 +170,16 @@ def test_bad_uploads_get_a_message_and_the_server_keeps_serving(url, studio):
         assert status == 200 and all(c["name"] != name for c in clips["clips"])
     status, _, err = call(url, "/api/transition", b"{not json")
     assert status == 400 and "not valid JSON" in err["error"]
+    # a valid clip too short for phase labels (62 frames) and for a style clip (120)
+    head, _, motion = text.partition("MOTION")
+    lines = motion.strip().splitlines()
+    short = head + "MOTION\nFrames: 50\n" + lines[1] + "\n" + "\n".join(lines[2:52]) + "\n"
+    status, _, clip = call(url, "/api/upload", short.encode(), {"X-Name": "short.bvh"})
+    assert status == 200, clip
+    status, _, err = call(url, "/api/transition", {**REQUEST, "style": clip["id"]})
+    assert status == 400 and "needs at least 120" in err["error"], err
+    status, _, err = call(url, "/api/transition", {**REQUEST, "context": {"clip": clip["id"], "frame": 20}})
+    assert status == 400 and "at least 62" in err["error"], err
     status, _, clip = call(url, "/api/upload", text.encode(), {"X-Name": "walk.bvh"})
     assert status == 200 and clip["source"] == "upload" and clip["frames"] > 100
     status, _, x = call(url, "/api/transition", {**REQUEST, "context": {"clip": clip["id"], "frame": 50}})
@@ -367,6 +377,10 @@ def test_dropping_a_malformed_bvh_shows_the_message(page, url):
         })();""", MALFORMED)
     assert msg[1] == "error" and "broken.bvh" in msg[0], msg
     assert call(url, "/api/info")[0] == 200
+    other = page.execute_async_script("window.studio.upload(new File([arguments[0]], 'Angry_FW.bvh'))"
+                                      ".then(() => arguments[1](document.getElementById('message').textContent))",
+                                      (DATA / "100style" / "Angry_FW.bvh").read_text())
+    assert "Angry_FW.bvh" in other and "does not match the checkpoint" in other, other
     # the page still works after it
     r = page.execute_async_script("window.studio.generate().then(arguments[0])")
     assert r["ok"], r
