@@ -156,8 +156,9 @@ def _steps(q):
 
 @pytest.mark.parametrize("src,dst", PAIRS)
 def test_retarget_measured(clips, humanoids, src, dst, tmp_path):
-    """Feet on the source's contact frames: ankle height and per-contact sliding within 1 cm of the scaled
-    source's; bone lengths the destination's own; no joint flips; upright; the file re-reads."""
+    """Feet on the source's contact frames: ankle height (over each skeleton's own ankle height with the feet
+    down) and per-contact sliding within 1 cm of the scaled source's; bone lengths the destination's own; no joint
+    flips; upright; the file re-reads."""
     out_bvh, rt = retarget_files(clips[src], clips[dst], fps=clips[src].fps)
     path = tmp_path / "out.bvh"
     path.write_text(format_bvh(out_bvh))
@@ -168,7 +169,7 @@ def test_retarget_measured(clips, humanoids, src, dst, tmp_path):
     om = back.to_motion(root=rt.dst.name("hips"))
     assert om.num_frames == sm.num_frames and om.fps == pytest.approx(sm.fps)
     cm = 1.0 / CM[dst]  # 1 cm in destination units
-    sp, dp = sm.positions() * rt.scale, om.positions()
+    sp, dp = sm.positions() * rt.scale + np.array([0, rt.floor_offset, 0]), om.positions()
     # bone lengths: the destination's rest offsets, every frame
     sk = om.skeleton
     for j in range(1, sk.num_joints):
@@ -235,7 +236,7 @@ def test_reduced_skeleton_both_ways(clips):
         out, rt = retarget_files(src, dst, fps=src.fps)
         m = parse_bvh(format_bvh(out)).to_motion(root=rt.dst.name("hips"))
         p = m.positions()
-        sp = humanoid_of(src)[1].positions() * rt.scale
+        sp = humanoid_of(src)[1].positions() * rt.scale + np.array([0, rt.floor_offset, 0])
         for side in ("left", "right"):
             sa, da = rt.src.joints[f"{side}_ankle"], rt.dst.joints[f"{side}_ankle"]
             c = foot_contacts(sp, [sa], rt.dst.leg_length(), src.fps)

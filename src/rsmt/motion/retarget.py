@@ -366,9 +366,16 @@ class Retargeter:
     scale: float  # destination units per source unit (leg length ratio)
     same_name: np.ndarray  # (Jd,) source joint of the same name for unmapped joints, -1 where none
     feet: bool = True
+    floor_offset: float = 0.0  # destination units added to heights: its ankle-over-floor minus the scaled source's
+    toe_lift: float = 0.0  # and its toe-over-floor minus the scaled source's, beyond floor_offset
 
     @classmethod
-    def between(cls, src: HumanoidMap, dst: HumanoidMap, feet: bool = True) -> "Retargeter":
+    def between(cls, src: HumanoidMap, dst: HumanoidMap, feet: bool = True, src_ref: Motion | None = None,
+                dst_ref: Motion | None = None) -> "Retargeter":
+        """``src_ref``, ``dst_ref``: clips of each skeleton (upright humanoid motion). With both, each joint's
+        rest alignment (and so its twist about its bone) is taken from a frame of each where the limbs hang
+        straightest, the destination's turned to face the source's way; without, from the skeletons' rest poses
+        (exact for rest poses that agree, e.g. two T-poses)."""
         ss, ds = src.skeleton, dst.skeleton
         if ss.names[0] != src.name("hips") or ds.names[0] != dst.name("hips"):
             raise RetargetError("retargeting needs both skeletons rooted at their pelvis (BvhFile.to_motion(root=...))")
@@ -416,8 +423,14 @@ class Retargeter:
             fit[j] = _spans(targets)
             align[j] = _aim(hint[None], [(r, d[None]) for r, d in targets], fit[j])[0]
         scale = dst.leg_length() / src.leg_length()
+        floor = lift = 0.0
+        if src_ref is not None and dst_ref is not None:
+            align, fit = _reference_alignment(src, dst, weights, anchor, aims, src_ref, dst_ref)
+            floor = ankle_height(dst_ref, dst) - scale * ankle_height(src_ref, src)
+            if "left_toe" in src.joints and "left_toe" in dst.joints:
+                lift = ankle_height(dst_ref, dst, "toe") - scale * ankle_height(src_ref, src, "toe") - floor
         same = np.array([ss.names.index(n) if anchor[j] < 0 and n in ss.names else -1 for j, n in enumerate(ds.names)])
-        return cls(src, dst, weights, anchor, aims, fit, align, scale, same, feet)
+        return cls(src, dst, weights, anchor, aims, fit, align, scale, same, feet, floor, lift)
 
     def apply(self, motion: Motion) -> Motion:
         """The motion on the destination skeleton, same frames and frame rate; root scaled by :attr:`scale`."""
@@ -426,7 +439,7 @@ class Retargeter:
             raise RetargetError(f"the motion's skeleton ({motion.skeleton.num_joints} joints) is not this "
                                 f"retargeter's source ({ss.num_joints} joints)")
         s_rot, s_pos = motion.fk()
-        s_pos = s_pos * self.scale
+        s_pos = s_pos * self.scale + np.array([0.0, self.floor_offset, 0.0])
         points = np.einsum("dj,fjc->fdc", self.weights, s_pos)  # (F, Jd, 3)
         F, Jd = motion.num_frames, ds.num_joints
         g_rot = np.zeros((F, Jd, 4))
@@ -439,7 +452,7 @@ class Retargeter:
             hint = quat.mul(s_rot[:, self.anchor[j]], np.broadcast_to(self.align[j], (F, 4)))
             targets = [(r, points[:, a] - points[:, b]) for a, b, r in self.aims[j]]
             g_rot[:, j] = _aim(hint, targets, self.fit[j])
-        local = quat.unroll(quat.normalize(global_to_local(g_rot, ds)), 0)
+        local = _unroll(quat.normalize(global_to_local(g_rot, ds)))
         # the root where the destination's hip joints sit at the scaled source's (legs are scaled from there)
         root = s_pos[:, 0].copy()
         hips = [(self.dst.joints[f"{s}_hip"], self.src.joints[f"{s}_hip"]) for s in SIDES]
@@ -479,7 +492,7 @@ class Retargeter:
                 continue
             legs.append((h, k, a, pos[:, a] + delta, ds.children(a)))
         if not legs:
-            return out
+            return self._pitch_feet(out, s_pos, fps)
         # lower the root where a pinned ankle would be out of the leg's reach (proportions differ)
         drop = np.zeros(F)
         for h, k, a, target, _ in legs:
@@ -497,8 +510,93 @@ class Retargeter:
             toe = kids[0] if kids else None
             fwd = (pos[:, toe] - pos[:, a]) if toe is not None else None
             _two_bone_ik(ds, g_rot, pos, h, k, a, target, fwd)
-        local = global_to_local(g_rot, ds)
-        return Motion(ds, quat.unroll(quat.normalize(local), 0), out.root_positions, out.fps, dict(out.meta))
+        local = _unroll(quat.normalize(global_to_local(g_rot, ds)))
+        out = Motion(ds, local, out.root_positions, out.fps, dict(out.meta))
+        return self._pitch_feet(out, s_pos, fps)
+
+    def _pitch_feet(self, out: Motion, s_pos: np.ndarray, fps: float) -> Motion:
+        """Turn each foot (the ankle's world rotation, about its horizontal axis) so that the toe joint's height
+        over the floor follows the scaled source toe's: feet of other lengths and ankle heights stay on the floor
+        (with a copied pitch a longer foot would dig its toes in)."""
+        if "left_toe" not in self.src.joints or "left_toe" not in self.dst.joints:
+            return out
+        ds = self.dst.skeleton
+        g_rot, pos = out.fk()
+        lateral = pos[:, self.dst.joints["left_hip"]] - pos[:, self.dst.joints["right_hip"]]
+        forward = quat.normalize(np.cross(lateral, [0.0, 1.0, 0.0]) * np.array([1.0, 0.0, 1.0]))
+        for side in SIDES:
+            a, t = self.dst.joints[f"{side}_ankle"], self.dst.joints[f"{side}_toe"]
+            want = s_pos[:, self.src.joints[f"{side}_toe"], 1] + self.toe_lift
+            v = pos[:, t] - pos[:, a]
+            length = np.linalg.norm(v, axis=-1)
+            raw = want - pos[:, a, 1]
+            # pitch change (about the body's left-right axis) that puts the toe at its height; full while the toes
+            # point forward, none as the foot passes vertical or points back (a longer foot would have to flip its
+            # heading there), smoothed over a tenth of a second
+            elevation = np.arcsin(np.clip(v[:, 1] / length, -0.99, 0.99))
+            goal = np.arcsin(np.clip(raw / length, -0.99, 0.99))
+            w = np.clip((v * forward).sum(-1) / (0.3 * length), 0.0, 1.0)
+            delta = np.clip(goal - elevation, -0.6, 0.6) * w
+            delta = _smooth(delta, max(1, int(round(fps / 10))))
+            if np.abs(delta).max() < 1e-12:
+                continue
+            turn = quat.from_axis_angle(quat.normalize(lateral), -delta)
+            g_rot[:, a] = quat.normalize(quat.mul(turn, g_rot[:, a]))
+        local = _unroll(quat.normalize(global_to_local(g_rot, ds)))
+        return Motion(ds, local, out.root_positions, out.fps, dict(out.meta))
+
+
+def ankle_height(motion: Motion, roles: HumanoidMap, joint: str = "ankle") -> float:
+    """The ankles' (or toes') height over the floor when the feet are down (5th percentile over the clip, mean of
+    both sides)."""
+    pos = motion.positions()
+    return float(np.mean([np.percentile(pos[:, roles.joints[f"{s}_{joint}"], 1], 5) for s in SIDES]))
+
+
+def _reference_frame(motion: Motion, roles: HumanoidMap) -> int:
+    """The frame whose legs and arms hang most nearly straight down (ankles under hips, wrists under shoulders)."""
+    pos = motion.positions()
+    cost = np.zeros(motion.num_frames)
+    for s in SIDES:
+        for a, b in (("hip", "ankle"), ("shoulder", "wrist")):
+            d = pos[:, roles.joints[f"{s}_{b}"]] - pos[:, roles.joints[f"{s}_{a}"]]
+            cost += np.linalg.norm(d[:, [0, 2]], axis=-1) / (np.linalg.norm(d, axis=-1) + 1e-9)
+    return int(np.argmin(cost))
+
+
+def _facing(pos: np.ndarray, roles: HumanoidMap) -> float:
+    """Heading angle (about +Y) of a pose (J, 3): the way the hips' left-to-right axis faces."""
+    lat = pos[roles.joints["left_hip"]] - pos[roles.joints["right_hip"]]
+    f = np.cross(lat, [0.0, 1.0, 0.0])
+    return float(np.arctan2(f[0], f[2]))
+
+
+def _reference_alignment(src: HumanoidMap, dst: HumanoidMap, weights, anchor, aims, src_ref: Motion,
+                         dst_ref: Motion):
+    """Per destination joint the rotation Q_j with dst world = src anchor world · Q_j, from one reference frame of
+    each clip: the destination's pose there, turned to the source's heading and aimed (as at run time) along the
+    source's bones in its frame."""
+    fs, fd = _reference_frame(src_ref, src), _reference_frame(dst_ref, dst)
+    sg, sp = (x[0] for x in src_ref.slice(fs, fs + 1).fk())
+    dg, dp = (x[0] for x in dst_ref.slice(fd, fd + 1).fk())
+    yaw = quat.from_axis_angle(np.array([0.0, 1.0, 0.0]), np.array(_facing(sp, src) - _facing(dp, dst)))
+    dg = quat.mul(np.broadcast_to(yaw, dg.shape), dg)
+    pts = weights @ sp
+    Jd = dst.skeleton.num_joints
+    align, fit = quat.identity((Jd,)), np.zeros(Jd, dtype=bool)
+    for j in range(Jd):
+        if anchor[j] < 0:
+            continue
+        targets = [(r, pts[a] - pts[b]) for a, b, r in aims[j]]
+        fit[j] = _spans(targets)
+        c = _aim(dg[j][None], [(r, d[None]) for r, d in targets], fit[j])[0]
+        align[j] = quat.normalize(quat.mul(quat.inv(sg[anchor[j]]), c))
+    return align, fit
+
+
+def _unroll(q):
+    """Sign-continuous quaternions over frames (quat.unroll; a single frame as it is)."""
+    return quat.unroll(q, 0) if q.shape[0] > 1 else q
 
 
 def _interpolate(ds: Skeleton, ss: Skeleton, dpath, spath, weights, anchor) -> None:
@@ -597,6 +695,12 @@ def _runs(mask: np.ndarray):
     return list(zip(idx[::2], idx[1::2]))
 
 
+def _smooth(x: np.ndarray, r: int) -> np.ndarray:
+    """A ±r-frame moving average (edges held)."""
+    pad = np.pad(x, r, mode="edge")
+    return np.convolve(pad, np.ones(2 * r + 1) / (2 * r + 1), mode="valid")
+
+
 def _smooth_max(x: np.ndarray, r: int) -> np.ndarray:
     """A running maximum over ±r frames, then a ±r moving average (no steps where a correction starts)."""
     pad = np.pad(x, r, mode="edge")
@@ -681,7 +785,8 @@ def retarget_files(source, template, src_map: dict | None = None, dst_map: dict 
 
     src_roles, src_motion = humanoid_of(source, src_map, source.path or "source clip")
     dst_roles, _ = humanoid_of(template, dst_map, template.path or "template")
-    rt = Retargeter.between(src_roles, dst_roles, feet=feet)
+    rt = Retargeter.between(src_roles, dst_roles, feet=feet, src_ref=src_motion,
+                            dst_ref=template.to_motion(root=dst_roles.name("hips")))
     rate = float(fps or template.fps)
     out = rt.apply(src_motion.resample(rate))
     return motion_into_template(template, out), rt
