@@ -20,6 +20,7 @@ on 127.0.0.1 only and sends the cross-origin isolation headers, so the page's WA
 from __future__ import annotations
 
 import base64
+import hashlib
 import json
 import os
 import threading
@@ -31,6 +32,7 @@ from urllib.parse import unquote, urlparse
 
 import numpy as np
 
+import rsmt
 from rsmt.errors import DataError, RsmtError
 
 STATIC = Path(__file__).parent / "static"
@@ -57,14 +59,10 @@ class Clip:
 def step_inputs(spec, phase_scale, cp, cr, ph, tp, tr, style):
     """The inputs of the exported graphs for a batch of transitions (world arrays as ``OnnxRunner.start`` takes them):
     the window frame and its frames in float64, then :func:`rsmt.export.fused.folded_inputs`."""
-    f64 = lambda x: np.asarray(x, dtype=np.float64)  # noqa: E731
-    try:
-        from rsmt.export.fused import folded_inputs
-        from rsmt.inference.runner import window_frames
-    except ImportError:  # before the runners' common interface
-        from rsmt.export.fused import transition_inputs
+    from rsmt.export.fused import folded_inputs
+    from rsmt.inference.runner import window_frames
 
-        return transition_inputs(spec, phase_scale, cp, cr, ph, tp, tr, 1, style)
+    f64 = lambda x: np.asarray(x, dtype=np.float64)  # noqa: E731
     return folded_inputs(window_frames(spec, *map(f64, (cp, cr, tp, tr))), f64(ph), f64(style), phase_scale)
 
 
@@ -106,9 +104,12 @@ class Studio:
 
         root = Path(cache_dir or os.environ.get("RSMT_STUDIO_CACHE") or
                     Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache")) / "rsmt" / "studio")
-        from rsmt import __version__
-
-        d = root / f"{__version__}-{self.engine.digest[:16]}"
+        # keyed by the weights and by the code that builds the graphs (an edited export must not serve a stale graph)
+        code = hashlib.sha256()
+        pkg = Path(rsmt.__file__).parent
+        for f in sorted([*(pkg / "export").glob("*.py"), pkg / "inference" / "world.py"]):
+            code.update(f.read_bytes())
+        d = root / f"{rsmt.__version__}-{self.engine.digest[:16]}-{code.hexdigest()[:12]}"
         if not (d / "rsmt.json").exists():
             d.mkdir(parents=True, exist_ok=True)
             export(self.engine.model, d / "rsmt.onnx", self.engine.config)
@@ -149,8 +150,8 @@ class Studio:
 
     # --- queries -----------------------------------------------------------------------------------------------------
     def info(self) -> dict:
-        from rsmt.inference.transition import MAX_FRAMES, STYLE_FRAMES
-        from rsmt.models.sampler import CONTEXT_FRAMES
+        from rsmt.inference.runner import MAX_FRAMES
+        from rsmt.models.constants import CONTEXT_FRAMES, STYLE_FRAMES
 
         sk = self.engine.skeleton
         return {"fps": self.fps, "names": list(sk.names), "parents": [int(p) for p in sk.parents],
@@ -195,8 +196,8 @@ class Studio:
         Returns (context_positions, context_rotations, context_phase, target_positions, target_rotations, frames,
         style_clip)."""
         from rsmt.data.features import yaw_quat
-        from rsmt.inference.transition import MAX_FRAMES
-        from rsmt.models.sampler import CONTEXT_FRAMES
+        from rsmt.inference.runner import MAX_FRAMES
+        from rsmt.models.constants import CONTEXT_FRAMES
         from rsmt.motion import quat
 
         try:
