@@ -83,6 +83,7 @@ export class Runner {
     this.positions = new Float32Array(F * B * this.J * 3); // (F, B, J, 3) world
     this.rotations = new Float32Array(F * B * this.J * 4); // (F, B, J, 4) world (w, x, y, z)
     this.stepMs = [];
+    this.feeds = null;
   }
 
   get done() { return this.i >= this.frames; }
@@ -93,7 +94,10 @@ export class Runner {
     const B = this.B, i = this.i;
     const tta = new ort.Tensor('int64', new BigInt64Array(B).fill(BigInt(this.frames - 1 - i)), [B]);
     const t0 = performance.now();
-    const out = await this.model.step.run({ ...this.consts, ...this.state, tta });
+    const feeds = this.feeds || (this.feeds = { ...this.consts });
+    Object.assign(feeds, this.state);
+    feeds.tta = tta;
+    const out = await this.model.step.run(feeds);
     this.stepMs.push(performance.now() - t0);
     const fb = this.model.sidecar.feedback;
     const next = {};

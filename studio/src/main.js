@@ -179,6 +179,9 @@ function finish() {
   app.result = { frames: r.frames, batch: r.B, joints: r.J, positions: Array.from(r.positions),
     rotations: Array.from(r.rotations), stepMs: r.stepMs.slice() };
   $('download').disabled = r.B < 1;
+  const sc = $('scrub');
+  sc.max = r.frames - 1; sc.value = r.frames - 1; sc.disabled = false;
+  $('scrub-v').textContent = `${r.frames} / ${r.frames}`;
 }
 
 function showFrame(i) {
@@ -347,6 +350,11 @@ async function init() {
   for (const id of ['context-clip', 'target-clip', 'style-clip']) $(id).onchange = () => onClipChange(id.split('-')[0]);
   for (const id of ['context-frame', 'target-frame', 'frames', 'turn', 'offset-x', 'offset-z']) $(id).oninput = drawStill;
   $('play').onclick = play;
+  $('scrub').oninput = () => { // through the generated frames (when not playing)
+    if (app.playing || !app.result) return;
+    showFrame(+$('scrub').value);
+    $('scrub-v').textContent = `${+$('scrub').value + 1} / ${app.runner.frames}`;
+  };
   $('download').onclick = download;
   $('upload').onchange = (ev) => { for (const f of ev.target.files) upload(f); ev.target.value = ''; };
   document.addEventListener('dragover', (ev) => { ev.preventDefault(); document.body.classList.add('drop'); });
