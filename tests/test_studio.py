@@ -148,6 +148,8 @@ def test_crowd_has_its_own_styles_and_targets(url):
     ({"style": "nope"}, "no clip 'nope'"),
     ({"crowd": 0}, "crowd must be"),
     ({"target": {"clip": SAMPLE, "frame": 90, "offset": ["x", 0]}}, "a transition request needs"),
+    ({"style": []}, "no style clip"),
+    ({"target": {"clip": SAMPLE, "frame": 90, "turn": float("nan")}}, "must be finite"),
 ])
 def test_impossible_requests_get_a_json_error(url, change, words):
     status, _, body = call(url, "/api/transition", {**REQUEST, **change})

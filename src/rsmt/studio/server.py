@@ -185,7 +185,7 @@ class Studio:
             try:
                 self._style[cid] = self.engine.style_features(self.clip(cid).motion)
             except DataError as e:
-                raise DataError(f"style clip {cid}: {e}") from None
+                raise DataError(f"{cid}: {e}") from None
         return self._style[cid]
 
     # --- one transition's inputs -------------------------------------------------------------------------------------
@@ -209,6 +209,9 @@ class Studio:
             turn = float(tgt.get("turn") or 0.0)
             styles = req["style"] if isinstance(req["style"], list) else [req["style"]]
             crowd = int(req.get("crowd", 1))
+            seed, spacing = int(req.get("seed", 0)), float(req.get("spacing", 120.0))
+            if not styles:
+                raise ValueError("no style clip")
         except (KeyError, TypeError, ValueError) as e:
             raise DataError(f"a transition request needs context {{clip, frame}}, target {{clip, frame}}, style and "
                             f"frames ({type(e).__name__}: {e})") from None
@@ -223,8 +226,8 @@ class Studio:
         if not 1 <= ti < tclip.motion.num_frames:
             raise DataError(f"target frame {ti}: it must be 1..{tclip.motion.num_frames - 1} (the target needs the "
                             f"frame before it; {tclip.id} has {tclip.motion.num_frames} frames)")
-        if not all(np.isfinite(offset + [turn])):
-            raise DataError("target offset and turn must be finite numbers")
+        if not all(np.isfinite(offset + [turn, spacing])):
+            raise DataError("target offset, turn and crowd spacing must be finite numbers")
         c_rot, c_pos = cclip.motion.slice(ci + 1 - CONTEXT_FRAMES, ci + 1).fk()
         t_rot, t_pos = tclip.motion.slice(ti - 1, ti + 1).fk()
         phase = self.phase(cclip.id)[ci + 1 - CONTEXT_FRAMES:ci + 1]
@@ -239,9 +242,8 @@ class Studio:
         cp, cr = np.repeat(c_pos[None], B, 0), np.repeat(c_rot[None], B, 0)
         tp, tr = np.repeat(t_pos[None], B, 0), np.repeat(t_rot[None], B, 0)
         if B > 1:  # a crowd: each character on its own spot of a grid, its target turned and moved a little
-            rng = np.random.default_rng(int(req.get("seed", 0)))
+            rng = np.random.default_rng(seed)
             side = int(np.ceil(np.sqrt(B)))
-            spacing = float(req.get("spacing", 120.0))
             for k in range(B):
                 shift = np.array([(k % side - (side - 1) / 2) * spacing, 0.0, (k // side) * -spacing])
                 a = rng.uniform(-0.6, 0.6)
