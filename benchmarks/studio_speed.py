@@ -54,10 +54,12 @@ def page_step(d, crowd: int, frames: int, styles: list[str]) -> dict:
             "min_ms": round(float(ms.min()), 3), "character_frames_per_s": round(crowd * 1000 / float(np.median(ms)), 1)}
 
 
-def native_step(studio, crowd: int, frames: int, styles: list[str], threads: int) -> dict:
+def native_step(studio, crowd: int, frames: int, styles: list[str], threads: int, int8: bool = False) -> dict:
     from rsmt.export.onnx import OnnxRunner
 
-    runner = OnnxRunner(studio.model_dir / "rsmt.onnx", threads=threads)
+    if int8:
+        studio.int8_step()
+    runner = OnnxRunner(studio.model_dir / "rsmt.onnx", threads=threads, int8=int8)
     runner.start(*studio.arrays({"context": CONTEXT, "target": TARGET, "style": styles if crowd > 1 else styles[0],
                                  "frames": frames, "crowd": crowd}))
     ts = []
@@ -145,6 +147,14 @@ def main() -> int:
                 "draw_ms_batch1": round(draw1, 2), "draw_ms_at_that_crowd": round(draw, 2)}
             print(f"page, {threads} WASM thread(s): batch 1 {best['median_ms']} ms, {crowd['batch']} characters "
                   f"within 1/30 s (draw {draw:.1f} ms)", flush=True)
+        # the int8 step graph in the page, 1 thread
+        d.get(url + "?threads=1")
+        d.execute_async_script("window.studio.ready.then(arguments[0])")
+        d.execute_script("document.getElementById('int8').checked = true")
+        b1 = min((page_step(d, 1, args.frames, styles) for _ in range(3)), key=lambda r: r["median_ms"])
+        crowd = search(lambda b: best_of(lambda: page_step(d, b, 40, styles)))
+        result["page"]["int8_1_thread"] = {"batch1": b1, "realtime_characters_30fps": crowd["batch"], "realtime": crowd}
+        print(f"page, int8, 1 WASM thread: batch 1 {b1['median_ms']} ms, {crowd['batch']} characters", flush=True)
         for threads in (1, 2):
             b1 = min((native_step(studio, 1, args.frames, styles, threads) for _ in range(3)),
                      key=lambda r: r["median_ms"])
@@ -153,6 +163,13 @@ def main() -> int:
                 "batch1": b1, "realtime_characters_30fps": crowd["batch"], "realtime": crowd}
             print(f"native onnxruntime, {threads} thread(s): batch 1 {b1['median_ms']} ms, {crowd['batch']} characters",
                   flush=True)
+        b1 = min((native_step(studio, 1, args.frames, styles, 1, int8=True) for _ in range(3)),
+                 key=lambda r: r["median_ms"])
+        crowd = search(lambda b: best_of(lambda: native_step(studio, b, 40, styles, 1, int8=True)), first=64)
+        result["native_onnxruntime"]["int8_1_thread"] = {"batch1": b1, "realtime_characters_30fps": crowd["batch"],
+                                                         "realtime": crowd}
+        print(f"native onnxruntime, int8, 1 thread: batch 1 {b1['median_ms']} ms, {crowd['batch']} characters",
+              flush=True)
     finally:
         d.quit()
         server.shutdown()

@@ -89,6 +89,9 @@ def test_page_model_and_clips_are_served(url, studio):
     assert status == 200 and step == (studio.model_dir / "rsmt.onnx").read_bytes()
     _, _, sidecar = call(url, "/model/sidecar.json")
     assert "pose" in sidecar["step_inputs"] and sidecar["feedback"]["next_h"] == "h"
+    status, _, int8 = call(url, "/model/step.int8.onnx")  # quantized on first request, then named in the sidecar
+    assert status == 200 and 1e6 < len(int8) < len(step) / 2
+    assert call(url, "/model/sidecar.json")[2]["step_int8"] == "rsmt.int8.onnx"
     _, _, info = call(url, "/api/info")
     J = len(info["names"])
     assert info["fps"] == 30 and len(info["parents"]) == J and info["context_frames"] == 10
@@ -321,6 +324,29 @@ def test_page_transition_matches_the_python_loop(page, studio):
     # and it is a transition: it ends near the moved target
     target = studio.arrays(REQUEST)[3][0, -1, 0]
     assert np.linalg.norm(pos[-1, 0, 0] - target) < 10.0
+
+
+def test_page_int8_step(page, studio):
+    """The int8 step graph (quantized on first request) in the page against OnnxRunner(int8=True): within 0.5 cm
+    (measured 0.08 cm over 30 frames; its activations are quantized per frame, so a value whose rounding differs
+    between WASM and native moves by a quantization step), and about 0.1 cm from float32, as the export's own test."""
+    from rsmt.export.onnx import OnnxRunner
+
+    set_controls(page, REQUEST)
+    page.execute_script("document.getElementById('int8').checked = true")
+    try:
+        r = page.execute_async_script("window.studio.generate().then(arguments[0])")
+    finally:
+        page.execute_script("document.getElementById('int8').checked = false")
+    assert r["ok"], r
+    res = page.execute_script("return window.studio.result")
+    pos = np.array(res["positions"], np.float32).reshape(30, 1, -1, 3)
+    runner = OnnxRunner(studio.model_dir / "rsmt.onnx", threads=1, int8=True)
+    runner.start(*studio.arrays(REQUEST))
+    while not runner.done:
+        runner.step()
+    assert np.abs(pos - runner.positions).max() < 0.5, np.abs(pos - runner.positions).max()
+    assert np.linalg.norm(pos - python_loop(studio, REQUEST)[0], axis=-1).mean() < 0.3
 
 
 def test_page_shows_the_skeleton(page):

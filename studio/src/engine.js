@@ -27,7 +27,10 @@ export async function loadModel(info, base) {
     ort.InferenceSession.create(info.model.prepare, opts),
     ort.InferenceSession.create(info.model.step, opts),
   ]);
-  return { sidecar, prepare, step, threads };
+  const model = { sidecar, prepare, step, threads, stepInt8: null };
+  // the int8 step graph (quantized weights and activations: faster, ~0.1 cm from float32), loaded on first use
+  model.int8 = async () => model.stepInt8 || (model.stepInt8 = await ort.InferenceSession.create(info.model.step_int8, opts));
+  return model;
 }
 
 // rows k of a (B, T, D) array -> (B, D)
@@ -38,15 +41,17 @@ function frameOf(data, B, T, D, k) {
 }
 
 export class Runner {
-  constructor(model) {
+  // session: the step graph to run (model.step, or the int8 one)
+  constructor(model, session = model.step) {
     this.model = model;
+    this.session = session;
     this.frames = 0;
     this.i = 0;
   }
 
   // x: the /api/transition answer
   async start(x) {
-    const { sidecar, prepare, step } = this.model;
+    const { sidecar, prepare } = this.model, step = this.session;
     const B = x.batch, F = x.frames, inp = x.inputs;
     const t = (name, data, dims) => new ort.Tensor('float32', data, dims);
     // style clips: one per character from the unique ones the server sent
@@ -97,7 +102,7 @@ export class Runner {
     const feeds = this.feeds || (this.feeds = { ...this.consts });
     Object.assign(feeds, this.state);
     feeds.tta = tta;
-    const out = await this.model.step.run(feeds);
+    const out = await this.session.run(feeds);
     this.stepMs.push(performance.now() - t0);
     const fb = this.model.sidecar.feedback;
     const next = {};

@@ -167,7 +167,7 @@ async function begin(req) {
   const x = await api('/api/transition', req);
   if (req.crowd > 1 && !req.seed) fitCrowd(x);
   x.context_frames = app.info.context_frames;
-  app.runner = new Runner(app.model);
+  app.runner = new Runner(app.model, $('int8').checked ? await app.model.int8() : app.model.step);
   await app.runner.start(x);
   app.x = x;
   app.request = req;

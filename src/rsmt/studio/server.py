@@ -4,7 +4,8 @@ The page (``static/``, built from ``studio/`` by ``make studio-build``) runs the
 onnxruntime-web; this server only does what needs the Python library once per transition:
 
 - ``GET /`` and ``/static/...``: the page; ``GET /model/step.onnx``, ``/model/prepare.onnx``, ``/model/sidecar.json``:
-  the checkpoint exported with :func:`rsmt.export.onnx.export` on start (cached by the weights' digest);
+  the checkpoint exported with :func:`rsmt.export.onnx.export` on start (cached by the weights' digest and the export
+  code); ``/model/step.int8.onnx``: the int8 step graph, quantized on first request;
 - ``GET /api/info``: skeleton, fps, limits; ``GET /api/clips``: the clip list; ``GET /api/clip/ID``: a clip's world
   joint positions per frame (model fps) for drawing;
 - ``POST /api/upload`` (body: BVH text, ``X-Name`` header): adds a clip read with the project's BVH reader;
@@ -115,6 +116,21 @@ class Studio:
             export(self.engine.model, d / "rsmt.onnx", self.engine.config)
         return d
 
+    def int8_step(self) -> Path:
+        """The int8 step graph (:func:`rsmt.export.onnx.quantize_step` of the float32 one), made on first request and
+        named in the sidecar (as ``export(..., int8=True)`` does)."""
+        from rsmt.export.onnx import quantize_step
+        from rsmt.io import atomic_path, atomic_write_json
+
+        path = self.model_dir / "rsmt.int8.onnx"
+        with self.lock:
+            if not path.exists():
+                with atomic_path(path) as tmp:
+                    quantize_step(self.model_dir / "rsmt.onnx", tmp)
+                sc = json.loads((self.model_dir / "rsmt.json").read_text())
+                atomic_write_json(self.model_dir / "rsmt.json", {**sc, "step_int8": path.name})
+        return path
+
     def _unique_id(self, stem: str) -> str:
         cid, k = stem, 2
         while cid in self.clips:
@@ -158,7 +174,7 @@ class Studio:
                 "context_frames": CONTEXT_FRAMES, "style_frames": STYLE_FRAMES, "max_frames": MAX_FRAMES,
                 "max_crowd": MAX_CROWD, "dataset": self.engine.config.get("dataset"),
                 "model": {"step": "/model/step.onnx", "prepare": "/model/prepare.onnx",
-                          "sidecar": "/model/sidecar.json"}}
+                          "step_int8": "/model/step.int8.onnx", "sidecar": "/model/sidecar.json"}}
 
     def clip(self, cid: str) -> Clip:
         try:
@@ -392,6 +408,8 @@ class Handler(BaseHTTPRequestHandler):
                   "/model/sidecar.json": "rsmt.json"}
         if path in models:
             return self._file(st.model_dir / models[path])
+        if path == "/model/step.int8.onnx":
+            return self._file(st.int8_step())
         if path == "/api/info":
             return self._json(st.info())
         if path == "/api/clips":
