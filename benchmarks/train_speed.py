@@ -12,7 +12,8 @@ start and before every run.
   bundled models' recipe. ``--baseline-src DIR`` runs it from another source tree (e.g. a ``git worktree`` of an
   older commit), so that code-level changes count too.
 - **fast**: ``--batch`` windows per process, ``--procs`` DistributedDataParallel processes (``torchrun``, gloo) with
-  ``--threads`` threads each, and for the sampler ``--style-clips`` distinct style clips per batch.
+  ``--threads`` threads each, for the sampler ``--style-clips`` distinct style clips per batch, and with ``--bf16``
+  bf16 autocast (on a CPU with AMX or AVX-512 BF16; float32 elsewhere).
 
 Both paths use ``--steps 1`` (the schedule's ramp of the rollout length is over at once, so both roll out
 L ~ U{20..40} frames, the same lengths at the same step), and the same seed.
@@ -63,6 +64,8 @@ def command(trainer: str, path: dict, data: Path, out: Path, updates: int) -> li
         args += ["--batch-size", str(path["batch"])]
     if path.get("lr") is not None:
         args += ["--lr", str(path["lr"])]
+    if path.get("bf16"):
+        args += ["--bf16"]
     if path.get("style_clips"):
         args += ["--style-clips", str(path["style_clips"])]
     if path["procs"] > 1:
@@ -101,16 +104,20 @@ def main() -> None:
     p.add_argument("--threads", type=int, default=1, help="fast path: threads per process")
     p.add_argument("--style-clips", type=int, default=8, help="fast path (sampler): distinct style clips per batch")
     p.add_argument("--lr", type=float, default=None, help="fast path: learning rate (speed does not depend on it)")
+    p.add_argument("--bf16", action="store_true", help="fast path: bf16 autocast (where the CPU has AMX / AVX-512 BF16)")
     p.add_argument("--baseline-src", default=None, help="run today's path from this source tree (its src/ folder)")
     a = p.parse_args()
 
     today = {"batch": 32, "procs": 1, "threads": 1}
-    fast = {"batch": a.batch, "procs": a.procs, "threads": a.threads, "lr": a.lr}
+    fast = {"batch": a.batch, "procs": a.procs, "threads": a.threads, "lr": a.lr, "bf16": a.bf16}
     if a.trainer == "sampler":
         fast["style_clips"] = a.style_clips
     # the fast path's updates cover about as many windows per process as today's, at least 3 updates
     fast_updates = max(3, round(a.updates * 32 / a.batch))
+    from rsmt.cpu import cpu_flags
+
     report = {"trainer": a.trainer, "machine": platform.processor() or platform.machine(), "cpus": os.cpu_count(),
+              "cpu_flags": cpu_flags(("avx2", "avx512f", "avx512_bf16"), prefixes=("amx_",)),
               "load_at_start": loadavg(), "python": platform.python_version(), "today": today, "fast": fast,
               "updates": {"today": a.updates, "fast": fast_updates}, "baseline_src": a.baseline_src,
               "runs": {"today": [], "fast": []}}

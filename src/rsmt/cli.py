@@ -25,6 +25,8 @@ EXAMPLES = {
                      "--manifold runs/manifold --data cache/bandai --out runs/sampler [--resume] [--max-steps N]",
     "train classifier": "rsmt train classifier --data cache/bandai --out runs/style-classifier --steps 1000 "
                         "[--resume] [--max-steps N]",
+    "train judge": "rsmt train judge --data cache/bandai --out runs/style-judge --steps 2000 --seed 1 "
+                   "--sessions active,elderly,exhausted feminine,youthful masculine,normal [--resume]",
     "transition": "rsmt transition --context walk.bvh:60 --target walk.bvh:90 --frames 30 --style elderly.bvh "
                   "--out out.bvh --preview out.gif",
     "demo": "rsmt demo --out demo-output",
@@ -94,7 +96,7 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("--seed", type=int, default=0)
     s.set_defaults(func=cmd_prepare)
 
-    train = add("train", "Train a model (phase, manifold, sampler, classifier); runs under torchrun for several "
+    train = add("train", "Train a model (phase, manifold, sampler, classifier, judge); runs under torchrun for several "
                 "processes.")
     train_sub = train.add_subparsers(dest="model", metavar="MODEL", required=True, parser_class=_Parser)
 
@@ -113,6 +115,8 @@ def _parser() -> argparse.ArgumentParser:
         if name in ("manifold", "sampler"):
             t.add_argument("--batch-size", type=int, default=None, help="windows per process and update (default 32)")
             t.add_argument("--lr", type=float, default=None, help="peak learning rate (default 1e-3)")
+            t.add_argument("--bf16", action="store_true", default=None,
+                           help="bf16 autocast where the device has bf16 matrix units (AMX, AVX-512 BF16, CUDA)")
         return t
 
     t = add_train("manifold", "Train the phase-gated mixture-of-experts motion manifold (DESIGN §3).")
@@ -131,6 +135,12 @@ def _parser() -> argparse.ArgumentParser:
 
     t = add_train("classifier", "Train the style classifier on real clips that scores generated motion (DESIGN §5).")
     t.set_defaults(func=cmd_train_classifier)
+
+    t = add_train("judge", "Train the style judge: a classifier of motion, not posture, with a class for held poses "
+                           "and interpolations, that scores the benchmark's style controls (docs/design.md §5).")
+    t.add_argument("--sessions", nargs="*", default=None, metavar="STYLE,STYLE",
+                   help="capture sessions, each a comma-separated group of styles (recorded for the confusion report)")
+    t.set_defaults(func=cmd_train_judge)
 
     s = add("transition", "Generate a stylized transition from a context frame to a target frame; writes a BVH.")
     s.add_argument("--checkpoint", default=None, help="sampler run folder (default: the bundled model)")
@@ -182,6 +192,9 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("--report", default=None, help="Markdown tables (and a .png plot and attention figure beside it)")
     s.add_argument("--classifier", default=None,
                    help='style classifier for style accuracy (default: the bundled one; "none" for no style scores)')
+    s.add_argument("--judge", default=None,
+                   help='style judge for the style-control study, transfer/switch/effect size (default: the bundled '
+                        'one; "none" for no study)')
     s.add_argument("--no-conditions", action="store_true", help="skip the duration/location study (Table 3)")
     s.add_argument("--attention-style", default=None, help="style of the attention figure (default: the first)")
     s.set_defaults(func=cmd_benchmark)
@@ -295,7 +308,7 @@ def _positive(name: str, value: int | None) -> None:
 
 def _train_overrides(args) -> dict:
     """The training-config fields given on the command line (the rest keep their defaults)."""
-    keys = ("steps", "batch_size", "lr", "seed", "checkpoint_every", "style_clips")
+    keys = ("steps", "batch_size", "lr", "seed", "checkpoint_every", "style_clips", "bf16")
     _positive("--checkpoint-every", getattr(args, "checkpoint_every", None))
     for k, least in (("batch_size", 1), ("style_clips", 0), ("lr", 1e-12)):
         v = getattr(args, k, None)
@@ -342,6 +355,21 @@ def cmd_train_classifier(args) -> int:
     return 0
 
 
+def cmd_train_judge(args) -> int:
+    from rsmt.training.classifier import train_classifier
+
+    _positive("--max-steps", args.max_steps)
+    _positive("--steps", args.steps)
+    _positive("--checkpoint-every", args.checkpoint_every)
+    sessions = [[x for x in g.split(",") if x] for g in args.sessions or []]
+    result = train_classifier(args.data, args.out, steps=args.steps, resume=args.resume, max_steps=args.max_steps,
+                              seed=args.seed, device=args.device, checkpoint_every=args.checkpoint_every, judge=True,
+                              sessions=sessions)
+    if result:
+        print(json.dumps(result))
+    return 0
+
+
 def cmd_transition(args) -> int:
     from rsmt.inference.cli import run_transition
 
@@ -383,7 +411,7 @@ def cmd_benchmark(args) -> int:
         if given or (bundled(f"sampler-{ablation}") / "model.safetensors").exists():
             checkpoints[name] = given or str(bundled(f"sampler-{ablation}"))
     print(run_benchmark(args.data, checkpoints, args.json, args.report, tuple(args.lengths), args.seeds,
-                        args.dataset, classifier=args.classifier, conditions=not args.no_conditions,
+                        args.dataset, classifier=args.classifier, judge=args.judge, conditions=not args.no_conditions,
                         attention_style=args.attention_style))
     return 0
 

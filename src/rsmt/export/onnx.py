@@ -30,6 +30,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
+import rsmt.cpu
 from rsmt.errors import RsmtError
 from rsmt.export.fused import STEP_STATE, FoldedRunner, TransitionInputs, fused, pose_vector, window_inputs
 from rsmt.inference.runner import Pose
@@ -163,14 +164,7 @@ INT8_CPU_FLAGS = ("avx2", "avx512f", "avx512bw", "avx512_vnni", "avx_vnni", "avx
 def cpu_flags() -> list[str]:
     """This CPU's int8-relevant instruction-set flags (:data:`INT8_CPU_FLAGS` and every ``amx_*``) from
     ``/proc/cpuinfo``, sorted; empty where there is none (not Linux) or on a CPU with none of them."""
-    try:
-        text = Path("/proc/cpuinfo").read_text()
-    except OSError:
-        return []
-    for line in text.splitlines():
-        if line.startswith("flags"):
-            return sorted(f for f in set(line.split(":", 1)[1].split()) if f in INT8_CPU_FLAGS or f.startswith("amx_"))
-    return []
+    return rsmt.cpu.cpu_flags(INT8_CPU_FLAGS, prefixes=("amx_",))
 
 
 def u8s8_pair_sum_bound(path: str | Path) -> int:

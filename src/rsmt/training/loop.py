@@ -30,6 +30,7 @@ import numpy as np
 import torch
 from tqdm import tqdm
 
+import rsmt.cpu
 from rsmt import checkpoint as ckpt
 from rsmt.errors import RsmtError
 from rsmt.io import atomic_write_json, atomic_write_text
@@ -96,6 +97,19 @@ class RolloutTrainConfig:
     grad_clip: float = 1.0
     checkpoint_every: int = 0  # updates between checkpoints and validation; 0 = one epoch
     seed: int = 0
+    bf16: bool = False  # bf16 autocast of the forward pass, where the device has bf16 matrix units (:func:`bf16_on`)
+
+
+def bf16_on(asked: bool, ctx: DistContext) -> bool:
+    """Whether to train with bf16 autocast: when asked and the device has bf16 matrix units (CUDA with bf16; a CPU with
+    AMX or AVX-512 BF16, see :mod:`rsmt.cpu`). Elsewhere bf16 is emulated and slower: float32, with a note."""
+    if not asked:
+        return False
+    ok = torch.cuda.is_bf16_supported() if ctx.device.type == "cuda" else rsmt.cpu.has_bf16_units()
+    if not ok and ctx.is_main:
+        print(f"note: --bf16: {ctx.device.type} has no bf16 matrix units (AMX, AVX-512 BF16): training in float32",
+              file=sys.stderr)
+    return ok
 
 
 def step_seed(seed: int, step: int, rank: int) -> int:
@@ -197,10 +211,10 @@ class Trainer:
     def __init__(self, run_dir: str | Path, model: torch.nn.Module, optimizer: torch.optim.Optimizer, *,
                  config: dict, lr_at: Callable[[int], float], ctx: DistContext, checkpoint_every: int = 500,
                  grad_clip: float | None = None, evaluate: Callable[[torch.nn.Module], dict] | None = None,
-                 desc: str = "train"):
+                 desc: str = "train", bf16: bool = False):
         self.run_dir, self.model, self.optimizer, self.config = Path(run_dir), model, optimizer, config
         self.lr_at, self.ctx, self.checkpoint_every = lr_at, ctx, max(1, checkpoint_every)
-        self.grad_clip, self.evaluate, self.desc = grad_clip, evaluate, desc
+        self.grad_clip, self.evaluate, self.desc, self.bf16 = grad_clip, evaluate, desc, bf16
         self.step, self.wall_time, self.last_loss = 0, 0.0, float("nan")
         self.tb = None
 
@@ -279,7 +293,8 @@ class Trainer:
                     g["lr"] = lr * g.get("lr_scale", 1.0)
                 batch = batch_at(self.step)
                 self.optimizer.zero_grad(set_to_none=True)
-                loss = loss_fn(self.model, batch)
+                with torch.autocast(self.ctx.device.type, dtype=torch.bfloat16, enabled=self.bf16):
+                    loss = loss_fn(self.model, batch)
                 loss.backward()
                 if self.grad_clip is not None:
                     torch.nn.utils.clip_grad_norm_(self.model.parameters(), self.grad_clip)

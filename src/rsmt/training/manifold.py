@@ -19,7 +19,7 @@ from rsmt.errors import DataError
 from rsmt.models.manifold import ManifoldConfig, PhaseManifold, SkeletonOps
 from rsmt.motion import quat
 from rsmt.training.distributed import cleanup, init_distributed, wrap_model
-from rsmt.training.loop import RolloutTrainConfig, Trainer, rollout_lr, run, step_seed, validation_means
+from rsmt.training.loop import RolloutTrainConfig, Trainer, bf16_on, rollout_lr, run, step_seed, validation_means
 from rsmt.training.manifold_data import Batch, WindowData
 
 
@@ -102,6 +102,7 @@ def manifold_session(data: str, out: str, size: str = "small", use_phase: bool =
     :class:`ManifoldTrainConfig` (steps, batch_size, lr, seed, checkpoint_every, ...)."""
     ctx = ctx or init_distributed(device)
     t = ManifoldTrainConfig(**(overrides or {}))
+    t.bf16 = bf16_on(t.bf16, ctx)  # the config records what ran
     torch.manual_seed(t.seed)
     cache = load_cache(data)
     train = WindowData(cache, "train", t.crop)
@@ -129,7 +130,7 @@ def manifold_session(data: str, out: str, size: str = "small", use_phase: bool =
 
     trainer = Trainer(out, ddp, opt, config=config, lr_at=lambda s: rollout_lr(s, t), ctx=ctx,
                       checkpoint_every=t.checkpoint_every or steps_per_epoch, grad_clip=t.grad_clip,
-                      evaluate=evaluate if val is not None else None,
+                      evaluate=evaluate if val is not None else None, bf16=t.bf16,
                       desc=f"manifold[{size}{'' if use_phase else ', no phase'}]")
     return trainer, batch_at, objective, t
 

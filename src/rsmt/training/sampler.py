@@ -23,7 +23,7 @@ from rsmt.models.manifold import PhaseManifold
 from rsmt.models.constants import CONTEXT_FRAMES as CONTEXT, STYLE_FRAMES
 from rsmt.models.sampler import SamplerConfig, StyleSampler
 from rsmt.training.distributed import cleanup, init_distributed, wrap_model
-from rsmt.training.loop import RolloutTrainConfig, Trainer, rollout_lr, run, step_seed, validation_means
+from rsmt.training.loop import RolloutTrainConfig, Trainer, bf16_on, rollout_lr, run, step_seed, validation_means
 from rsmt.training.manifold import skeleton_ops
 from rsmt.training.manifold_data import Batch, WindowData
 
@@ -170,6 +170,7 @@ def sampler_session(data: str, manifold_run: str, out: str, size: str = "small",
     :class:`SamplerTrainConfig` (steps, batch_size, lr, seed, checkpoint_every, style_clips, ...)."""
     ctx = ctx or init_distributed(device)
     t = SamplerTrainConfig(**(overrides or {}))
+    t.bf16 = bf16_on(t.bf16, ctx)  # the config records what ran
     torch.manual_seed(t.seed)
     cache = load_cache(data)
     manifold, mcfg = load_manifold(manifold_run, cache)
@@ -198,7 +199,7 @@ def sampler_session(data: str, manifold_run: str, out: str, size: str = "small",
 
     trainer = Trainer(out, ddp, opt, config=config, lr_at=lambda s: rollout_lr(s, t), ctx=ctx,
                       checkpoint_every=t.checkpoint_every or steps_per_epoch, grad_clip=t.grad_clip,
-                      evaluate=evaluate if val is not None else None,
+                      evaluate=evaluate if val is not None else None, bf16=t.bf16,
                       desc=f"sampler[{size}{'' if use_attention else ', no ATN'}"
                            f"{'' if model.cfg.use_phase else ', no phase'}]")
     return trainer, batch_at, objective, t
