@@ -65,8 +65,9 @@ def between_model(roles: HumanoidMap, clip: Motion, skeleton: Skeleton) -> tuple
     """(clip → model, model → clip) retargeters for a clip's skeleton."""
     model = model_roles(skeleton)
     ref = model_reference(skeleton)
-    return (Retargeter.between(roles, model, src_ref=clip, dst_ref=ref),
-            Retargeter.between(model, roles, src_ref=ref, dst_ref=clip))
+    back = Retargeter.between(model, roles, src_ref=ref, dst_ref=clip)
+    back.keep_above_floor = True  # generated feet that dig into the floor stay on the clip's
+    return Retargeter.between(roles, model, src_ref=clip, dst_ref=ref), back
 
 
 def _fits(motion_names: list[str], skeleton: Skeleton) -> bool:

@@ -368,6 +368,8 @@ class Retargeter:
     feet: bool = True
     floor_offset: float = 0.0  # destination units added to heights: its ankle-over-floor minus the scaled source's
     toe_lift: float = 0.0  # and its toe-over-floor minus the scaled source's, beyond floor_offset
+    floor_levels: tuple | None = None  # (ankle, toe) heights of the destination's feet down, from its clip
+    keep_above_floor: bool = False  # lift a leg whose ankle or toe would go below those (see lift_feet)
 
     @classmethod
     def between(cls, src: HumanoidMap, dst: HumanoidMap, feet: bool = True, src_ref: Motion | None = None,
@@ -388,23 +390,28 @@ class Retargeter:
         for chain in _CHAINS:
             keys = [r for r in chain if r in src.joints and r in dst.joints]
             for a, b in zip(keys, keys[1:]):
+                if b.endswith("_hip"):  # pelvis to hip joint is a fixed offset of each skeleton (CMU's LHipJoint): unmapped
+                    continue
                 dpath = _path(ds, dst.joints[a], dst.joints[b])
                 spath = _path(ss, src.joints[a], src.joints[b])
                 _interpolate(ds, ss, dpath, spath, weights, anchor)
         # aim targets: the nearest mapped descendants along each child branch (through zero-length joints)
         mapped = anchor >= 0
-        aims = []
+        aims, loose = [], []
         for j in range(Jd):
-            found = []
+            found, through = [], set()
             if mapped[j]:
-                stack = list(ds.children(j))
+                stack = [(c, False) for c in ds.children(j)]
                 while stack:
-                    c = stack.pop()
+                    c, via = stack.pop()
                     if np.linalg.norm(ds.offsets[c]) > _EPS:
                         if mapped[c]:
                             found.append((c, ds.offsets[c].copy()))
+                            if via:  # behind a zero-length joint that turns on its own (CMU's LowerBack)
+                                through.add(c)
                     else:
-                        stack.extend(ds.children(c))
+                        stack.extend((k, via or bool(mapped[c])) for k in ds.children(c))
+            loose.append(through)
             found = [(c, j, r) for c, r in found]  # target: point c minus point j, rest vector r
             found += _lateral(src, dst, found, weights)
             aims.append(found)
@@ -425,12 +432,25 @@ class Retargeter:
         scale = dst.leg_length() / src.leg_length()
         floor = lift = 0.0
         if src_ref is not None and dst_ref is not None:
+            # with reference frames a joint with a left/right pair of bones (pelvis, chest) fits the axis between
+            # them and its other bones (spine, neck), not the pair's own directions: where the hip joints or the
+            # clavicles sit differs between skeletons (CMU's hips are 10 cm below its pelvis joint, Bandai's 2 cm)
+            role = {j: r for r, j in dst.joints.items()}
+            for j, found in enumerate(aims):
+                lateral = [t for t in found if t[0] not in (j,) and t[1] != j]
+                if not lateral:
+                    continue
+                pairs = {c for c, _, _ in found if role.get(c, "").startswith(("left_", "right_"))}
+                aims[j] = [t for t in found if (t[0] not in pairs and t[0] not in loose[j]) or t[1] != j]
             align, fit = _reference_alignment(src, dst, weights, anchor, aims, src_ref, dst_ref)
             floor = ankle_height(dst_ref, dst) - scale * ankle_height(src_ref, src)
             if "left_toe" in src.joints and "left_toe" in dst.joints:
                 lift = ankle_height(dst_ref, dst, "toe") - scale * ankle_height(src_ref, src, "toe") - floor
         same = np.array([ss.names.index(n) if anchor[j] < 0 and n in ss.names else -1 for j, n in enumerate(ds.names)])
-        return cls(src, dst, weights, anchor, aims, fit, align, scale, same, feet, floor, lift)
+        levels = None
+        if dst_ref is not None:
+            levels = (ankle_height(dst_ref, dst), ankle_height(dst_ref, dst, "toe") if "left_toe" in dst.joints else None)
+        return cls(src, dst, weights, anchor, aims, fit, align, scale, same, feet, floor, lift, levels)
 
     def apply(self, motion: Motion) -> Motion:
         """The motion on the destination skeleton, same frames and frame rate; root scaled by :attr:`scale`."""
@@ -461,6 +481,8 @@ class Retargeter:
         out = Motion(ds, local, root, motion.fps, dict(motion.meta))
         if self.feet:
             out = self._pin_feet(out, s_pos, motion.fps)
+        if self.keep_above_floor and self.floor_levels is not None:
+            out = lift_feet(out, self.dst, *self.floor_levels)
         return out
 
     # --- feet ---------------------------------------------------------------------------------------------------------
@@ -472,11 +494,12 @@ class Retargeter:
         g_rot, pos = out.fk()
         F = out.num_frames
         t = np.arange(F)
-        legs = []
+        legs, contacts = [], {}
         for side in SIDES:
             sa = self.src.joints[f"{side}_ankle"]
             st = self.src.joints.get(f"{side}_toe")
             contact = foot_contacts(s_pos, [sa] + ([st] if st is not None else []), self.dst.leg_length(), fps)
+            contacts[side] = contact
             if not contact.any():
                 continue
             h, k, a = (self.dst.joints[f"{side}_{r}"] for r in ("hip", "knee", "ankle"))
@@ -492,7 +515,7 @@ class Retargeter:
                 continue
             legs.append((h, k, a, pos[:, a] + delta, ds.children(a)))
         if not legs:
-            return self._pitch_feet(out, s_pos, fps)
+            return self._pitch_feet(out, s_pos, fps, contacts)
         # lower the root where a pinned ankle would be out of the leg's reach (proportions differ)
         drop = np.zeros(F)
         for h, k, a, target, _ in legs:
@@ -512,9 +535,9 @@ class Retargeter:
             _two_bone_ik(ds, g_rot, pos, h, k, a, target, fwd)
         local = _unroll(quat.normalize(global_to_local(g_rot, ds)))
         out = Motion(ds, local, out.root_positions, out.fps, dict(out.meta))
-        return self._pitch_feet(out, s_pos, fps)
+        return self._pitch_feet(out, s_pos, fps, contacts)
 
-    def _pitch_feet(self, out: Motion, s_pos: np.ndarray, fps: float) -> Motion:
+    def _pitch_feet(self, out: Motion, s_pos: np.ndarray, fps: float, contacts: dict) -> Motion:
         """Turn each foot (the ankle's world rotation, about its horizontal axis) so that the toe joint's height
         over the floor follows the scaled source toe's: feet of other lengths and ankle heights stay on the floor
         (with a copied pitch a longer foot would dig its toes in)."""
@@ -543,7 +566,54 @@ class Retargeter:
             turn = quat.from_axis_angle(quat.normalize(lateral), -delta)
             g_rot[:, a] = quat.normalize(quat.mul(turn, g_rot[:, a]))
         local = _unroll(quat.normalize(global_to_local(g_rot, ds)))
+        out = Motion(ds, local, out.root_positions, out.fps, dict(out.meta))
+        # off the contacts, a toe still lower than the source's (a foot pointing straight down, longer than the
+        # source's) lifts its leg by the difference
+        g_rot, pos = out.fk()
+        lifted = False
+        for side in SIDES:
+            h, k, a, t = (self.dst.joints[f"{side}_{r}"] for r in ("hip", "knee", "ankle", "toe"))
+            want = s_pos[:, self.src.joints[f"{side}_toe"], 1] + self.toe_lift
+            deficit = np.maximum(want - pos[:, t, 1] - 0.005 * self.dst.leg_length(), 0.0)
+            down = contacts.get(side, np.zeros(len(deficit), dtype=bool))
+            deficit[down] = 0.0
+            if deficit.max() <= 0:
+                continue
+            deficit = _smooth_max(deficit, max(1, int(round(fps / 15))))
+            deficit[down] = 0.0
+            _two_bone_ik(ds, g_rot, pos, h, k, a, pos[:, a] + deficit[:, None] * np.array([0.0, 1.0, 0.0]))
+            lifted = True
+        if not lifted:
+            return out
+        local = _unroll(quat.normalize(global_to_local(g_rot, ds)))
         return Motion(ds, local, out.root_positions, out.fps, dict(out.meta))
+
+
+def lift_feet(motion: Motion, roles: HumanoidMap, ankle_floor: float, toe_floor: float | None,
+              tolerance: float = 0.01) -> Motion:
+    """Each leg lifted (two-bone IK, the foot's rotation kept) on the frames where its ankle or toe would be lower
+    than ``ankle_floor`` / ``toe_floor`` by more than ``tolerance`` × leg length: generated motion whose feet dig
+    into the floor (a model's, not a capture's) keeps them on it."""
+    sk = motion.skeleton
+    g_rot, pos = motion.fk()
+    tol = tolerance * roles.leg_length()
+    lifted = False
+    for side in SIDES:
+        h, k, a = (roles.joints[f"{side}_{r}"] for r in ("hip", "knee", "ankle"))
+        deficit = ankle_floor - pos[:, a, 1]
+        t = roles.joints.get(f"{side}_toe")
+        if t is not None and toe_floor is not None:
+            deficit = np.maximum(deficit, toe_floor - pos[:, t, 1])
+        deficit = np.maximum(deficit - tol, 0.0)
+        if deficit.max() <= 0:
+            continue
+        deficit = _smooth_max(deficit, 2)
+        _two_bone_ik(sk, g_rot, pos, h, k, a, pos[:, a] + deficit[:, None] * np.array([0.0, 1.0, 0.0]))
+        lifted = True
+    if not lifted:
+        return motion
+    local = _unroll(quat.normalize(global_to_local(g_rot, sk)))
+    return Motion(sk, local, motion.root_positions, motion.fps, dict(motion.meta))
 
 
 def ankle_height(motion: Motion, roles: HumanoidMap, joint: str = "ankle") -> float:

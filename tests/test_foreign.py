@@ -1,0 +1,93 @@
+"""The engine on clips of other skeletons (rsmt.inference.foreign): a 100STYLE and a CMU clip retargeted onto the
+model's skeleton, a transition generated there, the result written back in the clip's own hierarchy, channel
+layout, units and frame rate; measured: re-reads, upright, feet at the floor, lands on the target."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+
+from rsmt.inference.foreign import load_clip_for, to_model
+from rsmt.motion.bvh import format_bvh, parse_bvh, read_bvh
+from rsmt.motion.retarget import humanoid_of
+
+DATA = Path(__file__).parent / "data"
+CLIPS = {  # clip, context frames to try (in the file's own frames), lengths
+    "100style": (DATA / "100style" / "Angry_FW.bvh", [80, 160, 240, 320], [20, 40]),
+    "cmu": (DATA / "cmu" / "01_01.bvh", [80, 160], [20, 40]),
+}
+
+
+@pytest.fixture(scope="module")
+def engine():
+    from rsmt.inference.transition import Transition
+
+    return Transition()
+
+
+def _height(motion, roles) -> float:
+    """Standing height: the head joint's highest point over the lowest foot joint (the clip's own units)."""
+    p = motion.positions()
+    feet = [roles.joints[f"{s}_{j}"] for s in ("left", "right") for j in ("ankle", "toe") if f"{s}_{j}" in roles.joints]
+    return float(p[:, roles.joints["head"], 1].max() - p[:, feet, 1].min())
+
+
+@pytest.mark.parametrize("name", list(CLIPS))
+def test_transition_on_another_skeleton(engine, name):
+    path, frames, lengths = CLIPS[name]
+    torch.manual_seed(0)
+    fps = engine.model.cfg.fps
+    bvh, motion, foreign = load_clip_for(engine.skeleton, engine.spec.spec.root, path, "context clip")
+    assert foreign is not None and motion.skeleton.names == engine.skeleton.names
+    roles, clip = humanoid_of(bvh)
+    height = _height(clip, roles)
+    model = motion.resample(fps)
+    phase = engine.phase_of(model)
+    feet = [roles.joints[f"{s}_{j}"] for s in ("left", "right") for j in ("ankle", "toe")]
+    floor = np.percentile(clip.positions()[:, feet, 1].min(1), 5)  # the clip's own lowest foot with the feet down
+    errors = []
+    for frame in frames:
+        for length in lengths:
+            ci = int(round(frame * fps / bvh.fps))
+            ti = ci + length
+            out = engine.generate(model.slice(0, ci + 1), model.slice(0, ti + 1), length, model,
+                                  context_phase=phase[:ci + 1])
+            written = foreign.to_file(out)
+            back = parse_bvh(format_bvh(written))
+            assert back.names == bvh.names and back.channels == bvh.channels and back.fps == bvh.fps
+            assert np.allclose(back.offsets, bvh.offsets)
+            m = back.to_motion(root=roles.name("hips"))
+            p = m.positions()
+            # the generated part starts where the clip's context ends: the file's frames line up with the clip's
+            t_clip = clip.positions()[int(round(ti * bvh.fps / fps)), 0]
+            errors.append(np.linalg.norm(p[-1, 0] - t_clip) / height)
+            # upright: the head well above the hips in every frame
+            assert (p[:, roles.joints["head"], 1] - p[:, 0, 1]).min() > 0.2 * height
+            # feet at the floor: the lowest foot joint never far below the clip's floor, and down on the floor often
+            lowest = p[:, feet, 1].min(1)
+            assert lowest.min() > floor - 0.03 * height
+            assert np.abs(np.median(lowest) - floor) < 0.03 * height
+    errors = np.array(errors)
+    print(f"{name}: last root / body height: median {np.median(errors):.3f}, max {errors.max():.3f}")
+    assert np.median(errors) < 0.03
+
+
+def test_own_skeleton_passes_through(engine):
+    bvh, motion, foreign = load_clip_for(engine.skeleton, engine.spec.spec.root,
+                                         DATA / "bandai" / "dataset-2_walk_normal_001.bvh", "context clip")
+    assert foreign is None
+    assert np.array_equal(motion.rotations, bvh.to_motion(root="Hips").rotations)
+
+
+def test_motion_of_another_skeleton(engine):
+    """Motion objects (the Python API): to_model retargets, Foreign.to_clip brings a model motion back."""
+    roles, clip = humanoid_of(read_bvh(DATA / "100style" / "Elated_FW.bvh"))
+    model, foreign = to_model(clip, engine.skeleton)
+    assert model.skeleton.names == engine.skeleton.names and model.num_frames == clip.num_frames
+    back = foreign.to_clip(model, clip.fps)
+    assert back.skeleton.names == clip.skeleton.names
+    drift = np.linalg.norm(back.positions()[:, 0] - clip.positions()[:, 0], axis=-1)
+    assert np.median(drift) < 2.0  # cm: the round trip keeps the root where it was
