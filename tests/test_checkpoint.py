@@ -10,15 +10,16 @@ import torch
 
 from rsmt import checkpoint as ckpt
 from rsmt.models.classifier import StyleClassifier
+from rsmt.models.judge import StyleJudge
 from rsmt.models.manifold import PhaseManifold
 from rsmt.models.phase import PhaseAutoencoder, PhaseConfig
 from rsmt.models.sampler import StyleSampler
 
 BUNDLED = {"sampler": StyleSampler, "sampler-no-phase": StyleSampler, "sampler-no-atn": StyleSampler,
            "manifold": PhaseManifold, "manifold-no-phase": PhaseManifold, "phase": PhaseAutoencoder,
-           "style-classifier": StyleClassifier}
+           "style-classifier": StyleClassifier, "style-judge": StyleJudge}
 WRONG = {"sampler": "not a sampler checkpoint (kind 'phase')", "manifold": "not a manifold model (kind 'phase')",
-         "style-classifier": "not a style classifier (kind 'phase')"}
+         "style-classifier": "not a style classifier (kind 'phase')", "style-judge": "not a style judge (kind 'phase')"}
 
 
 def _phase_folder(tmp_path, config=None):

@@ -72,6 +72,7 @@ KINDS: dict[str, Kind] = {
     "manifold": Kind("rsmt.models.manifold:from_config", "a manifold model", "manifold"),
     "phase": Kind("rsmt.models.phase:from_config", "a phase model", "phase model"),
     "style-classifier": Kind("rsmt.models.classifier:from_config", "a style classifier", "style classifier"),
+    "style-judge": Kind("rsmt.models.judge:from_config", "a style judge", "style judge"),
 }
 
 

@@ -207,10 +207,14 @@ def _subsets(w: Windows) -> dict[str, np.ndarray]:
 
 
 def evaluate(methods: dict, w: Windows, skeleton, spec, lengths=(10, 20, 40), seeds: int = 3,
-             progress: bool = True, classifier=None, conditions: dict | None = None, desc: str = "") -> dict:
+             progress: bool = True, classifier=None, conditions: dict | None = None, desc: str = "",
+             judge=None) -> dict:
     """Every method at every length on the same windows. Model methods (:class:`ModelMethod`) are run once without
     target noise (the scores) and ``seeds`` times with it (diversity and the spread of the scores over samples);
-    ``conditions`` (name → (dt, d)) adds Table 3 for the model methods at L = 40 (or the longest length)."""
+    ``conditions`` (name → (dt, d)) adds Table 3 for the model methods at L = 40 (or the longest length).
+    ``judge`` (a style judge, :mod:`rsmt.evaluation.judge`) adds its accuracy and confusions on the real windows of
+    each length, its style accuracy and static share per method, and the style-control study
+    (:func:`style_controls`) of every method at the longest length."""
     sc = Scorer(w, spec, classifier)
     subsets = _subsets(w)
     result = {"methods": {}, "ground_truth": {}, "windows": int(len(w.positions)), "lengths": list(lengths),
@@ -243,6 +247,12 @@ def evaluate(methods: dict, w: Windows, skeleton, spec, lengths=(10, 20, 40), se
             gt_style[L] = classifier.predict(gt_p, gt_q)
             result["ground_truth"].setdefault(str(L), {}).update(rnd(sc.styles(gt_p, gt_q, None)))
         row = {**sc.motion(pred_p, pred_q, gt_p, gt_q), **sc.styles(pred_p, pred_q, gt_style.get(L))}
+        if judge is not None:
+            if str(L) not in result.setdefault("judge_real", {}):
+                result["judge_real"][str(L)] = judge_real(judge, gt_p, gt_q, w.style)
+                result["ground_truth"].setdefault(str(L), {}).update(
+                    rnd(judge_scores(judge, gt_p, gt_q, w.style)))
+            row.update(judge_scores(judge, pred_p, pred_q, w.style))
         sub_rows = {k: sc.motion(pred_p[m], pred_q[m], gt_p[m], gt_q[m]) for k, m in subsets.items()}
         row["diversity"] = row["apd"] = 0.0
         for k in sub_rows:
@@ -268,15 +278,22 @@ def evaluate(methods: dict, w: Windows, skeleton, spec, lengths=(10, 20, 40), se
         result["seed_spread"]["seeds"] = seeds
     if classifier is not None and models and len(set(w.style)) > 1:
         result["style_transfer"] = style_transfer({n: methods[n] for n in models}, w, sc, max(lengths), skeleton)
+    if judge is not None and len(set(w.style)) > 1:
+        result["style_controls"] = style_controls(methods, w, judge, max(lengths), skeleton, spec, progress)
     return result
+
+
+def style_donors(w: Windows) -> tuple[list[str], list[int]]:
+    """For each window, the asked-for style (the next style in sorted order) and a window of it (the donor)."""
+    styles = sorted(set(w.style))
+    by_style = {s: [i for i, x in enumerate(w.style) if x == s] for s in styles}
+    asked = [styles[(styles.index(s) + 1) % len(styles)] for s in w.style]
+    return asked, [by_style[a][i % len(by_style[a])] for i, a in enumerate(asked)]
 
 
 def swap_styles(w: Windows) -> tuple[Windows, list[str]]:
     """The same windows with the style clip of another style: the next style in sorted order, from a window of it."""
-    styles = sorted(set(w.style))
-    by_style = {s: [i for i, x in enumerate(w.style) if x == s] for s in styles}
-    asked = [styles[(styles.index(s) + 1) % len(styles)] for s in w.style]
-    donors = [by_style[a][i % len(by_style[a])] for i, a in enumerate(asked)]
+    asked, donors = style_donors(w)
     swapped = Windows(w.positions, w.rotations, w.local, w.root, w.phase, w.contacts, w.style,
                       w.style_clip[donors], w.names, w.split)
     return swapped, asked
@@ -298,6 +315,176 @@ def style_transfer(methods: dict, w: Windows, sc: Scorer, L: int, skeleton) -> d
     return out
 
 
+# --- the style judge: real windows, and the style controls (transfer S2, switch S3, effect size) -----------------
+
+def _classes(judge, styles) -> np.ndarray:
+    """Each style's index in the judge's classes (-1: a style it does not know)."""
+    return np.array([judge.styles.index(s) if s in judge.styles else -1 for s in styles])
+
+
+def shares(got: np.ndarray, judge, asked, own) -> dict:
+    """Of the judged classes ``got``: the share of the asked-for style (windows whose asked style the judge knows),
+    of the window's own style (windows whose own style it knows), and the share judged static (all windows)."""
+    a, o = _classes(judge, asked), _classes(judge, own)
+    mean = lambda x: float(x.mean()) if x.size else float("nan")  # noqa: E731
+    return {"asked": mean((got == a)[a >= 0]), "own": mean((got == o)[o >= 0]), "static": mean(got == judge.static)}
+
+
+def judge_scores(judge, p, q, styles) -> dict:
+    """Same-style windows: the share judged the window's style, and the share judged static."""
+    sh = shares(judge.predict(p, q), judge, styles, styles)
+    return {"judge_accuracy": sh["own"], "judge_static": sh["static"]}
+
+
+def judge_real(judge, p, q, styles) -> dict:
+    """The judge on real frames: accuracy (windows of a style it knows), the confusion matrix (rows: true style,
+    columns: ``judge.classes``, counts) and where its errors go: into a style of the same capture session, of another
+    session, or ``static``."""
+    prob = judge.probabilities(p, q)
+    got, true = prob.argmax(-1), _classes(judge, styles)
+    k = true >= 0
+    conf = np.zeros((len(judge.styles), len(judge.classes)), dtype=np.int64)
+    np.add.at(conf, (true[k], got[k]), 1)
+    wrong = k & (got != true)
+    ses = lambda i: judge.session_of(judge.classes[i]) if i < judge.static else -2  # noqa: E731
+    same = sum(1 for t, g in zip(true[wrong], got[wrong]) if g != judge.static and ses(t) >= 0 and ses(t) == ses(g))
+    static = int((got[wrong] == judge.static).sum())
+    n = max(int(k.sum()), 1)
+    # soft confusion: the mean probability given to the other styles of the window's session, and to other sessions
+    ses_of = np.array([judge.session_of(c) for c in judge.styles])
+    within = across = 0.0
+    for t_, pr in zip(true[k], prob[k]):
+        others = np.arange(len(judge.styles)) != t_
+        same_s = others & (ses_of == ses_of[t_]) & (ses_of[t_] >= 0)
+        within += float(pr[:judge.static][same_s].sum())
+        across += float(pr[:judge.static][others & ~same_s].sum())
+    return {"mass_within_session": round(within / n, 6), "mass_across_sessions": round(across / n, 6),"windows": int(k.sum()), "accuracy": round(float((got == true)[k].mean()) if k.any() else float("nan"), 6),
+            "errors_within_session": round(same / n, 6),
+            "errors_across_sessions": round((int(wrong.sum()) - same - static) / n, 6),
+            "errors_static": round(static / n, 6), "confusion": conf.tolist()}
+
+
+def pose_only(p: np.ndarray, spec) -> np.ndarray:
+    """(N, T, J, 3) positions -> the pose alone: joints relative to the root, in each frame's own facing frame."""
+    inv = features.yaw_quat(-features.heading_angle(spec.facing(p)))[..., None, :]
+    return quat.mul_vec(inv, p - p[..., :1, :])
+
+
+def effect_size(own: np.ndarray, other: np.ndarray, reseeded: np.ndarray, spec) -> dict:
+    """Mean joint distance (cm, pose only) between outputs under two style clips (``own`` and ``other``, the same
+    noise seed) and between outputs under two noise seeds (``own`` and ``reseeded``, the same style clip); the
+    effect size is their ratio (NaN where the noise moves nothing)."""
+    a = pose_only(own, spec)
+    style = float(np.linalg.norm(a - pose_only(other, spec), axis=-1).mean())
+    noise = float(np.linalg.norm(a - pose_only(reseeded, spec), axis=-1).mean())
+    return {"style_cm": style, "noise_cm": noise, "ratio": style / noise if noise > 1e-9 else float("nan")}
+
+
+def switch_windows(w: Windows, clip_of_target: bool = True) -> tuple[Windows, list[str]]:
+    """Switch (S3): each window's context with the frames after it — the target pose among them — from a window of
+    the asked-for style Y (its donor, :func:`style_donors`; both in their own window frame, so the target sits
+    where Y's motion went), and the style clip of Y (``clip_of_target``) or the window's own."""
+    asked, d = style_donors(w)
+    cat = lambda x: np.concatenate([x[:, :CONTEXT], x[d, CONTEXT:]], axis=1)  # noqa: E731
+    out = Windows(cat(w.positions), cat(w.rotations), cat(w.local), cat(w.root), cat(w.phase), cat(w.contacts),
+                  w.style, w.style_clip[d] if clip_of_target else w.style_clip, w.names, w.split)
+    return out, asked
+
+
+def style_controls(methods: dict, w: Windows, judge, L: int, skeleton, spec, progress: bool = False) -> dict:
+    """Do the style clip and a target of another style steer the motion, as the style judge sees it (L frames)?
+
+    - transfer (S2): context and target of the window's style X, the style clip of Y: shares judged Y and X;
+    - switch (S3): the target pose from a window of Y (:func:`switch_windows`), with the style clip of Y and, against
+      it, with the window's own (X): shares judged Y and X under each;
+    - ``transfer_forced``: S2 with the judge made to pick a style (``static`` left out): what the motion alone reads as;
+    - effect size: pose distance between outputs under the style clips of X and of Y (noise seed 0) over that
+      between noise seeds 0 and 1 (style clip X) (:func:`effect_size`); methods without noise have none.
+    ``real``: the judge on the ground truth of the windows (own style) and of their donors (Y), and the pose distance
+    between the two, for scale."""
+    swapped, asked = swap_styles(w)
+    sw_y, _ = switch_windows(w, True)
+    sw_x, _ = switch_windows(w, False)
+    _, d = style_donors(w)
+    sl = slice(CONTEXT, CONTEXT + L)
+    gt = (w.positions[:, sl], w.rotations[:, sl])
+    out = {"length": L, "windows": int(len(w.positions)), "asked_known": int((_classes(judge, asked) >= 0).sum()),
+           "own_known": int((_classes(judge, w.style) >= 0).sum()),
+           "real": {"own": shares(judge.predict(*gt), judge, asked, w.style),
+                    "donor": shares(judge.predict(gt[0][d], gt[1][d]), judge, asked, w.style),
+                    "pose_distance_cm": float(np.linalg.norm(pose_only(gt[0], spec) - pose_only(gt[0][d], spec),
+                                                             axis=-1).mean())},
+           "methods": {}}
+    bar = tqdm(methods.items(), desc="style controls", unit="method", disable=not progress or None)
+    for name, fn in bar:
+        logits = judge.logits(*fn(swapped, L, skeleton))
+        row = {"transfer": shares(logits.argmax(-1), judge, asked, w.style),
+               "transfer_forced": shares(logits[:, :judge.static].argmax(-1), judge, asked, w.style),
+               "switch": shares(judge.predict(*fn(sw_y, L, skeleton)), judge, asked, w.style),
+               "switch_own_clip": shares(judge.predict(*fn(sw_x, L, skeleton)), judge, asked, w.style)}
+        if isinstance(fn, ModelMethod):
+            own, other, reseeded = (fn(x, L, skeleton, noise_seed=s)[0] for x, s in ((w, 0), (swapped, 0), (w, 1)))
+        else:
+            own, other = fn(w, L, skeleton)[0], fn(swapped, L, skeleton)[0]
+            reseeded = own
+        row["effect"] = effect_size(own, other, reseeded, spec)
+        out["methods"][name] = {k: {m: round(float(x), 6) for m, x in v.items()} for k, v in row.items()}
+    out["real"] = {k: ({m: round(float(x), 6) for m, x in v.items()} if isinstance(v, dict) else round(v, 6))
+                   for k, v in out["real"].items()}
+    return out
+
+
+def _controls_report(st: dict, jr: dict | None, judge_info: dict | None) -> list[str]:
+    pct = lambda x: "—" if x != x else f"{100 * x:.1f}%"  # noqa: E731
+    num = lambda x: "—" if x != x else f"{x:.2f}"  # noqa: E731
+    out = ["", f"### Style controls, by the style judge (L = {st['length']}; {st['windows']} windows)", "",
+           "The style judge reads motion, not posture (docs/design.md §5): a held pose or an interpolation is judged "
+           "`static`. Each window of style X is asked for style Y (the next style in sorted order; "
+           f"{st['asked_known']} windows ask for a style the judge knows, {st['own_known']} are of one). "
+           "**Transfer (S2)**: context and target of X, style clip of Y. **Switch (S3)**: the frames after the "
+           "context, the target among them, from a window of Y, with the style clip of Y, and against it the same "
+           "with the window's own clip (X). Cells: share judged Y / share judged X. **Effect size**: mean joint "
+           "distance (pose only: root and facing removed) between outputs under the style clips of X and Y, over "
+           "that between two noise seeds. *Forced*: S2 with `static` left out of the judge's choice.", "",
+           "| method | S2: Y / X | S2 static | S2 forced: Y / X | S3 clip Y: Y / X | S3 clip X: Y / X | S3 gain (Y) | style cm | "
+           "noise cm | effect size |", "|---|---|---|---|---|---|---|---|---|---|"]
+    for n in _names(st["methods"]):
+        r = st["methods"][n]
+        t, s3, s3x, e, f = r["transfer"], r["switch"], r["switch_own_clip"], r["effect"], r["transfer_forced"]
+        out.append(f"| {n} | {pct(t['asked'])} / {pct(t['own'])} | {pct(t['static'])} | {pct(f['asked'])} / "
+                   f"{pct(f['own'])} | {pct(s3['asked'])} / "
+                   f"{pct(s3['own'])} | {pct(s3x['asked'])} / {pct(s3x['own'])} | "
+                   f"{100 * (s3['asked'] - s3x['asked']):+.1f} | {e['style_cm']:.2f} | {e['noise_cm']:.2f} | "
+                   f"{num(e['ratio'])} |")
+    real = st["real"]
+    out += ["", f"Real motion of the same windows: judged X {pct(real['own']['own'])}; the donor windows' own motion "
+            f"judged Y {pct(real['donor']['asked'])}; pose distance between a window's and its donor's real motion "
+            f"{real['pose_distance_cm']:.2f} cm."]
+    if jr:
+        styles = (judge_info or {}).get("styles", [])
+        classes = styles + ["static"]
+        out += ["", "#### The judge on real held-out windows (ground truth frames of each length)", "",
+                "Errors: share of windows judged a style of the same capture session, of another session, or static. "
+                "Probability: the judge's mean probability on the other styles of the window's session, and on "
+                "the styles of other sessions.", "",
+                "| L | windows | accuracy | errors: same session | other session | static | probability: same "
+                "session | other sessions |", "|---|---|---|---|---|---|---|---|"]
+        for L, r in jr.items():
+            out.append(f"| {L} | {r['windows']} | {pct(r['accuracy'])} | {pct(r['errors_within_session'])} | "
+                       f"{pct(r['errors_across_sessions'])} | {pct(r['errors_static'])} | "
+                       f"{100 * r['mass_within_session']:.2f}% | {100 * r['mass_across_sessions']:.2f}% |")
+        if styles:
+            L = max(jr, key=int)
+            out += ["", f"Confusion at L = {L} (rows: true style, columns: judged; counts):", "",
+                    "| true \\ judged | " + " | ".join(classes) + " |", "|---|" + "---|" * len(classes)]
+            for s_, row in zip(styles, jr[L]["confusion"]):
+                out.append(f"| {s_} | " + " | ".join(str(x) for x in row) + " |")
+        sessions = (judge_info or {}).get("sessions")
+        if sessions:
+            out += ["", "Capture sessions: " + "; ".join("{" + ", ".join(g) + "}" for g in sessions) + "."]
+    return out
+
+
 ORDER = ["rsmt", "rsmt_no_phase", "rsmt_no_atn", "interpolation", "zero_velocity"]
 
 
@@ -306,7 +493,9 @@ BLOCKS = [("L2P", "l2p"), ("L2Q", "l2q"), ("NPSS (power-weighted)", "npss"),
           ("Foot skate (cm/frame)", "foot_skate"), ("Diversity (RSMT: mean pairwise MSE, cm²)", "diversity"),
           ("APD (mean pairwise distance, cm)", "apd"), ("Last-frame L2P", "last_l2p"),
           ("Style accuracy (classifier; windows of a style it knows)", "style_accuracy"),
-          ("Style agreement with ground truth (classifier)", "style_agreement")]
+          ("Style agreement with ground truth (classifier)", "style_agreement"),
+          ("Style accuracy (judge; windows of a style it knows)", "judge_accuracy"),
+          ("Judged static (judge)", "judge_static")]
 
 
 def _names(methods: dict) -> list[str]:
@@ -370,16 +559,19 @@ def report(result: dict, title: str) -> str:
                 out.append(f"| {title_} | {n} | " + " | ".join(_fmt(cond[n][c][key], key) for c in keys) + " |")
     st = result.get("style_transfer")
     if st:
-        out += ["", f"### Style transfer (L = {st['length']}; style clip of another style, {st['windows']} windows)", "",
-                "Share of transitions the style classifier calls the asked-for style, and the window's own style:", "",
+        out += ["", f"### Style transfer, by the old style classifier (L = {st['length']}; style clip of another style, "
+                f"{st['windows']} windows)", "",
+                "Share of transitions the style classifier (which reads posture) calls the asked-for style, and the window's own style:", "",
                 "| method | asked-for style | own style |", "|---|---|---|"]
         for n in _names({k: v for k, v in st.items() if isinstance(v, dict)}):
             out.append(f"| {n} | {100 * st[n]['asked_style']:.1f}% | {100 * st[n]['own_style']:.1f}% |")
+    if result.get("style_controls"):
+        out += _controls_report(result["style_controls"], result.get("judge_real"), result.get("style_judge"))
     return "\n".join(out) + "\n"
 
 
 def _fmt(v: float, key: str) -> str:
-    if key.startswith("style"):
+    if key.startswith(("style", "judge")):
         return f"{100 * v:.1f}%"
     return f"{v:.5f}" if key.startswith("npss") else f"{v:.3f}"
 
@@ -426,11 +618,13 @@ def attention_figure(engine, w: Windows, style: str, path, L: int = 40) -> None:
 
 def run_benchmark(data: str, checkpoints: dict[str, str | None], json_out: str, report_out: str | None,
                   lengths=(10, 20, 40), seeds: int = 3, dataset: str | None = None, title: str | None = None,
-                  classifier: str | None = None, conditions: bool = True, attention_style: str | None = None) -> str:
+                  classifier: str | None = None, conditions: bool = True, attention_style: str | None = None,
+                  judge: str | None = None) -> str:
     """Evaluate the sampler checkpoints (name → folder, None = bundled) and the baselines on ``data`` (a cache's
     held-out windows, or every clip of a BVH folder); write the JSON, and with ``report_out`` the Markdown, a plot
     (.png beside it) and the attention figure (-attention.png). ``classifier``: a style-classifier folder, None for
-    the bundled one, "none" for no style scores."""
+    the bundled one, "none" for no style scores; ``judge``: a style-judge folder for the style-control study, None for
+    the bundled one, "none" for none."""
     from rsmt.inference.transition import Transition
     from rsmt.io import check_output_path
 
@@ -440,6 +634,7 @@ def run_benchmark(data: str, checkpoints: dict[str, str | None], json_out: str, 
     engines = {name: Transition(ck) for name, ck in checkpoints.items()}
     first = next(iter(engines.values()), None)
     scorer = None if classifier == "none" else _classifier(classifier, first)
+    judge_ = None if judge == "none" else _classifier(judge, first, judge=True)
     path = Path(data)
     with tempfile.TemporaryDirectory(prefix="rsmt-bench-") as tmp:
         if (path / "meta.json").exists():
@@ -459,11 +654,14 @@ def run_benchmark(data: str, checkpoints: dict[str, str | None], json_out: str, 
     methods["interpolation"] = interpolation
     methods["zero_velocity"] = zero_velocity
     result = evaluate(methods, w, skeleton, spec, lengths, seeds, classifier=scorer,
-                      conditions=CONDITIONS if conditions else None)
+                      conditions=CONDITIONS if conditions else None, judge=judge_)
     result["data"] = str(data)
     result["checkpoints"] = {k: str(v) if v else "bundled" for k, v in checkpoints.items()}
     if scorer is not None:
         result["style_classifier"] = {"folder": str(classifier or "bundled"), "styles": scorer.styles}
+    if judge_ is not None:
+        result["style_judge"] = {"folder": str(judge or "bundled"), "styles": judge_.styles,
+                                 "sessions": judge_.sessions}
     atomic_write_json(json_out, result)
     text = report(result, title or f"Benchmark on {data}")
     if report_out:
@@ -476,17 +674,20 @@ def run_benchmark(data: str, checkpoints: dict[str, str | None], json_out: str, 
     return text
 
 
-def _classifier(folder: str | None, engine):
-    """The style classifier, or None where there is none (not bundled) or it was trained on another skeleton."""
+def _classifier(folder: str | None, engine, judge: bool = False):
+    """The style classifier (``judge``: the style judge), or None where there is none (not bundled) or it was trained
+    on another skeleton."""
     from rsmt.checkpoint import bundled
-    from rsmt.evaluation.style import KIND, load_style_classifier
+    from rsmt.evaluation import judge as J, style as S
 
-    if folder is None and not (bundled(KIND) / "model.safetensors").exists():
+    kind, load, what = (J.KIND, J.load_style_judge, "style judge") if judge else \
+        (S.KIND, S.load_style_classifier, "style classifier")
+    if folder is None and not (bundled(kind) / "model.safetensors").exists():
         return None
-    c = load_style_classifier(folder)
+    c = load(folder)
     if engine is not None and c.skeleton_names != engine.skeleton.names:
         if folder:
-            raise DataError(f"style classifier {folder} was trained on another skeleton than the checkpoint's")
+            raise DataError(f"{what} {folder} was trained on another skeleton than the checkpoint's")
         return None
     return c
 

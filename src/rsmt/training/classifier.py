@@ -11,6 +11,10 @@ the ``test`` split's (non-augmented) clips: ``val_acc_<L>``, ``val_loss_<L>`` an
 
 The first frame of a crop gets the velocity of its second frame, as :func:`~rsmt.data.features.style_features` gives
 a clip that starts there, so the classifier sees crops exactly as it sees a clip at inference.
+
+``rsmt train judge`` trains the style judge (:mod:`rsmt.models.judge`) with the same schedule and crops
+(:class:`JudgeCrops`, :class:`JudgeTrainConfig`): motion features instead of style features, and about
+``static_share`` of each batch replaced by held poses and interpolations labelled ``static``.
 """
 
 from __future__ import annotations
@@ -25,6 +29,9 @@ from rsmt.data import features
 from rsmt.data.cache import load_cache
 from rsmt.errors import DataError
 from rsmt.models.classifier import ClassifierConfig, StyleClassifier
+from rsmt.models.judge import STATIC, JudgeConfig, StyleJudge, motion_features
+from rsmt.motion import quat
+from rsmt.motion.skeleton import fk
 from rsmt.training.distributed import cleanup, init_distributed, wrap_model
 from rsmt.training.loop import RolloutTrainConfig, Trainer, rollout_lr, run, step_seed, validation_means
 
@@ -131,6 +138,93 @@ class StyleCrops:
             yield self.gather(clips[s:s + batch_size], offsets[s:s + batch_size], length)
 
 
+@dataclass
+class JudgeTrainConfig(ClassifierTrainConfig):
+    """``rsmt train judge``: the classifier's schedule and crops, plus ``static`` crops (held poses, interpolations)."""
+
+    steps: int = 2000
+    static_share: float = 0.15  # expected share of each batch that is a held pose or an interpolation ("static")
+    jitter_cm: float = 0.5  # held poses get per-frame position noise of std U(0, jitter_cm)
+
+
+class JudgeCrops(StyleCrops):
+    """Crops of real clips as motion features (:func:`rsmt.models.judge.motion_features`), and ``static`` crops:
+    a real pose held (with jitter) or the interpolation between two real poses (lerp root, slerp local rotations),
+    as the ``zero_velocity`` and ``interpolation`` baselines make them."""
+
+    def __init__(self, cache, split: str, classes: list[str], augmented: bool = True):
+        self.classes, self.spec, self.cache = list(classes), cache.spec, cache
+        a = cache.arrays
+        clips = [i for i in cache.clip_indices(split, augmented) if cache.clips[i]["style"] in self.classes]
+        if not clips:
+            raise DataError(f"{cache.root}: no {split} clips of the styles {', '.join(self.classes)}")
+        feats, starts, lengths, labels, frames, offset = [], [], [], [], [], 0
+        for i in clips:
+            s = cache.clip_frames(i)
+            if s.stop - s.start < 3:
+                continue
+            f = motion_features(a["positions"][s], a["global_rotations"][s], self.spec)
+            feats.append(f.astype(np.float32)), frames.append(s.start)
+            starts.append(offset), lengths.append(len(f)), labels.append(self.classes.index(cache.clips[i]["style"]))
+            offset += len(f)
+        self.features = np.concatenate(feats)
+        self.start, self.length, self.label = np.array(starts), np.array(lengths), np.array(labels)
+        self.frame = np.array(frames)  # each clip's first frame in the cache arrays
+        self.names = [cache.clips[i]["name"] for i in clips]
+        J = cache.spec.skeleton.num_joints
+        self.first = np.r_[np.arange(3 * J), np.arange(6 * J, 12 * J), [12 * J]]  # velocity, rotation change, turn
+        self.acc = np.arange(3 * J, 6 * J)
+        self.by_class = {c: np.flatnonzero(self.label == c) for c in range(len(self.classes))}
+        self.present = [c for c, v in self.by_class.items() if len(v)]
+        self.longest = int(min(self.length[v].max() for c, v in self.by_class.items() if len(v)))
+
+    def stats(self) -> dict:
+        return {"mean": self.features.mean(0), "std": self.features.std(0)}
+
+    def gather(self, clips: np.ndarray, offsets: np.ndarray, length: int, step: int = 0) -> CropBatch:
+        idx = (self.start[clips] + offsets)[:, None] + np.arange(length)
+        x = self.features[idx]
+        x[:, 0, self.first] = x[:, 1, self.first]  # as motion_features gives a sequence that starts at the crop
+        x[:, :2, self.acc] = x[:, 2:3, self.acc]
+        return CropBatch(torch.from_numpy(x), torch.as_tensor(self.label[clips], dtype=torch.long),
+                         [self.classes[c] for c in self.label[clips]], step)
+
+    def static_features(self, rng: np.random.Generator, n: int, length: int, t: JudgeTrainConfig) -> np.ndarray:
+        """``n`` static crops of ``length`` frames: the first half held poses, the rest interpolations."""
+        a = self.cache.arrays
+        pool = np.flatnonzero(self.length > length)
+        clips = pool[rng.integers(0, len(pool), n)]
+        at = self.frame[clips] + rng.integers(0, self.length[clips] - length)
+        held = n // 2
+        pos = np.repeat(a["positions"][at[:held], None].astype(np.float64), length, 1)
+        pos = pos + rng.normal(size=pos.shape) * rng.uniform(0, t.jitter_cm, (held, 1, 1, 1))
+        rot = np.repeat(a["global_rotations"][at[:held], None].astype(np.float64), length, 1)
+        out = [motion_features(pos, rot, self.spec)] if held else []
+        if n > held:
+            b, e = at[held:], at[held:] + length
+            w = (np.arange(1, length + 1) / length)[None, :, None]
+            root = a["root_positions"][b][:, None] * (1 - w) + a["root_positions"][e][:, None] * w
+            J = self.spec.skeleton.num_joints
+            lr = quat.slerp(np.repeat(a["rotations"][b, None].astype(np.float64), length, 1),
+                            np.repeat(a["rotations"][e, None].astype(np.float64), length, 1),
+                            np.broadcast_to(w[..., None], (n - held, length, J, 1)))
+            g_rot, g_pos = fk(lr, root, self.cache.skeleton)
+            out.append(motion_features(g_pos, g_rot, self.spec))
+        return np.concatenate(out).astype(np.float32)
+
+    def train_batch(self, step: int, t: ClassifierTrainConfig, rank: int = 0) -> CropBatch:
+        b = super().train_batch(step, t, rank)
+        rng = np.random.default_rng([t.seed, step, rank, 1])
+        static = np.flatnonzero(rng.random(t.batch_size) < getattr(t, "static_share", 0.0))
+        if len(static):
+            length = b.features.shape[1]
+            b.features[static] = torch.from_numpy(self.static_features(rng, len(static), length, t))
+            b.labels[static] = len(self.classes)
+            for i in static:
+                b.style[i] = STATIC
+        return b
+
+
 class ClassifierObjective:
     def __init__(self, t: ClassifierTrainConfig):
         self.t = t
@@ -155,8 +249,15 @@ def build_classifier(cache, classes: list[str]) -> StyleClassifier:
     return StyleClassifier(cfg, {k: cache.stats[k] for k in ("style_mean", "style_std")})
 
 
-def run_config(cache, model: StyleClassifier, t: ClassifierTrainConfig, classes: list[str]) -> dict:
-    return {"kind": "style-classifier", "model": model.cfg.to_json(), "train": asdict(t), "styles": list(classes),
+def build_judge(cache, classes: list[str], train: "JudgeCrops"):
+    cfg = JudgeConfig(features=int(train.features.shape[1]), num_styles=len(classes),
+                      num_joints=cache.spec.skeleton.num_joints)
+    return StyleJudge(cfg, train.stats())
+
+
+def run_config(cache, model, t: ClassifierTrainConfig, classes: list[str], kind: str = "style-classifier",
+               extra: dict | None = None) -> dict:
+    return {"kind": kind, "model": model.cfg.to_json(), "train": asdict(t), "styles": list(classes), **(extra or {}),
             "not_classes": [s for s in cache.meta["styles"] if s not in classes],
             "skeleton": cache.meta["skeleton"], "spec": cache.meta["spec"], "dataset": cache.meta["dataset"],
             "data_version": cache.meta["version"], "fps": cache.fps}
@@ -164,9 +265,12 @@ def run_config(cache, model: StyleClassifier, t: ClassifierTrainConfig, classes:
 
 def train_classifier(data: str, out: str, steps: int | None = None, resume: bool = False,
                      max_steps: int | None = None, seed: int = 0, device: str | None = None,
-                     checkpoint_every: int | None = None) -> dict | None:
+                     checkpoint_every: int | None = None, judge: bool = False,
+                     sessions: list[list[str]] | None = None) -> dict | None:
     """Train (or resume) a style classifier in run folder ``out``; rank 0 returns the step, loss, wall time,
-    parameter count and the last validation row."""
+    parameter count and the last validation row. ``judge``: the style judge instead (:mod:`rsmt.models.judge`:
+    motion features, a ``static`` class; ``sessions``, the capture sessions as groups of styles, is recorded in its
+    config for the benchmark's confusion report)."""
     ctx = init_distributed(device)
     try:
         torch.manual_seed(seed)
@@ -175,17 +279,23 @@ def train_classifier(data: str, out: str, steps: int | None = None, resume: bool
         if len(classes) < 2:
             raise DataError(f"{cache.root}: a style classifier needs at least 2 styles in the train split, "
                             f"found {len(classes)}")
-        t = ClassifierTrainConfig(seed=seed, **({"steps": steps} if steps else {}),
+        t = (JudgeTrainConfig if judge else ClassifierTrainConfig)(seed=seed, **({"steps": steps} if steps else {}),
                                   **({"checkpoint_every": checkpoint_every} if checkpoint_every else {}))
-        train = StyleCrops(cache, "train", classes)
+        crops = JudgeCrops if judge else StyleCrops
+        train = crops(cache, "train", classes)
         if train.longest < t.min_length:
             raise DataError(f"{cache.root}: train clips are too short for {t.min_length}-frame crops")
         try:
-            val = StyleCrops(cache, "test", classes, augmented=False)
+            val = crops(cache, "test", classes, augmented=False)
         except DataError:  # a tiny dataset may hold out nothing: train without validation
             val = None
-        model = build_classifier(cache, classes)
-        config = run_config(cache, model, t, classes)
+        if judge:
+            model = build_judge(cache, classes, train)
+            config = run_config(cache, model, t, classes, "style-judge",
+                                {"static": STATIC, "sessions": [list(g) for g in sessions or []]})
+        else:
+            model = build_classifier(cache, classes)
+            config = run_config(cache, model, t, classes)
         ddp = wrap_model(model, ctx)
         opt = torch.optim.AdamW(ddp.parameters(), lr=t.lr, weight_decay=t.weight_decay)
         objective = ClassifierObjective(t)
@@ -207,7 +317,7 @@ def train_classifier(data: str, out: str, steps: int | None = None, resume: bool
 
         trainer = Trainer(out, ddp, opt, config=config, lr_at=lambda s: rollout_lr(s, t), ctx=ctx,
                           checkpoint_every=t.checkpoint_every, grad_clip=t.grad_clip,
-                          evaluate=evaluate if val is not None else None, desc=f"style classifier[{len(classes)}]")
+                          evaluate=evaluate if val is not None else None, desc=f"style {'judge' if judge else 'classifier'}[{len(classes)}]")
         result = run(trainer, batch_at, objective, resume, t.steps if max_steps is None else max_steps, out)
         if result is not None:
             result["parameters"] = sum(p.numel() for p in model.parameters())

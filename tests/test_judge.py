@@ -1,0 +1,153 @@
+"""The style judge (docs/design.md §5): motion features that a held pose cannot fake, its trainer (the classifier's,
+with a ``static`` class), the bundled judge's verdict on real and frozen motion, and the benchmark's style-control
+study (transfer S2, switch S3, effect size) on the committed clips."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from rsmt.checkpoint import bundled
+from rsmt.cli import main
+from rsmt.data.cache import load_cache
+from rsmt.evaluation import benchmark as B
+from rsmt.evaluation.judge import load_style_judge
+from rsmt.models.judge import STATIC, motion_features
+from rsmt.training.classifier import JudgeCrops, JudgeTrainConfig, train_classifier
+
+HAS_JUDGE = (bundled("style-judge") / "model.safetensors").exists()
+needs_judge = pytest.mark.skipif(not HAS_JUDGE, reason="no bundled style judge")
+
+
+def _crops(cache, L=40, step=20):
+    p, q, styles = [], [], []
+    for i in cache.clip_indices(augmented=False):
+        s = cache.clip_frames(i)
+        for a in range(s.start, s.stop - L + 1, step):
+            p.append(cache.arrays["positions"][a:a + L]), q.append(cache.arrays["global_rotations"][a:a + L])
+            styles.append(cache.clips[i]["style"])
+    return np.stack(p).astype(np.float64), np.stack(q).astype(np.float64), styles
+
+
+def test_motion_features_of_a_held_pose_are_zero_and_crops_match_their_clip(bandai_cache):
+    cache = load_cache(bandai_cache)
+    p, q, _ = _crops(cache, L=12)
+    held = motion_features(np.repeat(p[:, :1], 12, 1), np.repeat(q[:, :1], 12, 1), cache.spec)
+    assert held.shape == (len(p), 12, 12 * cache.spec.skeleton.num_joints + 1) and np.abs(held).max() < 1e-9
+    moving = motion_features(p, q, cache.spec)
+    assert np.abs(moving).mean() > 1e-2
+    crops = JudgeCrops(cache, "train", sorted({c["style"] for c in cache.clips}), augmented=False)
+    clip, off, L = 0, 7, 15  # a crop of the per-clip features, fixed up, is what the crop alone gives
+    got = crops.gather(np.array([clip]), np.array([off]), L).features[0].numpy()
+    f0 = cache.clip_frames(cache.clip_indices("train", False)[0]).start + off
+    alone = motion_features(cache.arrays["positions"][f0:f0 + L], cache.arrays["global_rotations"][f0:f0 + L],
+                            cache.spec)
+    assert np.allclose(got, alone, atol=1e-4)
+    t = JudgeTrainConfig(static_share=0.5, batch_size=16)
+    b = crops.train_batch(0, t)
+    static = b.labels == len(crops.classes)
+    assert 0 < int(static.sum()) < 16 and all(b.style[i] == STATIC for i in np.flatnonzero(static.numpy()))
+    assert b.features.shape[0] == 16 and np.isfinite(b.features.numpy()).all()
+
+
+def test_train_judge_writes_a_loadable_judge_with_a_static_class(bandai_cache, tmp_path, capsys):
+    out = tmp_path / "judge"
+    res = train_classifier(str(bandai_cache), str(out), steps=4, seed=1, device="cpu", checkpoint_every=4,
+                           judge=True, sessions=[["active", "elderly"], ["normal"]])
+    assert res["step"] == 4
+    config = json.loads((out / "config.json").read_text())
+    assert config["kind"] == "style-judge" and config["static"] == STATIC
+    j = load_style_judge(out)
+    assert j.classes == j.styles + [STATIC] and j.session_of("elderly") == 0 and j.session_of("nope") == -1
+    cache = load_cache(bandai_cache)
+    p, q, _ = _crops(cache)
+    assert j.logits(p[:3], q[:3]).shape == (3, len(j.styles) + 1)
+    assert main(["train", "judge", "--data", str(bandai_cache), "--out", str(tmp_path / "cli"), "--steps", "2",
+                 "--device", "cpu", "--sessions", "active,elderly", "normal"]) == 0
+    assert json.loads((tmp_path / "cli" / "config.json").read_text())["sessions"] == [["active", "elderly"], ["normal"]]
+    capsys.readouterr()
+
+
+@needs_judge
+def test_bundled_judge_rejects_a_frozen_pose(bandai_cache):
+    """Real motion of the committed clips is judged its style; the same crops with their first pose held still get
+    little of the style's probability, and are judged static."""
+    j = load_style_judge()
+    cache = load_cache(bandai_cache)
+    p, q, styles = _crops(cache)
+    want = np.array([j.styles.index(s) for s in styles])
+    real = j.probabilities(p, q)
+    assert (real.argmax(-1) == want).mean() > 0.8
+    frozen = j.probabilities(np.repeat(p[:, :1], 40, 1), np.repeat(q[:, :1], 40, 1))
+    rows = np.arange(len(want))
+    assert frozen[rows, want].mean() < 0.2 < real[rows, want].mean()
+    assert (frozen.argmax(-1) == j.static).all()
+
+
+def test_effect_size_on_a_toy_case(bandai_cache):
+    """Non-root joints moved up by 2 cm under another style clip and by 1 cm under another seed: 2 : 1."""
+    spec = load_cache(bandai_cache).spec
+    p, _, _ = _crops(load_cache(bandai_cache), L=10)
+    up = np.zeros_like(p)
+    up[..., 1:, 1] = 1.0
+    e = B.effect_size(p, p + 2 * up, p + up, spec)
+    J = p.shape[2]
+    assert e["style_cm"] == pytest.approx(2 * (J - 1) / J, abs=1e-6)
+    assert e["noise_cm"] == pytest.approx((J - 1) / J, abs=1e-6) and e["ratio"] == pytest.approx(2.0, abs=1e-6)
+    moved = p + np.array([30.0, 0.0, -12.0])  # the root's path is not pose: moving everything changes nothing
+    assert B.effect_size(p, moved, p, spec)["style_cm"] < 1e-6
+    assert np.isnan(B.effect_size(p, p, p, spec)["ratio"])
+
+
+@pytest.fixture(scope="module")
+def windows(phased_cache, engine):
+    return B.build_windows(load_cache(phased_cache), engine, all_clips=True)
+
+
+def test_switch_windows_take_the_target_from_the_donor(windows):
+    asked, donors = B.style_donors(windows)
+    sw, asked2 = B.switch_windows(windows, True)
+    own, _ = B.switch_windows(windows, False)
+    assert asked == asked2 and all(a != s for a, s in zip(asked, windows.style))
+    C = B.CONTEXT
+    assert np.array_equal(sw.positions[:, :C], windows.positions[:, :C])
+    assert np.array_equal(sw.positions[:, C:], windows.positions[donors, C:])
+    assert np.array_equal(sw.style_clip, windows.style_clip[donors])
+    assert np.array_equal(own.style_clip, windows.style_clip) and np.array_equal(own.root, sw.root)
+
+
+@needs_judge
+def test_style_controls_score_an_oracle_high_and_zero_velocity_low(windows, phased_cache):
+    """An oracle that copies real motion of its style clip's style scores high transfer; one that copies the target
+    window's motion scores high switch; zero velocity scores nothing and is judged static."""
+    cache = load_cache(phased_cache)
+    j = load_style_judge()
+    L, C = 40, B.CONTEXT
+
+    def oracle(w, L_, skeleton, **_):  # the real motion of the window whose style clip this is
+        idx = [next(k for k in range(len(windows.style_clip)) if np.array_equal(c, windows.style_clip[k]))
+               for c in w.style_clip]
+        return w.positions[:, C:C + L_] * 0 + windows.positions[idx, C:C + L_], windows.rotations[idx, C:C + L_]
+
+    def target_follower(w, L_, skeleton, **_):  # the frames after the context, as given (the donor's in S3)
+        return w.positions[:, C:C + L_], w.rotations[:, C:C + L_]
+
+    res = B.style_controls({"oracle": oracle, "follower": target_follower, "zero_velocity": B.zero_velocity},
+                           windows, j, L, cache.skeleton, cache.spec)
+    m = res["methods"]
+    assert res["asked_known"] == len(windows.style)
+    assert m["oracle"]["transfer"]["asked"] > 0.8 > m["oracle"]["transfer"]["own"]
+    assert m["follower"]["switch"]["asked"] > 0.8 and m["follower"]["transfer"]["own"] > 0.8
+    assert m["follower"]["switch_own_clip"]["asked"] == m["follower"]["switch"]["asked"]  # it ignores the clip
+    z = m["zero_velocity"]
+    assert z["transfer"]["asked"] == 0 and z["transfer"]["own"] == 0 and z["transfer"]["static"] == 1
+    assert z["switch"]["asked"] == 0 and z["effect"]["style_cm"] == 0 and np.isnan(z["effect"]["ratio"])
+    assert m["oracle"]["effect"]["style_cm"] > 1 and np.isnan(m["oracle"]["effect"]["ratio"])  # no noise: no ratio
+    real = B.judge_real(j, windows.positions[:, C:C + L], windows.rotations[:, C:C + L], windows.style)
+    assert real["accuracy"] > 0.8 and np.array(real["confusion"]).sum() == len(windows.style)
+    res["judge_real"] = {"40": real}
+    md = "\n".join(B._controls_report(res, {"40": real}, {"styles": j.styles, "sessions": j.sessions}))
+    assert "| oracle |" in md and "| zero_velocity | 0.0% / 0.0% | 100.0% |" in md and "Confusion at L = 40" in md
+    json.dumps(res)
