@@ -45,6 +45,8 @@ def main() -> int:
         d.execute_script("""
             const s = window.studio, i = arguments[0], v = s.view;
             v.camera.position.copy(v.controls.target).add(v.camera.position.clone().set(230, 150, 340));
+            const sc = document.getElementById('scrub');
+            sc.value = i; sc.dispatchEvent(new Event('input'));
             s.show(i);
             document.getElementById('status').textContent = `frame ${i + 1}/${s.result.frames} of the transition ` +
               '(blue, its trail every 5th frame) to the target (orange); grey: interpolation';""", args.frame)
