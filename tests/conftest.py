@@ -1,9 +1,21 @@
-"""Shared fixtures: a small cache built from the committed clips by the real `rsmt prepare`."""
+"""Shared fixtures: a small cache built from the committed clips by the real `rsmt prepare`.
 
-from pathlib import Path
+The tests run torch on one thread (OMP_NUM_THREADS, default 1, as the subprocess tests and the training runs do): the
+models are small, so a second thread gains little on free cores, and on busy ones its spin-waiting slows steps by
+10x or more (400 chained frames: 1.6 s on one thread, 18.8 s on two, at a load average of 1-2 on 2 cores).
+"""
 
-import numpy as np
-import pytest
+import os
+
+os.environ.setdefault("OMP_NUM_THREADS", "1")  # before numpy and torch load their thread pools
+
+from pathlib import Path  # noqa: E402
+
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+import torch  # noqa: E402
+
+torch.set_num_threads(int(os.environ["OMP_NUM_THREADS"]))
 
 DATA = Path(__file__).parent / "data"
 
