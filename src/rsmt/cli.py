@@ -137,7 +137,7 @@ def _parser() -> argparse.ArgumentParser:
     t.set_defaults(func=cmd_train_classifier)
 
     t = add_train("judge", "Train the style judge: a classifier of motion, not posture, with a class for held poses "
-                           "and interpolations, that scores the benchmark's style controls (docs/design.md §5).")
+                           "and interpolations, that scores the benchmark's style controls (docs/design.md §5.6).")
     t.add_argument("--sessions", nargs="*", default=None, metavar="STYLE,STYLE",
                    help="capture sessions, each a comma-separated group of styles (recorded for the confusion report)")
     t.set_defaults(func=cmd_train_judge)

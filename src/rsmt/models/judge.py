@@ -1,5 +1,5 @@
 """The style judge: a style classifier that reads motion, not posture, to score the style of generated motion
-(docs/design.md §5, "The style judge").
+(docs/design.md §5.6).
 
 Input: per-frame *motion* features (:func:`motion_features`), each frame in its own facing frame: joint velocities
 (J, 3), joint accelerations (J, 3), the change of each joint's 6D rotation (J, 6) and the turn rate (1): 12·J + 1
