@@ -292,3 +292,16 @@ register(Source(
     "100style", scan_100style, lambda root: (root / "Frame_Cuts.csv").exists(),
     described="a 100STYLE release", skeleton="100style",
     label_files=lambda root, clips: [p for p in [root / "Frame_Cuts.csv"] if p.exists()]))
+
+
+def _folder():
+    from rsmt.data import folder
+
+    return folder
+
+
+register(Source(  # rsmt.data.folder: any humanoid skeleton, styles from subfolders or labels.csv
+    "folder", lambda root, contents: _folder().scan_folder(root, contents), lambda root: _folder().detect_folder(root),
+    described="a folder of BVH files (DIR/<style>/*.bvh or labels.csv)",
+    find_spec=lambda clips: _folder().folder_spec(clips),
+    label_files=lambda root, clips: _folder().label_files(root, clips), catch_all=True))
