@@ -449,7 +449,10 @@ def cmd_label_phase(args) -> int:
 
     cache = load_cache(args.data)
     model, config, digest = load_phase_model(args.phase, device=args.device)
-    rec = label_cache(cache, model, config, digest, args.phase or "bundled")
+    from pathlib import Path
+
+    source = str(Path(args.phase).resolve()) if args.phase else "bundled"  # a sampler trained on it uses it too
+    rec = label_cache(cache, model, config, digest, source)
     print(f"{args.data}: labelled {rec['labelled_frames']} of {rec['frames']} frames with {rec['channels']} "
           f"phase channels (phase.npz)")
     return 0

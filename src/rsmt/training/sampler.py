@@ -151,7 +151,14 @@ def run_config(cache, model: StyleSampler, t: SamplerTrainConfig, manifold_cfg: 
     return {"kind": "sampler", "model": model.cfg.to_json(), "train": asdict(t),
             "manifold": {"model": manifold_cfg["model"], "digest": manifold_cfg["digest"], "run": str(manifold_run)},
             "skeleton": cache.meta["skeleton"], "spec": cache.meta["spec"], "dataset": cache.meta["dataset"],
-            "styles": cache.meta["styles"], "phase_model": cache.meta.get("phase_model")}
+            "styles": cache.meta["styles"], "phase_model": _phase_source(cache)}
+
+
+def _phase_source(cache) -> str | None:
+    """The phase model folder the cache was labelled with (``rsmt label-phase --phase``); None for the bundled one.
+    The transition engine labels its clips with the same model."""
+    source = cache.meta.get("phase_model") or cache.meta.get("phase", {}).get("source")
+    return None if source in (None, "bundled") else str(source)
 
 
 def build_sampler(cache, manifold: PhaseManifold, size: str, use_attention: bool) -> StyleSampler:
