@@ -53,7 +53,7 @@ def toy(tmp_path, monkeypatch):
 
 def test_a_registered_source_is_known_everywhere(toy, tmp_path, capsys):
     source, root = toy
-    assert sources.names() == ["bandai", "100style", "toy"]
+    assert sources.names() == ["bandai", "100style", "folder", "toy"]
     with pytest.raises(ValueError, match="already registered"):
         sources.register(source)
     # the CLI: --dataset choices of prepare and benchmark, the skeleton and content help
@@ -70,11 +70,12 @@ def test_a_registered_source_is_known_everywhere(toy, tmp_path, capsys):
     assert _guess_layout(DATA / "bandai") == "bandai"
     empty = tmp_path / "empty"
     empty.mkdir()
-    with pytest.raises(DataError, match="neither a cache, a Bandai-Namco folder, a 100STYLE release nor a toy folder"):
+    with pytest.raises(DataError, match="neither a cache, a Bandai-Namco folder, a 100STYLE release, a BVH folder with style subfolders or a "
+                       "labels.csv nor a toy folder"):
         _guess_layout(empty)
     # scanning by name; an unknown name lists the registered ones
     assert [c.name for c in sources.scan("toy", root)] == ["walk"]
-    with pytest.raises(DataError, match=r"known: bandai, 100style, toy\)"):
+    with pytest.raises(DataError, match=r"known: bandai, 100style, folder, toy\)"):
         sources.scan("nope", root)
 
 

@@ -302,6 +302,6 @@ def _folder():
 
 register(Source(  # rsmt.data.folder: any humanoid skeleton, styles from subfolders or labels.csv
     "folder", lambda root, contents: _folder().scan_folder(root, contents), lambda root: _folder().detect_folder(root),
-    described="a folder of BVH files (DIR/<style>/*.bvh or labels.csv)",
+    described="a BVH folder with style subfolders or a labels.csv",
     find_spec=lambda clips: _folder().folder_spec(clips),
     label_files=lambda root, clips: _folder().label_files(root, clips), catch_all=True))
