@@ -79,7 +79,8 @@ def test_styles_from_subfolders_and_labels(style_folder, tmp_path):
 
 def test_bad_folders_are_one_line_errors(tmp_path, capsys):
     (tmp_path / "empty").mkdir()
-    assert main(["prepare", "--dataset", "folder", "--root", str(tmp_path / "empty"), "--out", str(tmp_path / "c")]) == 2
+    empty = ["prepare", "--dataset", "folder", "--root", str(tmp_path / "empty"), "--out", str(tmp_path / "c")]
+    assert main(empty) == 2
     assert "no BVH files" in capsys.readouterr().err
     root = tmp_path / "bad"
     root.mkdir()

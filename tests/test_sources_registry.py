@@ -70,8 +70,8 @@ def test_a_registered_source_is_known_everywhere(toy, tmp_path, capsys):
     assert _guess_layout(DATA / "bandai") == "bandai"
     empty = tmp_path / "empty"
     empty.mkdir()
-    with pytest.raises(DataError, match="neither a cache, a Bandai-Namco folder, a 100STYLE release, a BVH folder with style subfolders or a "
-                       "labels.csv nor a toy folder"):
+    with pytest.raises(DataError, match="neither a cache, a Bandai-Namco folder, a 100STYLE release, a BVH folder "
+                                        "with style subfolders or a labels.csv nor a toy folder"):
         _guess_layout(empty)
     # scanning by name; an unknown name lists the registered ones
     assert [c.name for c in sources.scan("toy", root)] == ["walk"]

@@ -390,7 +390,7 @@ class Retargeter:
         for chain in _CHAINS:
             keys = [r for r in chain if r in src.joints and r in dst.joints]
             for a, b in zip(keys, keys[1:]):
-                if b.endswith("_hip"):  # pelvis to hip joint is a fixed offset of each skeleton (CMU's LHipJoint): unmapped
+                if b.endswith("_hip"):  # pelvis to hip joint: a fixed offset of each skeleton (CMU's LHipJoint)
                     continue
                 dpath = _path(ds, dst.joints[a], dst.joints[b])
                 spath = _path(ss, src.joints[a], src.joints[b])
@@ -449,7 +449,8 @@ class Retargeter:
         same = np.array([ss.names.index(n) if anchor[j] < 0 and n in ss.names else -1 for j, n in enumerate(ds.names)])
         levels = None
         if dst_ref is not None:
-            levels = (ankle_height(dst_ref, dst), ankle_height(dst_ref, dst, "toe") if "left_toe" in dst.joints else None)
+            toe = ankle_height(dst_ref, dst, "toe") if "left_toe" in dst.joints else None
+            levels = (ankle_height(dst_ref, dst), toe)
         return cls(src, dst, weights, anchor, aims, fit, align, scale, same, feet, floor, lift, levels)
 
     def apply(self, motion: Motion) -> Motion:
