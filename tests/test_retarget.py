@@ -262,3 +262,26 @@ def test_cli_retarget(tmp_path, capsys):
     msg = capsys.readouterr().out
     assert "120 frames at 30 fps" in msg and "cm" in msg
     assert read_bvh(out).names == read_bvh(CLIPS["bandai"]).names
+
+
+SMPL = {"Hips": "Pelvis", "Chest": "Spine1", "Chest2": "Spine2", "Chest3": "Spine3", "Chest4": "Chest"} | {
+    f"{side}{a}": f"{side[0]}_{b}" for side in ("Left", "Right")
+    for a, b in (("Hip", "Hip"), ("Knee", "Knee"), ("Ankle", "Ankle"), ("Toe", "Foot"), ("Collar", "Collar"),
+                 ("Shoulder", "Shoulder"), ("Elbow", "Elbow"), ("Wrist", "Wrist"))}
+UNREAL = {"Hips": "pelvis", "Chest": "spine_01", "Chest2": "spine_02", "Chest3": "spine_03", "Chest4": "spine_04",
+          "Neck": "neck_01", "Head": "head"} | {
+    f"{side}{a}": f"{b}_{side[0].lower()}" for side in ("Left", "Right")
+    for a, b in (("Hip", "thigh"), ("Knee", "calf"), ("Ankle", "foot"), ("Toe", "ball"), ("Collar", "clavicle"),
+                 ("Shoulder", "upperarm"), ("Elbow", "lowerarm"), ("Wrist", "hand"))}
+
+
+@pytest.mark.parametrize("naming", [SMPL, UNREAL], ids=["smpl", "unreal"])
+def test_smpl_and_unreal_namings(clips, naming):
+    """The 100STYLE skeleton with SMPL-like (L_Hip, L_Knee, L_Ankle, L_Foot = toe, L_Collar, L_Shoulder = upper arm)
+    and Unreal-mannequin-like (pelvis, thigh_l, calf_l, foot_l, ball_l, clavicle_l, upperarm_l, lowerarm_l, hand_l)
+    names: every role lands on the renamed joint of the 100STYLE role."""
+    bvh = clips["100style"]
+    renamed = replace(bvh, names=[naming.get(n, n) for n in bvh.names])
+    named, _ = humanoid_of(bvh)
+    roles, _ = humanoid_of(renamed)
+    assert roles.names() == {r: naming.get(n, n) for r, n in named.names().items()}
