@@ -398,6 +398,8 @@ def cmd_studio(args) -> int:
 
 
 def cmd_benchmark(args) -> int:
+    from pathlib import Path
+
     from rsmt.evaluation.benchmark import run_benchmark
     from rsmt.checkpoint import bundled
 
@@ -406,10 +408,19 @@ def cmd_benchmark(args) -> int:
     if args.seeds < 1:
         raise RsmtError(f"--seeds must be at least 1, got {args.seeds}")
     checkpoints = {"rsmt": args.checkpoint}
+
+    def skeleton(folder) -> list | None:  # a run's joint names (config.json), to skip ablations of another skeleton
+        try:
+            return json.loads((Path(folder) / "config.json").read_text())["skeleton"]["names"]
+        except (OSError, ValueError, KeyError, TypeError):
+            return None
+
+    own = skeleton(args.checkpoint or bundled("sampler"))
     for name, given, ablation in [("rsmt_no_phase", args.no_phase_checkpoint, "no-phase"),
                                   ("rsmt_no_atn", args.no_atn_checkpoint, "no-atn")]:
-        if given or (bundled(f"sampler-{ablation}") / "model.safetensors").exists():
-            checkpoints[name] = given or str(bundled(f"sampler-{ablation}"))
+        folder = bundled(f"sampler-{ablation}")
+        if given or ((folder / "model.safetensors").exists() and skeleton(folder) == own):
+            checkpoints[name] = given or str(folder)
     print(run_benchmark(args.data, checkpoints, args.json, args.report, tuple(args.lengths), args.seeds,
                         args.dataset, classifier=args.classifier, judge=args.judge, conditions=not args.no_conditions,
                         attention_style=args.attention_style))
