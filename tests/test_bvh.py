@@ -111,16 +111,27 @@ def test_read_every_committed_clip(path):
     assert b.num_frames > 0 and np.isfinite(b.motion).all()
     text = path.read_text()
     assert f"Frames: {b.num_frames}" in text
-    if "100style" in str(path):
+    source = path.parent.name
+    zyx = ["Zrotation", "Yrotation", "Xrotation"]
+    if source == "100style":
         assert b.names[0] == "Hips" and J == 23 and b.fps == 60.0 and b.num_frames == 480
         assert b.channels[0] == ["Xposition", "Yposition", "Zposition", "Yrotation", "Xrotation", "Zrotation"]
         assert all(c == ["Yrotation", "Xrotation", "Zrotation"] for c in b.channels[1:])
+        root, joints = "Hips", 23
+    elif source in ("cmu", "mixamo"):  # CMU's 31 joints at 120 fps; Mixamo's 55 (prefixed, fingers) at 30 fps
+        prefix = "mixamorig:" if source == "mixamo" else ""
+        assert b.names[:2] == [prefix + "Hips", {"cmu": "LHipJoint", "mixamo": prefix + "Spine"}[source]]
+        assert (J, b.fps, len(b.end_sites)) == {"cmu": (31, 120.0, 7), "mixamo": (55, 30.0, 15)}[source]
+        assert b.channels[0] == ["Xposition", "Yposition", "Zposition", *zyx]
+        assert all(c == zyx for c in b.channels[1:])
+        root, joints = prefix + "Hips", J
     else:
         assert b.names[:2] == ["joint_Root", "Hips"] and J == 22 and b.fps == 30.0
         assert all(c == ["Xposition", "Yposition", "Zposition", "Zrotation", "Xrotation", "Yrotation"] for c in b.channels)
         assert len(b.end_sites) == 5
-    m = b.to_motion(root="Hips")
-    assert m.rotations.shape == (b.num_frames, 23 if "100style" in str(path) else 21, 4)
+        root, joints = "Hips", 21
+    m = b.to_motion(root=root)
+    assert m.rotations.shape == (b.num_frames, joints, 4)
     np.testing.assert_allclose(np.linalg.norm(m.rotations, axis=-1), 1.0, atol=1e-12)
 
 

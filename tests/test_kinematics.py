@@ -13,7 +13,9 @@ from rsmt.motion.skeleton import Skeleton, fk, global_to_local, ik
 from rsmt.motion.spec import SkeletonSpec
 
 DATA = Path(__file__).parent / "data"
-CLIPS = sorted(DATA.glob("*/*.bvh"))
+# the clips of the datasets with a bundled skeleton description (the CMU and Mixamo clips are for retargeting:
+# tests/test_retarget.py)
+CLIPS = sorted(p for p in DATA.glob("*/*.bvh") if p.parent.name in ("bandai", "bandai-ds1", "100style"))
 
 
 def dataset(path):

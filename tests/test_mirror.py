@@ -11,7 +11,9 @@ from rsmt.motion.bvh import read_bvh
 from rsmt.motion.spec import WORLD_MIRROR, SkeletonSpec, find_pairs, mirror, mirror_frames
 
 DATA = Path(__file__).parent / "data"
-CLIPS = sorted(DATA.glob("*/*.bvh"))
+# the clips of the datasets with a bundled skeleton description (the CMU and Mixamo clips are for retargeting:
+# tests/test_retarget.py)
+CLIPS = sorted(p for p in DATA.glob("*/*.bvh") if p.parent.name in ("bandai", "bandai-ds1", "100style"))
 TURN_LEFT = DATA / "bandai" / "dataset-2_walk-turn-left_normal_001.bvh"
 REFLECT = np.array([-1.0, 1.0, 1.0])
 
