@@ -1,6 +1,6 @@
-"""The style classifier (DESIGN §5): trained on real crops of the committed clips it learns their styles; a saved run
-loads through ``rsmt.evaluation.style`` and scores sequences of 10 to 120 frames; bad input gives one-line errors;
-``rsmt train classifier`` writes a run folder and resumes it exactly."""
+"""The style classifier (docs/design.md §5.5): trained on real crops of the committed clips it learns their styles; a
+saved run loads through ``rsmt.evaluation.style`` and scores sequences of 10 to 120 frames; bad input gives one-line
+errors; ``rsmt train classifier`` writes a run folder and resumes it exactly."""
 
 import json
 

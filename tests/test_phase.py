@@ -1,5 +1,5 @@
 """Phase: the periodic autoencoder's FFT layer and conventions, the root-local input, per-frame labels, and the bundled
-model on synthetic oscillations and on a real walk (DESIGN §2; issue 3's checks)."""
+model on synthetic oscillations and on a real walk (docs/design.md §2; issue 3's checks)."""
 
 import json
 import math

@@ -127,8 +127,8 @@ def test_chaining_five_segments_is_continuous(engine):
 
 
 def test_no_phase_sampler_reads_no_phase(phased_cache):
-    """The w/o-phase ablation (DESIGN §5): on a phase-free manifold the sampler takes no phase input, predicts none
-    and has no phase loss; its output is the same whatever phase it is handed."""
+    """The w/o-phase ablation (docs/design.md §4.5): on a phase-free manifold the sampler takes no phase input,
+    predicts none and has no phase loss; its output is the same whatever phase it is handed."""
     from rsmt.data.cache import load_cache
     from rsmt.training.manifold import build_model, skeleton_ops
     from rsmt.training.sampler import SamplerData, SamplerObjective, SamplerTrainConfig, build_sampler

@@ -119,12 +119,12 @@ def _parser() -> argparse.ArgumentParser:
                            help="bf16 autocast where the device has bf16 matrix units (AMX, AVX-512 BF16, CUDA)")
         return t
 
-    t = add_train("manifold", "Train the phase-gated mixture-of-experts motion manifold (DESIGN §3).")
+    t = add_train("manifold", "Train the phase-gated mixture-of-experts motion manifold (docs/design.md §3).")
     t.add_argument("--config", default="small", choices=["small", "paper"], help="network size")
     t.add_argument("--no-phase", action="store_true", help='the "w/o phase" ablation: gating sees no phase')
     t.set_defaults(func=cmd_train_manifold)
 
-    t = add_train("sampler", "Train the style motion sampler on a frozen manifold (DESIGN §4).")
+    t = add_train("sampler", "Train the style motion sampler on a frozen manifold (docs/design.md §4).")
     t.add_argument("--config", default="small", choices=["small", "paper"], help="network size")
     t.add_argument("--manifold", required=True, help="trained manifold run folder")
     t.add_argument("--no-attention", action="store_true", help='the "w/o ATN" ablation: FiLM only')
@@ -133,7 +133,8 @@ def _parser() -> argparse.ArgumentParser:
                         "(default 0: one per window; fewer is faster, see benchmarks/train_speed.py)")
     t.set_defaults(func=cmd_train_sampler)
 
-    t = add_train("classifier", "Train the style classifier on real clips that scores generated motion (DESIGN §5).")
+    t = add_train("classifier", "Train the style classifier on real clips that scores generated motion "
+                                "(docs/design.md §5.5).")
     t.set_defaults(func=cmd_train_classifier)
 
     t = add_train("judge", "Train the style judge: a classifier of motion, not posture, with a class for held poses "
@@ -199,7 +200,8 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("--attention-style", default=None, help="style of the attention figure (default: the first)")
     s.set_defaults(func=cmd_benchmark)
 
-    t = add_train("phase", "Train the DeepPhase periodic autoencoder that labels every frame with phases (DESIGN §2).")
+    t = add_train("phase", "Train the DeepPhase periodic autoencoder that labels every frame with phases "
+                           "(docs/design.md §2).")
     t.add_argument("--batch-size", type=int, default=None, help="windows per process and update (default 32)")
     t.add_argument("--lr", type=float, default=None, help="peak learning rate (default 1e-3)")
     t.add_argument("--checkpoint-every", type=int, default=None, help="updates between checkpoints (default 500)")

@@ -1,4 +1,4 @@
-"""Per-frame and per-window features (DESIGN §1), for numpy arrays and torch tensors alike.
+"""Per-frame and per-window features (docs/design.md §1.6), for numpy arrays and torch tensors alike.
 
 Window frame (pinned by tests): the whole window is rotated about +Y so that the facing direction
 (:meth:`BoundSpec.facing`) at the reference frame ``WINDOW_REF_FRAME`` points along **+Z**, and shifted so that the mean

@@ -1,4 +1,4 @@
-"""``rsmt benchmark``: every method on the same held-out windows, the same metrics (DESIGN §5).
+"""``rsmt benchmark``: every method on the same held-out windows, the same metrics (docs/design.md §5).
 
 Windows: 65 frames, step 40, of held-out clips (a cache's test and unseen splits, or every clip of a BVH folder);
 frames 0–9 are context, frame 9 + L the target, L ∈ {10, 20, 40}; the style clip is 120 frames of the same style

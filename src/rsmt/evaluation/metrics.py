@@ -1,4 +1,4 @@
-"""Transition metrics (DESIGN §5), numpy, on batches of windows.
+"""Transition metrics (docs/design.md §5.2), numpy, on batches of windows.
 
 Shapes: positions (N, T, J, 3) and quaternions (N, T, J, 4) of the *generated* frames in the window frame, ground truth
 alike. Statistics for the z-scoring (``mean``, ``std``: (J, 3) or (J, 4)) come from the benchmark's ground truth.

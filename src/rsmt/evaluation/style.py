@@ -1,5 +1,5 @@
 """Style accuracy of motion: a style classifier trained on real clips (``rsmt train classifier``) applied to sequences
-of global joint positions and rotations (DESIGN §5).
+of global joint positions and rotations (docs/design.md §5.5).
 
 >>> clf = load_style_classifier()                    # the bundled one (Bandai-Namco skeleton, 6 styles)
 >>> clf.predict(positions, rotations)                # (N, T, J, 3) cm, (N, T, J, 4) wxyz -> (N,) class indices

@@ -1,5 +1,5 @@
-"""A small style classifier on real clips, to score the style of generated motion (DESIGN §5: "style accuracy of
-generated motion by a style classifier trained on real clips").
+"""A small style classifier on real clips, to score the style of generated motion (docs/design.md §5.5:
+the style accuracy of generated motion, a number the paper leaves out).
 
 Input: per-frame style features (:func:`rsmt.data.features.style_features`: root-local joint velocities, positions
 relative to the root and 6D rotations, 12·J per frame), z-scored with the cache's ``style_mean`` / ``style_std``

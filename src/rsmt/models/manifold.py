@@ -1,5 +1,6 @@
-"""The motion manifold (DESIGN §3, supplemental §1.1): a conditional VAE whose decoder is a phase-gated mixture of
-experts. Given the current pose, a latent z, the next phase and the next root motion, it produces the next pose.
+"""The motion manifold (docs/design.md §3, supplemental §1.1): a conditional VAE whose decoder is a phase-gated
+mixture of experts. Given the current pose, a latent z, the next phase and the next root motion, it produces the next
+pose.
 
 Pose state per frame (window frame, see :mod:`rsmt.data.features`): ``pos`` (B, P, 3) global positions of the
 position-represented joints (index 0 = root), ``vel`` (B, P, 3) their last per-frame displacement, ``rot6d`` (B, J, 6)

@@ -1,4 +1,4 @@
-"""DeepPhase periodic autoencoder (Starke et al. 2022) in RSMT's variant (DESIGN §2).
+"""DeepPhase periodic autoencoder (Starke et al. 2022) in RSMT's variant (docs/design.md §2.2).
 
 Input ``x`` (B, 3J, N): root-local joint velocities ×dt over an N = 61 frame window (2 s at 30 fps), mean-removed per
 channel (:func:`rsmt.phase.features.windows`). Encoder Conv1d(3J→H, kernel N, same padding) → BatchNorm → tanh →

@@ -1,6 +1,6 @@
-"""The style motion sampler (DESIGN §4, supplemental §1.2): per frame, from the current pose, the target, the time to
-arrival and a style clip, predict the next phase, root motion and manifold latent z; the frozen manifold decoder
-turns them into the next pose.
+"""The style motion sampler (docs/design.md §4, supplemental §1.2): per frame, from the current pose, the target,
+the time to arrival and a style clip, predict the next phase, root motion and manifold latent z; the frozen manifold
+decoder turns them into the next pose.
 
 The model is split into what runs once per transition (:meth:`StyleSampler.prepare`: style tokens, FiLM vectors,
 attention keys/values, target code) and what runs per frame (:meth:`StyleSampler.step`), so that training, the

@@ -3,8 +3,9 @@ from the file's skeleton plus a small per-dataset description (``rsmt/data/skele
 facing direction, which need that meaning.
 
 Facing convention (pinned by tests): ``facing = normalize(cross(p[left hip] − p[right hip], up))`` projected on the
-ground, Y up. On both of our datasets this points along the direction of walking (DESIGN.md writes
-``cross(p[right] − p[left], up)``, which points backwards on them: cos = −0.96 / −0.97 with the root velocity).
+ground, Y up. On both of our datasets this points along the direction of walking (the design text we
+started from wrote ``cross(p[right] − p[left], up)``, which points backwards on them: cos = −0.96 / −0.97 with the
+root velocity; docs/design.md §1.6).
 """
 
 from __future__ import annotations

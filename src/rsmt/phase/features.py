@@ -1,4 +1,5 @@
-"""The phase model's input (DESIGN §2): per-frame joint displacements in the root-local facing frame, in windows.
+"""The phase model's input (docs/design.md §2.1): per-frame joint displacements in the root-local facing frame, in
+windows.
 
 Per frame t: ``v[t] = R_y(−θ_t) (p[t+1] − p[t])`` for every joint (cm/frame, i.e. velocity ×dt), with θ_t the facing
 yaw at frame t (:meth:`BoundSpec.facing`, θ = atan2(f_x, f_z)). A clip of T frames has T − 1 velocity frames; the

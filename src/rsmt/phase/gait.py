@@ -1,8 +1,8 @@
 """The gait cycle measured from foot contacts: a reference the phase channels' frequencies are checked against.
 
-Contacts come from foot speed (:func:`rsmt.data.features.foot_contacts`, DESIGN §1); a foot is down while the larger of
-its ankle and toe weights is above 0.5. A cycle runs from one touch-down of the left foot to its next, so a walk is
-about 1 Hz (two steps per cycle).
+Contacts come from foot speed (:func:`rsmt.data.features.foot_contacts`, docs/design.md §1.5); a foot is down while
+the larger of its ankle and toe weights is above 0.5. A cycle runs from one touch-down of the left foot to its next, so
+a walk is about 1 Hz (two steps per cycle).
 """
 
 from __future__ import annotations

@@ -23,7 +23,7 @@ from rsmt.errors import DataError, SkeletonError
 from rsmt.phase.features import root_local_velocities, window_starts, windows
 from rsmt.models.phase import PhaseAutoencoder
 
-AMPLITUDE_SCALE = 0.1  # the phase vector holds A / 0.1 (DESIGN §2)
+AMPLITUDE_SCALE = 0.1  # the phase vector holds A / 0.1 (docs/design.md §2.4)
 BATCH = 1024
 
 

@@ -1,4 +1,4 @@
-"""``rsmt train classifier``: a style classifier on real clips, to score generated motion (DESIGN §5).
+"""``rsmt train classifier``: a style classifier on real clips, to score generated motion (docs/design.md §5.5).
 
 Classes: the styles of the cache's train split (the split's unseen style is not a class), in ``meta.json`` order,
 recorded as ``config.json``'s ``"styles"``. The style features of every frame of every clip are computed once

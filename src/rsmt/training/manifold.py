@@ -1,4 +1,4 @@
-"""``rsmt train manifold``: autoregressive training of the phase manifold (DESIGN §3).
+"""``rsmt train manifold``: autoregressive training of the phase manifold (docs/design.md §3.4).
 
 Each update: a single-style batch of random 25-frame crops of 61-frame windows; frames 0–1 seed a fully autoregressive
 rollout; positions of rotation-represented joints are recomputed by FK; with probability 0.1 (always at validation)

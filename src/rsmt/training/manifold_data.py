@@ -2,8 +2,8 @@
 
 A window (61 frames, step 40, cache ``manifold`` windows) is usable where the phase labels are valid; a training
 crop is a random run of ``crop`` frames inside the usable part (plus one frame before it for the first velocity).
-Each batch holds windows of a single style (DESIGN §3); which style and which windows depend only on
-(seed, step, rank), so a resumed run sees the same batches.
+Each batch holds windows of a single style (docs/design.md §3.4); which style and which windows depend only
+on (seed, step, rank), so a resumed run sees the same batches.
 """
 
 from __future__ import annotations

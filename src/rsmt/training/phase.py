@@ -1,4 +1,4 @@
-"""``rsmt train phase``: fit the periodic autoencoder on a cache's PAE windows (DESIGN §1, §2).
+"""``rsmt train phase``: fit the periodic autoencoder on a cache's PAE windows (docs/design.md §1.4, §2.3).
 
 Windows: 61 velocity frames every 60 frames of each train-split clip, every augmentation included. AdamW (lr 1e-3,
 weight decay 1e-4), batch 32 per process, SGDR cosine restarts, MSE reconstruction loss; the held-out clips' windows

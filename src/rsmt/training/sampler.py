@@ -1,4 +1,4 @@
-"""``rsmt train sampler``: the style motion sampler on a frozen manifold (DESIGN §4).
+"""``rsmt train sampler``: the style motion sampler on a frozen manifold (docs/design.md §4.5).
 
 Each update: a single-style batch of 61-frame windows with a style clip (120 frames, same style, another window) per
 sample; frames 0–9 are context (the LSTM is warmed up on them with ground truth), then L ~ U{20..L_max} frames are
