@@ -16,7 +16,7 @@ in Python (onnxruntime).
   on every x86-64 CPU, with or without VNNI (see :data:`INT8_WEIGHT_MAX`). Faster, less exact:
   ``benchmarks/speed.py`` reports its error.
 
-The state is in the transition's window frame (see ``docs`` in the README: facing +Z at the last context frame,
+The state is in the transition's window frame (see docs/conventions.md: facing +Z at the last context frame,
 origin under its root); only the world pose outputs are in world coordinates. A JSON sidecar lists the inputs and
 outputs with their shapes, the skeleton, and the conventions needed to build the inputs.
 """
