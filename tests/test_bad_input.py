@@ -106,6 +106,16 @@ def test_prepare_bad_inputs(files, capsys, tmp_path):
     assert not (tmp_path / "c2" / "meta.json").exists()
 
 
+def _snake(folder):
+    """A two-joint chain, 100 frames: no humanoid."""
+    path = folder / "snake.bvh"
+    path.write_text("HIERARCHY\nROOT a\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition Zrotation "
+                    "Xrotation Yrotation\n JOINT b\n {\n  OFFSET 0 10 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n"
+                    "  End Site\n  {\n   OFFSET 0 10 0\n  }\n }\n}\nMOTION\nFrames: 100\nFrame Time: 0.033333\n"
+                    + "0 0 0 0 0 0 0 0 0\n" * 100)
+    return path
+
+
 def test_transition_bad_inputs(engine, files, capsys, tmp_path):
     ck = engine.folder
     out = tmp_path / "o.bvh"
@@ -119,7 +129,9 @@ def test_transition_bad_inputs(engine, files, capsys, tmp_path):
         (["--context", f"{GOOD}:60", "--target", f"{GOOD}:-1", "--frames", "30"], "-1"),
         (["--context", f"{GOOD}", "--target", f"{GOOD}:90", "--frames", "30"], "CLIP.bvh:FRAME"),
         (["--context", f"{GOOD}:x", "--target", f"{GOOD}:90", "--frames", "30"], "integer"),
-        (["--context", f"{OTHER}:60", "--target", f"{GOOD}:90", "--frames", "30"], "does not match"),
+        # a clip of another humanoid skeleton (OTHER, 100STYLE) is retargeted (tests/test_foreign.py); a skeleton
+        # that is not a humanoid is a one-line error naming what it could not place and the --map option
+        (["--context", f"{_snake(tmp_path)}:60", "--target", f"{GOOD}:90", "--frames", "30"], "not a humanoid"),
         (["--context", f"{files['nan']}:60", "--target", f"{GOOD}:90", "--frames", "30"], "nan.bvh"),
         (["--context", f"{files['missing']}:60", "--target", f"{GOOD}:90", "--frames", "30"], "missing.bvh"),
     ]

@@ -92,7 +92,7 @@ def test_bad_folders_are_one_line_errors(tmp_path, capsys):
 
 def test_folder_to_trained_models(style_folder, tmp_path, monkeypatch):
     """The guide's commands on a tiny folder: prepare, train the phase model, label, train the manifold and the
-    sampler (a step or two each)."""
+    sampler (a step or two each), benchmark."""
     monkeypatch.setenv("OMP_NUM_THREADS", "1")
     cache, runs = tmp_path / "cache", tmp_path / "runs"
     assert main(["prepare", "--dataset", "folder", "--root", str(style_folder), "--out", str(cache)]) == 0
@@ -105,3 +105,7 @@ def test_folder_to_trained_models(style_folder, tmp_path, monkeypatch):
                  "--out", str(runs / "sampler"), "--max-steps", "1", "--device", "cpu"]) == 0
     config = json.loads((runs / "sampler" / "config.json").read_text())
     assert config["spec"]["root"] == "Hips" and len(config["skeleton"]["names"]) == 23
+    assert config["phase_model"] == str((runs / "phase").resolve())  # the engine labels its clips with it
+    assert main(["benchmark", "--data", str(cache), "--checkpoint", str(runs / "sampler"), "--classifier", "none",
+                 "--lengths", "10", "--seeds", "1", "--no-conditions", "--json", str(tmp_path / "bench.json")]) == 0
+    assert "rsmt" in json.loads((tmp_path / "bench.json").read_text())["methods"]

@@ -91,3 +91,40 @@ def test_motion_of_another_skeleton(engine):
     assert back.skeleton.names == clip.skeleton.names
     drift = np.linalg.norm(back.positions()[:, 0] - clip.positions()[:, 0], axis=-1)
     assert np.median(drift) < 2.0  # cm: the round trip keeps the root where it was
+
+
+def test_cli_transition_on_a_cmu_clip(tmp_path, capsys):
+    """``rsmt transition`` with a CMU context and target (31 joints, 120 fps, CMU units) and a Bandai style clip:
+    the file is the CMU clip's hierarchy, channels and rate, re-reads, and ends near the target."""
+    from rsmt.cli import main
+
+    clip = DATA / "cmu" / "01_01.bvh"
+    out = tmp_path / "t.bvh"
+    style = DATA / "bandai" / "dataset-2_walk_elderly_001.bvh"
+    assert main(["transition", "--context", f"{clip}:160", "--target", f"{clip}:320", "--frames", "40",
+                 "--style", str(style), "--out", str(out)]) == 0
+    msg = capsys.readouterr().out
+    assert "31-joint skeleton" in msg and "120 fps" in msg
+    src, back = read_bvh(clip), read_bvh(out)
+    assert back.names == src.names and back.channels == src.channels and back.fps == 120
+    assert back.num_frames == 197  # 10 + 40 frames at 30 fps, written at 120
+    roles, clip_motion = humanoid_of(src)
+    p = back.to_motion(root="Hips").positions()
+    height = _height(clip_motion, roles)
+    miss = p[-1, 0] - clip_motion.positions()[320, 0]
+    # the model lands on the target's ground position; its root height drifts a little (more on retargeted input:
+    # 1.0 unit, 5.6 cm, here), which the 3% median over transitions above includes
+    assert np.linalg.norm(miss[[0, 2]]) < 0.03 * height and np.linalg.norm(miss) < 0.05 * height
+    assert (p[:, roles.joints["head"], 1] - p[:, 0, 1]).min() > 0.2 * height
+
+
+def test_generate_takes_motions_of_other_skeletons(engine):
+    """Transition.generate with a 100STYLE context and target and a CMU style clip (Motion objects): the result is
+    on the context's skeleton at its rate."""
+    torch.manual_seed(0)
+    _, ctx = humanoid_of(read_bvh(DATA / "100style" / "Elated_FW.bvh"))
+    _, style = humanoid_of(read_bvh(DATA / "cmu" / "01_01.bvh"))
+    out = engine.generate(ctx.slice(0, 241), ctx.slice(0, 321), 40, style)
+    assert out.skeleton.names == ctx.skeleton.names and out.fps == 60
+    assert out.num_frames == 99
+    assert np.linalg.norm(out.positions()[-1, 0] - ctx.positions()[320, 0]) < 0.03 * 165

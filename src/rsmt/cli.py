@@ -70,6 +70,8 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("--out", default="demo-output", help="folder for the BVH files and previews")
     s.add_argument("--checkpoint", default=None, help="sampler run folder (default: the bundled model)")
     s.add_argument("--no-preview", action="store_true", help="write the BVH files only")
+    s.add_argument("--context", default=None, metavar="CLIP.bvh:FRAME",
+                   help="your own clip (any humanoid skeleton) as context, its frame FRAME+40 as target")
     s.set_defaults(func=cmd_demo)
 
     s = add("info", "Print a BVH clip's joints, frame rate, length and root height range.")
@@ -156,6 +158,8 @@ def _parser() -> argparse.ArgumentParser:
                    help="move the target's root by X, Z cm")
     s.add_argument("--attention", default=None, help="also plot the attention map (.png)")
     s.add_argument("--seed", type=int, default=0)
+    s.add_argument("--map", default=None, metavar="MAP.json",
+                   help="joint roles of clips of another skeleton, by hand (see rsmt retarget --help)")
     s.set_defaults(func=cmd_transition)
 
     s = add("sequence", "Chain transitions through key targets with per-segment durations and styles.")
@@ -164,6 +168,8 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("--checkpoint", default=None, help="sampler run folder (default: the bundled model)")
     s.add_argument("--out", required=True, help="output BVH")
     s.add_argument("--preview", default=None, help="also write an animated preview (.gif or .mp4)")
+    s.add_argument("--map", default=None, metavar="MAP.json",
+                   help="joint roles of clips of another skeleton, by hand (see rsmt retarget --help)")
     s.set_defaults(func=cmd_sequence)
 
     s = add("export-onnx", "Export the sampler's per-frame step (world pose included) and once-per-transition "
@@ -259,7 +265,7 @@ def main(argv: list[str] | None = None) -> int:
 def cmd_demo(args) -> int:
     from rsmt.inference.demo import run_demo
 
-    print(run_demo(args.out, args.checkpoint, preview=not args.no_preview))
+    print(run_demo(args.out, args.checkpoint, preview=not args.no_preview, context=args.context))
     return 0
 
 

@@ -24,16 +24,36 @@ def parse_clip_frame(text: str, what: str) -> tuple[Path, int]:
         raise RsmtError(f"{what} {text!r}: FRAME must be an integer") from None
 
 
-def load_for(engine, path: Path, what: str):
-    """(BvhFile, Motion at the file's fps on the checkpoint's skeleton) of a clip; the checkpoint's messages for a
-    clip of another skeleton."""
+def load_for(engine, path: Path, what: str, given: dict | None = None):
+    """(BvhFile, Motion at the file's fps on the checkpoint's skeleton, way back or None) of a clip: a clip of
+    another humanoid skeleton is retargeted onto the checkpoint's (:mod:`rsmt.inference.foreign`; ``given``: joint
+    roles by hand, ``--map``), and ``way back`` writes the result in the clip's own skeleton."""
+    from rsmt.inference.foreign import load_clip_for
+
     bvh = read_bvh(path)
     root = engine.spec.spec.root
-    if root not in bvh.names:
-        raise RsmtError(f"{path}: {what} has no joint {root!r}: its skeleton does not match the checkpoint's "
-                        f"({engine.config['dataset']}, {engine.skeleton.num_joints} joints)")
-    motion, _ = load_clip(bvh, spec=engine.spec.spec, check=lambda m: engine.check(m, f"{path}: {what}"))
-    return bvh, motion
+    if root in bvh.names:
+        motion = bvh.to_motion(root=root)
+        if motion.skeleton.names == engine.skeleton.names:
+            motion, _ = load_clip(bvh, spec=engine.spec.spec, check=lambda m: engine.check(m, f"{path}: {what}"))
+            return bvh, motion, None
+    return load_clip_for(engine.skeleton, root, path, what, given)
+
+
+def _roles(args) -> dict | None:
+    from rsmt.motion.retarget import load_map
+
+    return load_map(args.map)[0] if getattr(args, "map", None) else None
+
+
+def _write(path, ctx_bvh, back, out) -> str:
+    """Write ``out`` (the model's skeleton) in the context clip's hierarchy; a note for the message."""
+    if back is None:
+        write_bvh(path, motion_into_template(ctx_bvh, out))
+        return ""
+    write_bvh(path, back.to_file(out))
+    return (f" (retargeted from and back onto the context clip's {len(ctx_bvh.names)}-joint skeleton; written at "
+            f"{ctx_bvh.fps:g} fps)")
 
 
 def frame_at(motion: Motion, frame: int, fps: float, what: str) -> int:
@@ -59,9 +79,10 @@ def run_transition(args) -> str:
     if args.attention and not engine.model.cfg.use_attention:
         raise RsmtError("--attention: this checkpoint has no attention (a w/o-ATN model)")
     fps = engine.model.cfg.fps
-    ctx_bvh, ctx = load_for(engine, ctx_path, "context clip")
-    _, tgt = load_for(engine, tgt_path, "target clip")
-    _, style = load_for(engine, Path(args.style), "style clip")
+    given = _roles(args)
+    ctx_bvh, ctx, back = load_for(engine, ctx_path, "context clip", given)
+    _, tgt, _ = load_for(engine, tgt_path, "target clip", given)
+    _, style, _ = load_for(engine, Path(args.style), "style clip", given)
     ci, ti = frame_at(ctx, ctx_frame, fps, "--context"), frame_at(tgt, tgt_frame, fps, "--target")
     ctx, tgt = ctx.resample(fps), tgt.resample(fps)
     if ci + 1 < CONTEXT_FRAMES:
@@ -71,11 +92,11 @@ def run_transition(args) -> str:
     phase = engine.phase_of(ctx)  # labelled on the whole source clip, then cut at the context frame
     out = engine.generate(ctx.slice(0, ci + 1), tgt.slice(0, ti + 1), args.frames, style,
                           offset=args.offset, context_phase=phase[:ci + 1])
-    write_bvh(args.out, motion_into_template(ctx_bvh, out))
+    note = _write(args.out, ctx_bvh, back, out)
     target_root = tgt.positions()[ti, 0] + (np.array([args.offset[0], 0, args.offset[1]]) if args.offset else 0)
     err = float(np.linalg.norm(out.positions()[-1, 0] - target_root))
     lines = [f"wrote {args.out}: {CONTEXT_FRAMES} context + {args.frames} generated frames at {fps:g} fps; "
-             f"last root {err:.1f} cm from the target's"]
+             f"last root {err:.1f} cm from the target's{note}"]
     if args.preview:
         from rsmt.viz.render import render_motions
 
@@ -118,7 +139,8 @@ def run_sequence(args) -> str:
     engine = Transition(args.checkpoint)
     fps = engine.model.cfg.fps
     cpath, cframe = parse_clip_frame(context, "plan context")
-    ctx_bvh, ctx = load_for(engine, here / cpath, "context clip")
+    given = _roles(args)
+    ctx_bvh, ctx, back = load_for(engine, here / cpath, "context clip", given)
     ci = frame_at(ctx, cframe, fps, "plan context")
     ctx = ctx.resample(fps)
     if ci + 1 < CONTEXT_FRAMES:
@@ -137,7 +159,7 @@ def run_sequence(args) -> str:
             raise RsmtError(f"{plan_path}: segment {k + 1}: offset must be [X, Z]")
         for p in (here / tpath, style_path):
             if p not in cache:
-                cache[p] = load_for(engine, p, "clip")[1]
+                cache[p] = load_for(engine, p, "clip", given)[1]
         tgt = cache[here / tpath]
         ti = frame_at(tgt, tframe, fps, f"segment {k + 1} target")
         tgt = tgt.resample(fps)
@@ -146,9 +168,9 @@ def run_sequence(args) -> str:
         segments.append(Segment(tgt.slice(0, ti + 1), frames, cache[style_path], offset))
     phase = engine.phase_of(ctx)
     out = engine.sequence(ctx.slice(0, ci + 1), segments, context_phase=phase[:ci + 1])
-    write_bvh(args.out, motion_into_template(ctx_bvh, out))
+    note = _write(args.out, ctx_bvh, back, out)
     lines = [f"wrote {args.out}: {CONTEXT_FRAMES} context + {out.num_frames - CONTEXT_FRAMES} generated frames in "
-             f"{len(segments)} segments at {fps:g} fps"]
+             f"{len(segments)} segments at {fps:g} fps{note}"]
     if args.preview:
         from rsmt.viz.render import render_motions
 

@@ -9,6 +9,8 @@ from pathlib import Path
 import numpy as np
 
 from rsmt.data.clips import load_clip
+from rsmt.errors import DataError
+from rsmt.models.constants import CONTEXT_FRAMES
 from rsmt.motion.bvh import motion_into_template, read_bvh, write_bvh
 
 CONTEXT_CLIP = "dataset-2_walk_normal_023"
@@ -22,7 +24,10 @@ def samples_dir() -> Path:
     return bundled("samples")
 
 
-def run_demo(out: str | Path, checkpoint: str | Path | None = None, preview: bool = True) -> str:
+def run_demo(out: str | Path, checkpoint: str | Path | None = None, preview: bool = True,
+             context: str | None = None) -> str:
+    """``context``: ``CLIP.bvh:FRAME`` of the user's own clip (any humanoid skeleton; written back in its own
+    hierarchy) instead of the bundled sample, with its frame FRAME + 40 (at 30 fps) as the target."""
     from rsmt.checkpoint import bundled
     from rsmt.inference.transition import Transition
     from rsmt.viz.render import render_motions
@@ -33,18 +38,31 @@ def run_demo(out: str | Path, checkpoint: str | Path | None = None, preview: boo
         return _render_samples(out)
     engine = Transition(checkpoint)
     fps = engine.model.cfg.fps
-    src = read_bvh(samples_dir() / f"{CONTEXT_CLIP}.bvh")
-    clip, _ = load_clip(src, spec=engine.spec.spec, fps=fps)
+    name, context_frame, back = CONTEXT_CLIP, CONTEXT_FRAME, None
+    if context is None:
+        src = read_bvh(samples_dir() / f"{CONTEXT_CLIP}.bvh")
+        clip, _ = load_clip(src, spec=engine.spec.spec, fps=fps)
+    else:
+        from rsmt.inference.cli import frame_at, load_for, parse_clip_frame
+
+        path, frame = parse_clip_frame(context, "--context")
+        src, clip, back = load_for(engine, path, "context clip")
+        context_frame, name = frame_at(clip, frame, fps, "--context"), path.stem
+        clip = clip.resample(fps)
+        if context_frame + 1 < CONTEXT_FRAMES or context_frame + FRAMES >= clip.num_frames:
+            raise DataError(f"--context {context}: the clip needs {CONTEXT_FRAMES - 1} frames before FRAME and "
+                            f"{FRAMES} after it at {fps:g} fps (it has {clip.num_frames})")
+    target_frame = context_frame + FRAMES
     phase = engine.phase_of(clip)
-    context, target = clip.slice(0, CONTEXT_FRAME + 1), clip.slice(0, TARGET_FRAME + 1)
-    target_root = clip.positions()[TARGET_FRAME, 0]
+    context, target = clip.slice(0, context_frame + 1), clip.slice(0, target_frame + 1)
+    target_root = clip.positions()[target_frame, 0]
     lines, motions, titles = [], [], []
     for style in STYLES:
         path = next(samples_dir().glob(f"dataset-2_walk_{style}_*.bvh"))
         style_clip, _ = load_clip(path, spec=engine.spec.spec)
-        motion = engine.generate(context, target, FRAMES, style_clip, context_phase=phase[:CONTEXT_FRAME + 1])
+        motion = engine.generate(context, target, FRAMES, style_clip, context_phase=phase[:context_frame + 1])
         bvh_path = out / f"transition_{style}.bvh"
-        write_bvh(bvh_path, motion_into_template(src, motion))
+        write_bvh(bvh_path, motion_into_template(src, motion) if back is None else back.to_file(motion))
         err = float(np.linalg.norm(motion.positions()[-1, 0] - target_root))
         note = " (style never seen in training)" if style == "youthful" else ""
         lines.append(f"  {style:<10} {bvh_path}  last root {err:5.1f} cm from target{note}")
@@ -56,8 +74,10 @@ def run_demo(out: str | Path, checkpoint: str | Path | None = None, preview: boo
     if preview:
         render_motions(motions, out / "styles_side_by_side.gif", titles=titles, specs=[engine.spec] * len(motions),
                        progress=False)
-    head = (f"rsmt demo: {CONTEXT_CLIP} frames {CONTEXT_FRAME - 9}..{CONTEXT_FRAME} as context, frame {TARGET_FRAME} "
-            f"as target, {FRAMES} frames in {len(STYLES)} styles")
+    head = (f"rsmt demo: {name} frames {context_frame - CONTEXT_FRAMES + 1}..{context_frame} as context, frame "
+            f"{target_frame} as target, {FRAMES} frames in {len(STYLES)} styles"
+            + (f" (frames at {fps:g} fps; written in {name}'s own {len(src.names)}-joint skeleton)"
+               if back is not None else ""))
     tail = [f"previews: {out}/transition_<style>.gif, comparison: {out}/styles_side_by_side.gif"] if preview else []
     return "\n".join([head, *lines, *tail])
 

@@ -60,7 +60,8 @@ class Transition(Runner):
         self.spec = SkeletonSpec.from_json(config["spec"]).bind(self.skeleton)
         self.ops = SkeletonOps(self.skeleton.parents, self.skeleton.offsets, self.spec.position_joints).to(self.device)
         self.world = WorldPose(self.skeleton.parents, self.skeleton.offsets, self.spec.position_joints).to(self.device)
-        self._phase_dir = phase
+        recorded = config.get("phase_model")  # the phase model its cache was labelled with, when not the bundled one
+        self._phase_dir = phase if phase is not None else (recorded if recorded and Path(recorded).is_dir() else None)
         # see step(): close the root-height error over the frames left. Off for a transition from captured motion (the
         # raw model, as benchmarked); sequence() turns it on for segments that start from generated frames.
         self.height_pull = height_pull
@@ -80,6 +81,13 @@ class Transition(Runner):
                                 f"{motion.skeleton.names[0]!r}) does not match the checkpoint's "
                                 f"({self.config['dataset']}, {self.skeleton.num_joints} joints)")
 
+    def on_model(self, motion: Motion, what: str = "clip"):
+        """(``motion`` on the model's skeleton, the way back or None): a clip of another humanoid skeleton is
+        retargeted (:mod:`rsmt.inference.foreign`, ``docs/retarget.md``); one of the model's passes through."""
+        from rsmt.inference.foreign import to_model
+
+        return to_model(motion, self.skeleton, what=what)
+
     @property
     def phase_model(self):
         if self._phase_model is None:
@@ -93,6 +101,7 @@ class Transition(Runner):
         take the nearest labelled frame's phase advanced by its frequency (phases rotate at F Hz)."""
         from rsmt.phase.label import label_motion, phase_vector
 
+        motion = self.on_model(motion)[0]
         lab = label_motion(self.phase_model, motion, self.spec)
         valid = np.flatnonzero(lab.valid)
         if len(valid) == 0:
@@ -107,6 +116,7 @@ class Transition(Runner):
 
     def style_features(self, style: Motion) -> np.ndarray:
         """(120, 12J) style-clip features from the first 120 frames of ``style`` (at the model's fps)."""
+        style = self.on_model(style, "style clip")[0]
         self.check(style, "style clip")
         style = style.resample(self.model.cfg.fps)
         if style.num_frames < STYLE_FRAMES:
@@ -211,6 +221,7 @@ class Transition(Runner):
     def _globals(self, motion: Motion, frames: int, what: str, offset=None):
         """Global rotations and positions (frames, J, ·) of the last ``frames`` frames of ``motion`` (at the model's
         fps), the root moved by ``offset`` (dx, dz)."""
+        motion = self.on_model(motion, what)[0]
         self.check(motion, what)
         motion = motion.resample(self.model.cfg.fps)
         if motion.num_frames < frames:
@@ -223,13 +234,18 @@ class Transition(Runner):
     def generate(self, context: Motion, target: Motion, frames: int, style: Motion, offset=None,
                  context_phase: np.ndarray | None = None) -> Motion:
         """One transition: the context's last 10 frames, then ``frames`` generated frames ending on ``target``'s last
-        frame. ``context`` must be at the model's fps; its phase comes from the phase model unless given (T, 2M)."""
+        frame. ``context`` must be at the model's fps; its phase comes from the phase model unless given (T, 2M).
+        Clips of another humanoid skeleton (each may differ) are retargeted onto the model's; the result then comes
+        back on the context's skeleton, at its frame rate and in its world coordinates."""
         return self.sequence(context, [Segment(target, frames, style, offset)], context_phase)
 
     def sequence(self, context: Motion, segments: list[Segment], context_phase: np.ndarray | None = None) -> Motion:
         """Chain transitions: each segment starts from the last 10 frames so far (a style may change mid-motion).
-        Returns the context's last 10 frames followed by every generated frame, IK'd onto the context's skeleton."""
+        Returns the context's last 10 frames followed by every generated frame, IK'd onto the context's skeleton
+        (retargeted back onto it, at its rate, when it is not the model's)."""
         fps = self.model.cfg.fps
+        rate = context.fps
+        context, back = self.on_model(context, "context clip")
         context = context.resample(fps)
         phase = self.phase_of(context) if context_phase is None else np.asarray(context_phase, dtype=np.float32)
         c_rot, c_pos = self._globals(context, CONTEXT_FRAMES, "context clip")
@@ -262,4 +278,4 @@ class Transition(Runner):
                      {**context.meta, "generated_from": CONTEXT_FRAMES,
                       "segments": [s.frames for s in segments]})
         self.last_phase = np.concatenate(phase_hist)
-        return out
+        return out if back is None else back.to_clip(out, rate).with_meta(**out.meta)
