@@ -4,6 +4,7 @@ layout, units and frame rate; measured: re-reads, upright, feet at the floor, la
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import numpy as np
@@ -128,3 +129,25 @@ def test_generate_takes_motions_of_other_skeletons(engine):
     assert out.skeleton.names == ctx.skeleton.names and out.fps == 60
     assert out.num_frames == 99
     assert np.linalg.norm(out.positions()[-1, 0] - ctx.positions()[320, 0]) < 0.03 * 165
+
+
+def test_demo_and_sequence_with_clips_of_other_skeletons(tmp_path, capsys):
+    """``rsmt demo --context`` on a 100STYLE clip and ``rsmt sequence`` with a CMU context and a 100STYLE target:
+    files in the context clip's skeleton and rate."""
+    from rsmt.cli import main
+
+    angry, cmu = DATA / "100style" / "Angry_FW.bvh", DATA / "cmu" / "01_01.bvh"
+    assert main(["demo", "--context", f"{angry}:120", "--out", str(tmp_path / "demo"), "--no-preview"]) == 0
+    assert "23-joint skeleton" in capsys.readouterr().out
+    for path in sorted((tmp_path / "demo").glob("transition_*.bvh")):
+        written = read_bvh(path)
+        assert written.names == read_bvh(angry).names and written.fps == 60
+    plan = tmp_path / "plan.json"
+    plan.write_text(json.dumps({"context": f"{cmu}:160", "segments": [
+        {"target": f"{angry}:300", "frames": 30, "style": str(DATA / "bandai" / "dataset-2_walk_elderly_001.bvh")},
+        {"target": f"{cmu}:400", "frames": 20, "style": str(angry)}]}))
+    assert main(["sequence", "--plan", str(plan), "--out", str(tmp_path / "seq.bvh")]) == 0
+    written = read_bvh(tmp_path / "seq.bvh")
+    assert written.names == read_bvh(cmu).names and written.fps == 120 and written.num_frames == 4 * 59 + 1
+    assert main(["demo", "--context", f"{angry}:470", "--out", str(tmp_path / "d2"), "--no-preview"]) == 2
+    assert "40 after it" in capsys.readouterr().err
