@@ -33,11 +33,15 @@ def _array(x, name: str, last: int) -> np.ndarray:
 
 
 class StyleScorer:
-    """A trained style classifier with its skeleton; ``styles[i]`` names class ``i``."""
+    """A trained style classifier with its skeleton; ``styles[i]`` names class ``i``. A subclass reads other features
+    (:meth:`_features`) and may have other outputs (``classes``)."""
+
+    what = "style classifier"  # in messages
 
     def __init__(self, model: StyleClassifier, config: dict, folder: Path, digest: str, device: str = "cpu"):
         self.model, self.config, self.folder, self.digest = model, config, folder, digest
         self.styles: list[str] = list(config["styles"])
+        self.classes: list[str] = self.styles  # the model's outputs
         self.skeleton = Skeleton.from_json(config["skeleton"])
         self.skeleton_names: list[str] = list(self.skeleton.names)
         self.spec = SkeletonSpec.from_json(config["spec"]).bind(self.skeleton)
@@ -45,23 +49,26 @@ class StyleScorer:
         self.device = torch.device(device)
         self.model.to(self.device).eval()
 
+    def _features(self, p: np.ndarray, q: np.ndarray) -> np.ndarray:
+        return features.style_features(p, q, self.spec)
+
     def style_features(self, positions, rotations) -> np.ndarray:
-        """(N, T, J, 3) positions, (N, T, J, 4) rotations -> (N, T, 12·J) style features (checked shapes)."""
+        """(N, T, J, 3) positions, (N, T, J, 4) rotations -> (N, T, F) the model's input features (checked shapes)."""
         p, q = _array(positions, "positions", 3), _array(rotations, "rotations", 4)
         J = self.skeleton.num_joints
         if p.shape[2] != J or q.shape[2] != J:
-            raise SkeletonError(f"the style classifier {self.folder} wants the {J} joints of its "
+            raise SkeletonError(f"the {self.what} {self.folder} wants the {J} joints of its "
                                 f"{self.spec.spec.name} skeleton, got {p.shape[2]}")
         if p.shape[:2] != q.shape[:2]:
             raise DataError(f"positions {p.shape} and rotations {q.shape} disagree in sequences or frames")
         if p.shape[1] < self.min_frames:
-            raise DataError(f"the style classifier needs at least {self.min_frames} frames, got {p.shape[1]}")
-        return features.style_features(p, q, self.spec)
+            raise DataError(f"the {self.what} needs at least {self.min_frames} frames, got {p.shape[1]}")
+        return self._features(p, q)
 
     def logits(self, positions, rotations, batch_size: int = 256) -> np.ndarray:
-        """(N, num_styles) class logits, ``batch_size`` sequences at a time."""
+        """(N, len(classes)) logits, ``batch_size`` sequences at a time."""
         f = self.style_features(positions, rotations)
-        out = [np.zeros((0, len(self.styles)), dtype=np.float32)]
+        out = [np.zeros((0, len(self.classes)), dtype=np.float32)]
         with torch.no_grad():
             for s in range(0, len(f), batch_size):
                 x = torch.as_tensor(f[s:s + batch_size], dtype=torch.float32, device=self.device)
