@@ -317,7 +317,6 @@ def _positive(name: str, value: int | None) -> None:
 def _train_overrides(args) -> dict:
     """The training-config fields given on the command line (the rest keep their defaults)."""
     keys = ("steps", "batch_size", "lr", "seed", "checkpoint_every", "style_clips", "bf16")
-    _positive("--checkpoint-every", getattr(args, "checkpoint_every", None))
     for k, least in (("batch_size", 1), ("style_clips", 0), ("lr", 1e-12)):
         v = getattr(args, k, None)
         if v is not None and not v >= least:
@@ -325,57 +324,43 @@ def _train_overrides(args) -> dict:
     return {k: getattr(args, k) for k in keys if getattr(args, k, None) is not None}
 
 
-def cmd_train_manifold(args) -> int:
-    from rsmt.training.manifold import train_manifold
-
-    _positive("--max-steps", args.max_steps)
-    _positive("--steps", args.steps)
-    result = train_manifold(args.data, args.out, size=args.config, use_phase=not args.no_phase, resume=args.resume,
-                            max_steps=args.max_steps, device=args.device, overrides=_train_overrides(args))
+def _train(args, train, *positional, **kw) -> int:
+    """Run a trainer with the common step arguments checked; rank 0 prints its result as one JSON line."""
+    for flag in ("max_steps", "steps", "checkpoint_every"):
+        _positive("--" + flag.replace("_", "-"), getattr(args, flag, None))
+    result = train(*positional, resume=args.resume, max_steps=args.max_steps, device=args.device, **kw)
     if result:
         print(json.dumps(result))
     return 0
+
+
+def cmd_train_manifold(args) -> int:
+    from rsmt.training.manifold import train_manifold
+
+    return _train(args, train_manifold, args.data, args.out, size=args.config, use_phase=not args.no_phase,
+                  overrides=_train_overrides(args))
 
 
 def cmd_train_sampler(args) -> int:
     from rsmt.training.sampler import train_sampler
 
-    _positive("--max-steps", args.max_steps)
-    _positive("--steps", args.steps)
-    result = train_sampler(args.data, args.manifold, args.out, size=args.config, use_attention=not args.no_attention,
-                           resume=args.resume, max_steps=args.max_steps, device=args.device,
-                           overrides=_train_overrides(args))
-    if result:
-        print(json.dumps(result))
-    return 0
+    return _train(args, train_sampler, args.data, args.manifold, args.out, size=args.config,
+                  use_attention=not args.no_attention, overrides=_train_overrides(args))
 
 
 def cmd_train_classifier(args) -> int:
     from rsmt.training.classifier import train_classifier
 
-    _positive("--max-steps", args.max_steps)
-    _positive("--steps", args.steps)
-    _positive("--checkpoint-every", args.checkpoint_every)
-    result = train_classifier(args.data, args.out, steps=args.steps, resume=args.resume, max_steps=args.max_steps,
-                              seed=args.seed, device=args.device, checkpoint_every=args.checkpoint_every)
-    if result:
-        print(json.dumps(result))
-    return 0
+    return _train(args, train_classifier, args.data, args.out, steps=args.steps, seed=args.seed,
+                  checkpoint_every=args.checkpoint_every)
 
 
 def cmd_train_judge(args) -> int:
     from rsmt.training.classifier import train_classifier
 
-    _positive("--max-steps", args.max_steps)
-    _positive("--steps", args.steps)
-    _positive("--checkpoint-every", args.checkpoint_every)
     sessions = [[x for x in g.split(",") if x] for g in args.sessions or []]
-    result = train_classifier(args.data, args.out, steps=args.steps, resume=args.resume, max_steps=args.max_steps,
-                              seed=args.seed, device=args.device, checkpoint_every=args.checkpoint_every, judge=True,
-                              sessions=sessions)
-    if result:
-        print(json.dumps(result))
-    return 0
+    return _train(args, train_classifier, args.data, args.out, steps=args.steps, seed=args.seed,
+                  checkpoint_every=args.checkpoint_every, judge=True, sessions=sessions)
 
 
 def cmd_transition(args) -> int:
