@@ -438,3 +438,9 @@ def test_angle_between_resolves_small_angles():
     for ang in (1e-9, 1e-7, 1e-4):
         b = quat.mul(q, axis_angle(Y, np.rad2deg(ang)))
         np.testing.assert_allclose(quat.angle_between(q, b), ang, rtol=1e-6)
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_unroll_of_a_single_frame_is_that_frame(backend, rng):
+    q = rand_quat(rng, (1, 5))
+    np.testing.assert_array_equal(np_(quat.unroll(to(backend, q), axis=0)), q)

@@ -11,8 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
-from rsmt import checkpoint as ckpt
-from rsmt.evaluation.style import StyleScorer
+from rsmt.evaluation.style import StyleScorer, load_scorer
 from rsmt.models.judge import STATIC, motion_features
 
 KIND = "style-judge"
@@ -38,10 +37,5 @@ class StyleJudgeScorer(StyleScorer):
 
 
 def load_style_judge(folder: str | Path | None = None, device: str = "cpu") -> StyleJudgeScorer:
-    """The style judge in a run or model folder (config.json + model.safetensors); default: the bundled one."""
-    folder = Path(folder) if folder else ckpt.bundled(KIND)
-    model, config = ckpt.load(folder, KIND)
-    try:
-        return StyleJudgeScorer(model, config, folder, model.weights_digest, device)
-    except (KeyError, TypeError, ValueError) as e:
-        raise ckpt.CheckpointError(f"{folder}: style judge config is incomplete ({e})") from None
+    """The style judge in a run or model folder; default: the bundled one."""
+    return load_scorer(StyleJudgeScorer, KIND, folder, device)

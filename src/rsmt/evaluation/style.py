@@ -92,11 +92,17 @@ class StyleScorer:
         return float((self.predict(positions, rotations) == want).mean()) if len(want) else float("nan")
 
 
-def load_style_classifier(folder: str | Path | None = None, device: str = "cpu") -> StyleScorer:
-    """The style classifier in a run or model folder (config.json + model.safetensors); default: the bundled one."""
-    folder = Path(folder) if folder else ckpt.bundled(KIND)
-    model, config = ckpt.load(folder, KIND)
+def load_scorer(cls: type[StyleScorer], kind: str, folder: str | Path | None = None, device: str = "cpu"):
+    """A ``cls`` scorer over the ``kind`` model in a run or model folder (config.json + model.safetensors); default:
+    the bundled one."""
+    folder = Path(folder) if folder else ckpt.bundled(kind)
+    model, config = ckpt.load(folder, kind)
     try:
-        return StyleScorer(model, config, folder, model.weights_digest, device)
+        return cls(model, config, folder, model.weights_digest, device)
     except (KeyError, TypeError, ValueError) as e:
-        raise ckpt.CheckpointError(f"{folder}: style classifier config is incomplete ({e})") from None
+        raise ckpt.CheckpointError(f"{folder}: {cls.what} config is incomplete ({e})") from None
+
+
+def load_style_classifier(folder: str | Path | None = None, device: str = "cpu") -> StyleScorer:
+    """The style classifier in a run or model folder; default: the bundled one."""
+    return load_scorer(StyleScorer, KIND, folder, device)

@@ -265,10 +265,11 @@ def unroll(q, axis: int = 0):
     q = xp.moveaxis(q, axis, 0)
     d = (q[1:] * q[:-1]).sum(-1)
     flips = (d < 0)
+    first = q[:1, ..., 0] * 0 + 1  # the first frame keeps its sign (also when it is the only one)
     if _is_torch(q):
-        sign = torch.cat([torch.ones_like(flips[:1], dtype=q.dtype), 1 - 2 * (torch.cumsum(flips.long(), 0) % 2).to(q.dtype)])
+        sign = torch.cat([first, 1 - 2 * (torch.cumsum(flips.long(), 0) % 2).to(q.dtype)])
     else:
-        sign = np.concatenate([np.ones_like(flips[:1], dtype=q.dtype), 1 - 2 * (np.cumsum(flips, 0) % 2).astype(q.dtype)])
+        sign = np.concatenate([first, 1 - 2 * (np.cumsum(flips, 0) % 2).astype(q.dtype)])
     return xp.moveaxis(q * sign[..., None], 0, axis)
 
 

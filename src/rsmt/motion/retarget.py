@@ -473,7 +473,7 @@ class Retargeter:
             hint = quat.mul(s_rot[:, self.anchor[j]], np.broadcast_to(self.align[j], (F, 4)))
             targets = [(r, points[:, a] - points[:, b]) for a, b, r in self.aims[j]]
             g_rot[:, j] = _aim(hint, targets, self.fit[j])
-        local = _unroll(quat.normalize(global_to_local(g_rot, ds)))
+        local = quat.unroll(quat.normalize(global_to_local(g_rot, ds)))
         # the root where the destination's hip joints sit at the scaled source's (legs are scaled from there)
         root = s_pos[:, 0].copy()
         hips = [(self.dst.joints[f"{s}_hip"], self.src.joints[f"{s}_hip"]) for s in SIDES]
@@ -534,7 +534,7 @@ class Retargeter:
             toe = kids[0] if kids else None
             fwd = (pos[:, toe] - pos[:, a]) if toe is not None else None
             _two_bone_ik(ds, g_rot, pos, h, k, a, target, fwd)
-        local = _unroll(quat.normalize(global_to_local(g_rot, ds)))
+        local = quat.unroll(quat.normalize(global_to_local(g_rot, ds)))
         out = Motion(ds, local, out.root_positions, out.fps, dict(out.meta))
         return self._pitch_feet(out, s_pos, fps, contacts)
 
@@ -566,7 +566,7 @@ class Retargeter:
                 continue
             turn = quat.from_axis_angle(quat.normalize(lateral), -delta)
             g_rot[:, a] = quat.normalize(quat.mul(turn, g_rot[:, a]))
-        local = _unroll(quat.normalize(global_to_local(g_rot, ds)))
+        local = quat.unroll(quat.normalize(global_to_local(g_rot, ds)))
         out = Motion(ds, local, out.root_positions, out.fps, dict(out.meta))
         # off the contacts, a toe still lower than the source's (a foot pointing straight down, longer than the
         # source's) lifts its leg by the difference
@@ -586,7 +586,7 @@ class Retargeter:
             lifted = True
         if not lifted:
             return out
-        local = _unroll(quat.normalize(global_to_local(g_rot, ds)))
+        local = quat.unroll(quat.normalize(global_to_local(g_rot, ds)))
         return Motion(ds, local, out.root_positions, out.fps, dict(out.meta))
 
 
@@ -613,7 +613,7 @@ def lift_feet(motion: Motion, roles: HumanoidMap, ankle_floor: float, toe_floor:
         lifted = True
     if not lifted:
         return motion
-    local = _unroll(quat.normalize(global_to_local(g_rot, sk)))
+    local = quat.unroll(quat.normalize(global_to_local(g_rot, sk)))
     return Motion(sk, local, motion.root_positions, motion.fps, dict(motion.meta))
 
 
@@ -663,11 +663,6 @@ def _reference_alignment(src: HumanoidMap, dst: HumanoidMap, weights, anchor, ai
         c = _aim(dg[j][None], [(r, d[None]) for r, d in targets], fit[j])[0]
         align[j] = quat.normalize(quat.mul(quat.inv(sg[anchor[j]]), c))
     return align, fit
-
-
-def _unroll(q):
-    """Sign-continuous quaternions over frames (quat.unroll; a single frame as it is)."""
-    return quat.unroll(q, 0) if q.shape[0] > 1 else q
 
 
 def _interpolate(ds: Skeleton, ss: Skeleton, dpath, spath, weights, anchor) -> None:
