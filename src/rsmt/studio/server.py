@@ -143,9 +143,10 @@ class Studio:
             raise RsmtError(f"{name}: has no joint {root!r}: its skeleton ({len(bvh.names)} joints) does not match the "
                             f"checkpoint's ({self.engine.config['dataset']}, "
                             f"{self.engine.skeleton.num_joints} joints)")
-        motion = bvh.to_motion(root=root)
-        self.engine.check(motion, name)
-        motion = motion.resample(self.fps).with_meta(name=name)
+        from rsmt.data.clips import load_clip
+
+        motion, _ = load_clip(bvh, spec=self.engine.spec.spec, fps=self.fps, check=lambda m: self.engine.check(m, name))
+        motion = motion.with_meta(name=name)
         if motion.num_frames < 2:
             raise DataError(f"{name}: {motion.num_frames} frame at {self.fps:g} fps; a clip needs at least 2")
         clip = Clip(self._unique_id(Path(name).stem), name, source, bvh, motion)
