@@ -133,6 +133,19 @@ def _parser() -> argparse.ArgumentParser:
     t.add_argument("--style-clips", type=int, default=None,
                    help="distinct style clips per batch, each shared by batch-size / N windows of the batch's style "
                         "(default 0: one per window; fewer is faster, see benchmarks/train_speed.py)")
+    c = t.add_argument_group("controls", "training signals that make the style clip and a moved target act "
+                             "(docs/design.md §4.6); all off by default")
+    c.add_argument("--style-swap", type=float, default=None, metavar="SHARE",
+                   help="share of each batch's style clips replaced by a clip of another style (scored by target, "
+                        "contact and the style term)")
+    c.add_argument("--move-fraction", type=float, default=None, metavar="SHARE",
+                   help="share of the other windows whose target is moved by d·(target − context root), d in [-1, 2]")
+    c.add_argument("--style-weight", type=float, default=None, help="weight of the style term")
+    c.add_argument("--style-model", default=None, metavar="RUN",
+                   help="the frozen style classifier of the style term (default: the bundled one; never the judge)")
+    t.add_argument("--init", default=None, metavar="RUN",
+                   help="start from this trained sampler's weights (same network and manifold; fresh optimizer and "
+                        "schedule), e.g. to continue a run with another batch size or learning rate")
     t.set_defaults(func=cmd_train_sampler)
 
     t = add_train("classifier", "Train the style classifier on real clips that scores generated motion "
@@ -316,11 +329,17 @@ def _positive(name: str, value: int | None) -> None:
 
 def _train_overrides(args) -> dict:
     """The training-config fields given on the command line (the rest keep their defaults)."""
-    keys = ("steps", "batch_size", "lr", "seed", "checkpoint_every", "style_clips", "bf16")
-    for k, least in (("batch_size", 1), ("style_clips", 0), ("lr", 1e-12)):
+    keys = ("steps", "batch_size", "lr", "seed", "checkpoint_every", "style_clips", "bf16", "style_swap",
+            "move_fraction", "style_weight", "style_model")
+    for k, least in (("batch_size", 1), ("style_clips", 0), ("lr", 1e-12), ("style_swap", 0), ("move_fraction", 0),
+                     ("style_weight", 0)):
         v = getattr(args, k, None)
         if v is not None and not v >= least:
             raise RsmtError(f"--{k.replace('_', '-')} must be {'positive' if least else 'non-negative'}, got {v}")
+    for k in ("style_swap", "move_fraction"):
+        v = getattr(args, k, None)
+        if v is not None and v > 1:
+            raise RsmtError(f"--{k.replace('_', '-')} is a share of the batch, between 0 and 1, got {v}")
     return {k: getattr(args, k) for k in keys if getattr(args, k, None) is not None}
 
 
@@ -345,7 +364,7 @@ def cmd_train_sampler(args) -> int:
     from rsmt.training.sampler import train_sampler
 
     return _train(args, train_sampler, args.data, args.manifold, args.out, size=args.config,
-                  use_attention=not args.no_attention, overrides=_train_overrides(args))
+                  use_attention=not args.no_attention, overrides=_train_overrides(args), init=args.init)
 
 
 def cmd_train_classifier(args) -> int:

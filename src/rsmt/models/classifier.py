@@ -59,13 +59,19 @@ class StyleClassifier(nn.Module):
         self.dropout = nn.Dropout(cfg.dropout)
         self.head = nn.Linear(C, cfg.num_styles)
 
-    def embed(self, x: torch.Tensor) -> torch.Tensor:
-        """(B, T, features) -> (B, channels): the temporal mean of the last conv layer's activations."""
+    def layers(self, x: torch.Tensor) -> list[torch.Tensor]:
+        """(B, T, features) -> each conv layer's activations (B, channels, T), input layer first."""
         h = ((x - self.style_mean) / self.style_std).transpose(1, 2)
+        out = []
         for i, conv in enumerate(self.convs):
             y = F.relu(conv(h))
             h = y if i == 0 else h + y  # residual after the input layer (same shape: "same" padding)
-        return self.dropout(h.mean(dim=2))
+            out.append(h)
+        return out
+
+    def embed(self, x: torch.Tensor) -> torch.Tensor:
+        """(B, T, features) -> (B, channels): the temporal mean of the last conv layer's activations."""
+        return self.dropout(self.layers(x)[-1].mean(dim=2))
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
         return self.head(self.embed(x))

@@ -31,6 +31,8 @@ class Batch:
     step: int = 0
     style_clip: torch.Tensor | None = None  # (B, 120, 12J) style-clip features of the same style (sampler)
     frequency: torch.Tensor | None = None  # (B, T, M) phase frequency, wrapped ΔS/dt in Hz (sampler)
+    swap: torch.Tensor | None = None  # (B,) bool: rows whose style clip is of another style (sampler controls)
+    clip_style: list[str] | None = None  # each row's style-clip style, where ``swap`` is set
 
     def to(self, device) -> "Batch":
         if torch.device(device).type == "cpu":

@@ -10,6 +10,7 @@ with a linear decay over the last half; the manifold is frozen.
 
 from __future__ import annotations
 
+import json
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
@@ -22,8 +23,11 @@ from rsmt.errors import DataError
 from rsmt.models.manifold import PhaseManifold
 from rsmt.models.constants import CONTEXT_FRAMES as CONTEXT, STYLE_FRAMES
 from rsmt.models.sampler import SamplerConfig, StyleSampler
+from rsmt.training.controls import (generated_style_features, height_contacts, load_style_model, move_targets,
+                                    style_distance, swap_style_clips)
 from rsmt.training.distributed import cleanup, init_distributed, wrap_model
-from rsmt.training.loop import RolloutTrainConfig, Trainer, bf16_on, rollout_lr, run, step_seed, validation_means
+from rsmt.training.loop import (LOSS_LOG, RolloutTrainConfig, Trainer, bf16_on, read_loss_log, rollout_lr, run,
+                                step_seed, validation_means)
 from rsmt.training.manifold import skeleton_ops
 from rsmt.training.manifold_data import Batch, WindowData
 
@@ -42,6 +46,13 @@ class SamplerTrainConfig(RolloutTrainConfig):
     val_length: int = 30
     style_clips: int = 0  # distinct style clips per training batch, each shared by batch_size / style_clips windows
     # (0: one per window). The batch has one style, so this only thins the clips' variety; it is faster
+    # the controls (rsmt.training.controls, docs/design.md §4.6); all off by default
+    style_swap: float = 0.0  # share of each batch's style-clip groups given a clip of another style
+    move_fraction: float = 0.0  # share of the other rows whose target (and captured root path) is moved
+    move_min: float = -1.0  # the move is d·(target root − last context root), d ~ U(move_min, move_max)
+    move_max: float = 2.0
+    style_weight: float = 0.0  # weight of the style term (a frozen style classifier's statistics)
+    style_model: str = ""  # that classifier's folder ("": the bundled style classifier)
 
 
 def load_manifold(folder: str | Path, cache=None) -> tuple[PhaseManifold, dict]:
@@ -53,35 +64,61 @@ def load_manifold(folder: str | Path, cache=None) -> tuple[PhaseManifold, dict]:
 
 
 class SamplerObjective:
-    def __init__(self, ops, spec, t: SamplerTrainConfig, dt: float):
-        self.ops, self.t, self.dt = ops, t, dt
+    """The sampler's losses; with the controls fields of :class:`SamplerTrainConfig` set, also style-swap rows, moved
+    targets and the style term (:mod:`rsmt.training.controls`)."""
+
+    def __init__(self, ops, spec, t: SamplerTrainConfig, dt: float, style_model=None):
+        self.ops, self.spec, self.t, self.dt, self.style_model = ops, spec, t, dt, style_model
         P = spec.position_joints
         self.feet = [P.index(j) for j in spec.feet]
+        self.feet_all = list(spec.feet)
 
     def length_at(self, step: int) -> int:
         t = self.t
         hi = t.min_length + (t.max_length - t.min_length) * min(1.0, step / max(1.0, t.ramp_fraction * t.steps))
         return int(np.random.default_rng([t.seed, step, 11]).integers(t.min_length, int(round(hi)) + 1))
 
-    def rollout(self, model, b: Batch, length: int, noise: bool = True, keep_attention: bool = False):
+    def rollout(self, model, b: Batch, length: int, noise: bool = True, keep_attention: bool = False, pos=None,
+                vel=None):
         """Context warm-up then ``length`` generated frames (through the module's forward, so DDP syncs)."""
-        r = model(b.style_clip, b.pos, b.vel, b.rot6d, b.phase, length, noise, keep_attention)
+        r = model(b.style_clip, b.pos if pos is None else pos, b.vel if vel is None else vel, b.rot6d, b.phase,
+                  length, noise, keep_attention)
         r["positions"] = self.ops.full_positions(r["pos"], r["rot6d"])
         return r
 
     def losses(self, model, b: Batch, length: int, noise: bool = True) -> dict[str, torch.Tensor]:
-        r = self.rollout(model, b, length, noise)
+        B = b.pos.shape[0]
+        swap = getattr(b, "swap", None)
+        swap = torch.zeros(B, dtype=torch.bool, device=b.pos.device) if swap is None else swap.to(b.pos.device)
+        moved = torch.zeros_like(swap)
+        pos, vel, positions = b.pos, b.vel, b.positions
+        if self.t.move_fraction > 0 and model.training:
+            moved = (torch.rand(B, device=b.pos.device) < self.t.move_fraction) & ~swap
+            lo, hi = self.t.move_min, self.t.move_max
+            d = lo + (hi - lo) * torch.rand(B, device=b.pos.device)
+            pos, vel, positions = move_targets(b, length, moved, d)
+        plain = (~swap & ~moved).to(b.pos.dtype)
+        moved_f, swap_f = moved.to(b.pos.dtype), swap.to(b.pos.dtype)
+        r = self.rollout(model, b, length, noise, pos=pos, vel=vel)
         sl = slice(CONTEXT, CONTEXT + length)
         L = self.ops.mean_bone_length
-        gt_pos, gt_rot, gt_phase = b.positions[:, sl], b.rot6d[:, sl], b.phase[:, sl]
+        gt_pos, gt_rot, gt_phase = positions[:, sl], b.rot6d[:, sl], b.phase[:, sl]
+        row = lambda x: x.flatten(1).mean(1)  # noqa: E731  per-row means
+        per = lambda x, w: (x * w).sum() / B  # noqa: E731  a row term counted on the rows w, over the whole batch
         pos_err = (r["positions"] - gt_pos).abs() / L
+        rel_err = ((r["positions"] - r["positions"][:, :, :1]) - (gt_pos - gt_pos[:, :, :1])).abs() / L
         rot_err = (r["rot6d"] - gt_rot).abs()
         speed2 = (r["vel"][:, :, self.feet] ** 2).sum(-1)
+        contacts = b.contacts[:, sl]
+        if swap.any():  # no captured motion for these rows: contacts from the generated feet's heights
+            own = height_contacts(r["positions"][:, :, self.feet_all], positions[:, sl][:, :, self.feet_all],
+                                  contacts).detach()
+            contacts = torch.where(swap[:, None, None], own, contacts)
         parts = {
-            "pos": pos_err.mean(), "rot": rot_err.mean(),
-            "target": pos_err[:, -1].mean() + rot_err[:, -1].mean(),
-            "contact": (b.contacts[:, sl] * speed2).mean() / L ** 2,
-            "pos_cm": (r["positions"] - gt_pos).norm(dim=-1).mean(),
+            "pos": per(row(pos_err), plain) + per(row(rel_err), moved_f), "rot": per(row(rot_err), 1 - swap_f),
+            "target": (row(pos_err[:, -1]) + row(rot_err[:, -1])).mean(),
+            "contact": row(contacts * speed2).mean() / L ** 2,
+            "pos_cm": per(row((r["positions"] - gt_pos).norm(dim=-1)), plain) / plain.mean().clamp_min(1e-6),
             "last_cm": (r["positions"][:, -1] - gt_pos[:, -1]).norm(dim=-1).mean(),
         }
         sampler = ckpt.unwrap(model)
@@ -90,18 +127,27 @@ class SamplerObjective:
             sv = scale.repeat_interleave(2)
             gt_amp = gt_phase.reshape(*gt_phase.shape[:-1], -1, 2).norm(dim=-1)
             parts.update({
-                "phase_hat": ((r["phase_hat"] - gt_phase) / sv).pow(2).mean(),
-                "amplitude": ((r["amplitude"] - gt_amp) / scale).pow(2).mean(),
-                "frequency": (r["frequency"] - b.frequency[:, sl]).pow(2).mean(),
-                "phase": ((r["phase"] - gt_phase) / sv).pow(2).mean(),
+                "phase_hat": per(row(((r["phase_hat"] - gt_phase) / sv).pow(2)), plain),
+                "amplitude": per(row(((r["amplitude"] - gt_amp) / scale).pow(2)), plain),
+                "frequency": per(row((r["frequency"] - b.frequency[:, sl]).pow(2)), plain),
+                "phase": per(row(((r["phase"] - gt_phase) / sv).pow(2)), plain),
             })
+        if self.style_model is not None and self.t.style_weight > 0:
+            gen = generated_style_features(r["positions"], r["rot6d"], positions[:, CONTEXT - 1],
+                                           b.rot6d[:, CONTEXT - 1], self.spec)
+            start = int(np.random.default_rng([self.t.seed, b.step, 13]).integers(0, b.style_clip.shape[1] - length + 1))
+            dist = style_distance(self.style_model, gen, b.style_clip[:, start:start + length])
+            parts["style"] = dist.mean()
+            if swap.any():
+                parts["style_swapped"] = (dist * swap_f).sum() / swap_f.sum()
         return parts
 
     def total(self, parts: dict) -> torch.Tensor:
         t = self.t
         phase = sum(parts[k] for k in PHASE_TERMS if k in parts)
+        style = t.style_weight * parts["style"] if "style" in parts else 0.0
         return parts["pos"] + parts["rot"] + t.target_weight * parts["target"] + t.phase_weight * phase + \
-            t.contact_weight * parts["contact"]
+            t.contact_weight * parts["contact"] + style
 
     def __call__(self, model, b: Batch) -> torch.Tensor:
         return self.total(self.losses(model, b, self.length_at(b.step)))
@@ -136,11 +182,14 @@ class SamplerData(WindowData):
         b.frequency = torch.as_tensor(self.cache.arrays["phase_velocity"][frames], dtype=torch.float32)
         return b
 
-    def train_batch(self, step, batch_size, seed, rank=0, style_clips: int = 0):
+    def train_batch(self, step, batch_size, seed, rank=0, style_clips: int = 0, style_swap: float = 0.0):
         b = super().train_batch(step, batch_size, seed, rank)
         if style_clips and batch_size % style_clips:
             raise DataError(f"batch size {batch_size} is not a multiple of style_clips={style_clips}")
-        return self.with_style(b, np.random.default_rng([seed, step, rank, 3]), style_clips)
+        b = self.with_style(b, np.random.default_rng([seed, step, rank, 3]), style_clips)
+        if style_swap > 0:
+            swap_style_clips(self, b, np.random.default_rng([seed, step, rank, 5]), style_clips, style_swap)
+        return b
 
     def fixed_batches(self, batch_size, limit=None):
         for b in super().fixed_batches(batch_size, limit):
@@ -171,10 +220,43 @@ def build_sampler(cache, manifold: PhaseManifold, size: str, use_attention: bool
     return StyleSampler(cfg, manifold, {k: cache.stats[k] for k in ("style_mean", "style_std")})
 
 
+def warm_start(model: StyleSampler, init: str | Path, config: dict) -> dict:
+    """Load a trained sampler's weights (``init``: its run or model folder) into ``model`` before the first update,
+    for a run that continues its training under a new schedule or objective; the optimizer starts fresh. The sampler
+    must have the same network and manifold. Returns what ``config["init"]`` records: the source, its weights'
+    digest and the training windows behind it (its own and those of its ``init`` chain)."""
+    icfg, state, digest = ckpt.load_model_files(init)
+    if icfg.get("kind") != "sampler":
+        raise ckpt.CheckpointError(f"{init}: not a sampler (kind {icfg.get('kind')!r}), cannot --init from it")
+    for key, name in (("model", "network"), ("skeleton", "skeleton")):
+        diff = ckpt.config_difference(config[key], icfg.get(key, {}), ("this run", "--init"))
+        if diff:
+            raise ckpt.CheckpointError(f"{init}: another sampler {name} than this run's ({diff})")
+    if icfg["manifold"]["digest"] != config["manifold"]["digest"]:
+        raise ckpt.CheckpointError(f"{init}: trained on another manifold than --manifold")
+    ckpt.load_weights(model, state, str(init))
+    return {"run": str(init), "digest": digest, "windows": training_windows(init, icfg)}
+
+
+def training_windows(folder: str | Path, config: dict) -> int:
+    """Training windows a sampler run saw: updates (from its loss log, else the planned steps) × batch × processes,
+    plus those of the run it was initialised from."""
+    folder = Path(folder)
+    rows = [r for r in read_loss_log(folder / LOSS_LOG) if "loss" in r]
+    t = config["train"]
+    updates = rows[-1]["step"] if rows else t["steps"]
+    world = 1
+    if (folder / ckpt.CHECKPOINT_FILE).exists():
+        world = ckpt.load_tensors(folder / ckpt.CHECKPOINT_FILE)[1].get("extra", {}).get("world_size", 1)
+    return int(updates * t["batch_size"] * world + (config.get("init") or {}).get("windows", 0))
+
+
 def sampler_session(data: str, manifold_run: str, out: str, size: str = "small", use_attention: bool = True,
-                    device: str | None = None, overrides: dict | None = None, ctx=None, validate: bool = True):
+                    device: str | None = None, overrides: dict | None = None, ctx=None, validate: bool = True,
+                    init: str | dict | None = None):
     """Everything one sampler training run needs: (trainer, batch_at, objective, config). ``overrides``: fields of
-    :class:`SamplerTrainConfig` (steps, batch_size, lr, seed, checkpoint_every, style_clips, ...)."""
+    :class:`SamplerTrainConfig` (steps, batch_size, lr, seed, checkpoint_every, style_clips, ...); ``init``: a trained
+    sampler to start from (:func:`warm_start`)."""
     ctx = ctx or init_distributed(device)
     t = SamplerTrainConfig(**(overrides or {}))
     t.bf16 = bf16_on(t.bf16, ctx)  # the config records what ran
@@ -190,15 +272,21 @@ def sampler_session(data: str, manifold_run: str, out: str, size: str = "small",
             pass
     model = build_sampler(cache, manifold, size, use_attention)
     config = run_config(cache, model, t, mcfg, manifold_run)
+    if isinstance(init, dict):  # a resumed warm-started run: the checkpoint holds the weights, keep the record
+        config["init"] = init
+    elif init is not None:
+        config["init"] = warm_start(model, init, config)
     ops = skeleton_ops(cache).to(ctx.device)
     ddp = wrap_model(model, ctx)
     opt = torch.optim.Adam(model.trainable_parameters(), lr=t.lr, betas=(0.5, 0.9), amsgrad=True)
-    objective = SamplerObjective(ops, cache.spec, t, 1.0 / cache.fps)
+    style_model = load_style_model(t.style_model, cache.meta["skeleton"]["names"], ctx.device) \
+        if t.style_weight > 0 else None
+    objective = SamplerObjective(ops, cache.spec, t, 1.0 / cache.fps, style_model)
     steps_per_epoch = max(1, len(train) // (t.batch_size * ctx.world_size))
 
     def batch_at(step):
         torch.manual_seed(step_seed(t.seed, step, ctx.rank))  # dropout and sampling noise resume exactly
-        return train.train_batch(step, t.batch_size, t.seed, ctx.rank, t.style_clips).to(ctx.device)
+        return train.train_batch(step, t.batch_size, t.seed, ctx.rank, t.style_clips, t.style_swap).to(ctx.device)
 
     def evaluate(module):
         return validation_means(val.fixed_batches(32, t.val_windows), ctx.device,
@@ -214,11 +302,13 @@ def sampler_session(data: str, manifold_run: str, out: str, size: str = "small",
 
 def train_sampler(data: str, manifold_run: str, out: str, size: str = "small", use_attention: bool = True,
                   resume: bool = False, max_steps: int | None = None, device: str | None = None,
-                  overrides: dict | None = None) -> dict | None:
+                  overrides: dict | None = None, init: str | None = None) -> dict | None:
     ctx = init_distributed(device)
+    if resume and init is None and (Path(out) / ckpt.CONFIG_FILE).exists():
+        init = json.loads((Path(out) / ckpt.CONFIG_FILE).read_text()).get("init")
     try:
         trainer, batch_at, objective, t = sampler_session(data, manifold_run, out, size, use_attention, device,
-                                                          overrides, ctx)
+                                                          overrides, ctx, init=init)
         return run(trainer, batch_at, objective, resume, t.steps if max_steps is None else max_steps, out)
     finally:
         cleanup()

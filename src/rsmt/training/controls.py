@@ -1,0 +1,121 @@
+"""Training signals that make the sampler's controls act (docs/design.md §4.6): style-swap rows, moved targets and a
+style term from a frozen style classifier.
+
+In a plain training window the context, the target and the style clip share one style and the target is where the
+captured motion went, so a sampler that ignores the style clip and reaches for the captured path has the lowest loss.
+Three changes to some rows of each batch reward the controls instead:
+
+- **Style-swap rows** (``style_swap``: the share of the batch's style-clip groups): the style clip is of another style
+  Y than the window's X. There is no ground truth for "X's context and target, moved in Y's style", so these rows are
+  scored by the target frame, foot contact (from the generated feet's own heights) and the style term only.
+- **Moved targets** (``move_fraction`` of the other rows): the target's root is moved by d·(target root − last context
+  root) on the ground, d ~ U(``move_min``, ``move_max``), and the captured root path by the same offset times a smooth ramp over
+  the generated frames. Per-frame positions are scored relative to the root (the warped path alone would slide the
+  feet), the target frame in absolute positions, plus contact; the phase losses, whose timing the move changes, are
+  left out.
+- **The style term** (``style_weight``, every row): the mean and standard deviation over time of a frozen style
+  classifier's last two layers on the generated frames against the same statistics on a crop of the style clip of the
+  generated length (the style guidance of SMooDi). The classifier is the benchmark's style classifier, never the
+  style judge that scores the controls (:mod:`rsmt.models.judge`: other inputs, architecture and seed).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import torch
+
+from rsmt import checkpoint as ckpt
+from rsmt.data.features import style_features
+from rsmt.errors import DataError
+from rsmt.models.constants import CONTEXT_FRAMES as CONTEXT
+from rsmt.motion import quat
+
+CONTACT_BAND = 2.5  # cm: contact weight clamp(2 − 2^{h/2.5}, 0, 1) at h above the foot joint's contact height
+STYLE_LAYERS = 2  # the classifier's last layers whose statistics the style term compares
+
+
+def load_style_model(folder: str, skeleton_names: list[str], device) -> torch.nn.Module:
+    """The frozen style classifier of the style term ("" = the bundled one); it must read the cache's skeleton."""
+    model, config = ckpt.load(folder or ckpt.bundled("style-classifier"), "style-classifier")
+    if config["skeleton"]["names"] != skeleton_names:
+        raise DataError(f"{folder or 'the bundled style classifier'}: trained on another skeleton than the cache")
+    for p in model.parameters():
+        p.requires_grad_(False)
+    return model.to(device).eval()
+
+
+def layer_stats(model, x: torch.Tensor) -> list[tuple[torch.Tensor, torch.Tensor]]:
+    """(B, T, 12J) raw style features -> (mean, std) over time of the classifier's last :data:`STYLE_LAYERS` layers,
+    each (B, channels)."""
+    return [(h.mean(dim=2), h.std(dim=2)) for h in model.layers(x)[-STYLE_LAYERS:]]
+
+
+def style_distance(model, generated: torch.Tensor, clip: torch.Tensor) -> torch.Tensor:
+    """(B,) L1 distance between the layer statistics of ``generated`` (B, L, 12J) and of ``clip`` (S, L, 12J), S
+    clips each shared by B / S consecutive rows; the clip's side carries no gradient."""
+    with torch.no_grad():
+        want = layer_stats(model, clip)
+    rows = generated.shape[0] // clip.shape[0]
+    d = 0.0
+    for (m, s), (wm, ws) in zip(layer_stats(model, generated), want):
+        d = d + (m - wm.repeat_interleave(rows, 0)).abs().mean(-1) + (s - ws.repeat_interleave(rows, 0)).abs().mean(-1)
+    return d / STYLE_LAYERS
+
+
+def generated_style_features(positions: torch.Tensor, rot6d: torch.Tensor, before: torch.Tensor,
+                             before_rot6d: torch.Tensor, spec) -> torch.Tensor:
+    """(B, L, 12J) style features of generated frames (B, L, J, 3) / (B, L, J, 6), the first frame's velocity taken
+    from the last context frame ``before`` (B, J, 3) / (B, J, 6)."""
+    p = torch.cat([before[:, None], positions], dim=1)
+    q = quat.from_6d(torch.cat([before_rot6d[:, None], rot6d], dim=1))
+    return style_features(p, q, spec)[:, 1:]
+
+
+def height_contacts(feet: torch.Tensor, gt_feet: torch.Tensor, gt_contacts: torch.Tensor) -> torch.Tensor:
+    """Contact weights (B, L, 4) of generated foot joints (B, L, 4, 3) from their heights: 1 at the joint's contact
+    height (the contact-weighted mean height of the ground-truth joint in the batch), 0 from 2.5 cm above it."""
+    w = gt_contacts.sum(dim=(0, 1)).clamp_min(1e-6)
+    ground = (gt_feet[..., 1] * gt_contacts).sum(dim=(0, 1)) / w  # (4,)
+    h = (feet[..., 1] - ground).clamp_min(0.0)
+    return (2.0 - torch.pow(2.0, h / CONTACT_BAND)).clamp(0.0, 1.0)
+
+
+def move_targets(b, length: int, moved: torch.Tensor, d: torch.Tensor):
+    """A copy of the batch's pos / vel / positions with the root path of rows ``moved`` (B,) bool shifted on the
+    ground by d·(target root − last context root) (d (B,)) times a smoothstep ramp over the ``length`` generated
+    frames: 0 at the context, 1 at the target."""
+    tgt = CONTEXT + length - 1
+    T = b.pos.shape[1]
+    t = torch.arange(T, dtype=b.pos.dtype, device=b.pos.device)
+    s = ((t - (CONTEXT - 1)) / length).clamp(0.0, 1.0)
+    s[tgt:] = 1.0
+    ramp = s * s * (3 - 2 * s)  # (T,)
+    delta = (b.pos[:, tgt, 0] - b.pos[:, CONTEXT - 1, 0]) * (d * moved.to(d.dtype))[:, None]
+    delta = delta * delta.new_tensor([1.0, 0.0, 1.0])  # on the ground
+    shift = ramp[None, :, None, None] * delta[:, None, None, :]  # (B, T, 1, 3)
+    dshift = torch.diff(shift, dim=1, prepend=shift[:, :1])
+    return b.pos + shift, b.vel + dshift, b.positions + shift
+
+
+def swap_style_clips(data, b, rng: np.random.Generator, clips: int, fraction: float) -> None:
+    """Give ``round(fraction · groups)`` of the batch's style-clip groups a clip of another style (in place):
+    ``b.swap`` (B,) bool marks their rows, ``b.clip_style`` names each row's clip style."""
+    B = len(b.style)
+    groups = clips or B
+    rows = B // groups
+    own = b.style[0]
+    others = [s for s in data.style_names if s != own and s in data.style_starts]
+    k = int(round(fraction * groups))
+    swap = np.zeros(B, dtype=bool)
+    clip_style = list(b.style)
+    if k and others:
+        chosen = rng.choice(groups, k, replace=False)
+        styles = [others[i] for i in rng.integers(0, len(others), k)]
+        starts = np.array([data.style_starts[s][rng.integers(len(data.style_starts[s]))] for s in styles])
+        b.style_clip = b.style_clip.clone()
+        b.style_clip[torch.as_tensor(chosen)] = data.style_clips(starts)
+        for g, s in zip(chosen, styles):
+            swap[g * rows:(g + 1) * rows] = True
+            clip_style[g * rows:(g + 1) * rows] = [s] * rows
+    b.swap = torch.as_tensor(swap)
+    b.clip_style = clip_style

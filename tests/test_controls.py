@@ -1,0 +1,114 @@
+"""The controls recipe's training pieces (rsmt.training.controls) and warm starts (`rsmt train sampler --init`): style
+swaps change only the chosen groups' clips, a moved target moves the root path smoothly and leaves the context alone,
+the style term tells styles apart, and a warm-started run starts from its source's weights and counts its windows."""
+
+import json
+
+import numpy as np
+import pytest
+import torch
+
+from rsmt import checkpoint as ckpt
+from rsmt.checkpoint import bundled
+from rsmt.cli import main
+from rsmt.data.cache import load_cache
+from rsmt.models.constants import CONTEXT_FRAMES as CONTEXT
+from rsmt.training.controls import load_style_model, move_targets, style_distance
+from rsmt.training.sampler import SamplerData, SamplerTrainConfig, sampler_session
+
+MANIFOLD = bundled("manifold")
+
+
+def _train(cache, out, *extra):
+    return main(["train", "sampler", "--data", str(cache), "--manifold", str(MANIFOLD), "--out", str(out),
+                 "--batch-size", "4", "--style-clips", "2", "--device", "cpu", *extra])
+
+
+def test_style_swap_replaces_only_the_chosen_groups(phased_cache):
+    data = SamplerData(load_cache(phased_cache), "train", SamplerTrainConfig())
+    plain = data.train_batch(5, 8, 0, 0, style_clips=4)
+    swapped = data.train_batch(5, 8, 0, 0, style_clips=4, style_swap=0.5)
+    assert swapped.swap.sum() == 4 and plain.swap is None
+    groups = swapped.swap.view(4, 2)
+    assert (groups.all(1) | ~groups.any(1)).all()  # whole groups
+    for g in range(4):
+        same = torch.equal(plain.style_clip[g], swapped.style_clip[g])
+        assert same != bool(groups[g, 0]), g
+        style = swapped.clip_style[2 * g]
+        assert (style != swapped.style[0]) == bool(groups[g, 0])
+    assert torch.equal(plain.pos, swapped.pos)  # the windows themselves are the same
+
+
+def test_a_moved_target_moves_the_root_path_smoothly_and_not_the_context(phased_cache):
+    data = SamplerData(load_cache(phased_cache), "train", SamplerTrainConfig())
+    b = data.train_batch(2, 4, 0, 0)
+    L = 30
+    moved = torch.tensor([True, False, True, False])
+    d = torch.tensor([2.0, 2.0, -1.0, 0.5])
+    pos, vel, positions = move_targets(b, L, moved, d)
+    tgt = CONTEXT + L - 1
+    assert torch.equal(pos[:, :CONTEXT], b.pos[:, :CONTEXT]) and torch.equal(pos[~moved], b.pos[~moved])
+    want = (b.pos[:, tgt, 0] - b.pos[:, CONTEXT - 1, 0]) * d[:, None]
+    got = pos[:, tgt, 0] - b.pos[:, tgt, 0]
+    assert torch.allclose(got[moved][:, [0, 2]], want[moved][:, [0, 2]], atol=1e-4)
+    assert got[:, 1].abs().max() < 1e-6  # on the ground
+    shift = pos - b.pos
+    assert torch.allclose(vel - b.vel, torch.diff(shift, dim=1, prepend=shift[:, :1]), atol=1e-3)  # consistent
+    assert torch.allclose(positions - b.positions, shift[:, :, :1].expand_as(positions - b.positions), atol=1e-3)
+
+
+def test_the_style_term_tells_styles_apart(phased_cache):
+    cache = load_cache(phased_cache)
+    data = SamplerData(cache, "train", SamplerTrainConfig())
+    model = load_style_model("", cache.meta["skeleton"]["names"], "cpu")
+    styles = [s for s in data.style_names if len(data.style_starts.get(s, [])) >= 2][:2]
+    assert len(styles) == 2
+    a, a2, b = (data.style_clips(np.array([data.style_starts[s][i]])) for s, i in
+                ((styles[0], 0), (styles[0], 1), (styles[1], 0)))
+    assert float(style_distance(model, a, a)) < 1e-5
+    assert float(style_distance(model, a, b)) > float(style_distance(model, a, a2))
+    assert all(not p.requires_grad for p in model.parameters())
+
+
+def test_controls_options_train_and_are_recorded(phased_cache, tmp_path, capsys):
+    out = tmp_path / "run"
+    assert _train(phased_cache, out, "--max-steps", "2", "--checkpoint-every", "2", "--style-swap", "0.5",
+                  "--move-fraction", "0.5", "--style-weight", "0.2") == 0
+    train = json.loads((out / "config.json").read_text())["train"]
+    assert (train["style_swap"], train["move_fraction"], train["style_weight"]) == (0.5, 0.5, 0.2)
+    trainer, batch_at, objective, _ = sampler_session(str(phased_cache), str(MANIFOLD), str(tmp_path / "s"),
+                                                      device="cpu", overrides=train, validate=False)
+    b = batch_at(0)
+    parts = objective.losses(trainer.model, b, 20)
+    assert b.swap.sum() == 2 and {"style", "style_swapped"} <= set(parts)
+    assert all(torch.isfinite(v) for v in parts.values())
+    assert parts["style_swapped"] > 0
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--style-swap", "1.5"], "--style-swap is a share of the batch"),
+    (["--move-fraction", "-0.1"], "--move-fraction must be non-negative"),
+    (["--init", "MANIFOLD"], "not a sampler"),
+    (["--init", "missing-run"], "no such model folder"),
+])
+def test_bad_controls_and_init_are_one_line_errors(phased_cache, tmp_path, capsys, args, message):
+    args = [str(MANIFOLD) if a == "MANIFOLD" else str(tmp_path / a) if a == "missing-run" else a for a in args]
+    code = _train(phased_cache, tmp_path / "run", "--max-steps", "1", *args)
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code == 2 and err[-1].startswith("rsmt: error:") and message in err[-1], err
+
+
+def test_init_starts_from_the_source_weights_and_counts_its_windows(phased_cache, tmp_path, capsys):
+    first, second = tmp_path / "first", tmp_path / "second"
+    assert _train(phased_cache, first, "--max-steps", "3", "--checkpoint-every", "3") == 0
+    # --steps 1 --max-steps 0 is refused, so check the start through a 1-step run at a vanishing learning rate
+    assert _train(phased_cache, second, "--max-steps", "1", "--checkpoint-every", "1", "--init", str(first),
+                  "--lr", "1e-12") == 0
+    _, a, _ = ckpt.load_model_files(first)
+    config, b, _ = ckpt.load_model_files(second)
+    assert all(torch.allclose(a[k], b[k], atol=1e-6) for k in a)
+    assert config["init"]["windows"] == 3 * 4 and config["init"]["run"] == str(first)
+    # resuming the warm-started run needs no --init again and keeps the record
+    assert _train(phased_cache, second, "--max-steps", "2", "--checkpoint-every", "1", "--lr", "1e-12",
+                  "--resume") == 0
+    assert json.loads((second / "config.json").read_text())["init"] == config["init"]
