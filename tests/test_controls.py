@@ -48,7 +48,7 @@ def test_a_moved_target_moves_the_root_path_smoothly_and_not_the_context(phased_
     pos, vel, positions = move_targets(b, L, moved, d)
     tgt = CONTEXT + L - 1
     assert torch.equal(pos[:, :CONTEXT], b.pos[:, :CONTEXT]) and torch.equal(pos[~moved], b.pos[~moved])
-    want = (b.pos[:, tgt, 0] - b.pos[:, CONTEXT - 1, 0]) * d[:, None]
+    want = (b.pos[:, tgt, 0] - b.pos[:, CONTEXT - 1, 0]) * (d - 1)[:, None]
     got = pos[:, tgt, 0] - b.pos[:, tgt, 0]
     assert torch.allclose(got[moved][:, [0, 2]], want[moved][:, [0, 2]], atol=1e-4)
     assert got[:, 1].abs().max() < 1e-6  # on the ground

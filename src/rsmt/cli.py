@@ -139,7 +139,8 @@ def _parser() -> argparse.ArgumentParser:
                    help="share of each batch's style clips replaced by a clip of another style (scored by target, "
                         "contact and the style term)")
     c.add_argument("--move-fraction", type=float, default=None, metavar="SHARE",
-                   help="share of the other windows whose target is moved by d·(target − context root), d in [-1, 2]")
+                   help="share of the other windows whose target's offset from the context is scaled by d in [-1, 2] "
+                        "(d = 1: unmoved)")
     c.add_argument("--style-weight", type=float, default=None, help="weight of the style term")
     c.add_argument("--style-model", default=None, metavar="RUN",
                    help="the frozen style classifier of the style term (default: the bundled one; never the judge)")

@@ -8,9 +8,9 @@ Three changes to some rows of each batch reward the controls instead:
 - **Style-swap rows** (``style_swap``: the share of the batch's style-clip groups): the style clip is of another style
   Y than the window's X. There is no ground truth for "X's context and target, moved in Y's style", so these rows are
   scored by the target frame, foot contact (from the generated feet's own heights) and the style term only.
-- **Moved targets** (``move_fraction`` of the other rows): the target's root is moved by d·(target root − last context
-  root) on the ground, d ~ U(``move_min``, ``move_max``), and the captured root path by the same offset times a smooth ramp over
-  the generated frames. Per-frame positions are scored relative to the root (the warped path alone would slide the
+- **Moved targets** (``move_fraction`` of the other rows): the target's offset from the last context root is scaled
+  by d ~ U(``move_min``, ``move_max``) on the ground (d = 1: unmoved; the benchmark's Table 3 asks d = 2 and d = −1),
+  and the captured root path is moved by the same offset times a smooth ramp over the generated frames. Per-frame positions are scored relative to the root (the warped path alone would slide the
   feet), the target frame in absolute positions, plus contact; the phase losses, whose timing the move changes, are
   left out.
 - **The style term** (``style_weight``, every row): the mean and standard deviation over time of a frozen style
@@ -82,15 +82,15 @@ def height_contacts(feet: torch.Tensor, gt_feet: torch.Tensor, gt_contacts: torc
 
 def move_targets(b, length: int, moved: torch.Tensor, d: torch.Tensor):
     """A copy of the batch's pos / vel / positions with the root path of rows ``moved`` (B,) bool shifted on the
-    ground by d·(target root − last context root) (d (B,)) times a smoothstep ramp over the ``length`` generated
-    frames: 0 at the context, 1 at the target."""
+    ground by (d − 1)·(target root − last context root) (d (B,); the target's offset scaled by d) times a smoothstep
+    ramp over the ``length`` generated frames: 0 at the context, 1 at the target."""
     tgt = CONTEXT + length - 1
     T = b.pos.shape[1]
     t = torch.arange(T, dtype=b.pos.dtype, device=b.pos.device)
     s = ((t - (CONTEXT - 1)) / length).clamp(0.0, 1.0)
     s[tgt:] = 1.0
     ramp = s * s * (3 - 2 * s)  # (T,)
-    delta = (b.pos[:, tgt, 0] - b.pos[:, CONTEXT - 1, 0]) * (d * moved.to(d.dtype))[:, None]
+    delta = (b.pos[:, tgt, 0] - b.pos[:, CONTEXT - 1, 0]) * ((d - 1) * moved.to(d.dtype))[:, None]
     delta = delta * delta.new_tensor([1.0, 0.0, 1.0])  # on the ground
     shift = ramp[None, :, None, None] * delta[:, None, None, :]  # (B, T, 1, 3)
     dshift = torch.diff(shift, dim=1, prepend=shift[:, :1])

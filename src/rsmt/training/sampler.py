@@ -49,8 +49,8 @@ class SamplerTrainConfig(RolloutTrainConfig):
     # the controls (rsmt.training.controls, docs/design.md §4.6); all off by default
     style_swap: float = 0.0  # share of each batch's style-clip groups given a clip of another style
     move_fraction: float = 0.0  # share of the other rows whose target (and captured root path) is moved
-    move_min: float = -1.0  # the move is d·(target root − last context root), d ~ U(move_min, move_max)
-    move_max: float = 2.0
+    move_min: float = -1.0  # the target's offset from the last context root is scaled by d ~ U(move_min, move_max)
+    move_max: float = 2.0  # (d = 1: unmoved; the benchmark's Table 3 asks d = 2 and d = -1)
     style_weight: float = 0.0  # weight of the style term (a frozen style classifier's statistics)
     style_model: str = ""  # that classifier's folder ("": the bundled style classifier)
 
