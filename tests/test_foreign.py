@@ -72,14 +72,14 @@ def test_transition_on_another_skeleton(engine, name):
             assert lowest.min() > floor - 0.03 * height
             assert np.abs(np.median(lowest) - floor) < 0.03 * height
     errors = np.array(errors)
-    print(f"{name}: last root / body height: median {np.median(errors):.3f}, max {errors.max():.3f}")
-    assert np.median(errors) < 0.03
+    print(f"{name}: last root / body height: median {np.median(errors):.4f}, max {errors.max():.4f}")
+    assert errors.max() <= 0.03  # every transition lands within 3% of body height (issue 16)
 
 
 def test_own_skeleton_passes_through(engine):
     bvh, motion, foreign = load_clip_for(engine.skeleton, engine.spec.spec.root,
                                          DATA / "bandai" / "dataset-2_walk_normal_001.bvh", "context clip")
-    assert foreign is None
+    assert foreign is None and "retargeted_from" not in motion.meta  # no height pull, no landing correction
     assert np.array_equal(motion.rotations, bvh.to_motion(root="Hips").rotations)
 
 
@@ -113,9 +113,9 @@ def test_cli_transition_on_a_cmu_clip(tmp_path, capsys):
     p = back.to_motion(root="Hips").positions()
     height = _height(clip_motion, roles)
     miss = p[-1, 0] - clip_motion.positions()[320, 0]
-    # the model lands on the target's ground position; its root height drifts a little (more on retargeted input:
-    # 1.0 unit, 5.6 cm, here), which the 3% median over transitions above includes
-    assert np.linalg.norm(miss[[0, 2]]) < 0.03 * height and np.linalg.norm(miss) < 0.05 * height
+    # on retargeted input the root height is pulled onto the target's and the ground position corrected over the
+    # transition (Transition.sequence), so it lands within 3% of body height like every case above
+    assert np.linalg.norm(miss) < 0.03 * height
     assert (p[:, roles.joints["head"], 1] - p[:, 0, 1]).min() > 0.2 * height
 
 

@@ -95,8 +95,10 @@ def run_transition(args) -> str:
     note = _write(args.out, ctx_bvh, back, out)
     target_root = tgt.positions()[ti, 0] + (np.array([args.offset[0], 0, args.offset[1]]) if args.offset else 0)
     err = float(np.linalg.norm(out.positions()[-1, 0] - target_root))
+    landed = (f" on the model's skeleton, where its own {engine.landing[0]:.1f} cm ground miss was corrected over the "
+              f"transition" if engine.landing else "")
     lines = [f"wrote {args.out}: {CONTEXT_FRAMES} context + {args.frames} generated frames at {fps:g} fps; "
-             f"last root {err:.1f} cm from the target's{note}"]
+             f"last root {err:.1f} cm from the target's{landed}{note}"]
     if args.preview:
         from rsmt.viz.render import render_motions
 

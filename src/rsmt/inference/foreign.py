@@ -88,7 +88,7 @@ def to_model(motion: Motion, skeleton: Skeleton, given: dict[str, str] | None = 
         raise RetargetError(f"{what}: its root {motion.skeleton.names[0]!r} is not its pelvis "
                             f"{roles.name('hips')!r}: load it with to_motion(root={roles.name('hips')!r})")
     foreign = Foreign(*between_model(roles, motion, skeleton))
-    return foreign.into.apply(motion).with_meta(**motion.meta), foreign
+    return foreign.into.apply(motion).with_meta(**motion.meta, retargeted_from=motion.meta.get("name", what)), foreign
 
 
 def load_clip_for(skeleton: Skeleton, root: str, path: str | Path, what: str,

@@ -73,6 +73,7 @@ class Transition(Runner):
         self._tta, self._frame = (), None
         self.out_pos = self.out_rot6d = self.out_phase = self.attention = None
         self.attention_maps, self.last_phase = [], None  # sequence()'s
+        self.landing = []  # sequence()'s: per segment on retargeted clips, the ground miss (cm) that _land corrected
 
     # --- inputs ------------------------------------------------------------------------------------------------------
     def check(self, motion: Motion, what: str) -> None:
@@ -231,6 +232,12 @@ class Transition(Runner):
             g_pos = g_pos + np.array([offset[0], 0.0, offset[1]])
         return g_rot, g_pos
 
+    @staticmethod
+    def _retargeted(motion: Motion, skeleton: Skeleton) -> bool:
+        """Whether a clip is of another skeleton than the model's or came through retargeting onto it
+        (:mod:`rsmt.inference.foreign` marks those with ``meta["retargeted_from"]``)."""
+        return motion.skeleton.names != skeleton.names or "retargeted_from" in motion.meta
+
     def generate(self, context: Motion, target: Motion, frames: int, style: Motion, offset=None,
                  context_phase: np.ndarray | None = None) -> Motion:
         """One transition: the context's last 10 frames, then ``frames`` generated frames ending on ``target``'s last
@@ -245,16 +252,20 @@ class Transition(Runner):
         (retargeted back onto it, at its rate, when it is not the model's)."""
         fps = self.model.cfg.fps
         rate = context.fps
+        foreign_context = self._retargeted(context, self.skeleton)
         context, back = self.on_model(context, "context clip")
         context = context.resample(fps)
         phase = self.phase_of(context) if context_phase is None else np.asarray(context_phase, dtype=np.float32)
         c_rot, c_pos = self._globals(context, CONTEXT_FRAMES, "context clip")
         pos_hist, rot_hist, phase_hist = [c_pos], [c_rot], [phase[-CONTEXT_FRAMES:]]
-        self.attention_maps = []
+        self.attention_maps, self.landing = [], []
         chained = self.height_pull
         try:
             for k, seg in enumerate(segments):
-                self.height_pull = chained or k > 0
+                # a segment from or to a retargeted clip (docs/retarget.md) lands as one from generated frames does,
+                # its root height pulled onto the target's, and with the landing correction below
+                foreign = foreign_context or self._retargeted(seg.target, self.skeleton)
+                self.height_pull = chained or k > 0 or foreign
                 t_rot, t_pos = self._globals(seg.target, 2, "target clip", seg.offset)
                 style = self.style_features(seg.style)
                 ctx_pos = np.concatenate(pos_hist)[-CONTEXT_FRAMES:]
@@ -265,7 +276,11 @@ class Transition(Runner):
                 while not self.done:
                     self.step()
                 g = self.generated()
-                pos_hist.append(g.positions[0].cpu().numpy().astype(np.float64))
+                g_pos = g.positions[0].cpu().numpy().astype(np.float64)
+                if foreign:
+                    self.landing.append(float(np.linalg.norm((t_pos[-1, 0] - g_pos[-1, 0])[[0, 2]])))
+                    g_pos = _land(g_pos, t_pos[-1, 0])
+                pos_hist.append(g_pos)
                 rot_hist.append(g.rotations[0].cpu().numpy().astype(np.float64))
                 phase_hist.append(self.out_phase[0].cpu().numpy())
                 if self.attention is not None:
@@ -279,3 +294,16 @@ class Transition(Runner):
                       "segments": [s.frames for s in segments]})
         self.last_phase = np.concatenate(phase_hist)
         return out if back is None else back.to_clip(out, rate).with_meta(**out.meta)
+
+
+def _land(positions: np.ndarray, target_root: np.ndarray) -> np.ndarray:
+    """Landing correction for a transition on retargeted clips: the generated frames (frames, J, 3) moved, whole body,
+    by ``(i + 1) / frames`` of the last frame's horizontal root miss at frame ``i``, so that the last frame's root
+    is over ``target_root``. On retargeted input the model misses the target's ground position by more than on its
+    own data (up to 5 cm, against 0.4-0.8 cm); spread over the transition the correction is a constant drift of
+    miss / frames per frame (0.1-0.3 cm), and it starts where the context ends. The root height is the height
+    pull's (step()); the correction leaves it as it is."""
+    miss = target_root - positions[-1, 0]
+    miss[1] = 0.0
+    ramp = np.arange(1, len(positions) + 1, dtype=np.float64) / len(positions)
+    return positions + ramp[:, None, None] * miss
