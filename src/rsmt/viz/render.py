@@ -22,6 +22,7 @@ from rsmt.motion.motion import Motion, frame_range
 from rsmt.motion.spec import BoundSpec, SkeletonSpec, find_pairs, generic_spec, mirror  # noqa: F401 (generic_spec)
 
 LEFT, RIGHT, CENTRE = "#1f77b4", "#d62728", "#555555"
+GRID, TRAIL, MARK = "#b8b8b8", "#e0a030", "#2ca02c"  # floor grid, root trail, target mark
 MAX_DISPLAY_FPS = 30.0
 FORMATS = (".gif", ".mp4")
 TALL = 0.9  # view box height / width (the box is 1.2 × the clip's tallest pose wide)
@@ -69,12 +70,14 @@ class _Panel:
     half: float  # half width of the view box
     z0: float  # floor level of the view box
     step: float  # grid spacing
+    mark: object = None  # a floor mark (the target's root), or None
+    mark_at: np.ndarray | None = None  # its plot coordinates (3,)
 
 
 class _Scene:
     """One figure with a panel per motion; ``show(k)`` poses every panel at output frame ``k``."""
 
-    def __init__(self, motions: list[Motion], titles, specs, views, dpi: int, panel_inches: float):
+    def __init__(self, motions: list[Motion], titles, specs, views, dpi: int, panel_inches: float, marks=None):
         from matplotlib.backends.backend_agg import FigureCanvasAgg
         from matplotlib.figure import Figure
         from mpl_toolkits.mplot3d.art3d import Line3DCollection
@@ -85,6 +88,9 @@ class _Scene:
         titles = list(titles) if titles is not None else [m.meta.get("name", "") for m in motions]
         specs = list(specs) if specs is not None else [None] * n
         views = list(views) if views is not None else [VIEW] * n
+        marks = list(marks) if marks is not None else [None] * n
+        if len(marks) != n:
+            raise RsmtError(f"{n} motions need {n} marks (or None), got {len(marks)}")
         if not len(titles) == len(specs) == len(views) == n:
             raise RsmtError(f"{n} motions need {n} titles, specs and views, got {len(titles)}, {len(specs)}, {len(views)}")
         self.fps = min(MAX_DISPLAY_FPS, max(m.fps for m in motions))
@@ -108,15 +114,18 @@ class _Scene:
             sides = joint_sides(m.skeleton.names, spec)
             kids = np.arange(1, m.skeleton.num_joints)
             colours = [LEFT if sides[c] < 0 else RIGHT if sides[c] > 0 else CENTRE for c in kids]
-            grid = Line3DCollection([], colors="#b8b8b8", linewidths=0.6)
+            grid = Line3DCollection([], colors=GRID, linewidths=0.6)
             ax.add_collection3d(grid, autolim=False)
-            (trail,) = ax.plot([], [], [], color="#e0a030", lw=1.0, alpha=0.8)
+            (trail,) = ax.plot([], [], [], color=TRAIL, lw=1.0, alpha=0.8)
             bones = Line3DCollection([], colors=colours, linewidths=2.4, capstyle="round")
             ax.add_collection3d(bones, autolim=False)
             (joints,) = ax.plot([], [], [], "o", color="#222222", ms=2.0)
             z0 = min(0.0, float(pos[..., 2].min()))
-            self.panels.append(_Panel(ax, pos, m.skeleton.parents, bones, joints, grid, trail, half, z0,
-                                      _nice_step(height / 3)))
+            panel = _Panel(ax, pos, m.skeleton.parents, bones, joints, grid, trail, half, z0, _nice_step(height / 3))
+            if marks[i] is not None:  # a world point, drawn on the floor below it
+                panel.mark_at = _to_plot(np.asarray(marks[i], dtype=np.float64)) * [1.0, 1.0, 0.0]
+                (panel.mark,) = ax.plot([], [], [], "x", color=MARK, ms=9, mew=2.2)
+            self.panels.append(panel)
         self.fig.text(0.01, 0.01, "left", color=LEFT, fontsize=8)
         self.fig.text(0.01 + 0.25 / n, 0.01, "right", color=RIGHT, fontsize=8)
         self.counter = self.fig.text(0.99, 0.01, "", fontsize=8, ha="right", color="#666666")
@@ -141,6 +150,10 @@ class _Scene:
             out = (trail[:, 0] < x0) | (trail[:, 0] > x1) | (trail[:, 1] < y0) | (trail[:, 1] > y1)
             trail[out] = np.nan
             p.trail.set_data_3d(trail[:, 0], trail[:, 1], trail[:, 2])
+            if p.mark is not None:  # shown while inside the view box (3D axes do not clip)
+                mx, my, _ = p.mark_at
+                inside = x0 <= mx <= x1 and y0 <= my <= y1
+                p.mark.set_data_3d([mx] if inside else [], [my] if inside else [], [0.0] if inside else [])
             p.bones.set_segments(np.stack([pos[p.parents[1:]], pos[1:]], axis=1))
             p.joints.set_data_3d(pos[:, 0], pos[:, 1], pos[:, 2])
         self.counter.set_text(f"{k + 1}/{self.num_frames}")
@@ -180,11 +193,12 @@ def _check_suffix(out) -> Path:
 def render_motions(motions: list[Motion], out, titles: list[str] | None = None,
                    specs: list[BoundSpec | SkeletonSpec | None] | None = None,
                    views: list[tuple[float, float]] | None = None, dpi: int = 72, panel_inches: float = 3.6,
-                   progress: bool | None = None) -> Path:
+                   progress: bool | None = None, marks: list | None = None) -> Path:
     """Render ``motions`` side by side (one panel each, with ``titles``) as an animated .gif or .mp4 at ``out``.
 
     ``specs`` give each panel's left/right pairs (None: found from the joint names); ``views`` each panel's camera
-    (elevation, azimuth), default :data:`VIEW`. Clips play in real time,
+    (elevation, azimuth), default :data:`VIEW`; ``marks`` each panel's world point (a target's root, or None) drawn as
+    a green cross on the floor. Clips play in real time,
     sub-sampled to at most 30 fps; shorter clips hold their last pose. The file is written atomically. A progress bar
     goes to stderr when ``progress`` is true (default: for renders of 60 frames or more).
     """
@@ -193,7 +207,7 @@ def render_motions(motions: list[Motion], out, titles: list[str] | None = None,
     out = _check_suffix(out)
     check_output_path(out)
     writer = _writer(out.suffix.lower(), 1.0)  # fail on a missing ffmpeg before the work
-    scene = _Scene(motions, titles, specs, views, dpi, panel_inches)
+    scene = _Scene(motions, titles, specs, views, dpi, panel_inches, marks)
     writer.fps = scene.fps
     if progress is None:
         progress = scene.num_frames >= 60
