@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: test test-all demo setup clean studio-build
+.PHONY: test test-all demo demo-docs setup clean studio-build
 
 setup: $(STAMP)
 
@@ -23,6 +23,12 @@ test-all: $(STAMP)
 
 demo: $(STAMP)
 	$(BIN)/rsmt demo --out demo-output
+
+# the README's demo previews (docs/demo_*.gif): the demo's comparisons at 15 fps in the renderer's palette
+demo-docs: demo
+	$(BIN)/python -c "from rsmt.inference.demo import compact_gif as c; \
+	c('demo-output/styles_side_by_side.gif', 'docs/demo_styles.gif'); \
+	c('demo-output/switch_elderly.gif', 'docs/demo_switch.gif'); c('demo-output/moved_target.gif', 'docs/demo_moved.gif')"
 
 # the studio page (src/rsmt/studio/static, committed) from studio/ with the npm versions pinned in its lock file
 studio-build:
