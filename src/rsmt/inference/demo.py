@@ -109,7 +109,8 @@ def run_demo(out: str | Path, checkpoint: str | Path | None = None, preview: boo
         motion = engine.generate(context, target_clip, FRAMES, style_clip, offset=offset,
                                  context_phase=phase[:context_frame + 1])
         g = engine.generated()  # the generated frames on the model's skeleton, as the benchmark judges them
-        said = verdict(judge, g.positions[0].cpu().numpy(), g.rotations[0].cpu().numpy(), asked) if judge is not None else ""
+        g_pos, g_rot = g.positions[0].cpu().numpy(), g.rotations[0].cpu().numpy()
+        said = "" if judge is None else verdict(judge, g_pos, g_rot, asked)
         write_bvh(out / file, motion_into_template(src, motion) if back is None else back.to_file(motion))
         goal = target_clip.positions()[-1, 0] + (np.array([offset[0], 0.0, offset[1]]) if offset is not None else 0)
         return motion, float(np.linalg.norm(motion.positions()[-1, 0] - goal)), said
