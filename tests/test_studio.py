@@ -23,6 +23,10 @@ SAMPLE = "dataset-2_walk_active_031"
 OTHER_SAMPLE = "dataset-2_walk_normal_023"
 STYLE = "dataset-2_walk_elderly_017"
 MALFORMED = "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 abc\n"
+# a two-joint chain, 100 frames: a valid BVH of no humanoid, which no retargeting can take
+SNAKE = ("HIERARCHY\nROOT a\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
+         " JOINT b\n {\n  OFFSET 0 10 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n  End Site\n  {\n   OFFSET 0 10 0\n"
+         "  }\n }\n}\nMOTION\nFrames: 100\nFrame Time: 0.033333\n" + "0 0 0 0 0 0 0 0 0\n" * 100)
 # the page's transition: another clip as target, the target moved and turned with the handle
 REQUEST = {"context": {"clip": SAMPLE, "frame": 60},
            "target": {"clip": OTHER_SAMPLE, "frame": 90, "offset": [40.0, -25.0], "turn": 30.0},
@@ -165,7 +169,7 @@ def test_bad_uploads_get_a_message_and_the_server_keeps_serving(url, studio):
         "broken.bvh": (MALFORMED.encode(), "broken.bvh"),
         "cut.bvh": (text[: len(text) // 2].encode(), "cut.bvh"),
         "blob.bvh": (bytes(range(256)) * 8, "binary data"),
-        "Angry_FW.bvh": ((DATA / "100style" / "Angry_FW.bvh").read_bytes(), "does not match the checkpoint"),
+        "snake.bvh": (SNAKE.encode(), "snake.bvh: clip is not a humanoid"),
     }
     for name, (body, words) in cases.items():
         status, _, err = call(url, "/api/upload", body, {"X-Name": name})
@@ -213,6 +217,39 @@ def test_download_bvh(url, studio):
     assert status == 400 and "generated positions" in err["error"]
 
 
+def test_clips_of_other_skeletons(url, studio):
+    """A 100STYLE and a CMU clip uploaded: retargeted onto the checkpoint's skeleton as the commands do, a transition
+    between them, and its download written back in the context clip's own hierarchy, channels and rate."""
+    from rsmt.motion.bvh import parse_bvh, read_bvh
+    from rsmt.motion.retarget import humanoid_of
+
+    ids = {}
+    for name, path in {"Angry_FW.bvh": DATA / "100style" / "Angry_FW.bvh", "01_01.bvh": DATA / "cmu" / "01_01.bvh"}.items():
+        status, _, clip = call(url, "/api/upload", path.read_bytes(), {"X-Name": name})
+        assert status == 200 and clip["retargeted"] and clip["joints"] == len(read_bvh(path).names), clip
+        assert clip["frames"] == round(read_bvh(path).num_frames * 30 / read_bvh(path).fps)
+        ids[name] = clip["id"]
+        status, _, drawn = call(url, f"/api/clip/{clip['id']}")  # drawn on the checkpoint's skeleton
+        assert status == 200 and len(drawn["positions"]) == clip["frames"] * studio.engine.skeleton.num_joints * 3
+    assert not studio.clips[SAMPLE].foreign and call(url, f"/api/clip/{SAMPLE}")[2]["retargeted"] is False
+    req = {"context": {"clip": ids["Angry_FW.bvh"], "frame": 80}, "target": {"clip": ids["01_01.bvh"], "frame": 40},
+           "style": ids["01_01.bvh"], "frames": 30}
+    status, _, x = call(url, "/api/transition", req)
+    assert status == 200 and x["batch"] == 1, x
+    pos, rot = python_loop(studio, req)
+    status, _, body = call(url, "/api/bvh", {**req, "positions": pos[:, 0].tolist(), "rotations": rot[:, 0].tolist()})
+    assert status == 200
+    src = read_bvh(DATA / "100style" / "Angry_FW.bvh")
+    out = parse_bvh(body.decode(), "out.bvh")
+    assert out.names == src.names and out.channels == src.channels and out.fps == src.fps == 60
+    assert out.num_frames == 2 * (10 + 30) - 1  # 40 frames at 30 fps, written at 60
+    roles, clip = humanoid_of(src)
+    p = out.to_motion(root=roles.name("hips")).positions()
+    # the context comes back where it was in the clip (frame 80 at 30 fps is the file's 160), upright after it
+    assert np.linalg.norm(p[2 * 9, 0] - clip.positions()[160, 0]) < 3.0
+    assert (p[:, roles.joints["head"], 1] - p[:, 0, 1]).min() > 30.0
+
+
 def test_cli_serves_and_reports_bad_arguments(studio, tmp_path):
     from rsmt.cli import main
 
@@ -222,7 +259,8 @@ def test_cli_serves_and_reports_bad_arguments(studio, tmp_path):
     clips = tmp_path / "clips"
     clips.mkdir()
     shutil.copy(DATA / "bandai" / "dataset-2_walk_normal_001.bvh", clips)
-    shutil.copy(DATA / "100style" / "Angry_FW.bvh", clips)
+    shutil.copy(DATA / "100style" / "Angry_FW.bvh", clips)  # another humanoid skeleton: retargeted
+    (clips / "snake.bvh").write_text(SNAKE)  # no humanoid: skipped
     p = subprocess.Popen([sys.executable, "-m", "rsmt", "studio", "--port", "0", "--no-browser", "--clips", str(clips)],
                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env)
     try:
@@ -234,11 +272,12 @@ def test_cli_serves_and_reports_bad_arguments(studio, tmp_path):
             if "http://" in line or not line:
                 break
         out = "".join(lines)
-        assert "skipped" in out and "Angry_FW.bvh" in out, out
+        assert "skipped" in out and "snake.bvh" in out and "Angry_FW.bvh" not in out, out
         served = out.split("http://", 1)[1].split("/", 1)[0]
         assert served.startswith("127.0.0.1:")
         status, _, clips_ = call(f"http://{served}/", "/api/clips")
         assert status == 200 and any(c["source"] == "folder" for c in clips_["clips"])
+        assert any(c["name"] == "Angry_FW.bvh" and c["retargeted"] for c in clips_["clips"])
         assert call(f"http://{served}/", "/")[0] == 200
     finally:
         p.terminate()
@@ -405,10 +444,10 @@ def test_dropping_a_malformed_bvh_shows_the_message(page, url):
         })();""", MALFORMED)
     assert msg[1] == "error" and "broken.bvh" in msg[0], msg
     assert call(url, "/api/info")[0] == 200
-    other = page.execute_async_script("window.studio.upload(new File([arguments[0]], 'Angry_FW.bvh'))"
+    other = page.execute_async_script("window.studio.upload(new File([arguments[0]], 'snake.bvh'))"
                                       ".then(() => arguments[1](document.getElementById('message').textContent))",
-                                      (DATA / "100style" / "Angry_FW.bvh").read_text())
-    assert "Angry_FW.bvh" in other and "does not match the checkpoint" in other, other
+                                      SNAKE)
+    assert "snake.bvh" in other and "not a humanoid" in other, other
     # the page still works after it
     r = page.execute_async_script("window.studio.generate().then(arguments[0])")
     assert r["ok"], r

@@ -10,7 +10,7 @@ import torch
 from rsmt.data.clips import load_clip
 from rsmt.errors import DataError, RsmtError
 from rsmt.io import check_output_path
-from rsmt.motion.bvh import motion_into_template, read_bvh, write_bvh
+from rsmt.motion.bvh import BvhFile, motion_into_template, read_bvh, write_bvh
 from rsmt.motion.motion import Motion
 
 
@@ -24,20 +24,22 @@ def parse_clip_frame(text: str, what: str) -> tuple[Path, int]:
         raise RsmtError(f"{what} {text!r}: FRAME must be an integer") from None
 
 
-def load_for(engine, path: Path, what: str, given: dict | None = None):
-    """(BvhFile, Motion at the file's fps on the checkpoint's skeleton, way back or None) of a clip: a clip of
-    another humanoid skeleton is retargeted onto the checkpoint's (:mod:`rsmt.inference.foreign`; ``given``: joint
-    roles by hand, ``--map``), and ``way back`` writes the result in the clip's own skeleton."""
+def load_for(engine, path: Path | BvhFile, what: str, given: dict | None = None):
+    """(BvhFile, Motion at the file's fps on the checkpoint's skeleton, way back or None) of a clip (a path, or a file
+    already read): a clip of another humanoid skeleton is retargeted onto the checkpoint's
+    (:mod:`rsmt.inference.foreign`; ``given``: joint roles by hand, ``--map``), and ``way back`` writes the result in
+    the clip's own skeleton. What the commands and ``rsmt studio`` load every clip with."""
     from rsmt.inference.foreign import load_clip_for
 
-    bvh = read_bvh(path)
+    bvh = path if isinstance(path, BvhFile) else read_bvh(path)
+    path = Path(bvh.path or what)
     root = engine.spec.spec.root
     if root in bvh.names:
         motion = bvh.to_motion(root=root)
         if motion.skeleton.names == engine.skeleton.names:
             motion, _ = load_clip(bvh, spec=engine.spec.spec, check=lambda m: engine.check(m, f"{path}: {what}"))
             return bvh, motion, None
-    return load_clip_for(engine.skeleton, root, path, what, given)
+    return load_clip_for(engine.skeleton, root, bvh, what, given)
 
 
 def _roles(args) -> dict | None:

@@ -91,12 +91,13 @@ def to_model(motion: Motion, skeleton: Skeleton, given: dict[str, str] | None = 
     return foreign.into.apply(motion).with_meta(**motion.meta, retargeted_from=motion.meta.get("name", what)), foreign
 
 
-def load_clip_for(skeleton: Skeleton, root: str, path: str | Path, what: str,
+def load_clip_for(skeleton: Skeleton, root: str, path: str | Path | BvhFile, what: str,
                   given: dict[str, str] | None = None) -> tuple[BvhFile, Motion, Foreign | None]:
     """(file, motion on the model's skeleton at the file's rate, way back or None) of a clip of any humanoid
-    skeleton; ``root``: the model skeleton's root joint (a file of the model's own skeleton is re-rooted there)."""
-    path = Path(path)
-    bvh = read_bvh(path)
+    skeleton (a path, or a file already read, e.g. an upload); ``root``: the model skeleton's root joint (a file of
+    the model's own skeleton is re-rooted there)."""
+    bvh = path if isinstance(path, BvhFile) else read_bvh(path)
+    path = Path(bvh.path or what)
     if root in bvh.names:
         motion = bvh.to_motion(root=root)
         if _fits(motion.skeleton.names, skeleton):

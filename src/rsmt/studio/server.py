@@ -8,10 +8,13 @@ onnxruntime-web; this server only does what needs the Python library once per tr
   code); ``/model/step.int8.onnx``: the int8 step graph, quantized on first request;
 - ``GET /api/info``: skeleton, fps, limits; ``GET /api/clips``: the clip list; ``GET /api/clip/ID``: a clip's world
   joint positions per frame (model fps) for drawing;
-- ``POST /api/upload`` (body: BVH text, ``X-Name`` header): adds a clip read with the project's BVH reader;
+- ``POST /api/upload`` (body: BVH text, ``X-Name`` header): adds a clip read with the project's BVH reader; a clip of
+  another humanoid skeleton is retargeted onto the checkpoint's as the commands do (:func:`rsmt.inference.cli.load_for`,
+  ``docs/retarget.md``);
 - ``POST /api/transition``: the once-per-transition inputs of :func:`rsmt.export.fused.transition_inputs` for the step
   graph (and, on request, the interpolation baseline), for one character or a crowd;
-- ``POST /api/bvh``: the context and the page's generated world poses written as BVH in the context clip's layout.
+- ``POST /api/bvh``: the context and the page's generated world poses written as BVH in the context clip's layout
+  (retargeted back onto its own skeleton, at its rate, when it is another one).
 
 Every input mistake (a malformed BVH, a skeleton the checkpoint cannot take, impossible frames) is answered with
 status 400 and ``{"error": "..."}`` (the :class:`rsmt.errors.RsmtError` message); the server keeps serving. It listens
@@ -52,9 +55,11 @@ class Clip:
     source: str  # "sample", "folder" or "upload"
     bvh: object  # BvhFile
     motion: object  # Motion at the model's fps, the checkpoint's skeleton
+    foreign: object = None  # rsmt.inference.foreign.Foreign: the way back onto the clip's own skeleton, or None
 
     def info(self) -> dict:
-        return {"id": self.id, "name": self.name, "source": self.source, "frames": self.motion.num_frames}
+        return {"id": self.id, "name": self.name, "source": self.source, "frames": self.motion.num_frames,
+                "joints": len(self.bvh.names), "retargeted": self.foreign is not None}
 
 
 def step_inputs(spec, phase_scale, cp, cr, ph, tp, tr, style):
@@ -96,7 +101,7 @@ class Studio:
             for p in sorted(folder.glob("*.bvh")):
                 try:
                     self._add_path(p, "folder")
-                except RsmtError as e:  # a clip of another skeleton: listed as skipped, the others load
+                except RsmtError as e:  # a clip that is no humanoid (or malformed): listed as skipped, the others load
                     self.skipped.append(str(e))
 
     # --- setup -------------------------------------------------------------------------------------------------------
@@ -138,18 +143,14 @@ class Studio:
         return cid
 
     def _add(self, bvh, name: str, source: str) -> Clip:
-        root = self.engine.spec.spec.root
-        if root not in bvh.names:
-            raise RsmtError(f"{name}: has no joint {root!r}: its skeleton ({len(bvh.names)} joints) does not match the "
-                            f"checkpoint's ({self.engine.config['dataset']}, "
-                            f"{self.engine.skeleton.num_joints} joints)")
-        from rsmt.data.clips import load_clip
+        from rsmt.inference.cli import load_for
 
-        motion, _ = load_clip(bvh, spec=self.engine.spec.spec, fps=self.fps, check=lambda m: self.engine.check(m, name))
-        motion = motion.with_meta(name=name)
+        # the commands' loader: a clip of the checkpoint's skeleton as it is, one of another humanoid retargeted
+        _, motion, foreign = load_for(self.engine, bvh, "clip")
+        motion = motion.resample(self.fps).with_meta(name=name)
         if motion.num_frames < 2:
             raise DataError(f"{name}: {motion.num_frames} frame at {self.fps:g} fps; a clip needs at least 2")
-        clip = Clip(self._unique_id(Path(name).stem), name, source, bvh, motion)
+        clip = Clip(self._unique_id(Path(name).stem), name, source, bvh, motion, foreign)
         self.clips[clip.id] = clip
         return clip
 
@@ -343,7 +344,8 @@ class Studio:
             local, root = ik(positions, rotations, self.engine.skeleton)
             cclip = self.clip(str(req["context"]["clip"]))
             m = Motion(cclip.motion.skeleton, quat.unroll(local, 0), root, self.fps, {"name": "studio"})
-            return f"{cclip.id}-transition.bvh", format_bvh(motion_into_template(cclip.bvh, m))
+            out = motion_into_template(cclip.bvh, m) if cclip.foreign is None else cclip.foreign.to_file(m)
+            return f"{cclip.id}-transition.bvh", format_bvh(out)
 
 
 class Handler(BaseHTTPRequestHandler):
