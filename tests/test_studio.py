@@ -24,8 +24,10 @@ OTHER_SAMPLE = "dataset-2_walk_normal_023"
 STYLE = "dataset-2_walk_elderly_017"
 MALFORMED = "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 abc\n"
 # a two-joint chain, 100 frames: a valid BVH of no humanoid, which no retargeting can take
-SNAKE = ("HIERARCHY\nROOT a\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
-         " JOINT b\n {\n  OFFSET 0 10 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n  End Site\n  {\n   OFFSET 0 10 0\n"
+SNAKE = ("HIERARCHY\nROOT a\n{\n OFFSET 0 0 0\n"
+         " CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
+         " JOINT b\n {\n  OFFSET 0 10 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n"
+         "  End Site\n  {\n   OFFSET 0 10 0\n"
          "  }\n }\n}\nMOTION\nFrames: 100\nFrame Time: 0.033333\n" + "0 0 0 0 0 0 0 0 0\n" * 100)
 # the page's transition: another clip as target, the target moved and turned with the handle
 REQUEST = {"context": {"clip": SAMPLE, "frame": 60},
@@ -224,7 +226,8 @@ def test_clips_of_other_skeletons(url, studio):
     from rsmt.motion.retarget import humanoid_of
 
     ids = {}
-    for name, path in {"Angry_FW.bvh": DATA / "100style" / "Angry_FW.bvh", "01_01.bvh": DATA / "cmu" / "01_01.bvh"}.items():
+    files = {"Angry_FW.bvh": DATA / "100style" / "Angry_FW.bvh", "01_01.bvh": DATA / "cmu" / "01_01.bvh"}
+    for name, path in files.items():
         status, _, clip = call(url, "/api/upload", path.read_bytes(), {"X-Name": name})
         assert status == 200 and clip["retargeted"] and clip["joints"] == len(read_bvh(path).names), clip
         assert clip["frames"] == round(read_bvh(path).num_frames * 30 / read_bvh(path).fps)
