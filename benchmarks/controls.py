@@ -1,0 +1,122 @@
+"""The controls study: one row per sampler (the recipe's ablations), on the benchmark's held-out windows at L = 40.
+
+    .venv/bin/python benchmarks/controls.py --data cache/bandai --checkpoint bundled=bundled \
+        --checkpoint recipe=runs/sampler-ctl --json benchmarks/results/controls.json \
+        --report benchmarks/results/controls.md
+
+For each sampler, through the same code as ``rsmt benchmark`` (:func:`rsmt.evaluation.benchmark.evaluate`, the style
+judge, Table 3's conditions) and against the issue's targets: same-style quality (L2P, NPSS, foot skate over ground
+truth's), the style controls (transfer S2, switch S3: share judged the asked-for style Y and the context's X; effect
+size), the moved target (last-frame L2P at d = 2 and d = −1 over the unmoved one) and the halved duration (foot skate at
+dt = 0.5 over ground truth's). ``--every K`` keeps every K-th window (a quicker, noisier look while training).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from rsmt.data.cache import load_cache
+from rsmt.evaluation.benchmark import (CONDITIONS, ModelMethod, Windows, _classifier, build_windows, evaluate,
+                                       interpolation, zero_velocity)
+from rsmt.inference.transition import Transition
+from rsmt.io import atomic_write_json, atomic_write_text
+
+L = 40
+TARGETS = {"s2": 0.50, "s3": 0.75, "effect": 3.0, "moved": 2.0, "dt_skate": 2.0, "skate": 1.2}
+
+
+def subset(w: Windows, every: int) -> Windows:
+    idx = np.arange(0, len(w.positions), every)
+    pick = lambda x: [x[i] for i in idx] if isinstance(x, list) else x[idx]  # noqa: E731
+    return Windows(*(pick(getattr(w, f)) for f in w.__dataclass_fields__))
+
+
+def rows(result: dict) -> dict:
+    """The study's numbers per method from :func:`evaluate`'s result."""
+    gt_skate = result["ground_truth"][str(L)]["foot_skate"]
+    out = {}
+    for name, by_len in result["methods"].items():
+        m = by_len[str(L)]
+        r = {"l2p": m["l2p"], "npss": m["npss"], "foot_skate": m["foot_skate"], "skate_x_gt": m["foot_skate"] / gt_skate,
+             "last_l2p": m["last_l2p"]}
+        st = result.get("style_controls", {}).get("methods", {}).get(name)
+        if st:
+            r.update({"s2_asked": st["transfer"]["asked"], "s2_own": st["transfer"]["own"],
+                      "s3_asked": st["switch"]["asked"], "s3_own": st["switch"]["own"],
+                      "s3_own_clip_asked": st["switch_own_clip"]["asked"], "effect": st["effect"]["ratio"]})
+        cond = result.get("conditions", {}).get(name)
+        if cond:
+            r.update({"d2_last_l2p": cond["dt=1, d=2"]["last_l2p"], "dm1_last_l2p": cond["dt=1, d=-1"]["last_l2p"],
+                      "d2_x_unmoved": cond["dt=1, d=2"]["last_l2p"] / m["last_l2p"],
+                      "dm1_x_unmoved": cond["dt=1, d=-1"]["last_l2p"] / m["last_l2p"],
+                      "dt05_skate": cond["dt=0.5, d=1"]["foot_skate"],
+                      "dt05_skate_x_gt": cond["dt=0.5, d=1"]["foot_skate"] / gt_skate})
+        out[name] = {k: round(float(v), 4) for k, v in r.items()}
+    return out
+
+
+def report(study: dict, meta: dict) -> str:
+    pct = lambda x: f"{100 * x:.1f}%"  # noqa: E731
+    t = TARGETS
+    lines = [f"## Controls study (L = {L}, {meta['windows']} held-out windows of {meta['data']})", "",
+             "Same-style: L2P, NPSS, foot skate (× ground truth's). Style (by the style judge): S2 and S3 as share "
+             "judged the asked-for style Y / the context's X; effect size = distance between outputs under different "
+             "style clips ÷ under different noise seeds. Moved target: last-frame L2P at d = 2 and d = −1 ÷ the "
+             "unmoved one. dt = 0.5: foot skate ÷ ground truth's.", "",
+             "| method | L2P | NPSS | skate ×GT | S2 Y / X | S3 Y / X | effect | d=2 ×unmoved | d=−1 ×unmoved | "
+             "dt=0.5 skate ×GT |", "|---|---|---|---|---|---|---|---|---|---|"]
+    for name, r in study.items():
+        style = (f"{pct(r['s2_asked'])} / {pct(r['s2_own'])} | {pct(r['s3_asked'])} / {pct(r['s3_own'])} | "
+                 f"{r['effect']:.2f}" if "s2_asked" in r else "— | — | —")
+        cond = (f"{r['d2_x_unmoved']:.2f} | {r['dm1_x_unmoved']:.2f} | {r['dt05_skate_x_gt']:.2f}"
+                if "d2_x_unmoved" in r else "— | — | —")
+        lines.append(f"| {name} | {r['l2p']:.3f} | {r['npss']:.4f} | {r['skate_x_gt']:.2f} | {style} | {cond} |")
+    lines.append(f"| *target* | *within 10%* | *within 10%* | *≤ {t['skate']}* | *≥ {pct(t['s2'])} Y* | "
+                 f"*≥ {pct(t['s3'])} Y* | *≥ {t['effect']:g}* | *≤ {t['moved']:g}* | *≤ {t['moved']:g}* | "
+                 f"*≤ {t['dt_skate']:g}* |")
+    lines += ["", f"Checkpoints: " + ", ".join(f"`{k}` = {v}" for k, v in meta["checkpoints"].items()) +
+              f". {meta['wall_s']:.0f} s."]
+    return "\n".join(lines) + "\n"
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--data", required=True, help="cache from `rsmt prepare` (held-out windows)")
+    p.add_argument("--checkpoint", action="append", required=True, metavar="NAME=FOLDER",
+                   help="a sampler to study (FOLDER 'bundled' for the bundled one); repeat for each row")
+    p.add_argument("--baselines", action="store_true", help="also interpolation and zero velocity")
+    p.add_argument("--every", type=int, default=1, help="keep every K-th window")
+    p.add_argument("--json", required=True)
+    p.add_argument("--report", default=None)
+    a = p.parse_args()
+    torch.set_num_threads(1)
+    checkpoints = dict(c.split("=", 1) for c in a.checkpoint)
+    t0 = time.perf_counter()
+    engines = {n: Transition(None if f == "bundled" else f) for n, f in checkpoints.items()}
+    first = next(iter(engines.values()))
+    cache = load_cache(a.data)
+    torch.manual_seed(0)
+    w = subset(build_windows(cache, first), a.every)
+    methods = {n: ModelMethod(e) for n, e in engines.items()}
+    if a.baselines:
+        methods.update(interpolation=interpolation, zero_velocity=zero_velocity)
+    judge = _classifier(None, first, judge=True)
+    result = evaluate(methods, w, cache.skeleton, cache.spec, (L,), seeds=1, conditions=CONDITIONS, judge=judge)
+    meta = {"data": a.data, "windows": int(len(w.positions)), "every": a.every, "checkpoints": checkpoints,
+            "wall_s": round(time.perf_counter() - t0, 1)}
+    study = rows(result)
+    atomic_write_json(a.json, {**meta, "targets": TARGETS, "study": study, "evaluate": result})
+    text = report(study, meta)
+    if a.report:
+        atomic_write_text(a.report, text)
+    print(text)
+
+
+if __name__ == "__main__":
+    main()
