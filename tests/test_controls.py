@@ -112,3 +112,59 @@ def test_init_starts_from_the_source_weights_and_counts_its_windows(phased_cache
     assert _train(phased_cache, second, "--max-steps", "2", "--checkpoint-every", "1", "--lr", "1e-12",
                   "--resume") == 0
     assert json.loads((second / "config.json").read_text())["init"] == config["init"]
+
+
+def _dropout_sampler(phased_cache):
+    from rsmt.training.sampler import build_sampler, load_manifold
+
+    cache = load_cache(phased_cache)
+    manifold, _ = load_manifold(MANIFOLD, cache)
+    torch.manual_seed(0)
+    model = build_sampler(cache, manifold, "small", True, style_dropout=0.2).eval()
+    with torch.no_grad():
+        model.null_style.normal_()
+    data = SamplerData(cache, "train", SamplerTrainConfig())
+    return model, data.train_batch(1, 4, 0, 0)
+
+
+def test_style_strength_extrapolates_from_the_null_style(phased_cache):
+    model, b = _dropout_sampler(phased_cache)
+    target = (b.pos[:, 20], b.vel[:, 20], b.rot6d[:, 20])
+    with torch.no_grad():
+        plain = model.prepare(b.style_clip, *target)
+        one = model.prepare(b.style_clip, *target, style_strength=1.0)
+        zero = model.prepare(b.style_clip, *target, style_strength=0.0)
+        two = model.prepare(b.style_clip, *target, style_strength=torch.tensor([2.0, 2.0, 2.0, 2.0]))
+        null = model.state_style.prepare(model.null_style.expand(4, plain.state_style.keys.shape[1], -1))
+    assert torch.equal(plain.state_style.gamma, one.state_style.gamma)  # 1: exactly as trained
+    assert torch.allclose(zero.state_style.gamma, null.gamma, atol=1e-6)  # 0: the null style's conditioning
+    assert torch.allclose(zero.state_style.values, null.values, atol=1e-6)
+    want = 2 * plain.decoder_style.beta - zero.decoder_style.beta  # 2: as far again from the null style
+    assert torch.allclose(two.decoder_style.beta, want, atol=1e-5)
+    assert torch.equal(two.state_style.keys, plain.state_style.keys)
+
+
+def test_style_dropout_replaces_clips_by_the_null_style_in_training_only(phased_cache):
+    model, b = _dropout_sampler(phased_cache)
+    model.cfg.style_dropout = 1.0
+    target = (b.pos[:, 20], b.vel[:, 20], b.rot6d[:, 20])
+    with torch.no_grad():
+        model.train()
+        dropped = model.prepare(b.style_clip, *target)
+        model.eval()
+        kept = model.prepare(b.style_clip, *target)
+        zero = model.prepare(b.style_clip, *target, style_strength=0.0)
+    assert torch.allclose(dropped.state_style.gamma, zero.state_style.gamma, atol=1e-6)
+    assert not torch.allclose(kept.state_style.gamma, zero.state_style.gamma, atol=1e-3)
+
+
+def test_a_sampler_without_null_style_refuses_another_strength(capsys):
+    from rsmt.inference.transition import Transition, check_style_strength
+    from rsmt.errors import DataError
+
+    e = Transition()
+    assert check_style_strength(1.0, e.model, 1) is None
+    with pytest.raises(DataError, match="trained without style dropout"):
+        check_style_strength(2.0, e.model, 1)
+    with pytest.raises(DataError, match="finite number >= 0"):
+        check_style_strength(float("nan"), e.model, 1)

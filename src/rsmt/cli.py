@@ -12,6 +12,9 @@ import sys
 
 from rsmt.errors import RsmtError
 
+STRENGTH = ("how much of the style clip's style: 1 as trained, 0 none, above 1 more (default: the checkpoint's "
+            "recorded default, else 1; needs a sampler trained with --style-dropout)")
+
 EXAMPLES = {
     "info": "rsmt info tests/data/bandai/dataset-2_walk_normal_001.bvh --json",
     "render": "rsmt render clip.bvh --out clip.gif --frames 0:90 [--mirror-beside]",
@@ -142,6 +145,9 @@ def _parser() -> argparse.ArgumentParser:
                    help="share of the other windows whose target's offset from the context is scaled by d in [-1, 2] "
                         "(d = 1: unmoved)")
     c.add_argument("--style-weight", type=float, default=None, help="weight of the style term")
+    c.add_argument("--style-dropout", type=float, default=0.0, metavar="SHARE",
+                   help="share of style clips replaced by a learned null style, so that --style-strength can "
+                        "strengthen a style at inference")
     c.add_argument("--style-model", default=None, metavar="RUN",
                    help="the frozen style classifier of the style term (default: the bundled one; never the judge)")
     t.add_argument("--init", default=None, metavar="RUN",
@@ -171,12 +177,14 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("--offset", nargs=2, type=float, default=None, metavar=("X", "Z"),
                    help="move the target's root by X, Z cm")
     s.add_argument("--attention", default=None, help="also plot the attention map (.png)")
+    s.add_argument("--style-strength", type=float, default=None, metavar="W", help=STRENGTH)
     s.add_argument("--seed", type=int, default=0)
     s.add_argument("--map", default=None, metavar="MAP.json",
                    help="joint roles of clips of another skeleton, by hand (see rsmt retarget --help)")
     s.set_defaults(func=cmd_transition)
 
     s = add("sequence", "Chain transitions through key targets with per-segment durations and styles.")
+    s.add_argument("--style-strength", type=float, default=None, metavar="W", help=STRENGTH)
     s.add_argument("--plan", required=True, help='JSON: {"context": "CLIP.bvh:FRAME", "segments": [{"target": '
                    '"CLIP.bvh:FRAME", "frames": N, "style": "STYLE.bvh", "offset": [X, Z]}, ...]}')
     s.add_argument("--checkpoint", default=None, help="sampler run folder (default: the bundled model)")
@@ -328,6 +336,12 @@ def _positive(name: str, value: int | None) -> None:
         raise RsmtError(f"{name} must be a positive number of steps, got {value}")
 
 
+def _share(flag: str, v: float) -> float:
+    if not 0 <= v < 1:
+        raise RsmtError(f"{flag} is a share of the style clips, at least 0 and below 1, got {v}")
+    return v
+
+
 def _train_overrides(args) -> dict:
     """The training-config fields given on the command line (the rest keep their defaults)."""
     keys = ("steps", "batch_size", "lr", "seed", "checkpoint_every", "style_clips", "bf16", "style_swap",
@@ -365,7 +379,8 @@ def cmd_train_sampler(args) -> int:
     from rsmt.training.sampler import train_sampler
 
     return _train(args, train_sampler, args.data, args.manifold, args.out, size=args.config,
-                  use_attention=not args.no_attention, overrides=_train_overrides(args), init=args.init)
+                  use_attention=not args.no_attention, overrides=_train_overrides(args), init=args.init,
+                  style_dropout=_share("--style-dropout", args.style_dropout))
 
 
 def cmd_train_classifier(args) -> int:

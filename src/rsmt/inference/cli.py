@@ -77,7 +77,7 @@ def run_transition(args) -> str:
     ctx_path, ctx_frame = parse_clip_frame(args.context, "--context")
     tgt_path, tgt_frame = parse_clip_frame(args.target, "--target")
     torch.manual_seed(args.seed)
-    engine = Transition(args.checkpoint)
+    engine = Transition(args.checkpoint, style_strength=args.style_strength)
     if args.attention and not engine.model.cfg.use_attention:
         raise RsmtError("--attention: this checkpoint has no attention (a w/o-ATN model)")
     fps = engine.model.cfg.fps
@@ -140,7 +140,7 @@ def run_sequence(args) -> str:
     if args.preview:
         check_output_path(args.preview)
     here = plan_path.parent
-    engine = Transition(args.checkpoint)
+    engine = Transition(args.checkpoint, style_strength=args.style_strength)
     fps = engine.model.cfg.fps
     cpath, cframe = parse_clip_frame(context, "plan context")
     given = _roles(args)

@@ -44,12 +44,26 @@ class Segment:
     offset: tuple[float, float] | None = None  # move the target's root by (dx, dz) cm in world XZ
 
 
+def check_style_strength(strength, model, batch: int):
+    """The style strength to give ``model.prepare``: None (as trained), or a finite number ≥ 0 or (B,) of them;
+    DataError otherwise, or for a strength other than 1 where the sampler has no null style."""
+    if strength is None:
+        return None
+    w = np.asarray(strength, dtype=np.float64).reshape(-1)
+    if w.size not in (1, batch) or not np.isfinite(w).all() or (w < 0).any():
+        raise DataError(f"style strength must be a finite number >= 0 (or one per transition), got {strength}")
+    if (w != 1).any() and model.cfg.style_dropout <= 0:
+        raise DataError("this sampler was trained without style dropout (it has no null style), so its style "
+                        "strength is fixed at 1")
+    return None if (w == 1).all() else torch.as_tensor(w, dtype=torch.float32)
+
+
 class Transition(Runner):
     """The engine (:class:`rsmt.inference.runner.Runner`'s contract) over the sampler in PyTorch, with the motion-level
     helpers :meth:`generate` and :meth:`sequence` on top."""
 
     def __init__(self, checkpoint: str | Path | None = None, phase: str | Path | None = None, device: str = "cpu",
-                 height_pull: bool = False):
+                 height_pull: bool = False, style_strength: float | None = None):
         folder = Path(checkpoint) if checkpoint else ckpt.bundled("sampler")
         self.model, config = ckpt.load(folder, "sampler")
         self.digest = self.model.weights_digest
@@ -65,6 +79,9 @@ class Transition(Runner):
         # see step(): close the root-height error over the frames left. Off for a transition from captured motion (the
         # raw model, as benchmarked); sequence() turns it on for segments that start from generated frames.
         self.height_pull = height_pull
+        # start()'s default: the one the benchmark chose for this checkpoint (its config's "inference" entry), else 1
+        self.style_strength = style_strength if style_strength is not None else \
+            (config.get("inference") or {}).get("style_strength")
         self._phase_model = None
         self._compiled = None  # compile(): the compiled _frame_step
         super().__init__(self.spec, self.skeleton.num_joints)
@@ -129,25 +146,30 @@ class Transition(Runner):
     # --- the engine: start once, step per frame ----------------------------------------------------------------------
     @torch.no_grad()
     def start(self, context_positions, context_rotations, context_phase, target_positions, target_rotations,
-              frames: int, style_clip, noise_seed: int | None = None) -> None:
+              frames: int, style_clip, noise_seed: int | None = None,
+              style_strength: float | None = None) -> None:
         """Begin a batch of B transitions.
 
         context_positions (B, 10, J, 3) and context_rotations (B, 10, J, 4): global joint positions and rotations of
         the last 10 frames (world); context_phase (B, 10, 2M); target_positions / target_rotations (B, 2, J, ·): the
         frame before the target and the target (world); frames: frames to generate, the last one lands on the
         target; style_clip (B, 120, 12J) style-clip features (:meth:`style_features`); noise_seed: draw the
-        target noise N(0, 0.5²) of training (for diverse samples) instead of none.
+        target noise N(0, 0.5²) of training (for diverse samples) instead of none; style_strength (a number or (B,)):
+        how much of the style clip's style, 1 as trained, 0 none, above 1 more (default: the engine's
+        ``style_strength``; a sampler trained with style dropout only, see :meth:`StyleSampler.prepare`).
         """
         super().start(context_positions, context_rotations, context_phase, target_positions, target_rotations, frames,
-                      style_clip, noise_seed=noise_seed)
+                      style_clip, noise_seed=noise_seed, style_strength=style_strength)
 
     def _array(self, x) -> torch.Tensor:
         return torch.as_tensor(np.asarray(x), dtype=torch.float32, device=self.device)
 
-    def _begin(self, window: Window, phase, style_clip, frames: int, noise_seed: int | None = None):
+    def _begin(self, window: Window, phase, style_clip, frames: int, noise_seed: int | None = None,
+               style_strength: float | None = None):
         m, B = self.model, phase.shape[0]
         self.theta, self.origin = window.theta, window.origin
-        self.prep = m.prepare(style_clip, window.pos[:, -1], window.vel[:, -1], window.rot6d[:, -1])
+        strength = check_style_strength(self.style_strength if style_strength is None else style_strength, m, B)
+        self.prep = m.prepare(style_clip, window.pos[:, -1], window.vel[:, -1], window.rot6d[:, -1], strength)
         self.noise = None
         if noise_seed is not None:
             g = torch.Generator().manual_seed(int(noise_seed))

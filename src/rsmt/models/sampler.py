@@ -37,6 +37,8 @@ class SamplerConfig:
     use_attention: bool = True  # False: the "w/o ATN" ablation (FiLM only)
     use_phase: bool = True  # False: the "w/o phase" ablation (on a phase-free manifold: no phase in, none predicted)
     tta_max: int = 45  # time-to-arrival embedding clamps here
+    style_dropout: float = 0.0  # training: share of style clips replaced by a learned null style (> 0: the model has
+    # one, and ``style_strength`` can extrapolate the style conditioning away from it; docs/design.md §4.6)
     noise_std: float = 0.5  # target noise (training only)
     offset_scale: float = 0.02  # offset positions (cm) are multiplied by this before the encoder
     phase_channels: int = 10
@@ -137,6 +139,16 @@ class StyleEmbedding(nn.Module):
             keys = values = tokens[:, :0]
         return StyleContext(self.film_sigma(pooled), self.film_mu(pooled), keys, values)
 
+    @staticmethod
+    def guide(ctx: StyleContext, null: StyleContext, strength: torch.Tensor) -> StyleContext:
+        """The style conditioning extrapolated from the null style's by ``strength`` (S,): FiLM scale and shift and
+        the attention values (so the read-out, a convex mix of the values, is extrapolated the same way); the keys,
+        which only decide where the attention looks, are the clip's."""
+        w = strength.to(ctx.gamma.dtype)
+        lerp = lambda a, n, w: n + w * (a - n)  # noqa: E731
+        return StyleContext(lerp(ctx.gamma, null.gamma, w[:, None]), lerp(ctx.beta, null.beta, w[:, None]), ctx.keys,
+                            lerp(ctx.values, null.values, w[:, None, None]) if ctx.values.shape[1] else ctx.values)
+
     def film(self, x: torch.Tensor, ctx: StyleContext) -> torch.Tensor:
         """x (B, C); the context holds S = B style clips, or S < B clips each shared by B / S consecutive rows."""
         S = ctx.gamma.shape[0]
@@ -231,6 +243,8 @@ class StyleSampler(nn.Module):
         self.out_sizes = ([2 * M, M, M] if cfg.use_phase else []) + [3, 6, cfg.latent]
         self.out = nn.Linear(d3, sum(self.out_sizes))
         self.register_buffer("tta_embedding", tta_table(cfg.tta_max, K))
+        if cfg.style_dropout > 0:  # the learned null style token (every position of a null style clip's tokens)
+            self.null_style = nn.Parameter(torch.zeros(1, 1, C))
         s = style_stats or {}
         mean = s.get("style_mean", np.zeros(cfg.style_features))
         std = np.maximum(np.asarray(s.get("style_std", np.ones(cfg.style_features))), 0.05)
@@ -247,12 +261,29 @@ class StyleSampler(nn.Module):
 
     # --- once per transition -----------------------------------------------------------------------------------------
     def prepare(self, style_clip: torch.Tensor, target_pos: torch.Tensor, target_vel: torch.Tensor,
-                target_rot6d: torch.Tensor) -> Prepared:
-        """style_clip (B, T, 12J) raw style features; target pose (window frame): pos/vel (B, P, 3), rot6d (B, J, 6)."""
+                target_rot6d: torch.Tensor, style_strength: torch.Tensor | float | None = None) -> Prepared:
+        """style_clip (B, T, 12J) raw style features; target pose (window frame): pos/vel (B, P, 3), rot6d (B, J, 6).
+
+        ``style_strength`` (a number or (B,)): how far the style conditioning is taken from the learned null style's
+        (1 or None: the clip's own; 0: no style; above 1: more of the clip's style); only a sampler trained with
+        ``style_dropout`` has a null style. In training, ``style_dropout`` of the clips get the null style."""
         tokens = self.style_encoder((style_clip - self.style_mean) / self.style_std)
+        if self.training and self.cfg.style_dropout > 0:
+            drop = torch.rand(tokens.shape[0], device=tokens.device) < self.cfg.style_dropout
+            tokens = torch.where(drop[:, None, None], self.null_style.to(tokens.dtype).expand_as(tokens), tokens)
         code = self.target_encoder(self.manifold.pose_input(target_pos, target_vel, target_rot6d))
-        return Prepared(self.state_style.prepare(tokens), self.decoder_style.prepare(tokens), code, target_pos,
-                        target_rot6d)
+        state, decoder = self.state_style.prepare(tokens), self.decoder_style.prepare(tokens)
+        if style_strength is not None:
+            w = torch.as_tensor(style_strength, dtype=tokens.dtype, device=tokens.device).reshape(-1)
+            w = w.expand(tokens.shape[0]) if w.numel() == 1 else w
+            if not bool((w == 1).all()):
+                if self.cfg.style_dropout <= 0:
+                    raise ValueError("this sampler was trained without style dropout, so it has no null style: "
+                                     "style_strength other than 1 needs one trained with --style-dropout")
+                null = self.null_style.to(tokens.dtype).expand_as(tokens)
+                state = StyleEmbedding.guide(state, self.state_style.prepare(null), w)
+                decoder = StyleEmbedding.guide(decoder, self.decoder_style.prepare(null), w)
+        return Prepared(state, decoder, code, target_pos, target_rot6d)
 
     def initial_state(self, batch: int, device=None) -> RecurrentState:
         """The recurrent core's state before the first frame (:mod:`rsmt.models.recurrent`)."""

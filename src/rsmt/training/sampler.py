@@ -210,9 +210,11 @@ def _phase_source(cache) -> str | None:
     return None if source in (None, "bundled") else str(source)
 
 
-def build_sampler(cache, manifold: PhaseManifold, size: str, use_attention: bool) -> StyleSampler:
+def build_sampler(cache, manifold: PhaseManifold, size: str, use_attention: bool,
+                  style_dropout: float = 0.0) -> StyleSampler:
     spec = cache.spec
     cfg = SamplerConfig.preset(size, use_attention=use_attention, use_phase=manifold.cfg.use_phase,
+                               style_dropout=style_dropout,
                                num_joints=spec.skeleton.num_joints,
                                num_position_joints=len(spec.position_joints),
                                style_features=int(cache.stats["style_mean"].shape[0]), latent=manifold.cfg.latent,
@@ -228,12 +230,20 @@ def warm_start(model: StyleSampler, init: str | Path, config: dict) -> dict:
     icfg, state, digest = ckpt.load_model_files(init)
     if icfg.get("kind") != "sampler":
         raise ckpt.CheckpointError(f"{init}: not a sampler (kind {icfg.get('kind')!r}), cannot --init from it")
+    free = {"style_dropout"}  # a run may add style dropout to a sampler trained without: its null style starts at 0
     for key, name in (("model", "network"), ("skeleton", "skeleton")):
-        diff = ckpt.config_difference(config[key], icfg.get(key, {}), ("this run", "--init"))
+        mine, theirs = config[key], icfg.get(key, {})
+        if key == "model":
+            mine, theirs = ({k: v for k, v in c.items() if k not in free} for c in (mine, theirs))
+        diff = ckpt.config_difference(mine, theirs, ("this run", "--init"))
         if diff:
             raise ckpt.CheckpointError(f"{init}: another sampler {name} than this run's ({diff})")
     if icfg["manifold"]["digest"] != config["manifold"]["digest"]:
         raise ckpt.CheckpointError(f"{init}: trained on another manifold than --manifold")
+    if hasattr(model, "null_style") and "null_style" not in state:
+        state = {**state, "null_style": model.null_style.detach().clone()}
+    elif not hasattr(model, "null_style"):
+        state = {k: v for k, v in state.items() if k != "null_style"}
     ckpt.load_weights(model, state, str(init))
     return {"run": str(init), "digest": digest, "windows": training_windows(init, icfg)}
 
@@ -253,7 +263,7 @@ def training_windows(folder: str | Path, config: dict) -> int:
 
 def sampler_session(data: str, manifold_run: str, out: str, size: str = "small", use_attention: bool = True,
                     device: str | None = None, overrides: dict | None = None, ctx=None, validate: bool = True,
-                    init: str | dict | None = None):
+                    init: str | dict | None = None, style_dropout: float = 0.0):
     """Everything one sampler training run needs: (trainer, batch_at, objective, config). ``overrides``: fields of
     :class:`SamplerTrainConfig` (steps, batch_size, lr, seed, checkpoint_every, style_clips, ...); ``init``: a trained
     sampler to start from (:func:`warm_start`)."""
@@ -270,7 +280,7 @@ def sampler_session(data: str, manifold_run: str, out: str, size: str = "small",
             val = SamplerData(cache, "test", t)
         except DataError:
             pass
-    model = build_sampler(cache, manifold, size, use_attention)
+    model = build_sampler(cache, manifold, size, use_attention, style_dropout)
     config = run_config(cache, model, t, mcfg, manifold_run)
     if isinstance(init, dict):  # a resumed warm-started run: the checkpoint holds the weights, keep the record
         config["init"] = init
@@ -302,13 +312,15 @@ def sampler_session(data: str, manifold_run: str, out: str, size: str = "small",
 
 def train_sampler(data: str, manifold_run: str, out: str, size: str = "small", use_attention: bool = True,
                   resume: bool = False, max_steps: int | None = None, device: str | None = None,
-                  overrides: dict | None = None, init: str | None = None) -> dict | None:
+                  overrides: dict | None = None, init: str | None = None,
+                  style_dropout: float = 0.0) -> dict | None:
     ctx = init_distributed(device)
     if resume and init is None and (Path(out) / ckpt.CONFIG_FILE).exists():
         init = json.loads((Path(out) / ckpt.CONFIG_FILE).read_text()).get("init")
     try:
         trainer, batch_at, objective, t = sampler_session(data, manifold_run, out, size, use_attention, device,
-                                                          overrides, ctx, init=init)
+                                                          overrides, ctx, init=init,
+                                                          style_dropout=style_dropout)
         return run(trainer, batch_at, objective, resume, t.steps if max_steps is None else max_steps, out)
     finally:
         cleanup()
