@@ -168,3 +168,22 @@ def test_a_sampler_without_null_style_refuses_another_strength(capsys):
         check_style_strength(2.0, e.model, 1)
     with pytest.raises(DataError, match="finite number >= 0"):
         check_style_strength(float("nan"), e.model, 1)
+
+
+def test_a_time_warp_replays_the_captured_frames_faster_and_leaves_speed_1_exact(phased_cache):
+    from rsmt.training.controls import time_warp
+
+    data = SamplerData(load_cache(phased_cache), "train", SamplerTrainConfig())
+    b = data.train_batch(4, 3, 0, 0)
+    w = time_warp(b, torch.tensor([1.0, 2.0, 0.5]))
+    for k in ("pos", "vel", "rot6d", "positions", "phase", "contacts", "frequency"):
+        assert torch.equal(getattr(w, k)[0], getattr(b, k)[0]), k  # speed 1: the batch as it was
+        assert torch.equal(getattr(w, k)[:, :CONTEXT], getattr(b, k)[:, :CONTEXT]), k  # the context as captured
+    j = torch.arange(5)
+    assert torch.allclose(w.positions[1, CONTEXT + j], b.positions[1, CONTEXT + 1 + 2 * j], atol=1e-4)  # 2x
+    half = 0.5 * (b.positions[2, CONTEXT - 1] + b.positions[2, CONTEXT])
+    assert torch.allclose(w.positions[2, CONTEXT], half, atol=1e-4)  # 0.5x: halfway to the next captured frame
+    assert torch.allclose(w.vel[1, CONTEXT:], w.pos[1, CONTEXT:] - w.pos[1, CONTEXT - 1:-1], atol=1e-4)
+    assert torch.allclose(w.frequency[1, CONTEXT:], 2 * b.frequency[1, CONTEXT:], atol=1e-5)
+    r = w.rot6d[1].reshape(-1, 6)
+    assert torch.allclose(r[:, :3].norm(dim=-1), torch.ones(len(r)), atol=1e-4)  # still rotations

@@ -144,6 +144,8 @@ def _parser() -> argparse.ArgumentParser:
     c.add_argument("--move-fraction", type=float, default=None, metavar="SHARE",
                    help="share of the other windows whose target's offset from the context is scaled by d in [-1, 2] "
                         "(d = 1: unmoved)")
+    c.add_argument("--warp-fraction", type=float, default=None, metavar="SHARE",
+                   help="share of the other windows replayed faster or slower (speed 0.5 to 2), for durations")
     c.add_argument("--style-weight", type=float, default=None, help="weight of the style term")
     c.add_argument("--style-dropout", type=float, default=0.0, metavar="SHARE",
                    help="share of style clips replaced by a learned null style, so that --style-strength can "
@@ -345,13 +347,13 @@ def _share(flag: str, v: float) -> float:
 def _train_overrides(args) -> dict:
     """The training-config fields given on the command line (the rest keep their defaults)."""
     keys = ("steps", "batch_size", "lr", "seed", "checkpoint_every", "style_clips", "bf16", "style_swap",
-            "move_fraction", "style_weight", "style_model")
+            "move_fraction", "warp_fraction", "style_weight", "style_model")
     for k, least in (("batch_size", 1), ("style_clips", 0), ("lr", 1e-12), ("style_swap", 0), ("move_fraction", 0),
-                     ("style_weight", 0)):
+                     ("warp_fraction", 0), ("style_weight", 0)):
         v = getattr(args, k, None)
         if v is not None and not v >= least:
             raise RsmtError(f"--{k.replace('_', '-')} must be {'positive' if least else 'non-negative'}, got {v}")
-    for k in ("style_swap", "move_fraction"):
+    for k in ("style_swap", "move_fraction", "warp_fraction"):
         v = getattr(args, k, None)
         if v is not None and v > 1:
             raise RsmtError(f"--{k.replace('_', '-')} is a share of the batch, between 0 and 1, got {v}")

@@ -13,6 +13,11 @@ Three changes to some rows of each batch reward the controls instead:
   and the captured root path is moved by the same offset times a smooth ramp over the generated frames. Per-frame positions are scored relative to the root (the warped path alone would slide the
   feet), the target frame in absolute positions, plus contact; the phase losses, whose timing the move changes, are
   left out.
+- **Time warps** (``warp_fraction`` of the rows that are neither swapped nor moved): the captured frames after the
+  context are resampled in time by a speed s ~ U(0.5, min(2, frames available / L)), so L generated frames do the
+  motion of s·L captured ones (positions and phases interpolated, 6D rotations interpolated and re-orthonormalised,
+  phase frequencies times s). The context and the per-frame losses are as captured: the same motion, faster or
+  slower, which is what a changed duration asks (the benchmark's dt = 0.5 is s = 2).
 - **The style term** (``style_weight``, every row): the mean and standard deviation over time of a frozen style
   classifier's last two layers on the generated frames against the same statistics on a crop of the style clip of the
   generated length (the style guidance of SMooDi). The classifier is the benchmark's style classifier, never the
@@ -95,6 +100,37 @@ def move_targets(b, length: int, moved: torch.Tensor, d: torch.Tensor):
     shift = ramp[None, :, None, None] * delta[:, None, None, :]  # (B, T, 1, 3)
     dshift = torch.diff(shift, dim=1, prepend=shift[:, :1])
     return b.pos + shift, b.vel + dshift, b.positions + shift
+
+
+def _resample(x: torch.Tensor, i0: torch.Tensor, i1: torch.Tensor, a: torch.Tensor) -> torch.Tensor:
+    """x (B, T, ...) at fractional frames: x[i0] (1 − a) + x[i1] a per row (i0, i1, a: (B, T))."""
+    shape = (*i0.shape, *([1] * (x.dim() - 2)))
+    g = lambda i: torch.gather(x, 1, i.view(shape).expand_as(x))  # noqa: E731
+    w = a.view(shape).to(x.dtype)
+    return g(i0) * (1 - w) + g(i1) * w
+
+
+def time_warp(b, speed: torch.Tensor):
+    """A copy of the batch with the frames after the context resampled at ``speed`` (B,) captured frames per frame
+    (1: unchanged, exactly): frame k ≥ 10 shows captured time 9 + s·(k − 9), clamped to the crop."""
+    from dataclasses import replace
+
+    B, T = b.pos.shape[:2]
+    k = torch.arange(T, dtype=torch.float64, device=b.pos.device)
+    tau = (CONTEXT - 1) + speed.to(torch.float64)[:, None] * (k - (CONTEXT - 1))
+    tau = torch.where(k < CONTEXT, k, tau).clamp(0, T - 1)
+    i0 = tau.floor().long()
+    i1, a = (i0 + 1).clamp(max=T - 1), tau - i0
+    warped = (speed != 1)[:, None, None] & (k >= CONTEXT)[None, :, None]  # (B, T, 1): resampled frames
+    pos = _resample(b.pos, i0, i1, a)
+    vel = torch.cat([b.vel[:, :CONTEXT], pos[:, CONTEXT:] - pos[:, CONTEXT - 1:-1]], dim=1)
+    vel = torch.where(warped[..., None], vel, b.vel)
+    rot = _resample(b.rot6d, i0, i1, a)
+    rot = torch.where(warped[..., None], quat.orthonormalize_6d(rot), b.rot6d)
+    freq = _resample(b.frequency, i0, i1, a)
+    freq = torch.where(warped, freq * speed.to(freq.dtype)[:, None, None], freq)
+    return replace(b, pos=pos, vel=vel, rot6d=rot, positions=_resample(b.positions, i0, i1, a),
+                   phase=_resample(b.phase, i0, i1, a), contacts=_resample(b.contacts, i0, i1, a), frequency=freq)
 
 
 def swap_style_clips(data, b, rng: np.random.Generator, clips: int, fraction: float) -> None:

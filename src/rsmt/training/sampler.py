@@ -24,7 +24,7 @@ from rsmt.models.manifold import PhaseManifold
 from rsmt.models.constants import CONTEXT_FRAMES as CONTEXT, STYLE_FRAMES
 from rsmt.models.sampler import SamplerConfig, StyleSampler
 from rsmt.training.controls import (generated_style_features, height_contacts, load_style_model, move_targets,
-                                    style_distance, swap_style_clips)
+                                    style_distance, swap_style_clips, time_warp)
 from rsmt.training.distributed import cleanup, init_distributed, wrap_model
 from rsmt.training.loop import (LOSS_LOG, RolloutTrainConfig, Trainer, bf16_on, read_loss_log, rollout_lr, run,
                                 step_seed, validation_means)
@@ -51,6 +51,7 @@ class SamplerTrainConfig(RolloutTrainConfig):
     move_fraction: float = 0.0  # share of the other rows whose target (and captured root path) is moved
     move_min: float = -1.0  # the target's offset from the last context root is scaled by d ~ U(move_min, move_max)
     move_max: float = 2.0  # (d = 1: unmoved; the benchmark's Table 3 asks d = 2 and d = -1)
+    warp_fraction: float = 0.0  # share of the other rows resampled in time (speed 0.5 to 2: durations)
     style_weight: float = 0.0  # weight of the style term (a frozen style classifier's statistics)
     style_model: str = ""  # that classifier's folder ("": the bundled style classifier)
 
@@ -91,9 +92,16 @@ class SamplerObjective:
         swap = getattr(b, "swap", None)
         swap = torch.zeros(B, dtype=torch.bool, device=b.pos.device) if swap is None else swap.to(b.pos.device)
         moved = torch.zeros_like(swap)
+        if self.t.warp_fraction > 0 and model.training:  # before the moves: a moved row is never warped
+            warped = (torch.rand(B, device=b.pos.device) < self.t.warp_fraction) & ~swap
+            top = min(2.0, (b.pos.shape[1] - CONTEXT) / length)
+            speed = 0.5 + (top - 0.5) * torch.rand(B, device=b.pos.device)
+            b = time_warp(b, torch.where(warped, speed, torch.ones_like(speed)))
+        else:
+            warped = torch.zeros_like(swap)
         pos, vel, positions = b.pos, b.vel, b.positions
         if self.t.move_fraction > 0 and model.training:
-            moved = (torch.rand(B, device=b.pos.device) < self.t.move_fraction) & ~swap
+            moved = (torch.rand(B, device=b.pos.device) < self.t.move_fraction) & ~swap & ~warped
             lo, hi = self.t.move_min, self.t.move_max
             d = lo + (hi - lo) * torch.rand(B, device=b.pos.device)
             pos, vel, positions = move_targets(b, length, moved, d)
