@@ -187,3 +187,21 @@ def test_a_time_warp_replays_the_captured_frames_faster_and_leaves_speed_1_exact
     assert torch.allclose(w.frequency[1, CONTEXT:], 2 * b.frequency[1, CONTEXT:], atol=1e-5)
     r = w.rot6d[1].reshape(-1, 6)
     assert torch.allclose(r[:, :3].norm(dim=-1), torch.ones(len(r)), atol=1e-4)  # still rotations
+
+
+def test_a_style_switch_cross_fades_into_a_placed_window_of_the_clip_style(phased_cache):
+    data = SamplerData(load_cache(phased_cache), "train", SamplerTrainConfig())
+    plain = data.train_batch(7, 8, 0, 0, style_clips=4, style_swap=0.5)
+    b = data.train_batch(7, 8, 0, 0, style_clips=4, style_swap=0.5, style_switch=1.0)
+    switched = plain.swap & ~b.swap
+    assert switched.sum() == 4 and not b.swap.any()  # every swapped row switched, none left without a truth
+    assert torch.equal(b.pos[:, :CONTEXT], plain.pos[:, :CONTEXT])
+    assert torch.equal(b.rot6d[:, :CONTEXT], plain.rot6d[:, :CONTEXT])
+    assert torch.equal(b.pos[~switched], plain.pos[~switched])
+    assert not torch.allclose(b.pos[switched, -1], plain.pos[switched, -1])  # the target is the other style's
+    step = (b.pos[switched, 1:, 0] - b.pos[switched, :-1, 0])[..., [0, 2]].norm(dim=-1)
+    assert step.max() < 15.0, step.max()  # placed where the context ends: no jump of the root
+    r = b.rot6d[switched].reshape(-1, 6)
+    assert torch.allclose(r[:, :3].norm(dim=-1), torch.ones(len(r)), atol=1e-4)
+    assert torch.allclose(b.vel[switched, CONTEXT:], b.pos[switched, CONTEXT:] - b.pos[switched, CONTEXT - 1:-1],
+                          atol=1e-3)

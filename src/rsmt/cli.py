@@ -141,6 +141,9 @@ def _parser() -> argparse.ArgumentParser:
     c.add_argument("--style-swap", type=float, default=None, metavar="SHARE",
                    help="share of each batch's style clips replaced by a clip of another style (scored by target, "
                         "contact and the style term)")
+    c.add_argument("--switch-fraction", type=float, default=None, metavar="SHARE",
+                   help="share of the swapped windows that switch into the clip's style: frames after the context "
+                        "from a phase-matched window of that style, cross-faded in")
     c.add_argument("--move-fraction", type=float, default=None, metavar="SHARE",
                    help="share of the other windows whose target's offset from the context is scaled by d in [-1, 2] "
                         "(d = 1: unmoved)")
@@ -347,13 +350,14 @@ def _share(flag: str, v: float) -> float:
 def _train_overrides(args) -> dict:
     """The training-config fields given on the command line (the rest keep their defaults)."""
     keys = ("steps", "batch_size", "lr", "seed", "checkpoint_every", "style_clips", "bf16", "style_swap",
-            "move_fraction", "warp_fraction", "style_weight", "style_model")
+            "switch_fraction", "move_fraction", "warp_fraction", "style_weight",
+            "style_model")
     for k, least in (("batch_size", 1), ("style_clips", 0), ("lr", 1e-12), ("style_swap", 0), ("move_fraction", 0),
-                     ("warp_fraction", 0), ("style_weight", 0)):
+                     ("warp_fraction", 0), ("switch_fraction", 0), ("style_weight", 0)):
         v = getattr(args, k, None)
         if v is not None and not v >= least:
             raise RsmtError(f"--{k.replace('_', '-')} must be {'positive' if least else 'non-negative'}, got {v}")
-    for k in ("style_swap", "move_fraction", "warp_fraction"):
+    for k in ("style_swap", "move_fraction", "warp_fraction", "switch_fraction"):
         v = getattr(args, k, None)
         if v is not None and v > 1:
             raise RsmtError(f"--{k.replace('_', '-')} is a share of the batch, between 0 and 1, got {v}")

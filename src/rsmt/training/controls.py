@@ -8,6 +8,12 @@ Three changes to some rows of each batch reward the controls instead:
 - **Style-swap rows** (``style_swap``: the share of the batch's style-clip groups): the style clip is of another style
   Y than the window's X. There is no ground truth for "X's context and target, moved in Y's style", so these rows are
   scored by the target frame, foot contact (from the generated feet's own heights) and the style term only.
+- **Style switches** (``switch_fraction`` of the swapped rows): the frames after the context come from a window of the
+  clip's style Y, cut where its gait phase best matches the context's last frame and turned and moved so that its
+  root and facing there are the context's; the ground truth cross-fades from the window's own continuation into Y's
+  over :data:`CROSSFADE` frames (positions, phases, contacts lerped; 6D lerped and re-orthonormalised), as motion
+  graphs blend, and the target is Y's. Every loss applies: "context X, target and style clip Y → turn into Y" with
+  real supervision.
 - **Moved targets** (``move_fraction`` of the other rows): the target's offset from the last context root is scaled
   by d ~ U(``move_min``, ``move_max``) on the ground (d = 1: unmoved; the benchmark's Table 3 asks d = 2 and d = −1),
   and the captured root path is moved by the same offset times a smooth ramp over the generated frames. Per-frame positions are scored relative to the root (the warped path alone would slide the
@@ -30,13 +36,14 @@ import numpy as np
 import torch
 
 from rsmt import checkpoint as ckpt
-from rsmt.data.features import style_features
+from rsmt.data.features import heading_angle, style_features, yaw_quat
 from rsmt.errors import DataError
 from rsmt.models.constants import CONTEXT_FRAMES as CONTEXT
 from rsmt.motion import quat
 
 CONTACT_BAND = 2.5  # cm: contact weight clamp(2 − 2^{h/2.5}, 0, 1) at h above the foot joint's contact height
 STYLE_LAYERS = 2  # the classifier's last layers whose statistics the style term compares
+CROSSFADE = 15  # frames over which a style switch's ground truth blends into the other style's motion
 
 
 def load_style_model(folder: str, skeleton_names: list[str], device) -> torch.nn.Module:
@@ -133,9 +140,10 @@ def time_warp(b, speed: torch.Tensor):
                    phase=_resample(b.phase, i0, i1, a), contacts=_resample(b.contacts, i0, i1, a), frequency=freq)
 
 
-def swap_style_clips(data, b, rng: np.random.Generator, clips: int, fraction: float) -> None:
+def swap_style_clips(data, b, rng: np.random.Generator, clips: int, fraction: float, switch: float = 0.0) -> None:
     """Give ``round(fraction · groups)`` of the batch's style-clip groups a clip of another style (in place):
-    ``b.swap`` (B,) bool marks their rows, ``b.clip_style`` names each row's clip style."""
+    ``b.swap`` (B,) bool marks their rows that have no ground truth, ``b.clip_style`` names each row's clip style;
+    a ``switch`` share of those rows become style switches (:func:`switch_into`) and leave ``b.swap``."""
     B = len(b.style)
     groups = clips or B
     rows = B // groups
@@ -155,3 +163,51 @@ def swap_style_clips(data, b, rng: np.random.Generator, clips: int, fraction: fl
             clip_style[g * rows:(g + 1) * rows] = [s] * rows
     b.swap = torch.as_tensor(swap)
     b.clip_style = clip_style
+    if switch and swap.any():
+        rows = np.flatnonzero(swap & (rng.random(B) < switch))
+        if len(rows):
+            switch_into(data, b, rows, [clip_style[i] for i in rows], rng)
+            b.swap[torch.as_tensor(rows)] = False  # they have a ground truth: every loss applies
+
+
+def _phase_match(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Agreement of phase vectors (..., 2M) interleaved: amplitude-weighted cosine of each channel's angle, summed."""
+    a2, b2 = a.reshape(*a.shape[:-1], -1, 2), b.reshape(*b.shape[:-1], -1, 2)
+    return (a2 * b2).sum(-1).sum(-1)
+
+
+def switch_into(data, b, rows: np.ndarray, styles: list[str], rng: np.random.Generator) -> None:
+    """Make ``rows`` of the batch style switches into ``styles`` (one per row), in place (module docstring)."""
+    a = data.cache.arrays
+    wins, starts = [], []
+    for r, y in zip(rows, styles):
+        w = data.by_style[y][rng.integers(len(data.by_style[y]))]
+        cands = np.arange(data.crop_lo[w], data.crop_hi[w] + 1)
+        ph = a["phase_vector"][data.window_start[w] + cands + CONTEXT - 1]
+        wins.append(w)
+        starts.append(int(cands[np.argmax(_phase_match(ph, b.phase[r, CONTEXT - 1].numpy()))]))
+    d = data.gather(np.array(wins), np.array(starts))
+    r = torch.as_tensor(rows)
+    spec = data.spec
+    # turn and move the donor so that its root and facing at the last context frame are the window's
+    k = CONTEXT - 1
+    turn = heading_angle(spec.facing(b.positions[r, k])) - heading_angle(spec.facing(d.positions[:, k]))
+    q = yaw_quat(turn)[:, None, None, :]
+    ground = torch.tensor([1.0, 0.0, 1.0])
+    src, dst = d.positions[:, k, :1] * ground, b.positions[r, k, :1] * ground  # (n, 1, 3)
+    place = lambda p: quat.mul_vec(q, p - src[:, None]) + dst[:, None]  # noqa: E731
+    rot6 = lambda x: torch.cat([quat.mul_vec(q, x[..., :3]), quat.mul_vec(q, x[..., 3:])], dim=-1)  # noqa: E731
+    T = b.pos.shape[1]
+    t = torch.arange(T, dtype=torch.float32)
+    s = ((t - k) / CROSSFADE).clamp(0.0, 1.0)
+    w = s * s * (3 - 2 * s)  # 0 up to the last context frame, 1 from CROSSFADE frames after it
+    mix = lambda x, y: x * (1 - w.view(1, T, *([1] * (x.dim() - 2)))) + y * w.view(1, T, *([1] * (x.dim() - 2)))  # noqa: E731
+    pos = mix(b.pos[r], place(d.pos))
+    b.pos[r] = pos
+    b.vel[r] = torch.cat([b.vel[r][:, :CONTEXT], pos[:, CONTEXT:] - pos[:, CONTEXT - 1:-1]], dim=1)
+    b.positions[r] = mix(b.positions[r], place(d.positions))
+    rot = quat.orthonormalize_6d(mix(b.rot6d[r], rot6(d.rot6d)))
+    b.rot6d[r] = torch.cat([b.rot6d[r][:, :CONTEXT], rot[:, CONTEXT:]], dim=1)  # the context exactly as captured
+    b.phase[r] = mix(b.phase[r], d.phase)
+    b.contacts[r] = mix(b.contacts[r], d.contacts)
+    b.frequency[r] = mix(b.frequency[r], d.frequency)

@@ -48,6 +48,7 @@ class SamplerTrainConfig(RolloutTrainConfig):
     # (0: one per window). The batch has one style, so this only thins the clips' variety; it is faster
     # the controls (rsmt.training.controls, docs/design.md §4.6); all off by default
     style_swap: float = 0.0  # share of each batch's style-clip groups given a clip of another style
+    switch_fraction: float = 0.0  # share of the swapped rows that switch into the clip's style (cross-faded truth)
     move_fraction: float = 0.0  # share of the other rows whose target (and captured root path) is moved
     move_min: float = -1.0  # the target's offset from the last context root is scaled by d ~ U(move_min, move_max)
     move_max: float = 2.0  # (d = 1: unmoved; the benchmark's Table 3 asks d = 2 and d = -1)
@@ -190,13 +191,15 @@ class SamplerData(WindowData):
         b.frequency = torch.as_tensor(self.cache.arrays["phase_velocity"][frames], dtype=torch.float32)
         return b
 
-    def train_batch(self, step, batch_size, seed, rank=0, style_clips: int = 0, style_swap: float = 0.0):
+    def train_batch(self, step, batch_size, seed, rank=0, style_clips: int = 0, style_swap: float = 0.0,
+                    style_switch: float = 0.0):
         b = super().train_batch(step, batch_size, seed, rank)
         if style_clips and batch_size % style_clips:
             raise DataError(f"batch size {batch_size} is not a multiple of style_clips={style_clips}")
         b = self.with_style(b, np.random.default_rng([seed, step, rank, 3]), style_clips)
         if style_swap > 0:
-            swap_style_clips(self, b, np.random.default_rng([seed, step, rank, 5]), style_clips, style_swap)
+            swap_style_clips(self, b, np.random.default_rng([seed, step, rank, 5]), style_clips, style_swap,
+                             style_switch)
         return b
 
     def fixed_batches(self, batch_size, limit=None):
@@ -304,7 +307,8 @@ def sampler_session(data: str, manifold_run: str, out: str, size: str = "small",
 
     def batch_at(step):
         torch.manual_seed(step_seed(t.seed, step, ctx.rank))  # dropout and sampling noise resume exactly
-        return train.train_batch(step, t.batch_size, t.seed, ctx.rank, t.style_clips, t.style_swap).to(ctx.device)
+        return train.train_batch(step, t.batch_size, t.seed, ctx.rank, t.style_clips, t.style_swap,
+                                 t.switch_fraction).to(ctx.device)
 
     def evaluate(module):
         return validation_means(val.fixed_batches(32, t.val_windows), ctx.device,
