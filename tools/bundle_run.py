@@ -4,12 +4,15 @@
         --what "w/o phase ablation ..." --command "OMP_NUM_THREADS=1 rsmt train sampler ..."
 
 The summary holds what the run's own files say (loss.jsonl, config.json): the steps, the wall time, the mean training
-loss over the last 100 updates, every validation row, the trainable parameters and the weights' hash.
+loss over the last 100 updates, every validation row, the trainable parameters and the weights' hash. A run
+warm-started from another (``--init``) also gets the chain: each earlier run's folder, steps, batch, wall time and
+windows, and the totals (``training_windows``, ``wall_time_total_s``).
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import platform
 from pathlib import Path
 
@@ -18,6 +21,7 @@ import torch
 
 from rsmt.checkpoint import bundle_model, load, load_tensors
 from rsmt.training.loop import read_loss_log
+from rsmt.training.sampler import training_windows
 
 LICENCE = "trained on the Bandai-Namco-Research-Motiondataset (CC BY-NC 4.0): non-commercial use only"
 
@@ -34,7 +38,30 @@ def summary(run: Path, what: str, command: str, machine: str) -> dict:
             "validation": vals[-1] if vals else None, "validation_curve": vals,
             "parameters": sum(p.numel() for p in model.trainable_parameters()),
             "manifold": config["manifold"]["run"],
-            "machine": machine, "torch": torch.__version__, "platform": platform.machine(), "licence": LICENCE}
+            "machine": machine, "torch": torch.__version__, "platform": platform.machine(), "licence": LICENCE,
+            **chain(run, config, meta)}
+
+
+def chain(run: Path, config: dict, meta: dict) -> dict:
+    """This run and the runs it was warm-started from (``config["init"]``), newest first, with the totals."""
+    runs, folder, cfg, extra = [], run, config, meta["extra"]
+    while True:
+        rows = [r for r in read_loss_log(folder / "loss.jsonl") if "loss" in r]
+        t = cfg["train"]
+        runs.append({"run": str(folder), "steps": rows[-1]["step"] if rows else t["steps"], "batch_size": t["batch_size"],
+                     "processes": extra.get("world_size", 1), "lr": t["lr"], "wall_time_s": round(extra["wall_time_s"], 1),
+                     "windows": training_windows(folder, cfg) - (cfg.get("init") or {}).get("windows", 0),
+                     "controls": {k: t[k] for k in ("style_swap", "switch_fraction", "move_fraction", "warp_fraction",
+                                                    "style_weight") if t.get(k)},
+                     "style_dropout": cfg["model"].get("style_dropout", 0.0)})
+        init = cfg.get("init")
+        if not init or not (Path(init["run"]) / "checkpoint.safetensors").exists():
+            break
+        folder = Path(init["run"])
+        cfg = json.loads((folder / "config.json").read_text())
+        extra = load_tensors(folder / "checkpoint.safetensors")[1]["extra"]
+    return {"training_windows": training_windows(run, config), "wall_time_total_s": round(sum(r["wall_time_s"] for r in runs), 1),
+            "runs": runs}
 
 
 def main() -> None:
@@ -44,9 +71,12 @@ def main() -> None:
     ap.add_argument("--what", required=True)
     ap.add_argument("--command", required=True)
     ap.add_argument("--machine", default="2 CPU cores shared with other training jobs (OMP_NUM_THREADS=1 per run)")
+    ap.add_argument("--style-strength", type=float, default=None,
+                    help="the engine's default style strength for this model (the one the controls study chose)")
     args = ap.parse_args()
     extra = summary(Path(args.run), args.what, args.command, args.machine)
-    digest = bundle_model(args.run, args.dest, half=True, extra=extra)
+    inference = {"style_strength": args.style_strength} if args.style_strength is not None else None
+    digest = bundle_model(args.run, args.dest, half=True, extra=extra, inference=inference)
     print(f"{args.dest}: {extra['steps']} steps, {extra['wall_time_s']} s, validation {extra['validation']}, "
           f"weights {digest[:12]}")
 

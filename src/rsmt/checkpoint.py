@@ -279,11 +279,15 @@ def load_checkpoint(path: str | os.PathLike, *, model: torch.nn.Module, config: 
     return meta
 
 
-def bundle_model(run: str | os.PathLike, dest: str | os.PathLike, half: bool = True, extra: dict | None = None) -> str:
+def bundle_model(run: str | os.PathLike, dest: str | os.PathLike, half: bool = True, extra: dict | None = None,
+                 inference: dict | None = None) -> str:
     """Copy a run's model files into ``dest`` (e.g. ``src/rsmt/assets/NAME``) for shipping: floating-point tensors in
-    float16 when ``half`` (half the size; loading casts them back to the module's float32), the config unchanged
-    plus ``extra`` (e.g. the training summary) in ``summary.json``. Returns the new weights' digest."""
+    float16 when ``half`` (half the size; loading casts them back to the module's float32), the config unchanged but for
+    ``inference`` (defaults for the engine, its ``"inference"`` entry), plus ``extra`` (e.g. the training summary) in
+    ``summary.json``. Returns the new weights' digest."""
     config, state, digest = load_model_files(run)
+    if inference:  # defaults the engine reads (e.g. the style strength the benchmark chose), in the config
+        config = {**config, "inference": {**config.get("inference", {}), **inference}}
     if half:
         state = {k: (v.half() if v.is_floating_point() else v) for k, v in state.items()}
     dest = Path(dest)
