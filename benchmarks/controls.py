@@ -88,8 +88,9 @@ def report(study: dict, meta: dict) -> str:
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--data", required=True, help="cache from `rsmt prepare` (held-out windows)")
-    p.add_argument("--checkpoint", action="append", required=True, metavar="NAME=FOLDER",
-                   help="a sampler to study (FOLDER 'bundled' for the bundled one); repeat for each row")
+    p.add_argument("--checkpoint", action="append", required=True, metavar="NAME=FOLDER[@W]",
+                   help="a sampler to study (FOLDER 'bundled' for the bundled one; @W: at style strength W); repeat "
+                        "for each row")
     p.add_argument("--baselines", action="store_true", help="also interpolation and zero velocity")
     p.add_argument("--every", type=int, default=1, help="keep every K-th window")
     p.add_argument("--json", required=True)
@@ -98,7 +99,10 @@ def main() -> None:
     torch.set_num_threads(1)
     checkpoints = dict(c.split("=", 1) for c in a.checkpoint)
     t0 = time.perf_counter()
-    engines = {n: Transition(None if f == "bundled" else f) for n, f in checkpoints.items()}
+    engines = {}
+    for n, f in checkpoints.items():
+        folder, _, w = f.partition("@")
+        engines[n] = Transition(None if folder == "bundled" else folder, style_strength=float(w) if w else None)
     first = next(iter(engines.values()))
     cache = load_cache(a.data)
     torch.manual_seed(0)
