@@ -125,3 +125,56 @@ def test_another_recurrent_core_runs_in_the_engine_unchanged(engine):
     assert isinstance(runner.state[-1], GRUState)
     with pytest.raises(RsmtError, match="no folded form of the recurrent core GRUCore"):
         FusedRunner(runner.model, engine.config)
+
+
+def _strength_rollout(runner, args, frames, strength):
+    runner.start(*args[:5], frames, args[5], style_strength=strength)
+    poses = [runner.step() for _ in range(frames)]
+    return (np.stack([np.asarray(p.positions) for p in poses]), np.stack([np.asarray(p.rotations) for p in poses]))
+
+
+def test_every_runner_takes_the_style_strength_of_a_sampler_with_a_null_style(dropout_engine, tmp_path):
+    """Strength 0, 1 and 2 (and one per transition) give the engine's world poses in the folded step and in the
+    exported graphs (the prepare graph's style_strength input, (B,))."""
+    import onnxruntime as ort
+
+    from rsmt.export.fused import FusedRunner
+    from rsmt.export.onnx import PREPARE_IN, OnnxRunner, export
+
+    e = dropout_engine
+    sidecar = export(e.model, tmp_path / "m.onnx", e.config)
+    assert sidecar["null_style"] is True and sidecar["style_strength_default"] == 1.0
+    assert sidecar["prepare_inputs"] == PREPARE_IN + ["style_strength"]
+    others = {"folded": FusedRunner(e.model, e.config), "onnx": OnnxRunner(tmp_path / "m.onnx", threads=1)}
+    assert all(r.null_style for r in (e, *others.values()))
+    args = _transitions(e, 2)
+    refs = {}
+    for w in (0.0, 1.0, 2.0, [0.0, 2.0]):
+        ref_p, ref_q = refs[str(w)] = _strength_rollout(e, args, 12, w)
+        for which, runner in others.items():
+            p, q = _strength_rollout(runner, args, 12, w)
+            assert np.abs(p - ref_p).max() < 1e-3 and np.abs(q - ref_q).max() < 1e-4, (which, w)
+    assert np.array_equal(refs["1.0"][0], _rollout(e, args, 12)[0])  # 1: as trained, exactly
+    assert np.abs(refs["0.0"][0] - refs["2.0"][0]).max() > 1e-2  # the strength moves the joints
+    mixed = refs[str([0.0, 2.0])][0]
+    assert np.abs(mixed[:, 0] - refs["0.0"][0][:, 0]).max() < 1e-3  # one strength per transition
+    assert np.abs(mixed[:, 1] - refs["2.0"][0][:, 1]).max() < 1e-3
+    session = ort.InferenceSession(str(tmp_path / "m.prepare.onnx"))
+    assert [i.name for i in session.get_inputs()] == sidecar["prepare_inputs"]
+    assert session.get_inputs()[-1].shape == ["batch"]
+
+
+def test_a_sampler_without_null_style_takes_strength_1_only_in_every_runner(runners, engine, tmp_path):
+    from rsmt.export.onnx import export
+
+    assert export(engine.model, tmp_path / "m.onnx", engine.config)["null_style"] is False
+    args = _transitions(engine, 2)
+    for which, runner in runners.items():
+        assert not runner.null_style, which
+        for bad, words in ((2.0, "trained without style dropout"), (float("nan"), "finite number >= 0"),
+                           ([1.0, 1.0, 1.0], "one per transition"), ("strong", "finite number")):
+            with pytest.raises(DataError, match=words) as err:
+                runner.start(*args[:5], 3, args[5], style_strength=bad)
+            assert "\n" not in str(err.value) and runner.done, which
+        p = _strength_rollout(runner, args, 3, 1.0)[0]
+        assert np.array_equal(p, _rollout(runner, args, 3)[0]), which  # 1: exactly as without

@@ -366,7 +366,9 @@ class FusedStep(nn.Module):
 
 class FusedPrepare(nn.Module):
     """Once per transition: style clip (B, 120, 12J) and target pose (window frame: pos/vel (B, P, 3), rot6d (B, J, 6))
-    -> the constants of :class:`FusedStep`, in the order of its ``constant_names``."""
+    -> the constants of :class:`FusedStep`, in the order of its ``constant_names``. A sampler with a null style (trained
+    with style dropout) also takes ``style_strength`` (B,) (or (1,)): both style embeddings' FiLM vectors and attention
+    values extrapolated from the null style's by it, as :meth:`StyleSampler.prepare` does (None: as trained)."""
 
     def __init__(self, sampler: StyleSampler, step: FusedStep):
         super().__init__()
@@ -388,11 +390,25 @@ class FusedPrepare(nn.Module):
                     (ctx.keys @ emb.query.bias)[:, None] * scale, ctx.values]
         return out
 
-    def forward(self, style_clip, target_pos, target_vel, target_rot6d):
+    def _guided(self, emb: StyleEmbedding, ctx, strength):
+        """``ctx`` extrapolated from the null style's conditioning (one row, broadcast over the batch) by ``strength``
+        (:meth:`StyleEmbedding.guide`; the null style's tokens are one learned token, so the row is a constant)."""
+        null = self.sampler.null_style.to(ctx.gamma.dtype)
+        null = null.expand(1, ctx.keys.shape[1], -1) if emb.use_attention else null
+        return StyleEmbedding.guide(ctx, emb.prepare(null), strength)
+
+    def forward(self, style_clip, target_pos, target_vel, target_rot6d, style_strength=None):
         s = self.sampler
         p = s.prepare(style_clip, target_pos, target_vel, target_rot6d)
+        state, decoder = p.state_style, p.decoder_style
+        if style_strength is not None:
+            if not hasattr(s, "null_style"):
+                raise RsmtError("this sampler was trained without style dropout (it has no null style), so its style "
+                                "strength is fixed at 1")
+            state = self._guided(s.state_style, state, style_strength)
+            decoder = self._guided(s.decoder_style, decoder, style_strength)
         target = pose_vector(target_pos, torch.zeros_like(target_pos), target_rot6d)
-        return tuple(self._style(s.state_style, p.state_style) + self._style(s.decoder_style, p.decoder_style)
+        return tuple(self._style(s.state_style, state) + self._style(s.decoder_style, decoder)
                      + [self.lstm_tgt(p.target_code), self.dec1_tgt(p.target_code), target * self.offset_scale])
 
 
@@ -466,12 +482,13 @@ class FoldedRunner(Runner):
     def _array(self, x) -> np.ndarray:
         return np.asarray(x, dtype=np.float64)
 
-    def _begin(self, window: Window, phase, style_clip, frames: int):
+    def _begin(self, window: Window, phase, style_clip, frames: int, style_strength=None):
         x = folded_inputs(window, phase, style_clip, self.phase_scale)
-        return x, self._transition(x, frames)
+        return x, self._transition(x, frames, style_strength)
 
-    def _transition(self, x: TransitionInputs, frames: int):
-        """The per-transition constants of the inputs ``x`` (stored); returns the initial recurrent state."""
+    def _transition(self, x: TransitionInputs, frames: int, style_strength=None):
+        """The per-transition constants of the inputs ``x`` and the style strength (None: 1, or (B,) float32, checked)
+        (stored); returns the initial recurrent state."""
         raise NotImplementedError
 
 
@@ -487,6 +504,8 @@ class FusedRunner(FoldedRunner):
 
         skeleton = Skeleton.from_json(config["skeleton"])
         self.sampler = sampler
+        self.null_style = sampler.cfg.style_dropout > 0
+        self.style_strength = (config.get("inference") or {}).get("style_strength")  # as Transition's default
         self.prepare_module, self.step_module = fused(sampler, config)
         super().__init__(SkeletonSpec.from_json(config["spec"]).bind(skeleton), skeleton.num_joints,
                          self.step_module.phase_scale)
@@ -499,14 +518,15 @@ class FusedRunner(FoldedRunner):
 
     @torch.no_grad()
     def start(self, context_positions, context_rotations, context_phase, target_positions, target_rotations,
-              frames: int, style_clip) -> None:
+              frames: int, style_clip, style_strength=None) -> None:
         """As :meth:`rsmt.export.onnx.OnnxRunner.start`."""
         super().start(context_positions, context_rotations, context_phase, target_positions, target_rotations, frames,
-                      style_clip)
+                      style_clip, style_strength=style_strength)
 
-    def _transition(self, x: TransitionInputs, frames: int):
+    def _transition(self, x: TransitionInputs, frames: int, style_strength=None):
         t = torch.from_numpy
-        self._consts = self.prepare_module(*map(t, x.prepare))
+        strength = () if style_strength is None else (t(style_strength),)
+        self._consts = self.prepare_module(*map(t, x.prepare), *strength)
         self._window = tuple(map(t, x.window))
         B = x.pose.shape[0]
         self._tta = (frames - 1 - torch.arange(frames))[:, None].expand(-1, B).contiguous().unbind(0)

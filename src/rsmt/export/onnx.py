@@ -1,9 +1,11 @@
 """``rsmt export-onnx``: the sampler as ONNX graphs for a game engine, and :class:`OnnxRunner`, the game loop over them
 in Python (onnxruntime).
 
-- ``prepare``: once per transition — style clip (B, 120, 12J) and target pose (window frame) in; the FiLM vectors,
-  attention keys/values of both style embeddings, the target's contributions to the LSTM and the decoder, and the
-  target offset out (:class:`rsmt.export.fused.FusedPrepare`).
+- ``prepare``: once per transition — style clip (B, 120, 12J) and target pose (window frame) in, and for a sampler
+  with a null style (trained with style dropout; the sidecar's ``null_style``) the style strength ``style_strength``
+  (B,) (1 as trained, 0 no style, above 1 more; the checkpoint's default: the sidecar's ``style_strength_default``);
+  the FiLM vectors, attention keys/values of both style embeddings, the target's contributions to the LSTM and the
+  decoder, and the target offset out (:class:`rsmt.export.fused.FusedPrepare`).
 - ``step``: once per frame — those tensors, the window frame (``window_to_world``, ``window_quat``,
   ``window_origin``: :func:`rsmt.export.fused.window_inputs`), the state (``pose``, ``phase``, LSTM ``h`` and ``c``)
   and the frames remaining (``tta``, int64) in; the next state, the world pose (joint positions (B, J, 3) and
@@ -25,6 +27,7 @@ from __future__ import annotations
 
 import json
 import os
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -40,6 +43,9 @@ from rsmt.models.recurrent import RecurrentState
 from rsmt.models.sampler import StyleSampler
 
 PREPARE_IN = ["style_clip", "target_pos", "target_vel", "target_rot6d"]
+# the prepare graph's input after PREPARE_IN for a sampler with a null style: (B,) float32. (No default value: an
+# input with an initializer of its name is one onnxruntime-web will not take a feed for.)
+STYLE_STRENGTH = "style_strength"
 # the step graph's state inputs (its outputs are "next_" + each): the folded step's, then the recurrent core's fields
 STATE = [*STEP_STATE, *RecurrentState._fields]
 FRAME_IN = ["tta", "window_to_world", "window_quat", "window_origin"]
@@ -73,8 +79,14 @@ def export(sampler: StyleSampler, out: str | Path, config: dict, int8: bool = Fa
         raise RsmtError(f"{out}: the output must end in .onnx")
     prepare, step = fused(sampler, config)
     prep_in, (pos, vel, rot6d, phase), recurrent = example_inputs(sampler, 2)
+    null_style = sampler.cfg.style_dropout > 0
+    prep_names = PREPARE_IN + ([STYLE_STRENGTH] if null_style else [])
+    recorded = (config.get("inference") or {}).get("style_strength")  # Transition's default, else 1
+    default = 1.0 if recorded is None else float(recorded)
     with torch.no_grad():
         constants = prepare(*prep_in)
+    if null_style:
+        prep_in = (*prep_in, torch.tensor([0.5, 2.0]))
     frame = [torch.from_numpy(x) for x in window_inputs(np.array([0.3, -2.0]), np.array([[10.0, 0, -5], [0, 0, 0]]))]
     step_inputs = (pose_vector(pos, vel, rot6d), phase, *recurrent, torch.tensor([20, 20]), *frame, *constants)
     state = list(step.state_names)
@@ -82,9 +94,11 @@ def export(sampler: StyleSampler, out: str | Path, config: dict, int8: bool = Fa
     step_out = [f"next_{n}" for n in state] + ["positions", "rotations"] + (["attention"] if sampler.cfg.use_attention
                                                                             else [])
     prep_path, int8_path = out.with_suffix(".prepare.onnx"), out.with_suffix(".int8.onnx")
-    with atomic_path(prep_path) as tmp:
-        torch.onnx.export(prepare, prep_in, str(tmp), input_names=PREPARE_IN, output_names=list(step.constant_names),
-                          dynamic_axes={n: {0: "batch"} for n in PREPARE_IN + list(step.constant_names)},
+    with atomic_path(prep_path) as tmp, warnings.catch_warnings():
+        # StyleEmbedding.guide branches on the number of style tokens, fixed by the graph's style-clip shape
+        warnings.filterwarnings("ignore", category=torch.jit.TracerWarning)
+        torch.onnx.export(prepare, prep_in, str(tmp), input_names=prep_names, output_names=list(step.constant_names),
+                          dynamic_axes={n: {0: "batch"} for n in prep_names + list(step.constant_names)},
                           opset_version=17, dynamo=False)
     with atomic_path(out) as tmp:
         torch.onnx.export(step, step_inputs, str(tmp), input_names=step_in, output_names=step_out,
@@ -95,7 +109,8 @@ def export(sampler: StyleSampler, out: str | Path, config: dict, int8: bool = Fa
     P, J = sampler.cfg.num_position_joints, sampler.cfg.num_joints
     sidecar = {"step": out.name, "prepare": prep_path.name, "step_int8": int8_path.name if int8 else None,
                "step_inputs": step_in, "step_outputs": step_out,
-               "prepare_inputs": PREPARE_IN, "prepare_outputs": list(step.constant_names),
+               "prepare_inputs": prep_names, "prepare_outputs": list(step.constant_names),
+               "null_style": null_style, "style_strength_default": default if null_style else None,
                "shapes_without_batch": {n: list(t.shape[1:]) for n, t in zip(step_in, step_inputs)},
                "feedback": {f"next_{n}": n for n in state},
                "recurrent_state": {"inputs": state[len(STEP_STATE):], "initial": "zeros"},
@@ -272,6 +287,9 @@ class OnnxRunner(FoldedRunner):
         super().__init__(SkeletonSpec.from_json(sc["spec"]).bind(skeleton), skeleton.num_joints, sc["phase_scale"])
         self.skeleton = skeleton
         self.fps = sc["fps"]
+        # an older export has no null style and no style_strength input
+        self.null_style = bool(sc.get("null_style")) and STYLE_STRENGTH in sc["prepare_inputs"]
+        self.style_strength = sc.get("style_strength_default") if self.null_style else None
         self.state_names = list(sc["feedback"].values())  # pose, phase, then the recurrent core's
         self._recurrent = self.state_names[len(STEP_STATE):]
         self._consts: dict = {}
@@ -280,9 +298,13 @@ class OnnxRunner(FoldedRunner):
         self._tta = np.zeros(0, np.int64)
         self._world = self._attention = None
 
-    def _transition(self, x: TransitionInputs, frames: int):
+    def _transition(self, x: TransitionInputs, frames: int, style_strength=None):
         sc = self.sidecar
-        prep = self.prepare_session.run(None, dict(zip(PREPARE_IN, x.prepare)))
+        feeds = dict(zip(PREPARE_IN, x.prepare))
+        if self.null_style:
+            B = x.pose.shape[0]
+            feeds[STYLE_STRENGTH] = np.ones(B, np.float32) if style_strength is None else style_strength
+        prep = self.prepare_session.run(None, feeds)
         self._consts = dict(zip(sc["prepare_outputs"], prep))
         self._consts.update(zip(["window_to_world", "window_quat", "window_origin"], x.window))
         B, shapes = x.pose.shape[0], sc["shapes_without_batch"]

@@ -87,6 +87,29 @@ def check_transition(num_joints: int, context_positions, context_rotations, cont
     return n
 
 
+def check_style_strength(strength, null_style, batch: int):
+    """The style strength of a batch of ``batch`` transitions for the sampler's prepare step: None (1 everywhere, the
+    conditioning as trained) or a float32 numpy array (B,). ``strength``: None, a number or one per transition, each
+    finite and >= 0; ``null_style``: whether the sampler has a learned null style (a bool, or the sampler: trained with
+    style dropout), without which only 1 is possible (:meth:`rsmt.models.sampler.StyleSampler.prepare`). A one-line
+    DataError otherwise."""
+    if strength is None:
+        return None
+    shown = strength if np.ndim(strength) == 0 else np.asarray(strength).tolist()  # one line
+    try:
+        w = np.asarray(strength, dtype=np.float64).reshape(-1)
+    except (TypeError, ValueError):
+        w = np.array([np.nan])
+    if w.size not in (1, batch) or not np.isfinite(w).all() or (w < 0).any():
+        raise DataError(f"style strength must be a finite number >= 0 (or one per transition), got {shown}")
+    if not isinstance(null_style, (bool, np.bool_)):
+        null_style = null_style.cfg.style_dropout > 0
+    if (w != 1).any() and not null_style:
+        raise DataError("this sampler was trained without style dropout (it has no null style), so its style "
+                        "strength is fixed at 1")
+    return None if (w == 1).all() else np.ascontiguousarray(np.broadcast_to(w, (batch,)), dtype=np.float32)
+
+
 class Runner(ABC):
     """The per-frame engine: ``start(...)`` once per transition, ``step()`` per frame for the whole batch (a world
     ``Pose``), ``done`` once the transition's frames are out (and before the first ``start``).
@@ -94,8 +117,13 @@ class Runner(ABC):
     ``start(context_positions, context_rotations, context_phase, target_positions, target_rotations, frames,
     style_clip)``: world positions (B, 10, J, 3) and rotations (B, 10, J, 4) of the last 10 frames, their phase vectors
     (B, 10, 2M), the target and the frame before it (B, 2, J, ·), the frames to generate (the last one lands on the
-    target) and the style clip's features (B, 120, 12J).
+    target) and the style clip's features (B, 120, 12J); ``style_strength=`` (a number or one per transition): how much
+    of the style clip's style, 1 as trained, 0 none, above 1 more (default: :attr:`style_strength`; other than 1 only
+    for a sampler with a null style, :attr:`null_style`, see :func:`check_style_strength`).
     """
+
+    style_strength = None  # start()'s default style strength (None: 1); a runner may take its checkpoint's
+    null_style = False  # whether the sampler has a learned null style (trained with style dropout)
 
     def __init__(self, spec, num_joints: int):
         self.spec = spec  # the checkpoint's skeleton spec, bound to its skeleton
@@ -111,10 +139,14 @@ class Runner(ABC):
 
     def start(self, context_positions, context_rotations, context_phase, target_positions, target_rotations,
               frames: int, style_clip, **options) -> None:
-        """Begin a batch of B transitions (see the class docstring); ``options`` go to the runner's ``_begin``."""
+        """Begin a batch of B transitions (see the class docstring); ``options`` go to the runner's ``_begin``, with
+        ``style_strength`` checked (None or (B,) float32, :func:`check_style_strength`)."""
         self.frames = self.i = 0  # a start that fails leaves no transition to step
         frames = check_transition(self.num_joints, context_positions, context_rotations, context_phase,
                                   target_positions, target_rotations, frames, style_clip)
+        strength = options.get("style_strength")
+        options["style_strength"] = check_style_strength(self.style_strength if strength is None else strength,
+                                                         self.null_style, int(np.shape(context_positions)[0]))
         cp, cr, ph, tp, tr, sc = map(self._array, (context_positions, context_rotations, context_phase,
                                                    target_positions, target_rotations, style_clip))
         context, state = self._begin(window_frames(self.spec, cp, cr, tp, tr), ph, sc, frames, **options)
@@ -146,7 +178,8 @@ class Runner(ABC):
     @abstractmethod
     def _begin(self, window: Window, phase, style_clip, frames: int, **options) -> tuple[Any, Any]:
         """The per-transition constants (stored on the runner); returns (whatever ``_warm_up`` and ``_ready`` read
-        of the context, the recurrent state before the first frame)."""
+        of the context, the recurrent state before the first frame). ``options``: ``start``'s, ``style_strength``
+        checked (None: 1, or (B,) float32 numpy)."""
 
     @abstractmethod
     def _warm_up(self, context, k: int, tta: int, state):

@@ -21,7 +21,7 @@ import torch
 from rsmt import checkpoint as ckpt
 from rsmt.data import features
 from rsmt.errors import DataError, SkeletonError
-from rsmt.inference.runner import MAX_FRAMES, Pose, Runner, Window
+from rsmt.inference.runner import MAX_FRAMES, Pose, Runner, Window, check_style_strength
 from rsmt.inference.world import WorldPose
 from rsmt.models.constants import CONTEXT_FRAMES, STYLE_FRAMES
 from rsmt.models.manifold import SkeletonOps
@@ -30,7 +30,7 @@ from rsmt.motion.motion import Motion
 from rsmt.motion.skeleton import Skeleton, ik
 from rsmt.motion.spec import SkeletonSpec
 
-__all__ = ["CONTEXT_FRAMES", "MAX_FRAMES", "STYLE_FRAMES", "Pose", "Segment", "Transition"]
+__all__ = ["CONTEXT_FRAMES", "MAX_FRAMES", "STYLE_FRAMES", "Pose", "Segment", "Transition", "check_style_strength"]
 
 
 @dataclass
@@ -42,20 +42,6 @@ class Segment:
     frames: int
     style: Motion
     offset: tuple[float, float] | None = None  # move the target's root by (dx, dz) cm in world XZ
-
-
-def check_style_strength(strength, model, batch: int):
-    """The style strength to give ``model.prepare``: None (as trained), or a finite number ≥ 0 or (B,) of them;
-    DataError otherwise, or for a strength other than 1 where the sampler has no null style."""
-    if strength is None:
-        return None
-    w = np.asarray(strength, dtype=np.float64).reshape(-1)
-    if w.size not in (1, batch) or not np.isfinite(w).all() or (w < 0).any():
-        raise DataError(f"style strength must be a finite number >= 0 (or one per transition), got {strength}")
-    if (w != 1).any() and model.cfg.style_dropout <= 0:
-        raise DataError("this sampler was trained without style dropout (it has no null style), so its style "
-                        "strength is fixed at 1")
-    return None if (w == 1).all() else torch.as_tensor(w, dtype=torch.float32)
 
 
 class Transition(Runner):
@@ -93,6 +79,11 @@ class Transition(Runner):
         self.landing = []  # sequence()'s: per segment on retargeted clips, the ground miss (cm) that _land corrected
 
     # --- inputs ------------------------------------------------------------------------------------------------------
+    @property
+    def null_style(self) -> bool:
+        """Whether the sampler has a learned null style (trained with style dropout): style strengths other than 1."""
+        return self.model.cfg.style_dropout > 0
+
     def check(self, motion: Motion, what: str) -> None:
         if motion.skeleton.names != self.skeleton.names:
             raise SkeletonError(f"{what}: its skeleton ({motion.skeleton.num_joints} joints, root "
@@ -168,7 +159,7 @@ class Transition(Runner):
                style_strength: float | None = None):
         m, B = self.model, phase.shape[0]
         self.theta, self.origin = window.theta, window.origin
-        strength = check_style_strength(self.style_strength if style_strength is None else style_strength, m, B)
+        strength = None if style_strength is None else self._array(style_strength)  # checked by Runner.start
         self.prep = m.prepare(style_clip, window.pos[:, -1], window.vel[:, -1], window.rot6d[:, -1], strength)
         self.noise = None
         if noise_seed is not None:
