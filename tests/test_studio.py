@@ -165,6 +165,18 @@ def test_impossible_requests_get_a_json_error(url, change, words):
     assert status == 400 and words in body["error"], body
 
 
+def test_style_strength_is_checked_and_fed_only_where_the_model_has_a_null_style(url, studio):
+    """The bundled model has no null style: strength 1 only (the runners' check, a one-line JSON error otherwise), and
+    no style_strength input to send."""
+    _, _, info = call(url, "/api/info")
+    assert info["null_style"] is False and info["style_strength"] == 1.0
+    status, _, x = call(url, "/api/transition", {**REQUEST, "style_strength": 1.0})
+    assert status == 200 and "style_strength" not in x["inputs"], x
+    for bad, words in ((2.0, "trained without style dropout"), (-1.0, "finite number >= 0")):
+        status, _, err = call(url, "/api/transition", {**REQUEST, "style_strength": bad})
+        assert status == 400 and words in err["error"] and "\n" not in err["error"], err
+
+
 def test_bad_uploads_get_a_message_and_the_server_keeps_serving(url, studio):
     text = (DATA / "bandai" / "dataset-2_walk_normal_001.bvh").read_text()
     cases = {
@@ -454,3 +466,56 @@ def test_dropping_a_malformed_bvh_shows_the_message(page, url):
     # the page still works after it
     r = page.execute_async_script("window.studio.generate().then(arguments[0])")
     assert r["ok"], r
+
+
+def test_page_style_strength_slider_is_disabled_for_the_bundled_model(page):
+    slider = page.find_element("id", "style-strength")
+    assert slider.get_attribute("type") == "range" and slider.get_attribute("min") == "0"
+    assert slider.get_attribute("max") == "2" and float(slider.get_attribute("value")) == 1.0
+    assert not slider.is_enabled() and "no null style" in slider.get_attribute("title")
+
+
+@pytest.fixture(scope="module")
+def dropout_studio(dropout_engine, tmp_path_factory):
+    """The studio on an untrained sampler with a null style (the test's dropout sampler), served."""
+    from rsmt.studio.server import Studio, make_server
+
+    studio = Studio(str(dropout_engine.folder), cache_dir=str(tmp_path_factory.mktemp("studio-dropout-cache")))
+    server = make_server(studio, 0)
+    threading.Thread(target=server.serve_forever, daemon=True).start()
+    yield studio, f"http://127.0.0.1:{server.server_address[1]}/"
+    server.shutdown()
+    server.server_close()
+
+
+def test_page_style_strength_changes_the_poses_as_onnx_runner_does(page, url, dropout_studio):
+    """On a model with a null style the slider is enabled; the page's poses at strength 0 and 2 are OnnxRunner's with
+    style_strength 0 and 2 (the same tolerances as the float32 page test), and the strength moves the joints."""
+    from rsmt.export.onnx import OnnxRunner
+
+    studio, durl = dropout_studio
+    runner = OnnxRunner(studio.model_dir / "rsmt.onnx", threads=1)
+    J = studio.engine.skeleton.num_joints
+    try:
+        page.get(durl + "?threads=1")
+        assert page.execute_async_script("window.studio.ready.then(arguments[0])"), \
+            page.find_element("id", "message").text
+        assert page.find_element("id", "style-strength").is_enabled()
+        got = {}
+        for w in (0.0, 2.0):
+            set_controls(page, REQUEST)
+            page.execute_script("document.getElementById('style-strength').value = arguments[0]", w)
+            r = page.execute_async_script("window.studio.generate().then(arguments[0])")
+            assert r["ok"], r
+            res = page.execute_script("return window.studio.result")
+            pos = got[w] = np.array(res["positions"], np.float32).reshape(30, 1, J, 3)
+            rot = np.array(res["rotations"], np.float32).reshape(30, 1, J, 4)
+            runner.start(*studio.arrays(REQUEST), style_strength=w)
+            while not runner.done:
+                runner.step()
+            assert np.abs(pos - runner.positions).max() < 1e-3, (w, np.abs(pos - runner.positions).max())
+            assert np.abs(rot - runner.rotations).max() < 1e-5, (w, np.abs(rot - runner.rotations).max())
+        assert np.abs(got[0.0] - got[2.0]).max() > 1e-2
+    finally:
+        page.get(url + "?threads=1")
+        assert page.execute_async_script("window.studio.ready.then(arguments[0])")

@@ -91,6 +91,7 @@ function labels() {
   $('target-frame-v').textContent = $('target-frame').value;
   $('frames-v').textContent = `${$('frames').value} (${(+$('frames').value / app.info.fps).toFixed(2)} s)`;
   $('turn-v').textContent = `${$('turn').value}°`;
+  $('style-strength-v').textContent = (+$('style-strength').value).toFixed(2);
 }
 
 // the target pose at its frame, turned about its root and moved by the handle: (J, 3)
@@ -146,6 +147,7 @@ function request() {
       offset: [+$('offset-x').value, +$('offset-z').value], turn: +$('turn').value },
     style: crowd > 1 ? [styleId, ...long.filter((s) => s !== styleId)] : styleId,
     frames: +$('frames').value, crowd, baseline: $('baseline').checked && crowd === 1,
+    style_strength: +$('style-strength').value,
   };
 }
 
@@ -344,11 +346,19 @@ async function init() {
   const ids = app.clips.map((c) => c.id);
   $('style-clip').value = ids[Math.min(1, ids.length - 1)];
   $('frames').max = Math.min(app.info.max_frames, 120);
+  // the style strength: the prepare graph's style_strength input, for a model with a learned null style only
+  const strength = $('style-strength');
+  strength.value = app.info.style_strength;
+  strength.disabled = !app.info.null_style;
+  $('style-strength-row').title = app.info.null_style
+    ? 'how much of the style clip\'s style: 1 as trained, 0 none, above 1 more'
+    : 'this model was trained without style dropout (it has no null style), so its style strength is fixed at 1';
+  strength.title = $('style-strength-row').title;
   for (const role of ['context', 'target']) await onClipChange(role);
   $('context-frame').value = Math.min(60, +$('context-frame').max);
   $('target-frame').value = Math.min(100, +$('target-frame').max);
   for (const id of ['context-clip', 'target-clip', 'style-clip']) $(id).onchange = () => onClipChange(id.split('-')[0]);
-  for (const id of ['context-frame', 'target-frame', 'frames', 'turn', 'offset-x', 'offset-z']) $(id).oninput = drawStill;
+  for (const id of ['context-frame', 'target-frame', 'frames', 'turn', 'offset-x', 'offset-z', 'style-strength']) $(id).oninput = drawStill;
   $('play').onclick = play;
   $('scrub').oninput = () => { // through the generated frames (when not playing)
     if (app.playing || !app.result) return;

@@ -12,7 +12,9 @@ onnxruntime-web; this server only does what needs the Python library once per tr
   another humanoid skeleton is retargeted onto the checkpoint's as the commands do (:func:`rsmt.inference.cli.load_for`,
   ``docs/retarget.md``);
 - ``POST /api/transition``: the once-per-transition inputs of :func:`rsmt.export.fused.transition_inputs` for the step
-  graph (and, on request, the interpolation baseline), for one character or a crowd;
+  graph (and, on request, the interpolation baseline), for one character or a crowd; with the request's
+  ``style_strength`` (checked as the runners check it) as the prepare graph's ``style_strength`` input where the model
+  has a null style (``null_style`` in ``/api/info`` and the sidecar);
 - ``POST /api/bvh``: the context and the page's generated world poses written as BVH in the context clip's layout
   (retargeted back onto its own skeleton, at its rate, when it is another one).
 
@@ -171,12 +173,17 @@ class Studio:
         from rsmt.inference.runner import MAX_FRAMES
         from rsmt.models.constants import CONTEXT_FRAMES, STYLE_FRAMES
 
-        sk = self.engine.skeleton
+        sk, sc = self.engine.skeleton, self.sidecar()
         return {"fps": self.fps, "names": list(sk.names), "parents": [int(p) for p in sk.parents],
                 "context_frames": CONTEXT_FRAMES, "style_frames": STYLE_FRAMES, "max_frames": MAX_FRAMES,
                 "max_crowd": MAX_CROWD, "dataset": self.engine.config.get("dataset"),
+                "null_style": bool(sc.get("null_style")),  # the prepare graph takes style_strength (0..2 in the page)
+                "style_strength": 1.0 if sc.get("style_strength_default") is None else sc["style_strength_default"],
                 "model": {"step": "/model/step.onnx", "prepare": "/model/prepare.onnx",
                           "step_int8": "/model/step.int8.onnx", "sidecar": "/model/sidecar.json"}}
+
+    def sidecar(self) -> dict:
+        return json.loads((self.model_dir / "rsmt.json").read_text())
 
     def clip(self, cid: str) -> Clip:
         try:
@@ -274,9 +281,16 @@ class Studio:
         return cp, cr, np.repeat(phase[None], B, 0), tp, tr, frames, style
 
     def transition(self, req: dict) -> dict:
+        from rsmt.export.onnx import STYLE_STRENGTH
+        from rsmt.inference.runner import check_style_strength
+
         with self.lock:
             cp, cr, ph, tp, tr, frames, style = self.arrays(req)
-            sc = json.loads((self.model_dir / "rsmt.json").read_text())
+            sc = self.sidecar()
+            B = cp.shape[0]
+            strength = req.get("style_strength")
+            strength = check_style_strength(sc.get("style_strength_default") if strength is None else strength,
+                                            bool(sc.get("null_style")), B)
             x = step_inputs(self.engine.spec, sc["phase_scale"], cp, cr, ph, tp, tr, style)
             # the style clips once each (a crowd shares a few): "styles" (S, 120, F) and "style_index" (B,)
             names = req["style"] if isinstance(req["style"], list) else [req["style"]]
@@ -290,6 +304,8 @@ class Studio:
                               **{n: _array(a) for n, a in zip(["window_to_world", "window_quat", "window_origin"],
                                                                 x.window)}},
                    "context_positions": _array(cp), "target_positions": _array(tp[:, -1])}
+            if STYLE_STRENGTH in sc["prepare_inputs"]:  # the prepare graph's input, fed as the other inputs are
+                out["inputs"][STYLE_STRENGTH] = _array(np.ones(B) if strength is None else strength)
             if req.get("baseline"):
                 out["baseline_positions"] = _array(self.interpolation(cp[0], cr[0], tp[0], tr[0], frames))
             return out
