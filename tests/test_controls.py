@@ -86,7 +86,8 @@ def test_controls_options_train_and_are_recorded(phased_cache, tmp_path, capsys)
 
 
 @pytest.mark.parametrize("args, message", [
-    (["--style-swap", "1.5"], "--style-swap is a share of the batch"),
+    (["--style-swap", "1.5"], "--style-swap is a share, between 0 and 1"),
+    (["--decay-start", "2"], "--decay-start is a share, between 0 and 1"),
     (["--move-fraction", "-0.1"], "--move-fraction must be non-negative"),
     (["--init", "MANIFOLD"], "not a sampler"),
     (["--init", "missing-run"], "no such model folder"),

@@ -120,6 +120,8 @@ def _parser() -> argparse.ArgumentParser:
         if name in ("manifold", "sampler"):
             t.add_argument("--batch-size", type=int, default=None, help="windows per process and update (default 32)")
             t.add_argument("--lr", type=float, default=None, help="peak learning rate (default 1e-3)")
+            t.add_argument("--decay-start", type=float, default=None, metavar="FRACTION",
+                           help="share of the planned steps at the peak rate before the linear decay (default 0.5)")
             t.add_argument("--bf16", action="store_true", default=None,
                            help="bf16 autocast where the device has bf16 matrix units (AMX, AVX-512 BF16, CUDA)")
         return t
@@ -149,6 +151,8 @@ def _parser() -> argparse.ArgumentParser:
                         "(d = 1: unmoved)")
     c.add_argument("--warp-fraction", type=float, default=None, metavar="SHARE",
                    help="share of the other windows replayed faster or slower (speed 0.5 to 2), for durations")
+    c.add_argument("--move-target-weight", type=float, default=None,
+                   help="the target-frame loss of a moved window, times this (default 1)")
     c.add_argument("--style-weight", type=float, default=None, help="weight of the style term")
     c.add_argument("--style-dropout", type=float, default=0.0, metavar="SHARE",
                    help="share of style clips replaced by a learned null style, so that --style-strength can "
@@ -351,16 +355,17 @@ def _train_overrides(args) -> dict:
     """The training-config fields given on the command line (the rest keep their defaults)."""
     keys = ("steps", "batch_size", "lr", "seed", "checkpoint_every", "style_clips", "bf16", "style_swap",
             "switch_fraction", "move_fraction", "warp_fraction", "style_weight",
-            "style_model")
+            "style_model", "move_target_weight", "decay_start")
     for k, least in (("batch_size", 1), ("style_clips", 0), ("lr", 1e-12), ("style_swap", 0), ("move_fraction", 0),
-                     ("warp_fraction", 0), ("switch_fraction", 0), ("style_weight", 0)):
+                     ("warp_fraction", 0), ("switch_fraction", 0), ("style_weight", 0),
+                     ("move_target_weight", 0), ("decay_start", 0)):
         v = getattr(args, k, None)
         if v is not None and not v >= least:
             raise RsmtError(f"--{k.replace('_', '-')} must be {'positive' if least else 'non-negative'}, got {v}")
-    for k in ("style_swap", "move_fraction", "warp_fraction", "switch_fraction"):
+    for k in ("style_swap", "move_fraction", "warp_fraction", "switch_fraction", "decay_start"):
         v = getattr(args, k, None)
         if v is not None and v > 1:
-            raise RsmtError(f"--{k.replace('_', '-')} is a share of the batch, between 0 and 1, got {v}")
+            raise RsmtError(f"--{k.replace('_', '-')} is a share, between 0 and 1, got {v}")
     return {k: getattr(args, k) for k in keys if getattr(args, k, None) is not None}
 
 

@@ -32,6 +32,7 @@ from rsmt.training.manifold import skeleton_ops
 from rsmt.training.manifold_data import Batch, WindowData
 
 PHASE_TERMS = ("phase_hat", "amplitude", "frequency", "phase")
+SPEED_UP = 0.7  # share of the time-warped rows that are sped up (the rest slowed down)
 
 
 @dataclass
@@ -52,6 +53,7 @@ class SamplerTrainConfig(RolloutTrainConfig):
     move_fraction: float = 0.0  # share of the other rows whose target (and captured root path) is moved
     move_min: float = -1.0  # the target's offset from the last context root is scaled by d ~ U(move_min, move_max)
     move_max: float = 2.0  # (d = 1: unmoved; the benchmark's Table 3 asks d = 2 and d = -1)
+    move_target_weight: float = 1.0  # the target-frame loss of a moved row, times this
     warp_fraction: float = 0.0  # share of the other rows resampled in time (speed 0.5 to 2: durations)
     style_weight: float = 0.0  # weight of the style term (a frozen style classifier's statistics)
     style_model: str = ""  # that classifier's folder ("": the bundled style classifier)
@@ -96,7 +98,9 @@ class SamplerObjective:
         if self.t.warp_fraction > 0 and model.training:  # before the moves: a moved row is never warped
             warped = (torch.rand(B, device=b.pos.device) < self.t.warp_fraction) & ~swap
             top = min(2.0, (b.pos.shape[1] - CONTEXT) / length)
-            speed = 0.5 + (top - 0.5) * torch.rand(B, device=b.pos.device)
+            # speed-ups (shorter durations) in SPEED_UP of the warped rows, slow-downs in the rest
+            u, up = torch.rand(B, device=b.pos.device), torch.rand(B, device=b.pos.device) < SPEED_UP
+            speed = torch.where(up, 1.0 + (top - 1.0) * u, 0.5 + 0.5 * u)
             b = time_warp(b, torch.where(warped, speed, torch.ones_like(speed)))
         else:
             warped = torch.zeros_like(swap)
@@ -125,7 +129,8 @@ class SamplerObjective:
             contacts = torch.where(swap[:, None, None], own, contacts)
         parts = {
             "pos": per(row(pos_err), plain) + per(row(rel_err), moved_f), "rot": per(row(rot_err), 1 - swap_f),
-            "target": (row(pos_err[:, -1]) + row(rot_err[:, -1])).mean(),
+            "target": ((row(pos_err[:, -1]) + row(rot_err[:, -1])) *
+                       (1 + (self.t.move_target_weight - 1) * moved_f)).mean(),
             "contact": row(contacts * speed2).mean() / L ** 2,
             "pos_cm": per(row((r["positions"] - gt_pos).norm(dim=-1)), plain) / plain.mean().clamp_min(1e-6),
             "last_cm": (r["positions"][:, -1] - gt_pos[:, -1]).norm(dim=-1).mean(),
