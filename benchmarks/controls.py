@@ -8,7 +8,8 @@ For each sampler, through the same code as ``rsmt benchmark`` (:func:`rsmt.evalu
 judge, Table 3's conditions) and against the issue's targets: same-style quality (L2P, NPSS, foot skate over ground
 truth's), the style controls (transfer S2, switch S3: share judged the asked-for style Y and the context's X; effect
 size), the moved target (last-frame L2P at d = 2 and d = −1 over the unmoved one) and the halved duration (foot skate at
-dt = 0.5 over ground truth's). ``--every K`` keeps every K-th window (a quicker, noisier look while training).
+dt = 0.5 over ground truth's). ``--every K`` keeps every K-th window (a quicker, noisier look while training);
+``--with EARLIER.json`` adds the rows of earlier runs on the same windows to the report.
 """
 
 from __future__ import annotations
@@ -93,6 +94,8 @@ def main() -> None:
                         "for each row")
     p.add_argument("--baselines", action="store_true", help="also interpolation and zero velocity")
     p.add_argument("--every", type=int, default=1, help="keep every K-th window")
+    p.add_argument("--with", dest="previous", action="append", default=[], metavar="JSON",
+                   help="also report the rows of an earlier run of this script (same data and windows)")
     p.add_argument("--json", required=True)
     p.add_argument("--report", default=None)
     a = p.parse_args()
@@ -116,6 +119,13 @@ def main() -> None:
             "wall_s": round(time.perf_counter() - t0, 1)}
     study = rows(result)
     atomic_write_json(a.json, {**meta, "targets": TARGETS, "study": study, "evaluate": result})
+    for path in a.previous:  # earlier rows first, as they were measured
+        old = json.loads(Path(path).read_text())
+        if (old["data"], old["windows"], old["every"]) != (meta["data"], meta["windows"], meta["every"]):
+            raise SystemExit(f"{path}: another data set or windows than this run's")
+        study = {**old["study"], **study}
+        meta["checkpoints"] = {**old["checkpoints"], **meta["checkpoints"]}
+        meta["wall_s"] += old["wall_s"]
     text = report(study, meta)
     if a.report:
         atomic_write_text(a.report, text)
