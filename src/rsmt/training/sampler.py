@@ -5,7 +5,9 @@ sample; frames 0–9 are context (the LSTM is warmed up on them with ground trut
 generated fully autoregressively, L_max ramping from 20 to 40 over the first ``ramp_fraction`` of the updates; the
 last generated frame is the target. Losses: L1 on positions (/ mean bone length) and 6D over the generated frames, extra L1 on the target
 frame, MSE on P̂, Â, F̂ and on the updated phase (0.5 each), foot contact 0.01. Adam (amsgrad, betas 0.5/0.9), lr 1e-3
-with a linear decay over the last half; the manifold is frozen.
+with a linear decay over the last half; the manifold is frozen. The controls options (style swaps and switches,
+moved targets, time warps, the style term, style dropout; all off by default) change some rows of each batch
+(:mod:`rsmt.training.controls`, docs/design.md §4.6); ``--init`` starts from a trained sampler's weights.
 """
 
 from __future__ import annotations
@@ -90,26 +92,33 @@ class SamplerObjective:
         r["positions"] = self.ops.full_positions(r["pos"], r["rot6d"])
         return r
 
-    def losses(self, model, b: Batch, length: int, noise: bool = True) -> dict[str, torch.Tensor]:
-        B = b.pos.shape[0]
-        swap = getattr(b, "swap", None)
-        swap = torch.zeros(B, dtype=torch.bool, device=b.pos.device) if swap is None else swap.to(b.pos.device)
-        moved = torch.zeros_like(swap)
-        if self.t.warp_fraction > 0 and model.training:  # before the moves: a moved row is never warped
-            warped = (torch.rand(B, device=b.pos.device) < self.t.warp_fraction) & ~swap
+    def augment(self, b: Batch, length: int):
+        """The controls' rows of a training batch (:mod:`rsmt.training.controls`): (the batch with its time-warped
+        rows, pos / vel / positions with the moved rows' targets, the swapped rows (B,), the moved rows (B,))."""
+        B, dev, t = b.pos.shape[0], b.pos.device, self.t
+        swap = torch.zeros(B, dtype=torch.bool, device=dev) if b.swap is None else b.swap.to(dev)
+        warped = moved = torch.zeros_like(swap)
+        if t.warp_fraction > 0:  # before the moves: a moved row is never warped
+            warped = (torch.rand(B, device=dev) < t.warp_fraction) & ~swap
             top = min(2.0, (b.pos.shape[1] - CONTEXT) / length)
             # speed-ups (shorter durations) in SPEED_UP of the warped rows, slow-downs in the rest
-            u, up = torch.rand(B, device=b.pos.device), torch.rand(B, device=b.pos.device) < SPEED_UP
+            u, up = torch.rand(B, device=dev), torch.rand(B, device=dev) < SPEED_UP
             speed = torch.where(up, 1.0 + (top - 1.0) * u, 0.5 + 0.5 * u)
             b = time_warp(b, torch.where(warped, speed, torch.ones_like(speed)))
-        else:
-            warped = torch.zeros_like(swap)
         pos, vel, positions = b.pos, b.vel, b.positions
-        if self.t.move_fraction > 0 and model.training:
-            moved = (torch.rand(B, device=b.pos.device) < self.t.move_fraction) & ~swap & ~warped
-            lo, hi = self.t.move_min, self.t.move_max
-            d = lo + (hi - lo) * torch.rand(B, device=b.pos.device)
+        if t.move_fraction > 0:
+            moved = (torch.rand(B, device=dev) < t.move_fraction) & ~swap & ~warped
+            d = t.move_min + (t.move_max - t.move_min) * torch.rand(B, device=dev)
             pos, vel, positions = move_targets(b, length, moved, d)
+        return b, pos, vel, positions, swap, moved
+
+    def losses(self, model, b: Batch, length: int, noise: bool = True) -> dict[str, torch.Tensor]:
+        B = b.pos.shape[0]
+        if model.training:
+            b, pos, vel, positions, swap, moved = self.augment(b, length)
+        else:  # validation: plain windows
+            pos, vel, positions = b.pos, b.vel, b.positions
+            swap = moved = torch.zeros(B, dtype=torch.bool, device=b.pos.device)
         plain = (~swap & ~moved).to(b.pos.dtype)
         moved_f, swap_f = moved.to(b.pos.dtype), swap.to(b.pos.dtype)
         r = self.rollout(model, b, length, noise, pos=pos, vel=vel)
