@@ -163,7 +163,7 @@ def test_a_sampler_without_null_style_refuses_another_strength(capsys):
     from rsmt.inference.transition import Transition, check_style_strength
     from rsmt.errors import DataError
 
-    e = Transition()
+    e = Transition(bundled("sampler-no-atn"))  # trained before style dropout existed
     assert check_style_strength(1.0, e.model, 1) is None
     with pytest.raises(DataError, match="trained without style dropout"):
         check_style_strength(2.0, e.model, 1)

@@ -45,6 +45,7 @@ def test_transition_on_another_skeleton(engine, name):
     assert foreign is not None and motion.skeleton.names == engine.skeleton.names
     roles, clip = humanoid_of(bvh)
     height = _height(clip, roles)
+    upright = float((clip.positions()[:, roles.joints["head"], 1] - clip.positions()[:, 0, 1]).min())
     model = motion.resample(fps)
     phase = engine.phase_of(model)
     feet = [roles.joints[f"{s}_{j}"] for s in ("left", "right") for j in ("ankle", "toe")]
@@ -65,8 +66,9 @@ def test_transition_on_another_skeleton(engine, name):
             # the generated part starts where the clip's context ends: the file's frames line up with the clip's
             t_clip = clip.positions()[int(round(ti * bvh.fps / fps)), 0]
             errors.append(np.linalg.norm(p[-1, 0] - t_clip) / height)
-            # upright: the head well above the hips in every frame
-            assert (p[:, roles.joints["head"], 1] - p[:, 0, 1]).min() > 0.2 * height
+            # upright: the head well above the hips in every frame, by at least 3/4 of the clip's own least (CMU 01_01
+            # crouches to 0.19 of body height itself; a fixed 0.2 would fail the captured clip)
+            assert (p[:, roles.joints["head"], 1] - p[:, 0, 1]).min() > 0.75 * upright
             # feet at the floor: the lowest foot joint never far below the clip's floor, and down on the floor often
             lowest = p[:, feet, 1].min(1)
             assert lowest.min() > floor - 0.03 * height

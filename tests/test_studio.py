@@ -165,16 +165,34 @@ def test_impossible_requests_get_a_json_error(url, change, words):
     assert status == 400 and words in body["error"], body
 
 
-def test_style_strength_is_checked_and_fed_only_where_the_model_has_a_null_style(url, studio):
-    """The bundled model has no null style: strength 1 only (the runners' check, a one-line JSON error otherwise), and
-    no style_strength input to send."""
+def test_style_strength_is_checked_and_fed_only_where_the_model_has_a_null_style(url, studio, tmp_path):
+    """The bundled model has a null style: the strength is checked (the runners' check, a one-line JSON error) and
+    sent back as the prepare graph's input. A model without one (the bundled w/o-ATN ablation) takes 1 only, and has
+    no such input."""
+    from rsmt.checkpoint import bundled
+    from rsmt.studio.server import Studio, make_server
+
     _, _, info = call(url, "/api/info")
-    assert info["null_style"] is False and info["style_strength"] == 1.0
-    status, _, x = call(url, "/api/transition", {**REQUEST, "style_strength": 1.0})
-    assert status == 200 and "style_strength" not in x["inputs"], x
-    for bad, words in ((2.0, "trained without style dropout"), (-1.0, "finite number >= 0")):
+    assert info["null_style"] is True and info["style_strength"] == 1.0
+    status, _, x = call(url, "/api/transition", {**REQUEST, "style_strength": 2.0})
+    assert status == 200 and "style_strength" in x["inputs"], x
+    for bad in (-1.0, float("nan")):
         status, _, err = call(url, "/api/transition", {**REQUEST, "style_strength": bad})
-        assert status == 400 and words in err["error"] and "\n" not in err["error"], err
+        assert status == 400 and "finite number >= 0" in err["error"] and "\n" not in err["error"], err
+    plain = Studio(str(bundled("sampler-no-atn")), cache_dir=str(tmp_path / "cache"))
+    server = make_server(plain, 0)
+    threading.Thread(target=server.serve_forever, daemon=True).start()
+    try:
+        purl = f"http://127.0.0.1:{server.server_address[1]}/"
+        _, _, info = call(purl, "/api/info")
+        assert info["null_style"] is False
+        status, _, x = call(purl, "/api/transition", {**REQUEST, "style_strength": 1.0})
+        assert status == 200 and "style_strength" not in x["inputs"], x
+        status, _, err = call(purl, "/api/transition", {**REQUEST, "style_strength": 2.0})
+        assert status == 400 and "trained without style dropout" in err["error"], err
+    finally:
+        server.shutdown()
+        server.server_close()
 
 
 def test_bad_uploads_get_a_message_and_the_server_keeps_serving(url, studio):
@@ -468,11 +486,11 @@ def test_dropping_a_malformed_bvh_shows_the_message(page, url):
     assert r["ok"], r
 
 
-def test_page_style_strength_slider_is_disabled_for_the_bundled_model(page):
+def test_page_style_strength_slider_starts_at_the_bundled_models_default(page):
     slider = page.find_element("id", "style-strength")
     assert slider.get_attribute("type") == "range" and slider.get_attribute("min") == "0"
     assert slider.get_attribute("max") == "2" and float(slider.get_attribute("value")) == 1.0
-    assert not slider.is_enabled() and "no null style" in slider.get_attribute("title")
+    assert slider.is_enabled()  # the bundled sampler has a null style
 
 
 @pytest.fixture(scope="module")
