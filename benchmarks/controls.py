@@ -119,13 +119,15 @@ def main() -> None:
             "wall_s": round(time.perf_counter() - t0, 1)}
     study = rows(result)
     atomic_write_json(a.json, {**meta, "targets": TARGETS, "study": study, "evaluate": result})
-    for path in a.previous:  # earlier rows first, as they were measured
+    earlier, checkpoints = {}, {}
+    for path in a.previous:  # earlier rows first, in the order given
         old = json.loads(Path(path).read_text())
         if (old["data"], old["windows"], old["every"]) != (meta["data"], meta["windows"], meta["every"]):
             raise SystemExit(f"{path}: another data set or windows than this run's")
-        study = {**old["study"], **study}
-        meta["checkpoints"] = {**old["checkpoints"], **meta["checkpoints"]}
+        earlier.update(old["study"])
+        checkpoints.update(old["checkpoints"])
         meta["wall_s"] += old["wall_s"]
+    study, meta["checkpoints"] = {**earlier, **study}, {**checkpoints, **meta["checkpoints"]}
     text = report(study, meta)
     if a.report:
         atomic_write_text(a.report, text)
