@@ -4,7 +4,7 @@
         --run plain=runs/sampler-cont --run controls=runs/sampler-ctl2 --out benchmarks/results/sampler-curves.png
 
 A run folder (loss.jsonl, config.json, checkpoint.safetensors) or a bundled model folder (its summary.json's
-validation curve). The windows of a validation row are its step × batch × processes plus the windows of the runs it
+validation curve). A warm-started run's line starts at the last row of the run it started from (give that run too). The windows of a validation row are its step × batch × processes plus the windows of the runs it
 was warm-started from (``config.json``'s ``init``); wall time is spread evenly over a run's steps (the loss log has no
 clock), so a row's time is the run's wall time × step / steps plus the earlier runs' wall times.
 """
@@ -57,6 +57,9 @@ def main() -> None:
     for spec in a.run:
         name, folder = spec.split("=", 1)
         c = curve(Path(folder))
+        init = json.loads((Path(folder) / "config.json").read_text()).get("init")
+        if init and Path(init["run"]).exists():  # the runs it started from are drawn once, by their own rows
+            c = c[len(curve(Path(init["run"]))) - 1:]
         for col, x in enumerate((0, 1)):
             for row, y in enumerate((2, 3)):
                 axes[row, col].plot([p[x] / (1000 if x == 0 else 60) for p in c], [p[y] for p in c], label=name,
