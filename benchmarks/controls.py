@@ -118,7 +118,6 @@ def main() -> None:
     meta = {"data": a.data, "windows": int(len(w.positions)), "every": a.every, "checkpoints": checkpoints,
             "wall_s": round(time.perf_counter() - t0, 1)}
     study = rows(result)
-    atomic_write_json(a.json, {**meta, "targets": TARGETS, "study": study, "evaluate": result})
     earlier, checkpoints = {}, {}
     for path in a.previous:  # earlier rows first, in the order given
         old = json.loads(Path(path).read_text())
@@ -128,6 +127,8 @@ def main() -> None:
         checkpoints.update(old["checkpoints"])
         meta["wall_s"] += old["wall_s"]
     study, meta["checkpoints"] = {**earlier, **study}, {**checkpoints, **meta["checkpoints"]}
+    # every row; "evaluate" holds this run's full results (the earlier ones are in their own JSON files)
+    atomic_write_json(a.json, {**meta, "with": a.previous, "targets": TARGETS, "study": study, "evaluate": result})
     text = report(study, meta)
     if a.report:
         atomic_write_text(a.report, text)
