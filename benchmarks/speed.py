@@ -421,8 +421,8 @@ def transition_timing(e: Transition, checkpoint: str | None, cli: bool) -> dict:
         engine = Transition(checkpoint) if cli else e
         parts["load_checkpoint_s"] = time.perf_counter() - t0
         t0 = time.perf_counter()
-        bvh, ctx = load_for(engine, CLI_CLIP, "context clip")
-        _, st = load_for(engine, style, "style clip")
+        bvh, ctx, _ = load_for(engine, CLI_CLIP, "context clip")
+        _, st, _ = load_for(engine, style, "style clip")
         fps = engine.model.cfg.fps
         ci, ti = frame_at(ctx, 60, fps, "--context"), frame_at(ctx, 100, fps, "--target")
         ctx = ctx.resample(fps)
