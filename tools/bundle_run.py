@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from rsmt.checkpoint import bundle_model, load, load_tensors
+from rsmt.checkpoint import bundle_model, load, load_meta
 from rsmt.training.loop import read_loss_log
 from rsmt.training.sampler import training_windows
 
@@ -30,7 +30,7 @@ def summary(run: Path, what: str, command: str, machine: str) -> dict:
     rows = read_loss_log(run / "loss.jsonl")
     losses = [r["loss"] for r in rows if "loss" in r and "validation" not in r]
     vals = [r for r in rows if any(k.startswith("val_") for k in r) and "validation" not in r]
-    meta = load_tensors(run / "checkpoint.safetensors")[1]  # the trainer keeps its wall time there
+    meta = load_meta(run / "checkpoint.safetensors")  # the trainer keeps its wall time there
     model, config = load(run, "sampler")
     return {"what": what, "command": command, "steps": max(r["step"] for r in rows),
             "wall_time_s": round(meta["extra"]["wall_time_s"], 1),
@@ -59,7 +59,7 @@ def chain(run: Path, config: dict, meta: dict) -> dict:
             break
         folder = Path(init["run"])
         cfg = json.loads((folder / "config.json").read_text())
-        extra = load_tensors(folder / "checkpoint.safetensors")[1]["extra"]
+        extra = load_meta(folder / "checkpoint.safetensors")["extra"]
     return {"training_windows": training_windows(run, config), "wall_time_total_s": round(sum(r["wall_time_s"] for r in runs), 1),
             "runs": runs}
 

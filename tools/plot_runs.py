@@ -15,7 +15,7 @@ import argparse
 import json
 from pathlib import Path
 
-from rsmt.checkpoint import CHECKPOINT_FILE, load_tensors
+from rsmt.checkpoint import CHECKPOINT_FILE, load_meta
 from rsmt.training.loop import read_loss_log
 
 
@@ -31,7 +31,7 @@ def curve(folder: Path) -> list[tuple[float, float, float, float]]:
         log = read_loss_log(folder / "loss.jsonl")
         rows = [r for r in log if "val_pos_cm" in r]
         steps = max(r["step"] for r in log if "loss" in r)
-        extra = load_tensors(folder / CHECKPOINT_FILE)[1]["extra"]
+        extra = load_meta(folder / CHECKPOINT_FILE)["extra"]
         world, wall = extra.get("world_size", 1), extra["wall_time_s"]
         init = config.get("init")
         if init:

@@ -122,6 +122,24 @@ def load_tensors(path: str | os.PathLike) -> tuple[dict[str, torch.Tensor], dict
     return tensors, meta, digest
 
 
+def load_meta(path: str | os.PathLike) -> dict:
+    """The metadata of a file written by :func:`save_tensors` (a checkpoint's step, config and extra), from its header
+    alone: no tensor is read, so the checksum is not checked (:func:`load_tensors` checks it)."""
+    p = Path(path)
+    try:
+        with safe_open(str(p), framework="pt") as f:
+            header = f.metadata() or {}
+    except (SafetensorError, OSError, ValueError, RuntimeError) as e:
+        reason = str(e).splitlines()[0] if str(e) else type(e).__name__
+        raise CheckpointError(f"{p}: not a readable safetensors file ({reason})") from None
+    if header.get("format") != FORMAT:
+        raise CheckpointError(f"{p}: not an rsmt checkpoint (no rsmt metadata)")
+    try:
+        return json.loads(header.get("meta", "{}"))
+    except json.JSONDecodeError:
+        raise CheckpointError(f"{p}: checkpoint metadata is not valid JSON") from None
+
+
 def unwrap(model: torch.nn.Module) -> torch.nn.Module:
     """The module inside a DistributedDataParallel (or the module itself)."""
     return getattr(model, "module", model)

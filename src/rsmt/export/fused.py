@@ -46,7 +46,7 @@ from torch import nn
 from torch.nn import functional as F
 
 from rsmt.errors import RsmtError
-from rsmt.inference.runner import Pose, Runner, Window
+from rsmt.inference.runner import Pose, Runner, Window, recorded_style_strength
 from rsmt.inference.world import WorldPose, _shepperd_map
 from rsmt.models.recurrent import LSTMCore
 from rsmt.models.sampler import StyleEmbedding, StyleSampler, plu
@@ -504,8 +504,8 @@ class FusedRunner(FoldedRunner):
 
         skeleton = Skeleton.from_json(config["skeleton"])
         self.sampler = sampler
-        self.null_style = sampler.cfg.style_dropout > 0
-        self.style_strength = (config.get("inference") or {}).get("style_strength")  # as Transition's default
+        self.null_style = sampler.has_null_style
+        self.style_strength = recorded_style_strength(config)  # as Transition's default
         self.prepare_module, self.step_module = fused(sampler, config)
         super().__init__(SkeletonSpec.from_json(config["spec"]).bind(skeleton), skeleton.num_joints,
                          self.step_module.phase_scale)

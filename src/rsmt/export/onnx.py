@@ -36,7 +36,7 @@ import torch
 import rsmt.cpu
 from rsmt.errors import RsmtError
 from rsmt.export.fused import STEP_STATE, FoldedRunner, TransitionInputs, fused, pose_vector, window_inputs
-from rsmt.inference.runner import Pose
+from rsmt.inference.runner import Pose, recorded_style_strength
 from rsmt.io import atomic_path, atomic_write_json
 from rsmt.models.constants import STYLE_FRAMES
 from rsmt.models.recurrent import RecurrentState
@@ -79,9 +79,9 @@ def export(sampler: StyleSampler, out: str | Path, config: dict, int8: bool = Fa
         raise RsmtError(f"{out}: the output must end in .onnx")
     prepare, step = fused(sampler, config)
     prep_in, (pos, vel, rot6d, phase), recurrent = example_inputs(sampler, 2)
-    null_style = sampler.cfg.style_dropout > 0
+    null_style = sampler.has_null_style
     prep_names = PREPARE_IN + ([STYLE_STRENGTH] if null_style else [])
-    recorded = (config.get("inference") or {}).get("style_strength")  # Transition's default, else 1
+    recorded = recorded_style_strength(config)  # Transition's default, else 1
     default = 1.0 if recorded is None else float(recorded)
     with torch.no_grad():
         constants = prepare(*prep_in)

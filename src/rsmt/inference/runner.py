@@ -87,6 +87,12 @@ def check_transition(num_joints: int, context_positions, context_rotations, cont
     return n
 
 
+def recorded_style_strength(config: dict) -> float | None:
+    """The default style strength a sampler checkpoint's config records (its ``"inference"`` entry, written by
+    ``tools/bundle_run.py --style-strength``), or None (1, as trained)."""
+    return (config.get("inference") or {}).get("style_strength")
+
+
 def check_style_strength(strength, null_style, batch: int):
     """The style strength of a batch of ``batch`` transitions for the sampler's prepare step: None (1 everywhere, the
     conditioning as trained) or a float32 numpy array (B,). ``strength``: None, a number or one per transition, each
@@ -103,7 +109,7 @@ def check_style_strength(strength, null_style, batch: int):
     if w.size not in (1, batch) or not np.isfinite(w).all() or (w < 0).any():
         raise DataError(f"style strength must be a finite number >= 0 (or one per transition), got {shown}")
     if not isinstance(null_style, (bool, np.bool_)):
-        null_style = null_style.cfg.style_dropout > 0
+        null_style = null_style.has_null_style
     if (w != 1).any() and not null_style:
         raise DataError("this sampler was trained without style dropout (it has no null style), so its style "
                         "strength is fixed at 1")

@@ -21,7 +21,7 @@ import torch
 from rsmt import checkpoint as ckpt
 from rsmt.data import features
 from rsmt.errors import DataError, SkeletonError
-from rsmt.inference.runner import MAX_FRAMES, Pose, Runner, Window, check_style_strength
+from rsmt.inference.runner import MAX_FRAMES, Pose, Runner, Window, check_style_strength, recorded_style_strength
 from rsmt.inference.world import WorldPose
 from rsmt.models.constants import CONTEXT_FRAMES, STYLE_FRAMES
 from rsmt.models.manifold import SkeletonOps
@@ -66,8 +66,7 @@ class Transition(Runner):
         # raw model, as benchmarked); sequence() turns it on for segments that start from generated frames.
         self.height_pull = height_pull
         # start()'s default: the one the benchmark chose for this checkpoint (its config's "inference" entry), else 1
-        self.style_strength = style_strength if style_strength is not None else \
-            (config.get("inference") or {}).get("style_strength")
+        self.style_strength = style_strength if style_strength is not None else recorded_style_strength(config)
         self._phase_model = None
         self._compiled = None  # compile(): the compiled _frame_step
         super().__init__(self.spec, self.skeleton.num_joints)
@@ -82,7 +81,7 @@ class Transition(Runner):
     @property
     def null_style(self) -> bool:
         """Whether the sampler has a learned null style (trained with style dropout): style strengths other than 1."""
-        return self.model.cfg.style_dropout > 0
+        return self.model.has_null_style
 
     def check(self, motion: Motion, what: str) -> None:
         if motion.skeleton.names != self.skeleton.names:

@@ -251,6 +251,12 @@ class StyleSampler(nn.Module):
         self.register_buffer("style_mean", torch.as_tensor(np.asarray(mean, dtype=np.float32)))
         self.register_buffer("style_std", torch.as_tensor(np.asarray(std, dtype=np.float32)))
 
+    @property
+    def has_null_style(self) -> bool:
+        """Whether the sampler has a learned null style (trained with style dropout), so that a style strength other
+        than 1 can be asked of :meth:`prepare`."""
+        return self.cfg.style_dropout > 0
+
     def trainable_parameters(self):
         return [p for n, p in self.named_parameters() if not n.startswith("manifold.")]
 
@@ -277,7 +283,7 @@ class StyleSampler(nn.Module):
             w = torch.as_tensor(style_strength, dtype=tokens.dtype, device=tokens.device).reshape(-1)
             w = w.expand(tokens.shape[0]) if w.numel() == 1 else w
             if not bool((w == 1).all()):
-                if self.cfg.style_dropout <= 0:
+                if not self.has_null_style:
                     raise ValueError("this sampler was trained without style dropout, so it has no null style: "
                                      "style_strength other than 1 needs one trained with --style-dropout")
                 null = self.null_style.to(tokens.dtype).expand_as(tokens)

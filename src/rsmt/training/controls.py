@@ -109,12 +109,17 @@ def move_targets(b, length: int, moved: torch.Tensor, d: torch.Tensor):
     return b.pos + shift, b.vel + dshift, b.positions + shift
 
 
+def _lerp(x: torch.Tensor, y: torch.Tensor, w: torch.Tensor) -> torch.Tensor:
+    """x (1 − w) + y w for (B, T, ...) tensors and per-frame weights w ((B, T) or (T,))."""
+    w = w.reshape(*w.shape, *([1] * (x.dim() - 2))).to(x.dtype)
+    return x * (1 - w) + y * w
+
+
 def _resample(x: torch.Tensor, i0: torch.Tensor, i1: torch.Tensor, a: torch.Tensor) -> torch.Tensor:
     """x (B, T, ...) at fractional frames: x[i0] (1 − a) + x[i1] a per row (i0, i1, a: (B, T))."""
     shape = (*i0.shape, *([1] * (x.dim() - 2)))
     g = lambda i: torch.gather(x, 1, i.view(shape).expand_as(x))  # noqa: E731
-    w = a.view(shape).to(x.dtype)
-    return g(i0) * (1 - w) + g(i1) * w
+    return _lerp(g(i0), g(i1), a)
 
 
 def time_warp(b, speed: torch.Tensor):
@@ -201,7 +206,7 @@ def switch_into(data, b, rows: np.ndarray, styles: list[str], rng: np.random.Gen
     t = torch.arange(T, dtype=torch.float32)
     s = ((t - k) / CROSSFADE).clamp(0.0, 1.0)
     w = s * s * (3 - 2 * s)  # 0 up to the last context frame, 1 from CROSSFADE frames after it
-    mix = lambda x, y: x * (1 - w.view(1, T, *([1] * (x.dim() - 2)))) + y * w.view(1, T, *([1] * (x.dim() - 2)))  # noqa: E731
+    mix = lambda x, y: _lerp(x, y, w)  # noqa: E731
     pos = mix(b.pos[r], place(d.pos))
     b.pos[r] = pos
     b.vel[r] = torch.cat([b.vel[r][:, :CONTEXT], pos[:, CONTEXT:] - pos[:, CONTEXT - 1:-1]], dim=1)

@@ -265,9 +265,9 @@ def warm_start(model: StyleSampler, init: str | Path, config: dict) -> dict:
             raise ckpt.CheckpointError(f"{init}: another sampler {name} than this run's ({diff})")
     if icfg["manifold"]["digest"] != config["manifold"]["digest"]:
         raise ckpt.CheckpointError(f"{init}: trained on another manifold than --manifold")
-    if hasattr(model, "null_style") and "null_style" not in state:
+    if model.has_null_style and "null_style" not in state:
         state = {**state, "null_style": model.null_style.detach().clone()}
-    elif not hasattr(model, "null_style"):
+    elif not model.has_null_style:
         state = {k: v for k, v in state.items() if k != "null_style"}
     ckpt.load_weights(model, state, str(init))
     return {"run": str(init), "digest": digest, "windows": training_windows(init, icfg)}
@@ -282,7 +282,7 @@ def training_windows(folder: str | Path, config: dict) -> int:
     updates = rows[-1]["step"] if rows else t["steps"]
     world = 1
     if (folder / ckpt.CHECKPOINT_FILE).exists():
-        world = ckpt.load_tensors(folder / ckpt.CHECKPOINT_FILE)[1].get("extra", {}).get("world_size", 1)
+        world = ckpt.load_meta(folder / ckpt.CHECKPOINT_FILE).get("extra", {}).get("world_size", 1)
     return int(updates * t["batch_size"] * world + (config.get("init") or {}).get("windows", 0))
 
 
