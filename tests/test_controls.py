@@ -115,6 +115,32 @@ def test_init_starts_from_the_source_weights_and_counts_its_windows(phased_cache
     assert json.loads((second / "config.json").read_text())["init"] == config["init"]
 
 
+def test_a_continued_manifold_counts_its_windows_and_its_samplers_can_follow(phased_cache, tmp_path):
+    """`rsmt train manifold --init` starts from the manifold's weights and counts its windows; a sampler trained on
+    the first manifold may --init a sampler on the continued one, not on a manifold of another chain."""
+    manifold = tmp_path / "manifold"
+    args = ["train", "manifold", "--data", str(phased_cache), "--batch-size", "4", "--device", "cpu",
+            "--checkpoint-every", "1"]
+    assert main([*args, "--out", str(manifold), "--max-steps", "1", "--init", str(MANIFOLD), "--lr", "1e-12"]) == 0
+    _, a, _ = ckpt.load_model_files(MANIFOLD)
+    config, b, _ = ckpt.load_model_files(manifold)
+    assert all(torch.allclose(a[k].float(), b[k], atol=1e-6) for k in a)
+    assert config["init"]["windows"] == 6000 * 32  # the bundled manifold's own run
+    assert main([*args, "--out", str(manifold), "--max-steps", "2", "--lr", "1e-12", "--resume"]) == 0
+    assert json.loads((manifold / "config.json").read_text())["init"] == config["init"]
+    first = tmp_path / "first"
+    assert _train(phased_cache, first, "--max-steps", "1", "--checkpoint-every", "1") == 0
+    follow = ["train", "sampler", "--data", str(phased_cache), "--batch-size", "4", "--style-clips", "2",
+              "--device", "cpu", "--max-steps", "1", "--init", str(first)]
+    assert main([*follow, "--manifold", str(manifold), "--out", str(tmp_path / "second")]) == 0
+    other = tmp_path / "other"  # a manifold trained from scratch: not of the first sampler's chain
+    assert main([*args, "--out", str(other), "--max-steps", "1"]) == 0
+    with pytest.raises(ckpt.CheckpointError, match="another manifold"):
+        from rsmt.training.sampler import train_sampler
+        train_sampler(str(phased_cache), str(other), str(tmp_path / "third"), device="cpu", init=str(first),
+                      overrides={"batch_size": 4, "style_clips": 2}, max_steps=1)
+
+
 def _dropout_sampler(phased_cache):
     from rsmt.training.sampler import build_sampler, load_manifold
 

@@ -129,6 +129,9 @@ def _parser() -> argparse.ArgumentParser:
     t = add_train("manifold", "Train the phase-gated mixture-of-experts motion manifold (docs/design.md §3).")
     t.add_argument("--config", default="small", choices=["small", "paper"], help="network size")
     t.add_argument("--no-phase", action="store_true", help='the "w/o phase" ablation: gating sees no phase')
+    t.add_argument("--init", default=None, metavar="RUN",
+                   help="start from this trained manifold's weights (same network; fresh optimizer and schedule), "
+                        "to continue its training; samplers trained on it can follow with their own --init")
     t.set_defaults(func=cmd_train_manifold)
 
     t = add_train("sampler", "Train the style motion sampler on a frozen manifold (docs/design.md §4).")
@@ -383,7 +386,7 @@ def cmd_train_manifold(args) -> int:
     from rsmt.training.manifold import train_manifold
 
     return _train(args, train_manifold, args.data, args.out, size=args.config, use_phase=not args.no_phase,
-                  overrides=_train_overrides(args))
+                  overrides=_train_overrides(args), init=args.init)
 
 
 def cmd_train_sampler(args) -> int:

@@ -359,6 +359,46 @@ def validation_means(batches, device, losses) -> dict:
     return {f"val_{k}": round(v / n, 6) for k, v in sums.items()}
 
 
+def training_windows(folder: str | Path, config: dict) -> int:
+    """Training windows a rollout run saw: updates (from its loss log, else the planned steps) × batch × processes,
+    plus those of the run it was initialised from (``config["init"]``)."""
+    folder = Path(folder)
+    rows = [r for r in read_loss_log(folder / LOSS_LOG) if "loss" in r]
+    t = config["train"]
+    updates = rows[-1]["step"] if rows else t["steps"]
+    world = 1
+    if (folder / ckpt.CHECKPOINT_FILE).exists():
+        world = ckpt.load_meta(folder / ckpt.CHECKPOINT_FILE).get("extra", {}).get("world_size", 1)
+    return int(updates * t["batch_size"] * world + (config.get("init") or {}).get("windows", 0))
+
+
+def warm_start_files(init: str | Path, config: dict, free: tuple[str, ...] = ()) -> tuple[dict, dict, dict]:
+    """A trained model's files (``init``: its run or model folder) for a run that starts from its weights under a new
+    schedule or objective (``--init``; the optimizer starts fresh), checked against this run's ``config``: same kind,
+    network (but for the ``free`` fields) and skeleton joints. Returns (its config, its weights, the record for
+    ``config["init"]``: the source, its weights' digest and the training windows behind it, its own and its chain's)."""
+    icfg, state, digest = ckpt.load_model_files(init)
+    kind = config["kind"]
+    if icfg.get("kind") != kind:
+        raise ckpt.CheckpointError(f"{init}: not a {kind} (kind {icfg.get('kind')!r}), cannot --init from it")
+    for key, name, keep in (("model", "network", None), ("skeleton", "skeleton", ("names", "parents"))):
+        # the skeleton's joints must agree; its offsets are measured from the data, and may differ a little
+        mine, theirs = ({k: v for k, v in c.items() if (k in keep if keep else k not in free)}
+                        for c in (config[key], icfg.get(key, {})))
+        diff = ckpt.config_difference(mine, theirs, ("this run", "--init"))
+        if diff:
+            raise ckpt.CheckpointError(f"{init}: another {kind} {name} than this run's ({diff})")
+    return icfg, state, {"run": str(init), "digest": digest, "windows": training_windows(init, icfg)}
+
+
+def init_record(out: str | Path, init, resume: bool):
+    """What ``--init`` means for a run: on ``--resume`` without it, the record its config.json kept (the checkpoint
+    holds the weights); else the folder given."""
+    if resume and init is None and (Path(out) / ckpt.CONFIG_FILE).exists():
+        return json.loads((Path(out) / ckpt.CONFIG_FILE).read_text()).get("init")
+    return init
+
+
 def run(trainer: Trainer, batch_at, objective, resume: bool, until: int, out) -> dict | None:
     """Start or resume, train to ``until`` updates; rank 0 returns the result with the last validation row."""
     trainer.start(resume)

@@ -14,12 +14,14 @@ from dataclasses import asdict, dataclass
 import numpy as np
 import torch
 
+from rsmt import checkpoint as ckpt
 from rsmt.data.cache import load_cache
 from rsmt.errors import DataError
 from rsmt.models.manifold import ManifoldConfig, PhaseManifold, SkeletonOps
 from rsmt.motion import quat
 from rsmt.training.distributed import cleanup, init_distributed, wrap_model
-from rsmt.training.loop import RolloutTrainConfig, Trainer, bf16_on, rollout_lr, run, step_seed, validation_means
+from rsmt.training.loop import (RolloutTrainConfig, Trainer, bf16_on, init_record, rollout_lr, run, step_seed,
+                                validation_means, warm_start_files)
 from rsmt.training.manifold_data import Batch, WindowData
 
 
@@ -97,9 +99,10 @@ def run_config(cache, model: PhaseManifold, t: ManifoldTrainConfig) -> dict:
 
 
 def manifold_session(data: str, out: str, size: str = "small", use_phase: bool = True, device: str | None = None,
-                     overrides: dict | None = None, ctx=None, validate: bool = True):
+                     overrides: dict | None = None, ctx=None, validate: bool = True, init: str | dict | None = None):
     """Everything one manifold training run needs: (trainer, batch_at, objective, config). ``overrides``: fields of
-    :class:`ManifoldTrainConfig` (steps, batch_size, lr, seed, checkpoint_every, ...)."""
+    :class:`ManifoldTrainConfig` (steps, batch_size, lr, seed, checkpoint_every, ...); ``init``: a trained manifold
+    to start from (its weights; a fresh optimizer and schedule), or on resume the record its config kept."""
     ctx = ctx or init_distributed(device)
     t = ManifoldTrainConfig(**(overrides or {}))
     t.bf16 = bf16_on(t.bf16, ctx)  # the config records what ran
@@ -114,6 +117,11 @@ def manifold_session(data: str, out: str, size: str = "small", use_phase: bool =
             pass
     model = build_model(cache, size, use_phase)
     config = run_config(cache, model, t)
+    if isinstance(init, dict):  # a resumed warm-started run: the checkpoint holds the weights, keep the record
+        config["init"] = init
+    elif init is not None:
+        _, state, config["init"] = warm_start_files(init, config)
+        ckpt.load_weights(model, state, str(init))
     ops = skeleton_ops(cache).to(ctx.device)
     ddp = wrap_model(model, ctx)
     opt = torch.optim.Adam(ddp.parameters(), lr=t.lr, betas=(0.5, 0.9), amsgrad=True)
@@ -136,10 +144,13 @@ def manifold_session(data: str, out: str, size: str = "small", use_phase: bool =
 
 
 def train_manifold(data: str, out: str, size: str = "small", use_phase: bool = True, resume: bool = False,
-                   max_steps: int | None = None, device: str | None = None, overrides: dict | None = None) -> dict:
+                   max_steps: int | None = None, device: str | None = None, overrides: dict | None = None,
+                   init: str | None = None) -> dict:
     ctx = init_distributed(device)
+    init = init_record(out, init, resume)
     try:
-        trainer, batch_at, objective, t = manifold_session(data, out, size, use_phase, device, overrides, ctx)
+        trainer, batch_at, objective, t = manifold_session(data, out, size, use_phase, device, overrides, ctx,
+                                                           init=init)
         return run(trainer, batch_at, objective, resume, t.steps if max_steps is None else max_steps, out)
     finally:
         cleanup()

@@ -28,8 +28,8 @@ from rsmt.models.sampler import SamplerConfig, StyleSampler
 from rsmt.training.controls import (generated_style_features, height_contacts, load_style_model, move_targets,
                                     style_distance, swap_style_clips, time_warp)
 from rsmt.training.distributed import cleanup, init_distributed, wrap_model
-from rsmt.training.loop import (LOSS_LOG, RolloutTrainConfig, Trainer, bf16_on, read_loss_log, rollout_lr, run,
-                                step_seed, validation_means)
+from rsmt.training.loop import (RolloutTrainConfig, Trainer, bf16_on, init_record, rollout_lr, run, step_seed,
+                                training_windows, validation_means, warm_start_files)
 from rsmt.training.manifold import skeleton_ops
 from rsmt.training.manifold_data import Batch, WindowData
 
@@ -247,43 +247,31 @@ def build_sampler(cache, manifold: PhaseManifold, size: str, use_attention: bool
     return StyleSampler(cfg, manifold, {k: cache.stats[k] for k in ("style_mean", "style_std")})
 
 
-def warm_start(model: StyleSampler, init: str | Path, config: dict) -> dict:
-    """Load a trained sampler's weights (``init``: its run or model folder) into ``model`` before the first update,
-    for a run that continues its training under a new schedule or objective; the optimizer starts fresh. The sampler
-    must have the same network and manifold. Returns what ``config["init"]`` records: the source, its weights'
-    digest and the training windows behind it (its own and those of its ``init`` chain)."""
-    icfg, state, digest = ckpt.load_model_files(init)
-    if icfg.get("kind") != "sampler":
-        raise ckpt.CheckpointError(f"{init}: not a sampler (kind {icfg.get('kind')!r}), cannot --init from it")
-    free = {"style_dropout"}  # a run may add style dropout to a sampler trained without: its null style starts at 0
-    for key, name in (("model", "network"), ("skeleton", "skeleton")):
-        mine, theirs = config[key], icfg.get(key, {})
-        if key == "model":
-            mine, theirs = ({k: v for k, v in c.items() if k not in free} for c in (mine, theirs))
-        diff = ckpt.config_difference(mine, theirs, ("this run", "--init"))
-        if diff:
-            raise ckpt.CheckpointError(f"{init}: another sampler {name} than this run's ({diff})")
-    if icfg["manifold"]["digest"] != config["manifold"]["digest"]:
-        raise ckpt.CheckpointError(f"{init}: trained on another manifold than --manifold")
+def warm_start(model: StyleSampler, init: str | Path, config: dict, manifold_chain: list[str]) -> dict:
+    """Load a trained sampler's weights (``init``: its run or model folder) into ``model`` before the first update
+    (:func:`~rsmt.training.loop.warm_start_files`). Its manifold must be this run's or one this run's manifold was
+    continued from (``manifold_chain``: the digests of the manifold's ``--init`` chain), so a sampler can follow its
+    manifold's longer training. Returns the record for ``config["init"]``."""
+    free = ("style_dropout",)  # a run may add style dropout to a sampler trained without: its null style starts at 0
+    icfg, state, record = warm_start_files(init, config, free)
+    if icfg["manifold"]["digest"] not in [config["manifold"]["digest"], *manifold_chain]:
+        raise ckpt.CheckpointError(f"{init}: trained on another manifold than --manifold (nor one it was continued "
+                                   "from)")
     if model.has_null_style and "null_style" not in state:
         state = {**state, "null_style": model.null_style.detach().clone()}
     elif not model.has_null_style:
         state = {k: v for k, v in state.items() if k != "null_style"}
     ckpt.load_weights(model, state, str(init))
-    return {"run": str(init), "digest": digest, "windows": training_windows(init, icfg)}
+    return record
 
 
-def training_windows(folder: str | Path, config: dict) -> int:
-    """Training windows a sampler run saw: updates (from its loss log, else the planned steps) × batch × processes,
-    plus those of the run it was initialised from."""
-    folder = Path(folder)
-    rows = [r for r in read_loss_log(folder / LOSS_LOG) if "loss" in r]
-    t = config["train"]
-    updates = rows[-1]["step"] if rows else t["steps"]
-    world = 1
-    if (folder / ckpt.CHECKPOINT_FILE).exists():
-        world = ckpt.load_meta(folder / ckpt.CHECKPOINT_FILE).get("extra", {}).get("world_size", 1)
-    return int(updates * t["batch_size"] * world + (config.get("init") or {}).get("windows", 0))
+def init_chain(config: dict) -> list[str]:
+    """The weight digests of a run's ``--init`` chain, nearest first (as far as its records go)."""
+    out, rec = [], config.get("init")
+    while isinstance(rec, dict):
+        out.append(rec["digest"])
+        rec = rec.get("init")
+    return out
 
 
 def sampler_session(data: str, manifold_run: str, out: str, size: str = "small", use_attention: bool = True,
@@ -310,7 +298,7 @@ def sampler_session(data: str, manifold_run: str, out: str, size: str = "small",
     if isinstance(init, dict):  # a resumed warm-started run: the checkpoint holds the weights, keep the record
         config["init"] = init
     elif init is not None:
-        config["init"] = warm_start(model, init, config)
+        config["init"] = warm_start(model, init, config, init_chain(mcfg))
     ops = skeleton_ops(cache).to(ctx.device)
     ddp = wrap_model(model, ctx)
     opt = torch.optim.Adam(model.trainable_parameters(), lr=t.lr, betas=(0.5, 0.9), amsgrad=True)
@@ -341,8 +329,7 @@ def train_sampler(data: str, manifold_run: str, out: str, size: str = "small", u
                   overrides: dict | None = None, init: str | None = None,
                   style_dropout: float = 0.0) -> dict | None:
     ctx = init_distributed(device)
-    if resume and init is None and (Path(out) / ckpt.CONFIG_FILE).exists():
-        init = json.loads((Path(out) / ckpt.CONFIG_FILE).read_text()).get("init")
+    init = init_record(out, init, resume)
     try:
         trainer, batch_at, objective, t = sampler_session(data, manifold_run, out, size, use_attention, device,
                                                           overrides, ctx, init=init,
