@@ -70,17 +70,39 @@ def test_the_style_term_tells_styles_apart(phased_cache):
     assert all(not p.requires_grad for p in model.parameters())
 
 
+def test_the_skate_term_is_the_benchmarks_foot_skate(phased_cache):
+    """On captured feet the training term equals the benchmark's metric (same floor), and it grows when the feet
+    slide: the whole window dragged along the ground."""
+    from rsmt.evaluation.metrics import foot_skate as metric
+    from rsmt.training.controls import foot_skate
+
+    cache = load_cache(phased_cache)
+    data = SamplerData(cache, "train", SamplerTrainConfig())
+    b = data.train_batch(3, 8, 0, 0)
+    feet, L = list(cache.spec.feet), 20
+    gt = b.positions[:, :, feet]
+    gen = gt[:, CONTEXT:CONTEXT + L]
+    c = b.contacts[:, CONTEXT:CONTEXT + L]
+    floor = ((gen[..., 1] * c).sum((0, 1)) / c.sum((0, 1))).numpy()
+    want = metric(gt[:, CONTEXT - 1:CONTEXT + L].numpy(), list(range(len(feet))), floor)
+    got = float(foot_skate(gen, gt, b.contacts, L))
+    assert got == pytest.approx(want, rel=1e-4)
+    drag = gen + torch.linspace(0, 40, L)[None, :, None, None] * torch.tensor([1.0, 0.0, 0.0])
+    assert float(foot_skate(drag, gt, b.contacts, L)) > got + 1.0
+
+
 def test_controls_options_train_and_are_recorded(phased_cache, tmp_path, capsys):
     out = tmp_path / "run"
     assert _train(phased_cache, out, "--max-steps", "2", "--checkpoint-every", "2", "--style-swap", "0.5",
-                  "--move-fraction", "0.5", "--style-weight", "0.2") == 0
+                  "--move-fraction", "0.5", "--style-weight", "0.2", "--skate-weight", "0.3") == 0
     train = json.loads((out / "config.json").read_text())["train"]
-    assert (train["style_swap"], train["move_fraction"], train["style_weight"]) == (0.5, 0.5, 0.2)
+    assert (train["style_swap"], train["move_fraction"], train["style_weight"], train["skate_weight"]) == \
+        (0.5, 0.5, 0.2, 0.3)
     trainer, batch_at, objective, _ = sampler_session(str(phased_cache), str(MANIFOLD), str(tmp_path / "s"),
                                                       device="cpu", overrides=train, validate=False)
     b = batch_at(0)
     parts = objective.losses(trainer.model, b, 20)
-    assert b.swap.sum() == 2 and {"style", "style_swapped"} <= set(parts)
+    assert b.swap.sum() == 2 and {"style", "style_swapped", "skate"} <= set(parts)
     assert all(torch.isfinite(v) for v in parts.values())
     assert parts["style_swapped"] > 0
 

@@ -25,7 +25,7 @@ from rsmt.errors import DataError
 from rsmt.models.manifold import PhaseManifold
 from rsmt.models.constants import CONTEXT_FRAMES as CONTEXT, STYLE_FRAMES
 from rsmt.models.sampler import SamplerConfig, StyleSampler
-from rsmt.training.controls import (generated_style_features, height_contacts, load_style_model, move_targets,
+from rsmt.training.controls import (foot_skate, generated_style_features, height_contacts, load_style_model, move_targets,
                                     style_distance, swap_style_clips, time_warp)
 from rsmt.training.distributed import cleanup, init_distributed, wrap_model
 from rsmt.training.loop import (RolloutTrainConfig, Trainer, bf16_on, init_record, rollout_lr, run, step_seed,
@@ -58,6 +58,7 @@ class SamplerTrainConfig(RolloutTrainConfig):
     move_target_weight: float = 1.0  # the target-frame loss of a moved row, times this
     warp_fraction: float = 0.0  # share of the other rows resampled in time (speed 0.5 to 2: durations)
     style_weight: float = 0.0  # weight of the style term (a frozen style classifier's statistics)
+    skate_weight: float = 0.0  # weight of the foot-skate term: generated feet's speed where their height says contact
     style_model: str = ""  # that classifier's folder ("": the bundled style classifier)
 
 
@@ -155,6 +156,9 @@ class SamplerObjective:
                 "frequency": per(row((r["frequency"] - b.frequency[:, sl]).pow(2)), plain),
                 "phase": per(row(((r["phase"] - gt_phase) / sv).pow(2)), plain),
             })
+        if self.t.skate_weight > 0:
+            parts["skate"] = foot_skate(r["positions"][:, :, self.feet_all], positions[:, :, self.feet_all],
+                                        b.contacts, length) / L
         if self.style_model is not None and self.t.style_weight > 0:
             gen = generated_style_features(r["positions"], r["rot6d"], positions[:, CONTEXT - 1],
                                            b.rot6d[:, CONTEXT - 1], self.spec)
@@ -169,8 +173,9 @@ class SamplerObjective:
         t = self.t
         phase = sum(parts[k] for k in PHASE_TERMS if k in parts)
         style = t.style_weight * parts["style"] if "style" in parts else 0.0
+        skate = t.skate_weight * parts["skate"] if "skate" in parts else 0.0
         return parts["pos"] + parts["rot"] + t.target_weight * parts["target"] + t.phase_weight * phase + \
-            t.contact_weight * parts["contact"] + style
+            t.contact_weight * parts["contact"] + style + skate
 
     def __call__(self, model, b: Batch) -> torch.Tensor:
         return self.total(self.losses(model, b, self.length_at(b.step)))
