@@ -1,4 +1,4 @@
-"""Ship a finished sampler run as a bundled model: float16 weights, its config, and a summary.json of the run.
+"""Ship a finished sampler or manifold run as a bundled model: float16 weights, its config, and a summary.json of the run.
 
     .venv/bin/python tools/bundle_run.py runs/sampler-no-phase src/rsmt/assets/sampler-no-phase \
         --what "w/o phase ablation ..." --command "OMP_NUM_THREADS=1 rsmt train sampler ..."
@@ -30,13 +30,15 @@ def summary(run: Path, what: str, command: str, machine: str) -> dict:
     losses = [r["loss"] for r in rows if "loss" in r and "validation" not in r]
     vals = [r for r in rows if any(k.startswith("val_") for k in r) and "validation" not in r]
     meta = load_meta(run / "checkpoint.safetensors")  # the trainer keeps its wall time there
-    model, config = load(run, "sampler")
+    kind = json.loads((run / "config.json").read_text())["kind"]
+    model, config = load(run, kind)
+    params = model.trainable_parameters() if kind == "sampler" else model.parameters()  # a sampler's manifold is frozen
     return {"what": what, "command": command, "steps": max(r["step"] for r in rows),
             "wall_time_s": round(meta["extra"]["wall_time_s"], 1),
             "final_loss_mean_last_100": round(float(np.mean(losses[-100:])), 6),
             "validation": vals[-1] if vals else None, "validation_curve": vals,
-            "parameters": sum(p.numel() for p in model.trainable_parameters()),
-            "manifold": config["manifold"]["run"],
+            "parameters": sum(p.numel() for p in params),
+            **({"manifold": config["manifold"]["run"]} if kind == "sampler" else {}),
             "machine": machine, "torch": torch.__version__, "platform": platform.machine(), "licence": LICENCE,
             **chain(run, config, meta)}
 
@@ -50,16 +52,22 @@ def chain(run: Path, config: dict, meta: dict) -> dict:
         runs.append({"run": str(folder), "steps": rows[-1]["step"] if rows else t["steps"], "batch_size": t["batch_size"],
                      "processes": extra.get("world_size", 1), "lr": t["lr"], "wall_time_s": round(extra["wall_time_s"], 1),
                      "windows": training_windows(folder, cfg) - (cfg.get("init") or {}).get("windows", 0),
-                     "controls": {k: t[k] for k in ("style_swap", "switch_fraction", "move_fraction", "warp_fraction",
-                                                    "style_weight") if t.get(k)},
-                     "style_dropout": cfg["model"].get("style_dropout", 0.0)})
+                     **({"controls": {k: t[k] for k in ("style_swap", "switch_fraction", "move_fraction",
+                                                        "warp_fraction", "style_weight", "skate_weight") if t.get(k)},
+                         "style_dropout": cfg["model"].get("style_dropout", 0.0)} if cfg["kind"] == "sampler" else {})})
         init = cfg.get("init")
         if not init or not (Path(init["run"]) / "checkpoint.safetensors").exists():
+            if init:  # a bundled model (no checkpoint): its own run's summary.json (not a chain's) says how
+                s = Path(init["run"]) / "summary.json"
+                prior = json.loads(s.read_text()) if s.exists() else {}
+                prior = {} if "runs" in prior else prior
+                runs.append({"run": init["run"], "windows": init["windows"],
+                             **{k: prior[k] for k in ("command", "steps", "wall_time_s") if k in prior}})
             break
         folder = Path(init["run"])
         cfg = json.loads((folder / "config.json").read_text())
         extra = load_meta(folder / "checkpoint.safetensors")["extra"]
-    return {"training_windows": training_windows(run, config), "wall_time_total_s": round(sum(r["wall_time_s"] for r in runs), 1),
+    return {"training_windows": training_windows(run, config), "wall_time_total_s": round(sum(r.get("wall_time_s", 0) for r in runs), 1),
             "runs": runs}
 
 
