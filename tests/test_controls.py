@@ -94,10 +94,12 @@ def test_the_skate_term_is_the_benchmarks_foot_skate(phased_cache):
 def test_controls_options_train_and_are_recorded(phased_cache, tmp_path, capsys):
     out = tmp_path / "run"
     assert _train(phased_cache, out, "--max-steps", "2", "--checkpoint-every", "2", "--style-swap", "0.5",
-                  "--move-fraction", "0.5", "--style-weight", "0.2", "--skate-weight", "0.3") == 0
+                  "--move-fraction", "0.5", "--style-weight", "0.2", "--skate-weight", "0.3", "--move-range", "-1.5",
+                  "2.5", "--warp-fraction", "0.5", "--warp-top", "0.5") == 0
     train = json.loads((out / "config.json").read_text())["train"]
     assert (train["style_swap"], train["move_fraction"], train["style_weight"], train["skate_weight"]) == \
         (0.5, 0.5, 0.2, 0.3)
+    assert (train["move_min"], train["move_max"], train["warp_fraction"], train["warp_top"]) == (-1.5, 2.5, 0.5, 0.5)
     trainer, batch_at, objective, _ = sampler_session(str(phased_cache), str(MANIFOLD), str(tmp_path / "s"),
                                                       device="cpu", overrides=train, validate=False)
     b = batch_at(0)
@@ -111,6 +113,8 @@ def test_controls_options_train_and_are_recorded(phased_cache, tmp_path, capsys)
     (["--style-swap", "1.5"], "--style-swap is a share, between 0 and 1"),
     (["--decay-start", "2"], "--decay-start is a share, between 0 and 1"),
     (["--move-fraction", "-0.1"], "--move-fraction must be non-negative"),
+    (["--move-range", "2", "-1"], "--move-range needs LO < HI"),
+    (["--warp-top", "1.5"], "--warp-top is a share"),
     (["--init", "MANIFOLD"], "not a sampler"),
     (["--init", "missing-run"], "no such model folder"),
 ])

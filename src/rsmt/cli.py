@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 
 from rsmt.errors import RsmtError
@@ -154,6 +155,11 @@ def _parser() -> argparse.ArgumentParser:
                         "(d = 1: unmoved)")
     c.add_argument("--warp-fraction", type=float, default=None, metavar="SHARE",
                    help="share of the other windows replayed faster or slower (speed 0.5 to 2), for durations")
+    c.add_argument("--move-range", type=float, nargs=2, default=None, metavar=("LO", "HI"),
+                   help="the range of d of the moved targets (default -1 2)")
+    c.add_argument("--warp-top", type=float, default=None, metavar="SHARE",
+                   help="share of the sped-up rows at the top speed: all the crop's captured frames (40 after the "
+                        "context) in the L generated ones, as the benchmark's dt = L/40 asks")
     c.add_argument("--move-target-weight", type=float, default=None,
                    help="the target-frame loss of a moved window, times this (default 1)")
     c.add_argument("--style-weight", type=float, default=None, help="weight of the style term")
@@ -360,18 +366,24 @@ def _train_overrides(args) -> dict:
     """The training-config fields given on the command line (the rest keep their defaults)."""
     keys = ("steps", "batch_size", "lr", "seed", "checkpoint_every", "style_clips", "bf16", "style_swap",
             "switch_fraction", "move_fraction", "warp_fraction", "style_weight",
-            "style_model", "move_target_weight", "decay_start", "skate_weight")
+            "style_model", "move_target_weight", "decay_start", "skate_weight", "warp_top")
     for k, least in (("batch_size", 1), ("style_clips", 0), ("lr", 1e-12), ("style_swap", 0), ("move_fraction", 0),
                      ("warp_fraction", 0), ("switch_fraction", 0), ("style_weight", 0),
-                     ("move_target_weight", 0), ("decay_start", 0), ("skate_weight", 0)):
+                     ("move_target_weight", 0), ("decay_start", 0), ("skate_weight", 0), ("warp_top", 0)):
         v = getattr(args, k, None)
         if v is not None and not v >= least:
             raise RsmtError(f"--{k.replace('_', '-')} must be {'positive' if least else 'non-negative'}, got {v}")
-    for k in ("style_swap", "move_fraction", "warp_fraction", "switch_fraction", "decay_start"):
+    for k in ("style_swap", "move_fraction", "warp_fraction", "switch_fraction", "decay_start", "warp_top"):
         v = getattr(args, k, None)
         if v is not None and v > 1:
             raise RsmtError(f"--{k.replace('_', '-')} is a share, between 0 and 1, got {v}")
-    return {k: getattr(args, k) for k in keys if getattr(args, k, None) is not None}
+    out = {k: getattr(args, k) for k in keys if getattr(args, k, None) is not None}
+    if getattr(args, "move_range", None) is not None:
+        lo, hi = args.move_range
+        if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
+            raise RsmtError(f"--move-range needs LO < HI, got {lo} {hi}")
+        out |= {"move_min": lo, "move_max": hi}
+    return out
 
 
 def _train(args, train, *positional, **kw) -> int:

@@ -57,6 +57,7 @@ class SamplerTrainConfig(RolloutTrainConfig):
     move_max: float = 2.0  # (d = 1: unmoved; the benchmark's Table 3 asks d = 2 and d = -1)
     move_target_weight: float = 1.0  # the target-frame loss of a moved row, times this
     warp_fraction: float = 0.0  # share of the other rows resampled in time (speed 0.5 to 2: durations)
+    warp_top: float = 0.0  # share of the sped-up rows at the top speed: the whole crop's motion in L frames
     style_weight: float = 0.0  # weight of the style term (a frozen style classifier's statistics)
     skate_weight: float = 0.0  # weight of the foot-skate term: generated feet's speed where their height says contact
     style_model: str = ""  # that classifier's folder ("": the bundled style classifier)
@@ -104,6 +105,7 @@ class SamplerObjective:
             top = min(2.0, (b.pos.shape[1] - CONTEXT) / length)
             # speed-ups (shorter durations) in SPEED_UP of the warped rows, slow-downs in the rest
             u, up = torch.rand(B, device=dev), torch.rand(B, device=dev) < SPEED_UP
+            u = torch.where(torch.rand(B, device=dev) < t.warp_top, torch.ones_like(u), u)
             speed = torch.where(up, 1.0 + (top - 1.0) * u, 0.5 + 0.5 * u)
             b = time_warp(b, torch.where(warped, speed, torch.ones_like(speed)))
         pos, vel, positions = b.pos, b.vel, b.positions
