@@ -151,7 +151,9 @@ def test_a_continued_manifold_counts_its_windows_and_its_samplers_can_follow(pha
     _, a, _ = ckpt.load_model_files(MANIFOLD)
     config, b, _ = ckpt.load_model_files(manifold)
     assert all(torch.allclose(a[k].float(), b[k], atol=1e-6) for k in a)
-    assert config["init"]["windows"] == 6000 * 32  # the bundled manifold's own run
+    summary = json.loads((MANIFOLD / "summary.json").read_text())
+    assert config["init"]["windows"] == summary["training_windows"]  # the bundled manifold's chain
+    assert config["init"]["source_digest"] == summary["source_weights_sha256"]  # its weights before float16
     assert main([*args, "--out", str(manifold), "--max-steps", "2", "--lr", "1e-12", "--resume"]) == 0
     assert json.loads((manifold / "config.json").read_text())["init"] == config["init"]
     first = tmp_path / "first"

@@ -1,10 +1,11 @@
-"""Validation curves of sampler runs against training windows and wall time, warm-start chains joined.
+"""Validation curves of sampler or manifold runs against training windows and wall time, warm-start chains joined.
 
     .venv/bin/python tools/plot_runs.py --run bundled=src/rsmt/assets/sampler \
         --run plain=runs/sampler-cont --run controls=runs/sampler-ctl2 --out benchmarks/results/sampler-curves.png
 
 A run folder (loss.jsonl, config.json, checkpoint.safetensors) or a bundled model folder (its summary.json's
-validation curve). A warm-started run's line starts at the last row of the run it started from (give that run too). The windows of a validation row are its step × batch × processes plus the windows of the runs it
+validation curve). A warm-started run's line starts at the last row of the run it started from (give that run too;
+it is found by its weights' digest, so a bundled model since replaced in its folder can be given from a copy). The windows of a validation row are its step × batch × processes plus the windows of the runs it
 was warm-started from (``config.json``'s ``init``); wall time is spread evenly over a run's steps (the loss log has no
 clock), so a row's time is the run's wall time × step / steps plus the earlier runs' wall times.
 """
@@ -19,8 +20,29 @@ from rsmt.checkpoint import CHECKPOINT_FILE, load_meta
 from rsmt.training.loop import read_loss_log
 
 
-def curve(folder: Path) -> list[tuple[float, float, float, float]]:
-    """(windows, wall s, val_pos_cm, val_last_cm) per validation row, the init chain's rows first."""
+KEYS = ("val_pos_cm", "val_last_cm")  # a manifold's rows have the first only
+FOLDERS: dict[str, Path] = {}  # weights digest -> a folder given with --run
+
+
+def digest(folder: Path) -> str:
+    """The weights' digest from the header of ``folder``'s model file (no tensor read)."""
+    from safetensors import safe_open
+
+    with safe_open(str(folder / "model.safetensors"), framework="pt") as f:
+        return (f.metadata() or {}).get("sha256", "")
+
+
+def source(init: dict) -> Path | None:
+    """The folder of the model a run started from: a --run folder with its weights, else its recorded folder if
+    that still holds them."""
+    if init["digest"] in FOLDERS:
+        return FOLDERS[init["digest"]]
+    folder = Path(init["run"])
+    return folder if folder.exists() and digest(folder) == init["digest"] else None
+
+
+def curve(folder: Path) -> list[tuple]:
+    """(windows, wall s, val_pos_cm[, val_last_cm]) per validation row, the init chain's rows first."""
     config = json.loads((folder / "config.json").read_text())
     summary = folder / "summary.json"
     earlier, before = [], 0
@@ -36,11 +58,11 @@ def curve(folder: Path) -> list[tuple[float, float, float, float]]:
         init = config.get("init")
         if init:
             before = init["windows"]
-            earlier = curve(Path(init["run"])) if Path(init["run"]).exists() else []
+            earlier = curve(source(init)) if source(init) else []
     before_s = earlier[-1][1] if earlier else 0.0
     per = config["train"]["batch_size"] * world
-    return earlier + [(before + r["step"] * per, before_s + wall * r["step"] / steps, r["val_pos_cm"],
-                       r["val_last_cm"]) for r in rows]
+    return earlier + [(before + r["step"] * per, before_s + wall * r["step"] / steps,
+                       *[r[k] for k in KEYS if k in r]) for r in rows]
 
 
 def main() -> None:
@@ -53,24 +75,27 @@ def main() -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, axes = plt.subplots(2, 2, figsize=(11, 7), sharey="row")
-    for spec in a.run:
-        name, folder = spec.split("=", 1)
-        c = curve(Path(folder))
-        init = json.loads((Path(folder) / "config.json").read_text()).get("init")
-        if init and Path(init["run"]).exists():  # the runs it started from are drawn once, by their own rows
-            c = c[len(curve(Path(init["run"]))) - 1:]
+    runs = [(name, Path(folder)) for name, folder in (spec.split("=", 1) for spec in a.run)]
+    FOLDERS.update({digest(folder): folder for _, folder in runs})
+    curves = {name: curve(folder) for name, folder in runs}
+    ys = range(2, min(len(p) for c in curves.values() for p in c))
+    fig, axes = plt.subplots(len(ys), 2, figsize=(11, 3.5 * len(ys)), sharey="row", squeeze=False)
+    for name, folder in runs:
+        c = curves[name]
+        init = json.loads((folder / "config.json").read_text()).get("init")
+        if init and source(init):  # the runs it started from are drawn once, by their own rows
+            c = c[len(curve(source(init))) - 1:]
         for col, x in enumerate((0, 1)):
-            for row, y in enumerate((2, 3)):
+            for row, y in enumerate(ys):
                 axes[row, col].plot([p[x] / (1000 if x == 0 else 60) for p in c], [p[y] for p in c], label=name,
                                     marker=".")
-    for row, what in enumerate(("over the transition", "at the target frame")):
-        axes[row, 0].set_ylabel(f"validation error {what} (cm)")
+    for row, what in zip(range(len(ys)), ("over the transition", "at the target frame")):
+        axes[row, 0].set_ylabel(f"validation error {what} (cm)" if len(ys) > 1 else "validation joint error (cm)")
         for col in range(2):
             axes[row, col].grid(alpha=0.3)
             axes[row, col].set_ylim(top=min(4.0, axes[row, col].get_ylim()[1]))
-    axes[1, 0].set_xlabel("training windows (thousands)")
-    axes[1, 1].set_xlabel("wall time (minutes, 2 shared CPU cores)")
+    axes[-1, 0].set_xlabel("training windows (thousands)")
+    axes[-1, 1].set_xlabel("wall time (minutes, 2 shared CPU cores)")
     axes[0, 0].legend()
     fig.tight_layout()
     fig.savefig(a.out, dpi=100)

@@ -361,9 +361,15 @@ def validation_means(batches, device, losses) -> dict:
 
 def training_windows(folder: str | Path, config: dict) -> int:
     """Training windows a rollout run saw: updates (from its loss log, else the planned steps) × batch × processes,
-    plus those of the run it was initialised from (``config["init"]``)."""
+    plus those of the run it was initialised from (``config["init"]``); for a bundled model, what its summary.json
+    counted."""
     folder = Path(folder)
     rows = [r for r in read_loss_log(folder / LOSS_LOG) if "loss" in r]
+    summary = folder / "summary.json"
+    if not rows and summary.exists():  # a bundled model: its summary counted its run's processes and chain
+        counted = json.loads(summary.read_text()).get("training_windows")
+        if counted:
+            return int(counted)
     t = config["train"]
     updates = rows[-1]["step"] if rows else t["steps"]
     world = 1
@@ -372,23 +378,35 @@ def training_windows(folder: str | Path, config: dict) -> int:
     return int(updates * t["batch_size"] * world + (config.get("init") or {}).get("windows", 0))
 
 
-def warm_start_files(init: str | Path, config: dict, free: tuple[str, ...] = ()) -> tuple[dict, dict, dict]:
+def warm_start_files(init: str | Path, config: dict, free: tuple[str, ...] = (),
+                     model_config=None) -> tuple[dict, dict, dict]:
     """A trained model's files (``init``: its run or model folder) for a run that starts from its weights under a new
     schedule or objective (``--init``; the optimizer starts fresh), checked against this run's ``config``: same kind,
     network (but for the ``free`` fields) and skeleton joints. Returns (its config, its weights, the record for
-    ``config["init"]``: the source, its weights' digest and the training windows behind it, its own and its chain's)."""
+    ``config["init"]``: the source, its weights' digest (and, for a bundled model, its source run's), and the training
+    windows behind it, its own and its chain's). ``model_config``: the model's config dataclass, so that fields an
+    older config lacks count at their defaults."""
     icfg, state, digest = ckpt.load_model_files(init)
     kind = config["kind"]
     if icfg.get("kind") != kind:
         raise ckpt.CheckpointError(f"{init}: not a {kind} (kind {icfg.get('kind')!r}), cannot --init from it")
     for key, name, keep in (("model", "network", None), ("skeleton", "skeleton", ("names", "parents"))):
         # the skeleton's joints must agree; its offsets are measured from the data, and may differ a little
+        theirs = icfg.get(key, {})
+        if key == "model" and model_config is not None:
+            theirs = model_config(**theirs).to_json()
         mine, theirs = ({k: v for k, v in c.items() if (k in keep if keep else k not in free)}
-                        for c in (config[key], icfg.get(key, {})))
+                        for c in (config[key], theirs))
         diff = ckpt.config_difference(mine, theirs, ("this run", "--init"))
         if diff:
             raise ckpt.CheckpointError(f"{init}: another {kind} {name} than this run's ({diff})")
-    return icfg, state, {"run": str(init), "digest": digest, "windows": training_windows(init, icfg)}
+    record = {"run": str(init), "digest": digest, "windows": training_windows(init, icfg)}
+    summary = Path(init) / "summary.json"
+    if summary.exists():  # a bundled model: its weights are its source run's in float16
+        source = json.loads(summary.read_text()).get("source_weights_sha256")
+        if source:
+            record["source_digest"] = source
+    return icfg, state, record
 
 
 def init_record(out: str | Path, init, resume: bool):

@@ -120,7 +120,7 @@ def manifold_session(data: str, out: str, size: str = "small", use_phase: bool =
     if isinstance(init, dict):  # a resumed warm-started run: the checkpoint holds the weights, keep the record
         config["init"] = init
     elif init is not None:
-        _, state, config["init"] = warm_start_files(init, config)
+        _, state, config["init"] = warm_start_files(init, config, model_config=ManifoldConfig)
         ckpt.load_weights(model, state, str(init))
     ops = skeleton_ops(cache).to(ctx.device)
     ddp = wrap_model(model, ctx)

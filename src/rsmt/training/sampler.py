@@ -260,7 +260,7 @@ def warm_start(model: StyleSampler, init: str | Path, config: dict, manifold_cha
     continued from (``manifold_chain``: the digests of the manifold's ``--init`` chain), so a sampler can follow its
     manifold's longer training. Returns the record for ``config["init"]``."""
     free = ("style_dropout",)  # a run may add style dropout to a sampler trained without: its null style starts at 0
-    icfg, state, record = warm_start_files(init, config, free)
+    icfg, state, record = warm_start_files(init, config, free, SamplerConfig)
     if icfg["manifold"]["digest"] not in [config["manifold"]["digest"], *manifold_chain]:
         raise ckpt.CheckpointError(f"{init}: trained on another manifold than --manifold (nor one it was continued "
                                    "from)")
@@ -273,10 +273,11 @@ def warm_start(model: StyleSampler, init: str | Path, config: dict, manifold_cha
 
 
 def init_chain(config: dict) -> list[str]:
-    """The weight digests of a run's ``--init`` chain, nearest first (as far as its records go)."""
+    """The weight digests of a run's ``--init`` chain, nearest first (as far as its records go; a bundled model's
+    with its source run's)."""
     out, rec = [], config.get("init")
     while isinstance(rec, dict):
-        out.append(rec["digest"])
+        out += [rec["digest"], *([rec["source_digest"]] if "source_digest" in rec else [])]
         rec = rec.get("init")
     return out
 
