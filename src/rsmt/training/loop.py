@@ -406,6 +406,8 @@ def warm_start_files(init: str | Path, config: dict, free: tuple[str, ...] = (),
         source = json.loads(summary.read_text()).get("source_weights_sha256")
         if source:
             record["source_digest"] = source
+    if icfg.get("init"):  # the chain behind it, so a sampler can follow a manifold continued more than once
+        record["init"] = icfg["init"]
     return icfg, state, record
 
 

@@ -25,8 +25,8 @@ from rsmt.errors import DataError
 from rsmt.models.manifold import PhaseManifold
 from rsmt.models.constants import CONTEXT_FRAMES as CONTEXT, STYLE_FRAMES
 from rsmt.models.sampler import SamplerConfig, StyleSampler
-from rsmt.training.controls import (foot_skate, generated_style_features, height_contacts, load_style_model, move_targets,
-                                    style_distance, swap_style_clips, time_warp)
+from rsmt.training.controls import (foot_skate, generated_style_features, height_contacts, load_style_model,
+                                    move_targets, style_distance, swap_style_clips, time_warp)
 from rsmt.training.distributed import cleanup, init_distributed, wrap_model
 from rsmt.training.loop import (RolloutTrainConfig, Trainer, bf16_on, init_record, rollout_lr, run, step_seed,
                                 training_windows, validation_means, warm_start_files)
