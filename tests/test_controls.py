@@ -244,6 +244,24 @@ def test_a_time_warp_replays_the_captured_frames_faster_and_leaves_speed_1_exact
     assert torch.allclose(r[:, :3].norm(dim=-1), torch.ones(len(r)), atol=1e-4)  # still rotations
 
 
+def test_warp_top_puts_the_whole_crop_into_the_generated_frames(phased_cache):
+    """--warp-top 1: every sped-up row's target frame is the crop's last captured frame (at L = 20, speed 2)."""
+    from rsmt.training.sampler import SamplerObjective
+    from rsmt.training.manifold import skeleton_ops
+
+    cache = load_cache(phased_cache)
+    t = SamplerTrainConfig(warp_fraction=1.0, warp_top=1.0)
+    data = SamplerData(cache, "train", t)
+    b = data.train_batch(2, 32, 0, 0)
+    objective = SamplerObjective(skeleton_ops(cache), cache.spec, t, 1.0 / cache.fps)
+    torch.manual_seed(0)
+    w, *_ = objective.augment(b, 20)
+    gap = lambda frame: (w.positions[:, CONTEXT + 19] - b.positions[:, frame]).abs().flatten(1).amax(1)  # noqa: E731
+    top = gap(-1) < 1e-3  # the crop's last captured frame: 40 frames in 20
+    assert 14 <= int(top.sum()) <= 30  # the sped-up rows (70% of the warped ones) ...
+    assert torch.all(gap(CONTEXT + 19)[~top] > 1e-3)  # ... and the others slowed down (not left at speed 1)
+
+
 def test_a_style_switch_cross_fades_into_a_placed_window_of_the_clip_style(phased_cache):
     data = SamplerData(load_cache(phased_cache), "train", SamplerTrainConfig())
     plain = data.train_batch(7, 8, 0, 0, style_clips=4, style_swap=0.5)

@@ -105,7 +105,7 @@ class SamplerObjective:
             top = min(2.0, (b.pos.shape[1] - CONTEXT) / length)
             # speed-ups (shorter durations) in SPEED_UP of the warped rows, slow-downs in the rest
             u, up = torch.rand(B, device=dev), torch.rand(B, device=dev) < SPEED_UP
-            u = torch.where(torch.rand(B, device=dev) < t.warp_top, torch.ones_like(u), u)
+            u = torch.where(up & (torch.rand(B, device=dev) < t.warp_top), torch.ones_like(u), u)  # sped-up rows only
             speed = torch.where(up, 1.0 + (top - 1.0) * u, 0.5 + 0.5 * u)
             b = time_warp(b, torch.where(warped, speed, torch.ones_like(speed)))
         pos, vel, positions = b.pos, b.vel, b.positions
