@@ -9,7 +9,8 @@ judge, Table 3's conditions) and against the issue's targets: same-style quality
 truth's), the style controls (transfer S2, switch S3: share judged the asked-for style Y and the context's X; effect
 size), the moved target (last-frame L2P at d = 2 and d = −1 over the unmoved one) and the halved duration (foot skate at
 dt = 0.5 over ground truth's). ``--every K`` keeps every K-th window (a quicker, noisier look while training);
-``--with EARLIER.json`` adds the rows of earlier runs on the same windows to the report.
+``--with EARLIER.json`` adds the rows of earlier runs on the same windows to the report (with no ``--checkpoint``:
+only merges them).
 """
 
 from __future__ import annotations
@@ -89,9 +90,9 @@ def report(study: dict, meta: dict) -> str:
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--data", required=True, help="cache from `rsmt prepare` (held-out windows)")
-    p.add_argument("--checkpoint", action="append", required=True, metavar="NAME=FOLDER[@W]",
+    p.add_argument("--checkpoint", action="append", default=[], metavar="NAME=FOLDER[@W]",
                    help="a sampler to study (FOLDER 'bundled' for the bundled one; @W: at style strength W); repeat "
-                        "for each row")
+                        "for each row (none, with --with: only merge earlier runs' rows)")
     p.add_argument("--baselines", action="store_true", help="also interpolation and zero velocity")
     p.add_argument("--every", type=int, default=1, help="keep every K-th window")
     p.add_argument("--with", dest="previous", action="append", default=[], metavar="JSON",
@@ -99,8 +100,14 @@ def main() -> None:
     p.add_argument("--json", required=True)
     p.add_argument("--report", default=None)
     a = p.parse_args()
+    if not a.checkpoint and not a.previous:
+        p.error("give --checkpoint (a sampler to study) or --with (earlier runs to merge)")
     torch.set_num_threads(1)
     checkpoints = dict(c.split("=", 1) for c in a.checkpoint)
+    if not checkpoints:  # merge only: the earlier runs' rows, on their windows
+        first = json.loads(Path(a.previous[0]).read_text())
+        meta = {k: first[k] for k in ("data", "windows", "every")} | {"checkpoints": {}, "wall_s": 0.0}
+        return write(a, meta, {}, None)
     t0 = time.perf_counter()
     engines = {}
     for n, f in checkpoints.items():
@@ -117,7 +124,11 @@ def main() -> None:
     result = evaluate(methods, w, cache.skeleton, cache.spec, (L,), seeds=1, conditions=CONDITIONS, judge=judge)
     meta = {"data": a.data, "windows": int(len(w.positions)), "every": a.every, "checkpoints": checkpoints,
             "wall_s": round(time.perf_counter() - t0, 1)}
-    study = rows(result)
+    write(a, meta, rows(result), result)
+
+
+def write(a, meta: dict, study: dict, result) -> None:
+    """This run's rows after the earlier runs' (``--with``), to ``--json`` and ``--report``."""
     earlier, checkpoints = {}, {}
     for path in a.previous:  # earlier rows first, in the order given
         old = json.loads(Path(path).read_text())
@@ -128,7 +139,8 @@ def main() -> None:
         meta["wall_s"] += old["wall_s"]
     study, meta["checkpoints"] = {**earlier, **study}, {**checkpoints, **meta["checkpoints"]}
     # every row; "evaluate" holds this run's full results (the earlier ones are in their own JSON files)
-    atomic_write_json(a.json, {**meta, "with": a.previous, "targets": TARGETS, "study": study, "evaluate": result})
+    atomic_write_json(a.json, {**meta, "with": a.previous, "targets": TARGETS, "study": study,
+                               **({"evaluate": result} if result is not None else {})})
     text = report(study, meta)
     if a.report:
         atomic_write_text(a.report, text)
