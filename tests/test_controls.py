@@ -3,6 +3,7 @@ swaps change only the chosen groups' clips, a moved target moves the root path s
 the style term tells styles apart, and a warm-started run starts from its source's weights and counts its windows."""
 
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -17,6 +18,7 @@ from rsmt.training.controls import load_style_model, move_targets, style_distanc
 from rsmt.training.sampler import SamplerData, SamplerTrainConfig, sampler_session
 
 MANIFOLD = bundled("manifold")
+PLAIN_SAMPLER = Path(__file__).resolve().parents[1] / "benchmarks" / "models" / "sampler-ba"  # no null style
 
 
 def _train(cache, out, *extra):
@@ -217,7 +219,7 @@ def test_a_sampler_without_null_style_refuses_another_strength(capsys):
     from rsmt.inference.transition import Transition, check_style_strength
     from rsmt.errors import DataError
 
-    e = Transition(bundled("sampler-no-atn"))  # trained before style dropout existed
+    e = Transition(PLAIN_SAMPLER)  # trained before style dropout existed
     assert check_style_strength(1.0, e.model, 1) is None
     with pytest.raises(DataError, match="trained without style dropout"):
         check_style_strength(2.0, e.model, 1)

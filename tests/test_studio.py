@@ -13,6 +13,7 @@ import threading
 import time
 import urllib.error
 import urllib.request
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -167,9 +168,8 @@ def test_impossible_requests_get_a_json_error(url, change, words):
 
 def test_style_strength_is_checked_and_fed_only_where_the_model_has_a_null_style(url, studio, tmp_path):
     """The bundled model has a null style: the strength is checked (the runners' check, a one-line JSON error) and
-    sent back as the prepare graph's input. A model without one (the bundled w/o-ATN ablation) takes 1 only, and has
-    no such input."""
-    from rsmt.checkpoint import bundled
+    sent back as the prepare graph's input. A model without one (the cross-dataset research sampler BA, trained before
+    style dropout) takes 1 only, and has no such input."""
     from rsmt.studio.server import Studio, make_server
 
     _, _, info = call(url, "/api/info")
@@ -179,7 +179,8 @@ def test_style_strength_is_checked_and_fed_only_where_the_model_has_a_null_style
     for bad in (-1.0, float("nan")):
         status, _, err = call(url, "/api/transition", {**REQUEST, "style_strength": bad})
         assert status == 400 and "finite number >= 0" in err["error"] and "\n" not in err["error"], err
-    plain = Studio(str(bundled("sampler-no-atn")), cache_dir=str(tmp_path / "cache"))
+    plain = Studio(str(Path(__file__).resolve().parents[1] / "benchmarks" / "models" / "sampler-ba"),
+                   cache_dir=str(tmp_path / "cache"))
     server = make_server(plain, 0)
     threading.Thread(target=server.serve_forever, daemon=True).start()
     try:
