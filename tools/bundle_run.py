@@ -57,10 +57,11 @@ def chain(run: Path, config: dict, meta: dict) -> dict:
                          "style_dropout": cfg["model"].get("style_dropout", 0.0)} if cfg["kind"] == "sampler" else {})})
         init = cfg.get("init")
         if not init or not (Path(init["run"]) / "checkpoint.safetensors").exists():
-            if init:  # a bundled model (no checkpoint): its own run's summary.json (not a chain's) says how
+            if init:  # a bundled model (no checkpoint): its summary.json says how, if it is still that model's
                 s = Path(init["run"]) / "summary.json"
                 prior = json.loads(s.read_text()) if s.exists() else {}
-                prior = {} if "runs" in prior else prior
+                if prior.get("source_weights_sha256") != init.get("source_digest"):
+                    prior = {}  # the folder now holds another model (re-bundled since)
                 runs.append({"run": init["run"], "windows": init["windows"],
                              **{k: prior[k] for k in ("command", "steps", "wall_time_s") if k in prior}})
             break

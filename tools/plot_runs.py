@@ -16,7 +16,7 @@ import argparse
 import json
 from pathlib import Path
 
-from rsmt.checkpoint import CHECKPOINT_FILE, load_meta
+from rsmt.checkpoint import CHECKPOINT_FILE, MODEL_FILE, load_meta, stored_digest
 from rsmt.training.loop import read_loss_log
 
 
@@ -25,11 +25,8 @@ FOLDERS: dict[str, Path] = {}  # weights digest -> a folder given with --run
 
 
 def digest(folder: Path) -> str:
-    """The weights' digest from the header of ``folder``'s model file (no tensor read)."""
-    from safetensors import safe_open
-
-    with safe_open(str(folder / "model.safetensors"), framework="pt") as f:
-        return (f.metadata() or {}).get("sha256", "")
+    """The weights' digest that ``folder``'s model file records (no tensor read)."""
+    return stored_digest(folder / MODEL_FILE)
 
 
 def source(init: dict) -> Path | None:

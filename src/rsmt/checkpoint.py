@@ -122,10 +122,8 @@ def load_tensors(path: str | os.PathLike) -> tuple[dict[str, torch.Tensor], dict
     return tensors, meta, digest
 
 
-def load_meta(path: str | os.PathLike) -> dict:
-    """The metadata of a file written by :func:`save_tensors` (a checkpoint's step, config and extra), from its header
-    alone: no tensor is read, so the checksum is not checked (:func:`load_tensors` checks it)."""
-    p = Path(path)
+def _header(p: Path) -> dict:
+    """The rsmt header of a file written by :func:`save_tensors`, no tensor read."""
     try:
         with safe_open(str(p), framework="pt") as f:
             header = f.metadata() or {}
@@ -134,6 +132,19 @@ def load_meta(path: str | os.PathLike) -> dict:
         raise CheckpointError(f"{p}: not a readable safetensors file ({reason})") from None
     if header.get("format") != FORMAT:
         raise CheckpointError(f"{p}: not an rsmt checkpoint (no rsmt metadata)")
+    return header
+
+
+def stored_digest(path: str | os.PathLike) -> str:
+    """The tensor digest a file written by :func:`save_tensors` records, from its header alone (not recomputed)."""
+    return _header(Path(path)).get("sha256", "")
+
+
+def load_meta(path: str | os.PathLike) -> dict:
+    """The metadata of a file written by :func:`save_tensors` (a checkpoint's step, config and extra), from its header
+    alone: no tensor is read, so the checksum is not checked (:func:`load_tensors` checks it)."""
+    p = Path(path)
+    header = _header(p)
     try:
         return json.loads(header.get("meta", "{}"))
     except json.JSONDecodeError:
