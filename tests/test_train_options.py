@@ -19,11 +19,11 @@ def test_sampler_options_reach_the_config_and_train(phased_cache, tmp_path, caps
     out = tmp_path / "run"
     assert main(["train", "sampler", "--data", str(phased_cache), "--manifold", str(MANIFOLD), "--out", str(out),
                  "--max-steps", "2", "--batch-size", "4", "--style-clips", "2", "--lr", "3e-3", "--bf16",
-                 "--device", "cpu"]) == 0
+                 "--ema", "0.99", "--device", "cpu"]) == 0
     result = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
     assert result["step"] == 2
     train = json.loads((out / "config.json").read_text())["train"]
-    assert (train["batch_size"], train["style_clips"], train["lr"]) == (4, 2, 3e-3)
+    assert (train["batch_size"], train["style_clips"], train["lr"], train["ema"]) == (4, 2, 3e-3, 0.99)
     assert train["bf16"] is rsmt.cpu.has_bf16_units()  # the config records what ran
 
 
@@ -40,6 +40,7 @@ def test_bf16_without_matrix_units_trains_in_float32_with_a_note(phased_cache, t
     (["--batch-size", "0"], "--batch-size must be positive"),
     (["--lr", "-1"], "--lr must be positive"),
     (["--style-clips", "-2"], "--style-clips must be non-negative"),
+    (["--ema", "1"], "--ema is a decay per update"),
     (["--batch-size", "6", "--style-clips", "4"], "not a multiple of style_clips=4"),
 ])
 def test_bad_values_are_one_line_errors(phased_cache, tmp_path, capsys, args, message):

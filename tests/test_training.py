@@ -138,16 +138,22 @@ def test_epoch_sampler_is_reproducible_and_shards_disjointly():
         EpochSampler(5, 8, 0)
 
 
-def _tiny_run(run_dir, until, resume, data):
+def _tiny_run(run_dir, until, resume, data, ema=0.0, config=None, trace=None):
     torch.manual_seed(0)
     model = Tiny()
     opt = torch.optim.AdamW(model.parameters(), lr=1e-2)
     sampler = EpochSampler(len(data), 4, seed=1)
-    trainer = Trainer(run_dir, model, opt, config={"kind": "tiny"}, ctx=DistContext(), checkpoint_every=3,
-                      lr_at=lambda s: cosine_restarts(s, 1e-2, 4, 2), desc="tiny",
+    trainer = Trainer(run_dir, model, opt, config=config or {"kind": "tiny"}, ctx=DistContext(), checkpoint_every=3,
+                      lr_at=lambda s: cosine_restarts(s, 1e-2, 4, 2), desc="tiny", ema=ema,
                       evaluate=lambda m: {"val_loss": float(m(data).pow(2).mean())})
     trainer.start(resume)
-    return trainer.fit(lambda s: data[torch.from_numpy(sampler.batch(s))], lambda m, x: m(x).pow(2).mean(), until)
+
+    def loss(m, x):
+        if trace is not None:  # the weights each update starts from
+            trace.append({k: v.detach().clone() for k, v in m.state_dict().items()})
+        return m(x).pow(2).mean()
+
+    return trainer.fit(lambda s: data[torch.from_numpy(sampler.batch(s))], loss, until)
 
 
 def test_trainer_resume_reproduces_the_uninterrupted_loss_curve(tmp_path):
@@ -166,3 +172,48 @@ def test_trainer_resume_reproduces_the_uninterrupted_loss_curve(tmp_path):
     assert [r["lr"] for r in split] == [r["lr"] for r in full]
     with pytest.raises(ckpt.CheckpointError, match="nothing to resume"):
         _tiny_run(tmp_path / "fresh", 4, True, data)
+
+
+def test_weight_average_is_the_ema_of_the_updates_and_resumes_exactly(tmp_path):
+    data = torch.randn(20, 3, generator=torch.Generator().manual_seed(0))
+    trace = []
+    _tiny_run(tmp_path / "full", 7, False, data, ema=0.8, trace=trace)
+    # what the model file holds: a ← 0.8 a + 0.2 w after each update, from the starting weights
+    raw, _, _ = ckpt.load_tensors(tmp_path / "full" / ckpt.CHECKPOINT_FILE)
+    final = {k[len("model/"):]: v for k, v in raw.items() if k.startswith("model/")}
+    weights = trace[1:] + [final]  # after updates 1..7
+    expected = {k: v.clone() for k, v in trace[0].items()}
+    for w in weights:
+        for k, v in expected.items():
+            if v.is_floating_point() and k in dict(Tiny().named_parameters()):
+                v.lerp_(w[k], 0.2)
+            else:  # buffers (BatchNorm statistics) are the current model's
+                expected[k] = w[k].clone()
+    _, saved, _ = ckpt.load_model_files(tmp_path / "full")
+    for k, v in expected.items():
+        assert torch.allclose(saved[k], v, atol=1e-6), k
+        assert torch.equal(raw[f"ema/{k}"], saved[k])
+    assert not torch.allclose(saved["lin.weight"], final["lin.weight"])  # the average, not the last weights
+    val = [r["val_loss"] for r in read_loss_log(tmp_path / "full" / LOSS_LOG) if "val_loss" in r]
+    avg = Tiny()
+    avg.load_state_dict(saved)
+    with torch.no_grad():
+        assert val[-1] == pytest.approx(float(avg.eval()(data).pow(2).mean()))  # validation scores the average
+
+    _tiny_run(tmp_path / "split", 4, False, data, ema=0.8)  # checkpoints at 3 and 4, then resumed
+    _tiny_run(tmp_path / "split", 7, True, data, ema=0.8)
+    _, resumed, _ = ckpt.load_model_files(tmp_path / "split")
+    assert all(torch.equal(resumed[k], saved[k]) for k in saved)
+
+
+def test_a_run_from_before_an_option_resumes_and_asking_for_an_average_it_lacks_fails(tmp_path):
+    data = torch.randn(20, 3, generator=torch.Generator().manual_seed(0))
+    _tiny_run(tmp_path / "old", 3, False, data, config={"kind": "tiny", "train": {"lr": 1e-2}})
+    # today's config has the option, off: the checkpoint predates it and resumes
+    _tiny_run(tmp_path / "old", 4, True, data, config={"kind": "tiny", "train": {"lr": 1e-2, "ema": 0.0}})
+    with pytest.raises(ckpt.CheckpointError, match="ema"):  # on, it is another config
+        _tiny_run(tmp_path / "old", 5, True, data, ema=0.5, config={"kind": "tiny", "train": {"lr": 1e-2, "ema": 0.5}})
+    with pytest.raises(ckpt.CheckpointError, match="lr"):  # any other difference still fails
+        _tiny_run(tmp_path / "old", 5, True, data, config={"kind": "tiny", "train": {"lr": 2e-2, "ema": 0.0}})
+    with pytest.raises(RsmtError, match="--ema"):
+        _tiny_run(tmp_path / "bad", 2, False, data, ema=1.0)

@@ -277,9 +277,13 @@ def _optimizer_state(optimizer: torch.optim.Optimizer, tensors: dict[str, torch.
 
 
 def save_checkpoint(path: str | os.PathLike, *, model: torch.nn.Module, step: int, config: dict,
-                    optimizer: torch.optim.Optimizer | None = None, extra: dict | None = None) -> str:
-    """Write a training checkpoint atomically (one file: a crash leaves the previous one intact)."""
+                    optimizer: torch.optim.Optimizer | None = None, extra: dict | None = None,
+                    average: torch.nn.Module | None = None) -> str:
+    """Write a training checkpoint atomically (one file: a crash leaves the previous one intact); ``average``: the
+    weights' moving average (:class:`rsmt.training.loop.Trainer`'s ``ema``)."""
     tensors = {f"model/{k}": v for k, v in unwrap(model).state_dict().items()}
+    if average is not None:
+        tensors.update({f"ema/{k}": v for k, v in average.state_dict().items()})
     meta = {"kind": "training-checkpoint", "step": int(step), "config": config, "extra": extra or {}}
     if optimizer is not None:
         opt_tensors, meta["optimizer"] = _optimizer_parts(optimizer)
@@ -288,9 +292,9 @@ def save_checkpoint(path: str | os.PathLike, *, model: torch.nn.Module, step: in
 
 
 def load_checkpoint(path: str | os.PathLike, *, model: torch.nn.Module, config: dict | None = None,
-                    optimizer: torch.optim.Optimizer | None = None) -> dict:
-    """Restore ``model`` (and ``optimizer``) from :func:`save_checkpoint`'s file; returns its metadata (step, config,
-    extra). With ``config`` given, the checkpoint's config must equal it."""
+                    optimizer: torch.optim.Optimizer | None = None, average: torch.nn.Module | None = None) -> dict:
+    """Restore ``model`` (and ``optimizer``, ``average``) from :func:`save_checkpoint`'s file; returns its metadata
+    (step, config, extra). With ``config`` given, the checkpoint's config must equal it."""
     tensors, meta, _ = load_tensors(path)
     if meta.get("kind") != "training-checkpoint":
         raise CheckpointError(f"{path}: not a training checkpoint")
@@ -300,6 +304,11 @@ def load_checkpoint(path: str | os.PathLike, *, model: torch.nn.Module, config: 
             raise CheckpointError(f"{path}: checkpoint was made with another config ({diff})")
     model_state = {k[len("model/"):]: v for k, v in tensors.items() if k.startswith("model/")}
     _load_state(unwrap(model), model_state, str(path))
+    if average is not None:
+        avg = {k[len("ema/"):]: v for k, v in tensors.items() if k.startswith("ema/")}
+        if not avg:
+            raise CheckpointError(f"{path}: checkpoint holds no weight average (--ema)")
+        _load_state(average, avg, str(path))
     if optimizer is not None:
         if "optimizer" not in meta:
             raise CheckpointError(f"{path}: checkpoint holds no optimizer state")

@@ -125,6 +125,9 @@ def _parser() -> argparse.ArgumentParser:
                            help="share of the planned steps at the peak rate before the linear decay (default 0.5)")
             t.add_argument("--bf16", action="store_true", default=None,
                            help="bf16 autocast where the device has bf16 matrix units (AMX, AVX-512 BF16, CUDA)")
+            t.add_argument("--ema", type=float, default=None, metavar="DECAY",
+                           help="average the weights: an exponential moving average with this decay per update (e.g. "
+                                "0.995); validation and the model file use it (default 0: off)")
         return t
 
     t = add_train("manifold", "Train the phase-gated mixture-of-experts motion manifold (docs/design.md §3).")
@@ -366,10 +369,10 @@ def _train_overrides(args) -> dict:
     """The training-config fields given on the command line (the rest keep their defaults)."""
     keys = ("steps", "batch_size", "lr", "seed", "checkpoint_every", "style_clips", "bf16", "style_swap",
             "switch_fraction", "move_fraction", "warp_fraction", "style_weight",
-            "style_model", "move_target_weight", "decay_start", "skate_weight", "warp_top")
+            "style_model", "move_target_weight", "decay_start", "skate_weight", "warp_top", "ema")
     for k, least in (("batch_size", 1), ("style_clips", 0), ("lr", 1e-12), ("style_swap", 0), ("move_fraction", 0),
                      ("warp_fraction", 0), ("switch_fraction", 0), ("style_weight", 0),
-                     ("move_target_weight", 0), ("decay_start", 0), ("skate_weight", 0), ("warp_top", 0)):
+                     ("move_target_weight", 0), ("decay_start", 0), ("skate_weight", 0), ("warp_top", 0), ("ema", 0)):
         v = getattr(args, k, None)
         if v is not None and not v >= least:
             raise RsmtError(f"--{k.replace('_', '-')} must be {'positive' if least else 'non-negative'}, got {v}")
@@ -377,6 +380,8 @@ def _train_overrides(args) -> dict:
         v = getattr(args, k, None)
         if v is not None and v > 1:
             raise RsmtError(f"--{k.replace('_', '-')} is a share, between 0 and 1, got {v}")
+    if getattr(args, "ema", None) is not None and args.ema >= 1:
+        raise RsmtError(f"--ema is a decay per update, at least 0 and below 1, got {args.ema}")
     out = {k: getattr(args, k) for k in keys if getattr(args, k, None) is not None}
     if getattr(args, "move_range", None) is not None:
         lo, hi = args.move_range

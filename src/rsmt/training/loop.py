@@ -8,14 +8,16 @@ Reproducibility: the data order of epoch ``e`` is a permutation drawn from ``(se
 a pure function of the step, so a run resumed from its checkpoint at step ``s`` sees exactly the batches, learning
 rates, weights and optimizer state the uninterrupted run saw: the loss curves are identical.
 
-Run folder (``RUN``): ``config.json`` + ``model.safetensors`` (the latest weights, loadable for inference),
-``checkpoint.safetensors`` (weights + optimizer state + step, for ``--resume``), ``loss.jsonl`` (one JSON object per
+Run folder (``RUN``): ``config.json`` + ``model.safetensors`` (the latest weights, loadable for inference; with
+weight averaging, ``ema``, the averaged ones), ``checkpoint.safetensors`` (weights, their average, optimizer state and
+step, for ``--resume``), ``loss.jsonl`` (one JSON object per
 step: ``step``, ``loss``, ``lr``; and ``val_*`` rows at checkpoints when the trainer evaluates), and the same scalars as
 TensorBoard events in ``RUN/tensorboard`` (``tensorboard --logdir RUN``).
 """
 
 from __future__ import annotations
 
+import copy
 import json
 import math
 import signal
@@ -98,6 +100,8 @@ class RolloutTrainConfig:
     checkpoint_every: int = 0  # updates between checkpoints and validation; 0 = one epoch
     seed: int = 0
     bf16: bool = False  # bf16 autocast of the forward pass, where the device has bf16 matrix units (:func:`bf16_on`)
+    ema: float = 0.0  # weight averaging: per-update decay of an exponential moving average of the weights (0: off);
+    # validation and the model file use the average (the checkpoint keeps both), see :class:`Trainer`
 
 
 def bf16_on(asked: bool, ctx: DistContext) -> bool:
@@ -206,17 +210,26 @@ class Trainer:
     Rank 0 alone writes the run folder (config, loss log, checkpoints) and shows the progress bar; every rank computes
     its shard's loss and DDP averages the gradients. ``lr_at(step)`` sets every param group's learning rate (times the
     group's ``lr_scale`` if it has one) before each update.
+
+    ``ema`` (0 < ema < 1) keeps an exponential moving average of the weights, ``a ← ema·a + (1 − ema)·w`` after every
+    update, starting from the weights the run starts with (random, or ``--init``'s): validation scores the average and
+    the model file holds it, while the updates go on from the raw weights. It smooths the step-to-step noise of the
+    weights, which a small batch and Adam's low momentum make large.
     """
 
     def __init__(self, run_dir: str | Path, model: torch.nn.Module, optimizer: torch.optim.Optimizer, *,
                  config: dict, lr_at: Callable[[int], float], ctx: DistContext, checkpoint_every: int = 500,
                  grad_clip: float | None = None, evaluate: Callable[[torch.nn.Module], dict] | None = None,
-                 desc: str = "train", bf16: bool = False):
+                 desc: str = "train", bf16: bool = False, ema: float = 0.0):
+        if not 0.0 <= ema < 1.0:
+            raise RsmtError(f"--ema is a decay per update, at least 0 and below 1, got {ema}")
         self.run_dir, self.model, self.optimizer, self.config = Path(run_dir), model, optimizer, config
         self.lr_at, self.ctx, self.checkpoint_every = lr_at, ctx, max(1, checkpoint_every)
         self.grad_clip, self.evaluate, self.desc, self.bf16 = grad_clip, evaluate, desc, bf16
         self.step, self.wall_time, self.last_loss = 0, 0.0, float("nan")
         self.tb = None
+        self.ema = ema
+        self.average = copy.deepcopy(ckpt.unwrap(model)).requires_grad_(False).eval() if ema else None
 
     @property
     def checkpoint_path(self) -> Path:
@@ -233,8 +246,9 @@ class Trainer:
         if broadcast_flag(error is not None, self.ctx):
             raise error or RsmtError(f"{self.run_dir}: rank 0 could not use the run folder")
         if resume:
+            self.config = options_predating(ckpt.load_meta(self.checkpoint_path).get("config", {}), self.config)
             meta = ckpt.load_checkpoint(self.checkpoint_path, model=self.model, config=self.config,
-                                        optimizer=self.optimizer)
+                                        optimizer=self.optimizer, average=self.average)
             self.step, self.wall_time = int(meta["step"]), float(meta["extra"].get("wall_time_s", 0.0))
             world = meta["extra"].get("world_size", self.ctx.world_size)
             if world != self.ctx.world_size and self.ctx.is_main:
@@ -243,9 +257,12 @@ class Trainer:
             if self.ctx.is_main:  # drop log rows written after the checkpoint (a crash between checkpoints)
                 rows = [r for r in read_loss_log(self.run_dir / LOSS_LOG) if r["step"] <= self.step]
                 atomic_write_text(self.run_dir / LOSS_LOG, "".join(json.dumps(r) + "\n" for r in rows))
-        elif self.ctx.is_main:
-            atomic_write_json(self.run_dir / ckpt.CONFIG_FILE, self.config)
-            atomic_write_text(self.run_dir / LOSS_LOG, "")
+        else:
+            if self.average is not None:  # the weights the run starts from (a warm start's, loaded after __init__)
+                self.average.load_state_dict(ckpt.unwrap(self.model).state_dict())
+            if self.ctx.is_main:
+                atomic_write_json(self.run_dir / ckpt.CONFIG_FILE, self.config)
+                atomic_write_text(self.run_dir / LOSS_LOG, "")
         barrier(self.ctx)
         return self.step
 
@@ -268,8 +285,8 @@ class Trainer:
         if self.ctx.is_main:
             extra = {"wall_time_s": self.wall_time, "loss": self.last_loss, "world_size": self.ctx.world_size}
             ckpt.save_checkpoint(self.checkpoint_path, model=self.model, step=self.step, config=self.config,
-                                 optimizer=self.optimizer, extra=extra)
-            ckpt.save_model(self.run_dir, self.model, self.config)
+                                 optimizer=self.optimizer, extra=extra, average=self.average)
+            ckpt.save_model(self.run_dir, self.model if self.average is None else self.average, self.config)
         barrier(self.ctx)
 
     def fit(self, batch_at: Callable[[int], Any], loss_fn: Callable[[torch.nn.Module, Any], torch.Tensor],
@@ -299,6 +316,8 @@ class Trainer:
                 if self.grad_clip is not None:
                     torch.nn.utils.clip_grad_norm_(self.model.parameters(), self.grad_clip)
                 self.optimizer.step()
+                if self.average is not None:
+                    self._update_average()
                 self.step += 1
                 self.last_loss = float(all_reduce_mean(loss.detach(), self.ctx))
                 if not math.isfinite(self.last_loss):
@@ -334,19 +353,38 @@ class Trainer:
                 self.tb.close()
         return {"step": self.step, "loss": self.last_loss, "wall_time_s": round(self.wall_time, 3)}
 
+    @torch.no_grad()
+    def _update_average(self) -> None:
+        module = ckpt.unwrap(self.model)
+        for a, w in zip(self.average.parameters(), module.parameters()):
+            a.lerp_(w, 1.0 - self.ema)
+        for a, w in zip(self.average.buffers(), module.buffers()):
+            a.copy_(w)
+
     def _evaluate(self, log) -> None:
         if self.evaluate is None:
             return
-        module = ckpt.unwrap(self.model)
+        module = ckpt.unwrap(self.model) if self.average is None else self.average
         module.eval()
         with torch.no_grad():
             row = self.evaluate(module)
-        module.train()
+        if self.average is None:
+            module.train()
         log.write(json.dumps({"step": self.step, **row}) + "\n")
         if self.tb:
             for k, v in row.items():
                 if isinstance(v, (int, float)):
                     self.tb.add_scalar(f"val/{k}", v, self.step)
+
+
+def options_predating(saved: dict, config: dict) -> dict:
+    """``config`` for resuming a checkpoint saved with config ``saved``: a training option that the checkpoint's config
+    lacks (the run predates it) and that is asked at its off value (0, False, "") is left out, so that the config check
+    passes; any other difference still fails it."""
+    old, new = saved.get("train"), config.get("train")
+    if not isinstance(old, dict) or not isinstance(new, dict):
+        return config
+    return {**config, "train": {k: v for k, v in new.items() if k in old or v not in (0, 0.0, False, "")}}
 
 
 def validation_means(batches, device, losses) -> dict:

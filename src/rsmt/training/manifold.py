@@ -138,7 +138,7 @@ def manifold_session(data: str, out: str, size: str = "small", use_phase: bool =
 
     trainer = Trainer(out, ddp, opt, config=config, lr_at=lambda s: rollout_lr(s, t), ctx=ctx,
                       checkpoint_every=t.checkpoint_every or steps_per_epoch, grad_clip=t.grad_clip,
-                      evaluate=evaluate if val is not None else None, bf16=t.bf16,
+                      evaluate=evaluate if val is not None else None, bf16=t.bf16, ema=t.ema,
                       desc=f"manifold[{size}{'' if use_phase else ', no phase'}]")
     return trainer, batch_at, objective, t
 

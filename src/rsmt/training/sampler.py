@@ -326,7 +326,7 @@ def sampler_session(data: str, manifold_run: str, out: str, size: str = "small",
 
     trainer = Trainer(out, ddp, opt, config=config, lr_at=lambda s: rollout_lr(s, t), ctx=ctx,
                       checkpoint_every=t.checkpoint_every or steps_per_epoch, grad_clip=t.grad_clip,
-                      evaluate=evaluate if val is not None else None, bf16=t.bf16,
+                      evaluate=evaluate if val is not None else None, bf16=t.bf16, ema=t.ema,
                       desc=f"sampler[{size}{'' if use_attention else ', no ATN'}"
                            f"{'' if model.cfg.use_phase else ', no phase'}]")
     return trainer, batch_at, objective, t
