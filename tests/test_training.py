@@ -194,11 +194,13 @@ def test_weight_average_is_the_ema_of_the_updates_and_resumes_exactly(tmp_path):
         assert torch.allclose(saved[k], v, atol=1e-6), k
         assert torch.equal(raw[f"ema/{k}"], saved[k])
     assert not torch.allclose(saved["lin.weight"], final["lin.weight"])  # the average, not the last weights
-    val = [r["val_loss"] for r in read_loss_log(tmp_path / "full" / LOSS_LOG) if "val_loss" in r]
-    avg = Tiny()
+    val = [r for r in read_loss_log(tmp_path / "full" / LOSS_LOG) if "val_loss" in r]
+    avg, last = Tiny(), Tiny()
     avg.load_state_dict(saved)
-    with torch.no_grad():
-        assert val[-1] == pytest.approx(float(avg.eval()(data).pow(2).mean()))  # validation scores the average
+    last.load_state_dict(final)
+    with torch.no_grad():  # validation scores the average, and the raw weights beside it
+        assert val[-1]["val_loss"] == pytest.approx(float(avg.eval()(data).pow(2).mean()))
+        assert val[-1]["raw_val_loss"] == pytest.approx(float(last.eval()(data).pow(2).mean()))
 
     _tiny_run(tmp_path / "split", 4, False, data, ema=0.8)  # checkpoints at 3 and 4, then resumed
     _tiny_run(tmp_path / "split", 7, True, data, ema=0.8)

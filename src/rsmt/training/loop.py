@@ -212,8 +212,9 @@ class Trainer:
     group's ``lr_scale`` if it has one) before each update.
 
     ``ema`` (0 < ema < 1) keeps an exponential moving average of the weights, ``a ← ema·a + (1 − ema)·w`` after every
-    update, starting from the weights the run starts with (random, or ``--init``'s): validation scores the average and
-    the model file holds it, while the updates go on from the raw weights. It smooths the step-to-step noise of the
+    update, starting from the weights the run starts with (random, or ``--init``'s): validation scores the average (and
+    the raw weights, logged as ``raw_val_*``) and the model file holds it, while the updates go on from the raw
+    weights. It smooths the step-to-step noise of the
     weights, which a small batch and Adam's low momentum make large.
     """
 
@@ -364,12 +365,13 @@ class Trainer:
     def _evaluate(self, log) -> None:
         if self.evaluate is None:
             return
-        module = ckpt.unwrap(self.model) if self.average is None else self.average
+        module = ckpt.unwrap(self.model)
         module.eval()
         with torch.no_grad():
             row = self.evaluate(module)
-        if self.average is None:
-            module.train()
+            if self.average is not None:  # the average is what the run delivers; the raw weights' row beside it
+                row = {**self.evaluate(self.average), **{f"raw_{k}": v for k, v in row.items()}}
+        module.train()
         log.write(json.dumps({"step": self.step, **row}) + "\n")
         if self.tb:
             for k, v in row.items():
