@@ -13,7 +13,6 @@ from rsmt import checkpoint as ckpt
 from rsmt.checkpoint import bundled
 from rsmt.cli import main
 from rsmt.data.cache import load_cache
-from rsmt.errors import DataError
 from rsmt.models.constants import CONTEXT_FRAMES as CONTEXT
 from rsmt.training.controls import load_style_model, move_targets, style_distance
 from rsmt.training.sampler import SamplerData, SamplerTrainConfig, sampler_session
@@ -263,26 +262,6 @@ def test_warp_top_puts_the_whole_crop_into_the_generated_frames(phased_cache):
     top = gap(-1) < 1e-3  # the crop's last captured frame: 40 frames in 20
     assert 14 <= int(top.sum()) <= 30  # the sped-up rows (70% of the warped ones) ...
     assert torch.all(gap(CONTEXT + 19)[~top] > 1e-3)  # ... and the others slowed down (not left at speed 1)
-
-
-def test_longer_crops_let_a_time_warp_reach_speed_2_at_longer_transitions(phased_cache):
-    """--crop-extra 10: 60-frame crops, so a top-speed row at L = 25 ends on the crop's last frame (50 in 25)."""
-    from rsmt.training.sampler import SamplerObjective
-    from rsmt.training.manifold import skeleton_ops
-
-    cache = load_cache(phased_cache)
-    t = SamplerTrainConfig(warp_fraction=1.0, warp_top=1.0, crop_extra=10)
-    data = SamplerData(cache, "train", t, extra=t.crop_extra)
-    b = data.train_batch(2, 32, 0, 0)
-    assert b.positions.shape[1] == CONTEXT + 50
-    objective = SamplerObjective(skeleton_ops(cache), cache.spec, t, 1.0 / cache.fps)
-    torch.manual_seed(0)
-    w, *_ = objective.augment(b, 25)
-    top = (w.positions[:, CONTEXT + 24] - b.positions[:, -1]).abs().flatten(1).amax(1) < 1e-3
-    assert 14 <= int(top.sum()) <= 30  # the sped-up rows, at speed 2
-    assert SamplerData(cache, "train", t).train_batch(2, 4, 0, 0).positions.shape[1] == CONTEXT + 40  # validation's
-    with pytest.raises(DataError, match="room for 0 to 10 extra frames"):
-        SamplerData(cache, "train", t, extra=11)
 
 
 def test_a_style_switch_cross_fades_into_a_placed_window_of_the_clip_style(phased_cache):

@@ -161,12 +161,8 @@ def _parser() -> argparse.ArgumentParser:
     c.add_argument("--move-range", type=float, nargs=2, default=None, metavar=("LO", "HI"),
                    help="the range of d of the moved targets (default -1 2)")
     c.add_argument("--warp-top", type=float, default=None, metavar="SHARE",
-                   help="share of the sped-up rows at the top speed: min(2, captured frames after the context / L), "
-                        "2 being what the benchmark's dt = 0.5 asks")
-    c.add_argument("--crop-extra", type=int, default=None, metavar="FRAMES",
-                   help="training crops this many frames longer than the context + 40 (at most the cache's windows "
-                        "allow: 10 for 61-frame windows), so that time warps reach speed 2 up to L = (40 + FRAMES) / 2 "
-                        "rather than L = 20 only")
+                   help="share of the sped-up rows at the top speed: all the crop's captured frames (40 after the "
+                        "context) in the L generated ones, as the benchmark's dt = L/40 asks")
     c.add_argument("--move-target-weight", type=float, default=None,
                    help="the target-frame loss of a moved window, times this (default 1)")
     c.add_argument("--style-weight", type=float, default=None, help="weight of the style term")
@@ -373,10 +369,10 @@ def _train_overrides(args) -> dict:
     """The training-config fields given on the command line (the rest keep their defaults)."""
     keys = ("steps", "batch_size", "lr", "seed", "checkpoint_every", "style_clips", "bf16", "style_swap",
             "switch_fraction", "move_fraction", "warp_fraction", "style_weight",
-            "style_model", "move_target_weight", "decay_start", "skate_weight", "warp_top", "ema", "crop_extra")
+            "style_model", "move_target_weight", "decay_start", "skate_weight", "warp_top", "ema")
     for k, least in (("batch_size", 1), ("style_clips", 0), ("lr", 1e-12), ("style_swap", 0), ("move_fraction", 0),
                      ("warp_fraction", 0), ("switch_fraction", 0), ("style_weight", 0),
-                     ("move_target_weight", 0), ("decay_start", 0), ("skate_weight", 0), ("warp_top", 0), ("ema", 0), ("crop_extra", 0)):
+                     ("move_target_weight", 0), ("decay_start", 0), ("skate_weight", 0), ("warp_top", 0), ("ema", 0)):
         v = getattr(args, k, None)
         if v is not None and not v >= least:
             raise RsmtError(f"--{k.replace('_', '-')} must be {'positive' if least else 'non-negative'}, got {v}")

@@ -58,8 +58,6 @@ class SamplerTrainConfig(RolloutTrainConfig):
     move_target_weight: float = 1.0  # the target-frame loss of a moved row, times this
     warp_fraction: float = 0.0  # share of the other rows resampled in time (speed 0.5 to 2: durations)
     warp_top: float = 0.0  # share of the sped-up rows at the top speed: the whole crop's motion in L frames
-    crop_extra: int = 0  # training crops are CONTEXT + max_length + crop_extra frames long: room for faster time
-    # warps (top speed min(2, (max_length + crop_extra) / L)); validation crops stay CONTEXT + max_length
     style_weight: float = 0.0  # weight of the style term (a frozen style classifier's statistics)
     skate_weight: float = 0.0  # weight of the foot-skate term: generated feet's speed where their height says contact
     style_model: str = ""  # that classifier's folder ("": the bundled style classifier)
@@ -186,14 +184,10 @@ class SamplerObjective:
 
 
 class SamplerData(WindowData):
-    """Windows of ``CONTEXT + max_length`` frames (+ ``extra``) plus a same-style style clip per sample."""
+    """Windows of ``CONTEXT + max_length`` frames plus a same-style style clip per sample."""
 
-    def __init__(self, cache, split: str, t: SamplerTrainConfig, style_split: str | None = None, extra: int = 0):
-        room = cache.meta["windows"]["manifold"][0] - 1 - (CONTEXT + t.max_length)  # a crop needs one frame before it
-        if not 0 <= extra <= room:
-            raise DataError(f"--crop-extra {extra}: the {cache.root} windows leave room for 0 to {room} extra frames "
-                            f"after CONTEXT + max_length = {CONTEXT + t.max_length}")
-        super().__init__(cache, split, CONTEXT + t.max_length + extra)
+    def __init__(self, cache, split: str, t: SamplerTrainConfig, style_split: str | None = None):
+        super().__init__(cache, split, CONTEXT + t.max_length)
         if "phase_velocity" not in cache.arrays:
             raise DataError(f"{cache.root}: cache has no phase frequencies; rerun `rsmt label-phase`")
         styles = self.style_windows(style_split or split)
@@ -300,7 +294,7 @@ def sampler_session(data: str, manifold_run: str, out: str, size: str = "small",
     torch.manual_seed(t.seed)
     cache = load_cache(data)
     manifold, mcfg = load_manifold(manifold_run, cache)
-    train = SamplerData(cache, "train", t, extra=t.crop_extra)
+    train = SamplerData(cache, "train", t)
     val = None
     if validate:
         try:
