@@ -10,7 +10,7 @@ truth's), the style controls (transfer S2, switch S3: share judged the asked-for
 size), the moved target (last-frame L2P at d = 2 and d = −1 over the unmoved one) and the halved duration (foot skate at
 dt = 0.5 over ground truth's). ``--every K`` keeps every K-th window (a quicker, noisier look while training);
 ``--with EARLIER.json`` adds the rows of earlier runs on the same windows to the report (with no ``--checkpoint``:
-only merges them).
+only merges them); ``--rename OLD=NEW`` relabels a row (e.g. the sampler that was bundled before).
 """
 
 from __future__ import annotations
@@ -97,6 +97,8 @@ def main() -> None:
     p.add_argument("--every", type=int, default=1, help="keep every K-th window")
     p.add_argument("--with", dest="previous", action="append", default=[], metavar="JSON",
                    help="also report the rows of an earlier run of this script (same data and windows)")
+    p.add_argument("--rename", action="append", default=[], metavar="OLD=NEW",
+                   help="relabel a row of the report (an earlier run's too)")
     p.add_argument("--json", required=True)
     p.add_argument("--report", default=None)
     a = p.parse_args()
@@ -138,6 +140,11 @@ def write(a, meta: dict, study: dict, result) -> None:
         checkpoints.update(old["checkpoints"])
         meta["wall_s"] += old["wall_s"]
     study, meta["checkpoints"] = {**earlier, **study}, {**checkpoints, **meta["checkpoints"]}
+    for old, _, new in (r.partition("=") for r in a.rename):
+        if old not in study:
+            raise SystemExit(f"--rename {old}={new}: no row {old!r}")
+        study = {new if k == old else k: v for k, v in study.items()}
+        meta["checkpoints"] = {new if k == old else k: v for k, v in meta["checkpoints"].items()}
     # every row; "evaluate" holds this run's full results (the earlier ones are in their own JSON files)
     atomic_write_json(a.json, {**meta, "with": a.previous, "targets": TARGETS, "study": study,
                                **({"evaluate": result} if result is not None else {})})
