@@ -138,7 +138,7 @@ def write(a, meta: dict, study: dict, result) -> None:
             raise SystemExit(f"{path}: another data set or windows than this run's")
         earlier.update(old["study"])
         checkpoints.update(old["checkpoints"])
-        meta["wall_s"] += old["wall_s"]
+        meta["wall_s"] = round(meta["wall_s"] + old["wall_s"], 1)
     study, meta["checkpoints"] = {**earlier, **study}, {**checkpoints, **meta["checkpoints"]}
     for old, _, new in (r.partition("=") for r in a.rename):
         if old not in study:

@@ -19,6 +19,7 @@ import numpy as np
 import pytest
 
 from conftest import DATA
+from rsmt.checkpoint import bundled
 
 SAMPLE = "dataset-2_walk_active_031"
 OTHER_SAMPLE = "dataset-2_walk_normal_023"
@@ -173,7 +174,8 @@ def test_style_strength_is_checked_and_fed_only_where_the_model_has_a_null_style
     from rsmt.studio.server import Studio, make_server
 
     _, _, info = call(url, "/api/info")
-    assert info["null_style"] is True and info["style_strength"] == 1.0
+    chosen = (json.loads((bundled("sampler") / "config.json").read_text()).get("inference") or {}).get("style_strength")
+    assert info["null_style"] is True and info["style_strength"] == (1.0 if chosen is None else chosen)
     status, _, x = call(url, "/api/transition", {**REQUEST, "style_strength": 2.0})
     assert status == 200 and "style_strength" in x["inputs"], x
     for bad in (-1.0, float("nan")):

@@ -1,0 +1,90 @@
+"""Where the halved duration's foot skate comes from: frame by frame over a transition, at the benchmark's L = 40 and
+at dt = 0.5 (the same target in 20 frames), the foot skate, the lowest foot's height, the root's speed and the gait
+phase's rate, against the captured frames and the captured frames played twice as fast.
+
+    .venv/bin/python benchmarks/duration_profile.py --data cache/bandai [--checkpoint RUN] [--every 4] [--json OUT]
+
+The windows, the contact heights and the skate measure are the benchmark's (:mod:`rsmt.evaluation.benchmark`); the
+phase rate is the amplitude-weighted mean of each phase channel's angle step (radians per frame).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from rsmt.data.cache import load_cache
+from rsmt.evaluation.benchmark import CONTEXT, ModelMethod, Scorer, build_windows
+from rsmt.inference.transition import Transition
+from rsmt.io import atomic_write_json
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from controls import subset  # noqa: E402
+
+L = 40
+
+
+def profile(p: np.ndarray, sc: Scorer) -> dict:
+    """Per frame of ``p`` (N, T, J, 3; frame 0 the last context frame): skate contributions (v·w summed over windows and
+    feet, over all weighted frames: they sum to the benchmark's skate), lowest foot height above its contact height,
+    root speed; and the benchmark's skate over the whole."""
+    f = p[..., sc.feet, :]
+    v = np.linalg.norm(f[:, 1:] - f[:, :-1], axis=-1)
+    h = f[:, 1:, :, 1] - sc.floor
+    w = np.clip(2.0 - np.power(2.0, h / 2.5), 0.0, 1.0)
+    n = max(int((w > 0).sum()), 1)
+    return {"skate": float((v * w).sum() / n), "skate_share": ((v * w).sum((0, 2)) / n).round(3).tolist(),
+            "lowest_foot_cm": h.min(-1).mean(0).round(2).tolist(),
+            "root_speed_cm": np.linalg.norm(np.diff(p[:, :, 0, [0, 2]], axis=1), axis=-1).mean(0).round(2).tolist()}
+
+
+def phase_rate(phase: np.ndarray) -> list[float]:
+    """(N, T, 2M) phase vectors -> (T − 1,) mean amplitude-weighted angle step per frame."""
+    ph = phase.reshape(*phase.shape[:2], -1, 2)
+    ang, amp = np.arctan2(ph[..., 1], ph[..., 0]), np.linalg.norm(ph, axis=-1)
+    step = np.abs(np.angle(np.exp(1j * np.diff(ang, axis=1))))
+    return ((step * amp[:, 1:]).sum(-1) / np.maximum(amp[:, 1:].sum(-1), 1e-9)).mean(0).round(3).tolist()
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--data", required=True, help="cache from `rsmt prepare` (held-out windows)")
+    ap.add_argument("--checkpoint", default=None, help="sampler run or model folder (default: the bundled one)")
+    ap.add_argument("--every", type=int, default=4, help="keep every K-th window")
+    ap.add_argument("--json", default=None)
+    a = ap.parse_args()
+    torch.set_num_threads(1)
+    engine = Transition(a.checkpoint)
+    cache = load_cache(a.data)
+    torch.manual_seed(0)
+    w = subset(build_windows(cache, engine), a.every)
+    sc = Scorer(w, cache.spec)
+    method = ModelMethod(engine, batch=len(w.positions))  # one batch: the engine's phases are every window's
+    last = w.positions[:, CONTEXT - 1:CONTEXT]
+    out = {"windows": int(len(w.positions)), "checkpoint": a.checkpoint or "bundled",
+           "captured": profile(w.positions[:, CONTEXT - 1:CONTEXT + L], sc),
+           "captured_twice_as_fast": profile(w.positions[:, CONTEXT - 1:CONTEXT + L:2], sc)}
+    out["captured"]["phase_rate"] = phase_rate(w.phase[:, CONTEXT - 1:CONTEXT + L])
+    for frames in (L, L // 2):
+        p, _ = method(w, L, cache.skeleton, frames=frames)
+        row = profile(np.concatenate([last, p], 1), sc)
+        row["phase_rate"] = phase_rate(np.concatenate([w.phase[:, CONTEXT - 1:CONTEXT],
+                                                       engine.out_phase.cpu().numpy()], 1))
+        out[f"model_{frames}_frames"] = row
+    for k, r in out.items():
+        if isinstance(r, dict):
+            print(f"{k}: skate {r['skate']:.2f} cm/frame")
+            for q in ("root_speed_cm", "lowest_foot_cm", "phase_rate"):
+                if q in r:
+                    print(f"  {q:15s} first 10 frames {np.mean(r[q][:10]):6.3f}, the rest {np.mean(r[q][10:]):6.3f}")
+    if a.json:
+        atomic_write_json(a.json, out)
+
+
+if __name__ == "__main__":
+    main()
