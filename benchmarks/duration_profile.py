@@ -20,8 +20,10 @@ import torch
 
 from rsmt.data.cache import load_cache
 from rsmt.evaluation.benchmark import CONTEXT, ModelMethod, Scorer, build_windows
+from rsmt.evaluation.metrics import SKATE_HEIGHT
 from rsmt.inference.transition import Transition
 from rsmt.io import atomic_write_json
+from rsmt.phase.label import from_phase_vector
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from controls import subset  # noqa: E402
@@ -32,22 +34,22 @@ L = 40
 def profile(p: np.ndarray, sc: Scorer) -> dict:
     """Per frame of ``p`` (N, T, J, 3; frame 0 the last context frame): skate contributions (v·w summed over windows and
     feet, over all weighted frames: they sum to the benchmark's skate), lowest foot height above its contact height,
-    root speed; and the benchmark's skate over the whole."""
+    root speed; and the benchmark's skate over the whole (:meth:`Scorer.skate`)."""
     f = p[..., sc.feet, :]
     v = np.linalg.norm(f[:, 1:] - f[:, :-1], axis=-1)
     h = f[:, 1:, :, 1] - sc.floor
-    w = np.clip(2.0 - np.power(2.0, h / 2.5), 0.0, 1.0)
+    w = np.clip(2.0 - np.power(2.0, h / SKATE_HEIGHT), 0.0, 1.0)
     n = max(int((w > 0).sum()), 1)
-    return {"skate": float((v * w).sum() / n), "skate_share": ((v * w).sum((0, 2)) / n).round(3).tolist(),
+    return {"skate": sc.skate(p), "skate_share": ((v * w).sum((0, 2)) / n).round(3).tolist(),
             "lowest_foot_cm": h.min(-1).mean(0).round(2).tolist(),
             "root_speed_cm": np.linalg.norm(np.diff(p[:, :, 0, [0, 2]], axis=1), axis=-1).mean(0).round(2).tolist()}
 
 
 def phase_rate(phase: np.ndarray) -> list[float]:
     """(N, T, 2M) phase vectors -> (T − 1,) mean amplitude-weighted angle step per frame."""
-    ph = phase.reshape(*phase.shape[:2], -1, 2)
-    ang, amp = np.arctan2(ph[..., 1], ph[..., 0]), np.linalg.norm(ph, axis=-1)
-    step = np.abs(np.angle(np.exp(1j * np.diff(ang, axis=1))))
+    shift, amp = from_phase_vector(phase)  # cycles, amplitude: (N, T, M)
+    d = np.diff(shift, axis=1)
+    step = 2 * np.pi * np.abs(d - np.round(d))  # the shortest way round
     return ((step * amp[:, 1:]).sum(-1) / np.maximum(amp[:, 1:].sum(-1), 1e-9)).mean(0).round(3).tolist()
 
 

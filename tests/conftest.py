@@ -18,6 +18,8 @@ import torch  # noqa: E402
 torch.set_num_threads(int(os.environ["OMP_NUM_THREADS"]))
 
 DATA = Path(__file__).parent / "data"
+# a sampler trained without style dropout (no null style): the cross-dataset research sampler BA
+PLAIN_SAMPLER = Path(__file__).resolve().parents[1] / "benchmarks" / "models" / "sampler-ba"
 
 
 @pytest.fixture(scope="session")

@@ -3,12 +3,12 @@ swaps change only the chosen groups' clips, a moved target moves the root path s
 the style term tells styles apart, and a warm-started run starts from its source's weights and counts its windows."""
 
 import json
-from pathlib import Path
 
 import numpy as np
 import pytest
 import torch
 
+from conftest import PLAIN_SAMPLER
 from rsmt import checkpoint as ckpt
 from rsmt.checkpoint import bundled
 from rsmt.cli import main
@@ -18,7 +18,6 @@ from rsmt.training.controls import load_style_model, move_targets, style_distanc
 from rsmt.training.sampler import SamplerData, SamplerTrainConfig, sampler_session
 
 MANIFOLD = bundled("manifold")
-PLAIN_SAMPLER = Path(__file__).resolve().parents[1] / "benchmarks" / "models" / "sampler-ba"  # no null style
 
 
 def _train(cache, out, *extra):

@@ -13,12 +13,11 @@ import threading
 import time
 import urllib.error
 import urllib.request
-from pathlib import Path
 
 import numpy as np
 import pytest
 
-from conftest import DATA
+from conftest import DATA, PLAIN_SAMPLER
 from rsmt.checkpoint import bundled
 
 SAMPLE = "dataset-2_walk_active_031"
@@ -181,8 +180,7 @@ def test_style_strength_is_checked_and_fed_only_where_the_model_has_a_null_style
     for bad in (-1.0, float("nan")):
         status, _, err = call(url, "/api/transition", {**REQUEST, "style_strength": bad})
         assert status == 400 and "finite number >= 0" in err["error"] and "\n" not in err["error"], err
-    plain = Studio(str(Path(__file__).resolve().parents[1] / "benchmarks" / "models" / "sampler-ba"),
-                   cache_dir=str(tmp_path / "cache"))
+    plain = Studio(str(PLAIN_SAMPLER), cache_dir=str(tmp_path / "cache"))
     server = make_server(plain, 0)
     threading.Thread(target=server.serve_forever, daemon=True).start()
     try:
