@@ -39,6 +39,25 @@ def subset(w: Windows, every: int) -> Windows:
     return Windows(*(pick(getattr(w, f)) for f in w.__dataclass_fields__))
 
 
+def probe_arguments(doc: str, every: int) -> argparse.Namespace:
+    """The command line of a one-sampler probe script (``--data``, ``--checkpoint``, ``--every``, ``--json``)."""
+    ap = argparse.ArgumentParser(description=doc.splitlines()[0])
+    ap.add_argument("--data", required=True, help="cache from `rsmt prepare` (held-out windows)")
+    ap.add_argument("--checkpoint", default=None, help="sampler run or model folder (default: the bundled one)")
+    ap.add_argument("--every", type=int, default=every, help="keep every K-th window")
+    ap.add_argument("--json", default=None)
+    return ap.parse_args()
+
+
+def probe_windows(a: argparse.Namespace):
+    """(engine, cache, every ``a.every``-th benchmark window) for a probe script, on one thread, seeded as the study."""
+    torch.set_num_threads(1)
+    engine = Transition(a.checkpoint)
+    cache = load_cache(a.data)
+    torch.manual_seed(0)
+    return engine, cache, subset(build_windows(cache, engine), a.every)
+
+
 def rows(result: dict) -> dict:
     """The study's numbers per method from :func:`evaluate`'s result."""
     gt_skate = result["ground_truth"][str(L)]["foot_skate"]
@@ -82,7 +101,7 @@ def report(study: dict, meta: dict) -> str:
     lines.append(f"| *target* | *within 10%* | *within 10%* | *≤ {t['skate']}* | *≥ {pct(t['s2'])} Y* | "
                  f"*≥ {pct(t['s3'])} Y* | *≥ {t['effect']:g}* | *≤ {t['moved']:g}* | *≤ {t['moved']:g}* | "
                  f"*≤ {t['dt_skate']:g}* |")
-    lines += ["", f"Checkpoints: " + ", ".join(f"`{k}` = {v}" for k, v in meta["checkpoints"].items()) +
+    lines += ["", "Checkpoints: " + ", ".join(f"`{k}` = {v}" for k, v in meta["checkpoints"].items()) +
               f". {meta['wall_s']:.0f} s."]
     return "\n".join(lines) + "\n"
 

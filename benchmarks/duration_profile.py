@@ -10,23 +10,18 @@ phase rate is the amplitude-weighted mean of each phase channel's angle step (ra
 
 from __future__ import annotations
 
-import argparse
-import json
 import sys
 from pathlib import Path
 
 import numpy as np
-import torch
 
-from rsmt.data.cache import load_cache
-from rsmt.evaluation.benchmark import CONTEXT, ModelMethod, Scorer, build_windows
+from rsmt.evaluation.benchmark import CONTEXT, ModelMethod, Scorer
 from rsmt.evaluation.metrics import SKATE_HEIGHT
-from rsmt.inference.transition import Transition
 from rsmt.io import atomic_write_json
 from rsmt.phase.label import from_phase_vector
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from controls import subset  # noqa: E402
+from controls import probe_arguments, probe_windows  # noqa: E402
 
 L = 40
 
@@ -54,17 +49,8 @@ def phase_rate(phase: np.ndarray) -> list[float]:
 
 
 def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--data", required=True, help="cache from `rsmt prepare` (held-out windows)")
-    ap.add_argument("--checkpoint", default=None, help="sampler run or model folder (default: the bundled one)")
-    ap.add_argument("--every", type=int, default=4, help="keep every K-th window")
-    ap.add_argument("--json", default=None)
-    a = ap.parse_args()
-    torch.set_num_threads(1)
-    engine = Transition(a.checkpoint)
-    cache = load_cache(a.data)
-    torch.manual_seed(0)
-    w = subset(build_windows(cache, engine), a.every)
+    a = probe_arguments(__doc__, every=4)
+    engine, cache, w = probe_windows(a)
     sc = Scorer(w, cache.spec)
     method = ModelMethod(engine, batch=len(w.positions))  # one batch: the engine's phases are every window's
     last = w.positions[:, CONTEXT - 1:CONTEXT]

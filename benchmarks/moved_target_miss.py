@@ -11,20 +11,16 @@ target pose and the frame before it move together, so a moved target keeps the c
 
 from __future__ import annotations
 
-import argparse
 import sys
 from pathlib import Path
 
 import numpy as np
-import torch
 
-from rsmt.data.cache import load_cache
-from rsmt.evaluation.benchmark import CONTEXT, ModelMethod, build_windows
-from rsmt.inference.transition import Transition
+from rsmt.evaluation.benchmark import CONTEXT, ModelMethod
 from rsmt.io import atomic_write_json
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from controls import subset  # noqa: E402
+from controls import probe_arguments, probe_windows  # noqa: E402
 
 L = 40
 DISTANCES = (1.0, 2.0, -1.0)
@@ -51,17 +47,8 @@ def split_miss(p: np.ndarray, before: np.ndarray, target: np.ndarray, target_bef
 
 
 def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--data", required=True, help="cache from `rsmt prepare` (held-out windows)")
-    ap.add_argument("--checkpoint", default=None, help="sampler run or model folder (default: the bundled one)")
-    ap.add_argument("--every", type=int, default=2, help="keep every K-th window")
-    ap.add_argument("--json", default=None)
-    a = ap.parse_args()
-    torch.set_num_threads(1)
-    engine = Transition(a.checkpoint)
-    cache = load_cache(a.data)
-    torch.manual_seed(0)
-    w = subset(build_windows(cache, engine), a.every)
+    a = probe_arguments(__doc__, every=2)
+    engine, cache, w = probe_windows(a)
     method = ModelMethod(engine, batch=len(w.positions))
     tgt = CONTEXT + L - 1
     out = {"windows": int(len(w.positions)), "checkpoint": a.checkpoint or "bundled", "length": L, "by_distance": {}}

@@ -12,11 +12,9 @@ the training windows would have to show as a turn-around or a backward walk.
 from __future__ import annotations
 
 import argparse
-import json
 
 import numpy as np
 
-from rsmt.data import features
 from rsmt.data.cache import load_cache
 from rsmt.evaluation.benchmark import CONTEXT, select_windows
 from rsmt.io import atomic_write_json

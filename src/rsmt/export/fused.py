@@ -297,7 +297,7 @@ class FusedStep(nn.Module):
     def world(self, pos: torch.Tensor, rot: torch.Tensor, window_to_world, window_quat, window_origin):
         """Flat window-frame pos (B, 3P) and rot6d (B, 6J) -> world positions (B, J, 3), rotations (B, J, 4)
         (``WorldPose``: the window-frame quaternion times the yaw's, as the engine computes it)."""
-        J, P = self.J, self.P
+        J = self.J
         a, b = quat.gram_schmidt(*rot.reshape(-1, J, 2, 3).split(1, dim=2), unit=_unit)  # (B, J, 1, 3) each
         feat = torch.cat([a, b, (a.transpose(-1, -2) * b).reshape(-1, J, 1, 9)], -1)  # (B, J, 1, 15)
         lin = feat @ self.shepperd + self.shepperd_const
@@ -312,7 +312,7 @@ class FusedStep(nn.Module):
         n = len(self.state_names) - len(STEP_STATE)
         recurrent, (tta, window_to_world, window_quat, window_origin) = inputs[:n], inputs[n:n + 4]
         k = dict(zip(self.constant_names, inputs[n + 4:]))
-        P, J, M = self.P, self.J, self.M
+        P, J = self.P, self.J
         e_state, e_lstm, e_dec1 = self.tta_table[tta.clamp(0, self.tta_max)].split(self.tta_sizes, dim=1)
         pos, rot_root, rot_rest, _ = pose.split([3 * P, 6, 6 * J - 6, 3 * P], dim=1)
         xn = self.pose_norm(pose)

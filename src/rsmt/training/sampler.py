@@ -12,7 +12,6 @@ moved targets, time warps, the style term, style dropout; all off by default) ch
 
 from __future__ import annotations
 
-import json
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
@@ -29,7 +28,7 @@ from rsmt.training.controls import (foot_skate, generated_style_features, height
                                     move_targets, style_distance, swap_style_clips, time_warp)
 from rsmt.training.distributed import cleanup, init_distributed, wrap_model
 from rsmt.training.loop import (RolloutTrainConfig, Trainer, bf16_on, init_record, rollout_lr, run, step_seed,
-                                training_windows, validation_means, warm_start_files)
+                                validation_means, warm_start_files)
 from rsmt.training.manifold import skeleton_ops
 from rsmt.training.manifold_data import Batch, WindowData
 
