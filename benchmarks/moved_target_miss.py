@@ -16,7 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
-from rsmt.evaluation.benchmark import CONTEXT, ModelMethod
+from rsmt.evaluation.benchmark import CONTEXT, ModelMethod, moved_target
 from rsmt.io import atomic_write_json
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
@@ -50,13 +50,11 @@ def main() -> None:
     a = probe_arguments(__doc__, every=2)
     engine, cache, w = probe_windows(a)
     method = ModelMethod(engine, batch=len(w.positions))
-    tgt = CONTEXT + L - 1
     out = {"windows": int(len(w.positions)), "checkpoint": a.checkpoint or "bundled", "length": L, "by_distance": {}}
     for d in DISTANCES:
         p, _ = method(w, L, cache.skeleton, distance=d)
-        shift = (d - 1.0) * (w.root[:, tgt] * [1.0, 0.0, 1.0])[:, None]
-        row = split_miss(p[:, -1], p[:, -2], w.positions[:, tgt] + shift, w.positions[:, tgt - 1] + shift,
-                         w.positions[:, CONTEXT - 1, 0], cache.spec)
+        target = moved_target(w, L, d)
+        row = split_miss(p[:, -1], p[:, -2], target[:, 1], target[:, 0], w.positions[:, CONTEXT - 1, 0], cache.spec)
         out["by_distance"][f"d={d:g}"] = row
         print(f"d = {d:+g}: root {row['root_cm']['median']:5.2f} cm (median; mean {row['root_cm']['mean']:5.2f}), "
               f"facing {row['facing_deg']['median']:4.1f}° (median; mean {row['facing_deg']['mean']:4.1f}), "

@@ -124,6 +124,17 @@ def interpolation(w: Windows, L: int, skeleton) -> tuple[np.ndarray, np.ndarray]
     return g_pos, g_rot
 
 
+def moved_target(w: Windows, L: int, distance: float = 1.0) -> np.ndarray:
+    """The target frame 9 + L and the frame before it (N, 2, J, 3), the target's root offset from the last context
+    root scaled by ``distance`` (Table 3's d): the whole pose moved in XZ (the window's origin is under the last
+    context root, so that offset is the root's XZ)."""
+    tgt = CONTEXT - 1 + L
+    target = w.positions[:, tgt - 1:tgt + 1]
+    if distance == 1.0:
+        return target
+    return target + (distance - 1.0) * (w.root[:, tgt] * [1.0, 0.0, 1.0])[:, None, None]
+
+
 class ModelMethod:
     """A sampler checkpoint run through the transition engine, in batches."""
 
@@ -137,9 +148,7 @@ class ModelMethod:
         target pose (and the frame before it) in XZ."""
         e = self.engine
         tgt = CONTEXT - 1 + L
-        target = w.positions[:, tgt - 1:tgt + 1]
-        if distance != 1.0:  # the window's origin is under the last context root: its XZ offset is the root's XZ
-            target = target + (distance - 1.0) * (w.root[:, tgt] * [1.0, 0.0, 1.0])[:, None, None]
+        target = moved_target(w, L, distance)
         pos_out, rot_out = [], []
         for s in range(0, len(w.positions), self.batch):
             sl = slice(s, s + self.batch)
@@ -235,8 +244,7 @@ def evaluate(methods: dict, w: Windows, skeleton, spec, lengths=(10, 20, 40), se
             dt, d = conditions[L]
             base = max(lengths)
             pred_p, _ = fn(w, base, skeleton, frames=int(round(dt * base)), distance=d)
-            target = w.positions[:, CONTEXT - 1 + base:CONTEXT + base].copy()
-            target[..., [0, 2]] += (d - 1.0) * w.root[:, CONTEXT - 1 + base, None, None][..., [0, 2]]
+            target = moved_target(w, base, d)[:, 1:]
             row = {"frames": int(round(dt * base)), "last_l2p": sc.last_l2p(pred_p, target),
                    "foot_skate": sc.skate(pred_p)}
             result.setdefault("conditions", {}).setdefault(name, {})[L] = rnd(row)
