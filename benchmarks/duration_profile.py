@@ -1,6 +1,7 @@
 """Where the halved duration's foot skate comes from: frame by frame over a transition, at the benchmark's L = 40 and
 at dt = 0.5 (the same target in 20 frames), the foot skate, the lowest foot's height, the root's speed and the gait
-phase's rate, against the captured frames and the captured frames played twice as fast.
+phase's rate, against the captured frames, the captured frames played twice as fast and the captured frames replayed
+by the training's eased time warp (from the context's speed up and back down to the target's, 2.33× between).
 
     .venv/bin/python benchmarks/duration_profile.py --data cache/bandai [--checkpoint RUN] [--every 4] [--json OUT]
 
@@ -14,11 +15,13 @@ import sys
 from pathlib import Path
 
 import numpy as np
+import torch
 
 from rsmt.evaluation.benchmark import CONTEXT, ModelMethod, Scorer
 from rsmt.evaluation.metrics import SKATE_HEIGHT
 from rsmt.io import atomic_write_json
 from rsmt.phase.label import from_phase_vector
+from rsmt.training.controls import warp_time
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from controls import probe_arguments, probe_windows  # noqa: E402
@@ -48,6 +51,16 @@ def phase_rate(phase: np.ndarray) -> list[float]:
     return ((step * amp[:, 1:]).sum(-1) / np.maximum(amp[:, 1:].sum(-1), 1e-9)).mean(0).round(3).tolist()
 
 
+def eased(p: np.ndarray, frames: int) -> np.ndarray:
+    """``p`` (N, T, J, 3) with the frames after the context replayed by the training's eased time warp
+    (:func:`rsmt.training.controls.warp_time`) so that the captured frame 9 + L falls at 9 + ``frames``."""
+    tau = warp_time(torch.full((len(p),), L / frames), p.shape[1], frames)[0].numpy()
+    i0 = np.floor(tau).astype(int)
+    i1, a = np.minimum(i0 + 1, p.shape[1] - 1), (tau - i0)[..., None, None]
+    take = lambda i: np.take_along_axis(p, i[..., None, None], axis=1)  # noqa: E731
+    return take(i0) * (1 - a) + take(i1) * a
+
+
 def main() -> None:
     a = probe_arguments(__doc__, every=4)
     engine, cache, w = probe_windows(a)
@@ -56,7 +69,8 @@ def main() -> None:
     last = w.positions[:, CONTEXT - 1:CONTEXT]
     out = {"windows": int(len(w.positions)), "checkpoint": a.checkpoint or "bundled",
            "captured": profile(w.positions[:, CONTEXT - 1:CONTEXT + L], sc),
-           "captured_twice_as_fast": profile(w.positions[:, CONTEXT - 1:CONTEXT + L:2], sc)}
+           "captured_twice_as_fast": profile(w.positions[:, CONTEXT - 1:CONTEXT + L:2], sc),
+           "captured_eased": profile(eased(w.positions, L // 2)[:, CONTEXT - 1:CONTEXT + L // 2], sc)}
     out["captured"]["phase_rate"] = phase_rate(w.phase[:, CONTEXT - 1:CONTEXT + L])
     for frames in (L, L // 2):
         p, _ = method(w, L, cache.skeleton, frames=frames)

@@ -96,11 +96,12 @@ def test_controls_options_train_and_are_recorded(phased_cache, tmp_path, capsys)
     out = tmp_path / "run"
     assert _train(phased_cache, out, "--max-steps", "2", "--checkpoint-every", "2", "--style-swap", "0.5",
                   "--move-fraction", "0.5", "--style-weight", "0.2", "--skate-weight", "0.3", "--move-range", "-1.5",
-                  "2.5", "--warp-fraction", "0.5", "--warp-top", "0.5") == 0
+                  "2.5", "--warp-fraction", "0.5", "--warp-top", "0.5", "--warp-ease", "--short-fraction", "0.5") == 0
     train = json.loads((out / "config.json").read_text())["train"]
     assert (train["style_swap"], train["move_fraction"], train["style_weight"], train["skate_weight"]) == \
         (0.5, 0.5, 0.2, 0.3)
     assert (train["move_min"], train["move_max"], train["warp_fraction"], train["warp_top"]) == (-1.5, 2.5, 0.5, 0.5)
+    assert (train["warp_ease"], train["short_fraction"]) == (True, 0.5)
     trainer, batch_at, objective, _ = sampler_session(str(phased_cache), str(MANIFOLD), str(tmp_path / "s"),
                                                       device="cpu", overrides=train, validate=False)
     b = batch_at(0)
@@ -261,6 +262,45 @@ def test_warp_top_puts_the_whole_crop_into_the_generated_frames(phased_cache):
     top = gap(-1) < 1e-3  # the crop's last captured frame: 40 frames in 20
     assert 14 <= int(top.sum()) <= 30  # the sped-up rows (70% of the warped ones) ...
     assert torch.all(gap(CONTEXT + 19)[~top] > 1e-3)  # ... and the others slowed down (not left at speed 1)
+
+
+def test_an_eased_warp_keeps_the_target_and_its_captured_velocity(phased_cache):
+    """An eased time warp reaches the same captured frame at the target as a constant one, but leaves the context and
+    arrives at the captured speed (frequencies scaled frame by frame), faster between; speed 1 changes nothing."""
+    from rsmt.training.controls import time_warp
+
+    b = SamplerData(load_cache(phased_cache), "train", SamplerTrainConfig()).train_batch(2, 8, 0, 0)
+    L, two = 20, torch.full((8,), 2.0)
+    const, eased = time_warp(b, two), time_warp(b, two, L)
+    assert torch.equal(eased.positions[:, CONTEXT + L - 1], const.positions[:, CONTEXT + L - 1])
+    step = lambda x: (x.pos[:, 1:, 0] - x.pos[:, :-1, 0]).norm(dim=-1).mean(0)  # noqa: E731  root speed per frame
+    captured, s = step(b), step(eased)
+    for k in (CONTEXT - 1, CONTEXT + L - 2):  # into the first generated frame, into the target
+        assert s[k] == pytest.approx(float(captured[k]), rel=0.25)
+    assert s[CONTEXT - 1:CONTEXT + L - 1].mean() == pytest.approx(2 * float(captured[CONTEXT - 1:CONTEXT + L - 1].mean()),
+                                                                  rel=0.1)
+    assert s[CONTEXT + L // 2] > 2 * captured[CONTEXT + L // 2]
+    ratio = eased.frequency[:, CONTEXT:CONTEXT + L].mean((0, 2)) / b.frequency[:, CONTEXT:CONTEXT + L].mean((0, 2))
+    assert ratio[0] < 1.2 and ratio[-1] < 1.2 and ratio[L // 2] > 2.2
+    same = time_warp(b, torch.ones(8), L)
+    assert torch.equal(same.pos, b.pos) and torch.equal(same.frequency, b.frequency)
+
+
+def test_short_fraction_puts_that_share_of_the_updates_at_the_shortest_length(phased_cache):
+    """--short-fraction: that share of the updates at min_length (where the top speed-up is 2); 0 leaves every
+    update's length as it was."""
+    from rsmt.training.sampler import SamplerObjective
+    from rsmt.training.manifold import skeleton_ops
+
+    cache = load_cache(phased_cache)
+    lengths = lambda **kw: np.array([  # noqa: E731
+        SamplerObjective(skeleton_ops(cache), cache.spec, SamplerTrainConfig(steps=100, **kw), 1.0 / cache.fps)
+        .length_at(s) for s in range(40, 2040)])
+    plain, short = lengths(), lengths(short_fraction=0.5)
+    rng = lambda s: np.random.default_rng([0, s, 11])  # noqa: E731  the schedule's own draws, ramp done
+    assert np.array_equal(plain, [int(rng(s).integers(20, 41)) for s in range(40, 2040)])
+    assert 0.45 < (short == 20).mean() < 0.6 and (plain == 20).mean() < 0.1
+    assert short.max() == 40 and set(np.unique(short)) <= set(range(20, 41))
 
 
 def test_a_style_switch_cross_fades_into_a_placed_window_of_the_clip_style(phased_cache):

@@ -163,6 +163,12 @@ def _parser() -> argparse.ArgumentParser:
     c.add_argument("--warp-top", type=float, default=None, metavar="SHARE",
                    help="share of the sped-up rows at the top speed: all the crop's captured frames (40 after the "
                         "context) in the L generated ones, as the benchmark's dt = L/40 asks")
+    c.add_argument("--warp-ease", action="store_true", default=None,
+                   help="eased time warps: from the context's speed up and back down to the target's captured "
+                        "speed (the target keeps its velocity, as at inference), instead of one speed throughout")
+    c.add_argument("--short-fraction", type=float, default=None, metavar="SHARE",
+                   help="share of the updates at the shortest length (20 frames), the only one where the top speed "
+                        "is 2, as the benchmark's dt = 0.5 asks")
     c.add_argument("--move-target-weight", type=float, default=None,
                    help="the target-frame loss of a moved window, times this (default 1)")
     c.add_argument("--style-weight", type=float, default=None, help="weight of the style term")
@@ -369,14 +375,17 @@ def _train_overrides(args) -> dict:
     """The training-config fields given on the command line (the rest keep their defaults)."""
     keys = ("steps", "batch_size", "lr", "seed", "checkpoint_every", "style_clips", "bf16", "style_swap",
             "switch_fraction", "move_fraction", "warp_fraction", "style_weight",
-            "style_model", "move_target_weight", "decay_start", "skate_weight", "warp_top", "ema")
+            "style_model", "move_target_weight", "decay_start", "skate_weight", "warp_top", "ema",
+            "short_fraction", "warp_ease")
     for k, least in (("batch_size", 1), ("style_clips", 0), ("lr", 1e-12), ("style_swap", 0), ("move_fraction", 0),
                      ("warp_fraction", 0), ("switch_fraction", 0), ("style_weight", 0),
-                     ("move_target_weight", 0), ("decay_start", 0), ("skate_weight", 0), ("warp_top", 0), ("ema", 0)):
+                     ("move_target_weight", 0), ("decay_start", 0), ("skate_weight", 0), ("warp_top", 0), ("ema", 0),
+                     ("short_fraction", 0)):
         v = getattr(args, k, None)
         if v is not None and not v >= least:
             raise RsmtError(f"--{k.replace('_', '-')} must be {'positive' if least else 'non-negative'}, got {v}")
-    for k in ("style_swap", "move_fraction", "warp_fraction", "switch_fraction", "decay_start", "warp_top"):
+    for k in ("style_swap", "move_fraction", "warp_fraction", "switch_fraction", "decay_start", "warp_top",
+              "short_fraction"):
         v = getattr(args, k, None)
         if v is not None and v > 1:
             raise RsmtError(f"--{k.replace('_', '-')} is a share, between 0 and 1, got {v}")

@@ -138,15 +138,44 @@ def _resample(x: torch.Tensor, i0: torch.Tensor, i1: torch.Tensor, a: torch.Tens
     return _lerp(g(i0), g(i1), a)
 
 
-def time_warp(b, speed: torch.Tensor):
+EASE = 0.25  # an eased time warp's speed ramps over this share of the generated frames at each end
+
+
+def _eased_time(u: torch.Tensor) -> torch.Tensor:
+    """G(u) = ∫₀ᵘ g for the speed bump g of an eased warp (0 at u = 0 and 1, smoothstep ramps over EASE at each end,
+    1 between): G(1) = 1 − EASE. ``u`` clamped to [0, 1]."""
+    u = u.clamp(0.0, 1.0)
+    ramp = lambda x: EASE * (x ** 3 - x ** 4 / 2)  # noqa: E731  ∫ of smoothstep(t / EASE) up to t = EASE·x
+    return torch.where(u < EASE, ramp(u / EASE),
+                       torch.where(u > 1 - EASE, (1 - EASE) - ramp((1 - u) / EASE), EASE / 2 + (u - EASE)))
+
+
+def warp_time(speed: torch.Tensor, frames: int, length: int | None = None) -> tuple[torch.Tensor, torch.Tensor]:
+    """The captured time each frame of a time-warped crop of ``frames`` frames shows, and the captured frames per
+    frame there: ((B, frames), (B, frames)) float64, for ``speed`` (B,) (see :func:`time_warp`)."""
+    k = torch.arange(frames, dtype=torch.float64, device=speed.device)
+    s = speed.to(torch.float64)[:, None]
+    if length is None:
+        tau, rate = (CONTEXT - 1) + s * (k - (CONTEXT - 1)), s.expand(-1, frames)
+    else:
+        u = (k - (CONTEXT - 1)) / length
+        bump = _eased_time(u) / (1 - EASE)  # 0 → 1 over the generated frames
+        tau = (CONTEXT - 1) + length * (u.clamp(0, 1) + (s - 1) * bump) + (k - (CONTEXT - 1) - length).clamp(min=0)
+        rate = torch.cat([s.new_ones(len(s), 1), torch.diff(tau, dim=1)], dim=1)
+    return torch.where(k < CONTEXT, k, tau).clamp(0, frames - 1), rate
+
+
+def time_warp(b, speed: torch.Tensor, length: int | None = None):
     """A copy of the batch with the frames after the context resampled at ``speed`` (B,) captured frames per frame
-    (1: unchanged, exactly): frame k ≥ 10 shows captured time 9 + s·(k − 9), clamped to the crop."""
+    (1: unchanged, exactly): frame k ≥ 10 shows captured time 9 + s·(k − 9), clamped to the crop. With ``length``
+    (eased): the same captured time 9 + s·L at the target frame 9 + L, but the speed goes from 1 at the context to
+    1 + (s − 1) / (1 − EASE) and back to 1 at the target (then 1), so the motion leaves the context and reaches the
+    target at their captured velocities, as a transition of another duration between the same frames must."""
     from dataclasses import replace
 
     B, T = b.pos.shape[:2]
-    k = torch.arange(T, dtype=torch.float64, device=b.pos.device)
-    tau = (CONTEXT - 1) + speed.to(torch.float64)[:, None] * (k - (CONTEXT - 1))
-    tau = torch.where(k < CONTEXT, k, tau).clamp(0, T - 1)
+    k = torch.arange(T, device=b.pos.device)
+    tau, rate = warp_time(speed, T, length)
     i0 = tau.floor().long()
     i1, a = (i0 + 1).clamp(max=T - 1), tau - i0
     warped = (speed != 1)[:, None, None] & (k >= CONTEXT)[None, :, None]  # (B, T, 1): resampled frames
@@ -156,7 +185,7 @@ def time_warp(b, speed: torch.Tensor):
     rot = _resample(b.rot6d, i0, i1, a)
     rot = torch.where(warped[..., None], quat.orthonormalize_6d(rot), b.rot6d)
     freq = _resample(b.frequency, i0, i1, a)
-    freq = torch.where(warped, freq * speed.to(freq.dtype)[:, None, None], freq)
+    freq = torch.where(warped, freq * rate.to(freq.dtype)[:, :, None], freq)
     return replace(b, pos=pos, vel=vel, rot6d=rot, positions=_resample(b.positions, i0, i1, a),
                    phase=_resample(b.phase, i0, i1, a), contacts=_resample(b.contacts, i0, i1, a), frequency=freq)
 

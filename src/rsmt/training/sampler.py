@@ -57,6 +57,10 @@ class SamplerTrainConfig(RolloutTrainConfig):
     move_target_weight: float = 1.0  # the target-frame loss of a moved row, times this
     warp_fraction: float = 0.0  # share of the other rows resampled in time (speed 0.5 to 2: durations)
     warp_top: float = 0.0  # share of the sped-up rows at the top speed: the whole crop's motion in L frames
+    warp_ease: bool = False  # eased warps: the speed goes from 1 at the context to above s and back to 1 at the
+    # target (rsmt.training.controls.time_warp), so the target keeps its captured velocity, as at inference
+    short_fraction: float = 0.0  # share of the updates at min_length, where the top speed is 2 (the crop's 40 frames
+    # in 20: the benchmark's dt = 0.5); the others' lengths are uniform up to the ramped maximum
     style_weight: float = 0.0  # weight of the style term (a frozen style classifier's statistics)
     skate_weight: float = 0.0  # weight of the foot-skate term: generated feet's speed where their height says contact
     style_model: str = ""  # that classifier's folder ("": the bundled style classifier)
@@ -83,7 +87,10 @@ class SamplerObjective:
     def length_at(self, step: int) -> int:
         t = self.t
         hi = t.min_length + (t.max_length - t.min_length) * min(1.0, step / max(1.0, t.ramp_fraction * t.steps))
-        return int(np.random.default_rng([t.seed, step, 11]).integers(t.min_length, int(round(hi)) + 1))
+        rng = np.random.default_rng([t.seed, step, 11])
+        if t.short_fraction > 0 and rng.random() < t.short_fraction:
+            return t.min_length
+        return int(rng.integers(t.min_length, int(round(hi)) + 1))
 
     def rollout(self, model, b: Batch, length: int, noise: bool = True, keep_attention: bool = False, pos=None,
                 vel=None):
@@ -106,7 +113,7 @@ class SamplerObjective:
             u, up = torch.rand(B, device=dev), torch.rand(B, device=dev) < SPEED_UP
             u = torch.where(up & (torch.rand(B, device=dev) < t.warp_top), torch.ones_like(u), u)  # sped-up rows only
             speed = torch.where(up, 1.0 + (top - 1.0) * u, 0.5 + 0.5 * u)
-            b = time_warp(b, torch.where(warped, speed, torch.ones_like(speed)))
+            b = time_warp(b, torch.where(warped, speed, torch.ones_like(speed)), length if t.warp_ease else None)
         pos, vel, positions = b.pos, b.vel, b.positions
         if t.move_fraction > 0:
             moved = (torch.rand(B, device=dev) < t.move_fraction) & ~swap & ~warped
