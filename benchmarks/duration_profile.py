@@ -1,7 +1,9 @@
 """Where the halved duration's foot skate comes from: frame by frame over a transition, at the benchmark's L = 40 and
 at dt = 0.5 (the same target in 20 frames), the foot skate, the lowest foot's height, the root's speed and the gait
 phase's rate, against the captured frames, the captured frames played twice as fast and the captured frames replayed
-by the training's eased time warp (from the context's speed up and back down to the target's, 2.33× between).
+by the training's eased time warp (from the context's speed up and back down to the target's, 2.33× between); and
+at dt = 0.5 again with the target arriving twice as fast (the frame before it moved back), as a warp at one speed
+has it.
 
     .venv/bin/python benchmarks/duration_profile.py --data cache/bandai [--checkpoint RUN] [--every 4] [--json OUT]
 
@@ -12,6 +14,7 @@ phase rate is the amplitude-weighted mean of each phase channel's angle step (ra
 from __future__ import annotations
 
 import sys
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -72,12 +75,16 @@ def main() -> None:
            "captured_twice_as_fast": profile(w.positions[:, CONTEXT - 1:CONTEXT + L:2], sc),
            "captured_eased": profile(eased(w.positions, L // 2)[:, CONTEXT - 1:CONTEXT + L // 2], sc)}
     out["captured"]["phase_rate"] = phase_rate(w.phase[:, CONTEXT - 1:CONTEXT + L])
-    for frames in (L, L // 2):
-        p, _ = method(w, L, cache.skeleton, frames=frames)
+    # the target of a sampler taught by warps at one speed: its frame before moved so that it arrives twice as fast
+    fast = w.positions.copy()
+    fast[:, CONTEXT + L - 2] = 2 * w.positions[:, CONTEXT + L - 2] - w.positions[:, CONTEXT + L - 1]
+    for name, frames, ww in ((f"model_{L}_frames", L, w), (f"model_{L // 2}_frames", L // 2, w),
+                             (f"model_{L // 2}_frames_target_twice_as_fast", L // 2, replace(w, positions=fast))):
+        p, _ = method(ww, L, cache.skeleton, frames=frames)
         row = profile(np.concatenate([last, p], 1), sc)
         row["phase_rate"] = phase_rate(np.concatenate([w.phase[:, CONTEXT - 1:CONTEXT],
                                                        engine.out_phase.cpu().numpy()], 1))
-        out[f"model_{frames}_frames"] = row
+        out[name] = row
     for k, r in out.items():
         if isinstance(r, dict):
             print(f"{k}: skate {r['skate']:.2f} cm/frame")
