@@ -78,7 +78,7 @@ def rows(result: dict) -> dict:
                       "dm1_x_unmoved": cond["dt=1, d=-1"]["last_l2p"] / m["last_l2p"],
                       "dt05_skate": cond["dt=0.5, d=1"]["foot_skate"],
                       "dt05_skate_x_gt": cond["dt=0.5, d=1"]["foot_skate"] / gt_skate})
-        out[name] = {k: round(float(v), 4) for k, v in r.items()}
+        out[name] = {k: round(float(v), 6) for k, v in r.items()}
     return out
 
 
