@@ -90,13 +90,6 @@ def test_the_skate_term_is_the_benchmarks_foot_skate(phased_cache):
     assert got == pytest.approx(want, rel=1e-4)
     drag = gen + torch.linspace(0, 40, L)[None, :, None, None] * torch.tensor([1.0, 0.0, 0.0])
     assert float(foot_skate(drag, gt, b.contacts, L)) > got + 1.0
-    # over some rows only (the sped-up ones): the metric on those rows, at the whole batch's contact heights
-    rows = torch.tensor([True, False, True, False, False, True, False, False])
-    want = metric(gt[rows, CONTEXT - 1:CONTEXT + L].numpy(), list(range(len(feet))), floor)
-    assert float(foot_skate(gen, gt, b.contacts, L, rows=rows)) == pytest.approx(want, rel=1e-4)
-    one = drag.clone()
-    one[rows] = gen[rows]  # the other rows sliding changes nothing
-    assert float(foot_skate(one, gt, b.contacts, L, rows=rows)) == pytest.approx(want, rel=1e-4)
 
 
 def test_controls_options_train_and_are_recorded(phased_cache, tmp_path, capsys):
@@ -104,13 +97,12 @@ def test_controls_options_train_and_are_recorded(phased_cache, tmp_path, capsys)
     assert _train(phased_cache, out, "--max-steps", "2", "--checkpoint-every", "2", "--style-swap", "0.5",
                   "--move-fraction", "0.5", "--style-weight", "0.2", "--skate-weight", "0.3", "--move-range", "-1.5",
                   "2.5", "--warp-fraction", "0.5", "--warp-top", "0.5", "--warp-ease", "--short-fraction", "0.5",
-                  "--fast-skate-weight", "2", "--move-target-phase") == 0
+                  "--move-target-phase") == 0
     train = json.loads((out / "config.json").read_text())["train"]
     assert (train["style_swap"], train["move_fraction"], train["style_weight"], train["skate_weight"]) == \
         (0.5, 0.5, 0.2, 0.3)
     assert (train["move_min"], train["move_max"], train["warp_fraction"], train["warp_top"]) == (-1.5, 2.5, 0.5, 0.5)
-    assert (train["warp_ease"], train["short_fraction"], train["fast_skate_weight"]) == (True, 0.5, 2.0)
-    assert train["move_target_phase"] is True
+    assert (train["warp_ease"], train["short_fraction"], train["move_target_phase"]) == (True, 0.5, True)
     trainer, batch_at, objective, _ = sampler_session(str(phased_cache), str(MANIFOLD), str(tmp_path / "s"),
                                                       device="cpu", overrides=train, validate=False)
     b = batch_at(0)
@@ -141,7 +133,6 @@ def test_moved_rows_get_the_phase_losses_at_the_target_frame_only_when_asked(pha
     (["--move-fraction", "-0.1"], "--move-fraction must be non-negative"),
     (["--move-range", "2", "-1"], "--move-range needs LO < HI"),
     (["--warp-top", "1.5"], "--warp-top is a share"),
-    (["--fast-skate-weight", "-1"], "--fast-skate-weight must be non-negative"),
     (["--init", "MANIFOLD"], "not a sampler"),
     (["--init", "missing-run"], "no such model folder"),
 ])
@@ -282,12 +273,11 @@ def test_warp_top_puts_the_whole_crop_into_the_generated_frames(phased_cache):
     b = data.train_batch(2, 32, 0, 0)
     objective = SamplerObjective(skeleton_ops(cache), cache.spec, t, 1.0 / cache.fps)
     torch.manual_seed(0)
-    w, *_, fast = objective.augment(b, 20)
+    w, *_ = objective.augment(b, 20)
     gap = lambda frame: (w.positions[:, CONTEXT + 19] - b.positions[:, frame]).abs().flatten(1).amax(1)  # noqa: E731
     top = gap(-1) < 1e-3  # the crop's last captured frame: 40 frames in 20
     assert 14 <= int(top.sum()) <= 30  # the sped-up rows (70% of the warped ones) ...
     assert torch.all(gap(CONTEXT + 19)[~top] > 1e-3)  # ... and the others slowed down (not left at speed 1)
-    assert torch.equal(fast, top)  # the rows the fast skate weight scores are the sped-up ones
 
 
 def test_an_eased_warp_keeps_the_target_and_its_captured_velocity(phased_cache):

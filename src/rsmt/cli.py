@@ -176,8 +176,6 @@ def _parser() -> argparse.ArgumentParser:
     c.add_argument("--style-weight", type=float, default=None, help="weight of the style term")
     c.add_argument("--skate-weight", type=float, default=None,
                    help="weight of the foot-skate term (generated feet's speed where their own height says contact)")
-    c.add_argument("--fast-skate-weight", type=float, default=None,
-                   help="weight of the foot-skate term on the sped-up (time-warped) windows alone, added to the above")
     c.add_argument("--style-dropout", type=float, default=0.0, metavar="SHARE",
                    help="share of style clips replaced by a learned null style, so that --style-strength can "
                         "strengthen a style at inference")
@@ -380,12 +378,11 @@ def _train_overrides(args) -> dict:
     keys = ("steps", "batch_size", "lr", "seed", "checkpoint_every", "style_clips", "bf16", "style_swap",
             "switch_fraction", "move_fraction", "warp_fraction", "style_weight",
             "style_model", "move_target_weight", "decay_start", "skate_weight", "warp_top", "ema",
-            "short_fraction", "warp_ease", "fast_skate_weight",
-            "move_target_phase")
+            "short_fraction", "warp_ease", "move_target_phase")
     for k, least in (("batch_size", 1), ("style_clips", 0), ("lr", 1e-12), ("style_swap", 0), ("move_fraction", 0),
                      ("warp_fraction", 0), ("switch_fraction", 0), ("style_weight", 0),
                      ("move_target_weight", 0), ("decay_start", 0), ("skate_weight", 0), ("warp_top", 0), ("ema", 0),
-                     ("short_fraction", 0), ("fast_skate_weight", 0)):
+                     ("short_fraction", 0)):
         v = getattr(args, k, None)
         if v is not None and not v >= least:
             raise RsmtError(f"--{k.replace('_', '-')} must be {'positive' if least else 'non-negative'}, got {v}")

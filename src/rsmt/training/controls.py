@@ -26,10 +26,7 @@ Three changes to some rows of each batch reward the controls instead:
   slower, which is what a changed duration asks (the benchmark's dt = 0.5 is s = 2).
 - **The skate term** (``skate_weight``, every row): the benchmark's foot-skate measure on the generated feet, with
   contacts from their own heights (:func:`foot_skate`): the planted-feet signal for the rows whose captured feet no
-  longer fit (moved, warped and swapped rows), where the contact term's captured contacts say nothing. The sped-up
-  rows can have their own weight (``fast_skate_weight``): a captured walk replayed faster slides its feet more per
-  frame near the ground (lift-off and touch-down go by faster), so imitating it cannot plant the feet as the
-  benchmark's halved duration asks; the term on those rows alone can.
+  longer fit (moved, warped and swapped rows), where the contact term's captured contacts say nothing.
 - **The style term** (``style_weight``, every row): the mean and standard deviation over time of a frozen style
   classifier's last two layers on the generated frames against the same statistics on a crop of the style clip of the
   generated length (the style guidance of SMooDi). The classifier is the benchmark's style classifier, never the
@@ -98,20 +95,16 @@ def height_contacts(feet: torch.Tensor, gt_feet: torch.Tensor, gt_contacts: torc
     return (2.0 - torch.pow(2.0, h / CONTACT_BAND)).clamp(0.0, 1.0)
 
 
-def foot_skate(feet: torch.Tensor, gt_feet: torch.Tensor, gt_contacts: torch.Tensor, length: int,
-               rows: torch.Tensor | None = None) -> torch.Tensor:
+def foot_skate(feet: torch.Tensor, gt_feet: torch.Tensor, gt_contacts: torch.Tensor, length: int) -> torch.Tensor:
     """The benchmark's foot skate (:func:`rsmt.evaluation.metrics.foot_skate`) of generated foot joints ``feet``
     (B, L, 4, 3), differentiable: their speed from frame to frame (the first from the last context frame of
     ``gt_feet`` (B, T, 4, 3)) weighted by :func:`height_contacts` of their own heights (no gradient), averaged over
     the weighted frames. Unlike the contact term it needs no captured contacts, so it scores every row alike: moved,
-    time-warped and swapped rows, whose captured feet are not where the generated ones should be planted. ``rows``
-    (B,) bool: the measure over those rows only (the contact heights still from the whole batch)."""
+    time-warped and swapped rows, whose captured feet are not where the generated ones should be planted."""
     sl = slice(CONTEXT, CONTEXT + length)
     p = torch.cat([gt_feet[:, CONTEXT - 1:CONTEXT], feet], dim=1)
     v = ((p[:, 1:] - p[:, :-1]).pow(2).sum(-1) + 1e-8).sqrt()  # (B, L, 4) cm/frame, smooth at rest
     w = height_contacts(feet, gt_feet[:, sl], gt_contacts[:, sl]).detach()
-    if rows is not None:
-        w = w * rows[:, None, None].to(w.dtype)
     return (v * w).sum() / (w > 0).sum().clamp_min(1)
 
 

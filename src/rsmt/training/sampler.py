@@ -64,7 +64,6 @@ class SamplerTrainConfig(RolloutTrainConfig):
     # in 20: the benchmark's dt = 0.5); the others' lengths are uniform up to the ramped maximum
     style_weight: float = 0.0  # weight of the style term (a frozen style classifier's statistics)
     skate_weight: float = 0.0  # weight of the foot-skate term: generated feet's speed where their height says contact
-    fast_skate_weight: float = 0.0  # weight of the same term on the sped-up rows alone (added to the one above)
     style_model: str = ""  # that classifier's folder ("": the bundled style classifier)
 
 
@@ -104,11 +103,10 @@ class SamplerObjective:
 
     def augment(self, b: Batch, length: int):
         """The controls' rows of a training batch (:mod:`rsmt.training.controls`): (the batch with its time-warped
-        rows, pos / vel / positions with the moved rows' targets, the swapped rows (B,), the moved rows (B,), the
-        sped-up rows (B,))."""
+        rows, pos / vel / positions with the moved rows' targets, the swapped rows (B,), the moved rows (B,))."""
         B, dev, t = b.pos.shape[0], b.pos.device, self.t
         swap = torch.zeros(B, dtype=torch.bool, device=dev) if b.swap is None else b.swap.to(dev)
-        warped = moved = fast = torch.zeros_like(swap)
+        warped = moved = torch.zeros_like(swap)
         if t.warp_fraction > 0:  # before the moves: a moved row is never warped
             warped = (torch.rand(B, device=dev) < t.warp_fraction) & ~swap
             top = min(2.0, (b.pos.shape[1] - CONTEXT) / length)
@@ -116,22 +114,21 @@ class SamplerObjective:
             u, up = torch.rand(B, device=dev), torch.rand(B, device=dev) < SPEED_UP
             u = torch.where(up & (torch.rand(B, device=dev) < t.warp_top), torch.ones_like(u), u)  # sped-up rows only
             speed = torch.where(up, 1.0 + (top - 1.0) * u, 0.5 + 0.5 * u)
-            fast = warped & up & (speed > 1.0)
             b = time_warp(b, torch.where(warped, speed, torch.ones_like(speed)), length if t.warp_ease else None)
         pos, vel, positions = b.pos, b.vel, b.positions
         if t.move_fraction > 0:
             moved = (torch.rand(B, device=dev) < t.move_fraction) & ~swap & ~warped
             d = t.move_min + (t.move_max - t.move_min) * torch.rand(B, device=dev)
             pos, vel, positions = move_targets(b, length, moved, d)
-        return b, pos, vel, positions, swap, moved, fast
+        return b, pos, vel, positions, swap, moved
 
     def losses(self, model, b: Batch, length: int, noise: bool = True) -> dict[str, torch.Tensor]:
         B = b.pos.shape[0]
         if model.training:
-            b, pos, vel, positions, swap, moved, fast = self.augment(b, length)
+            b, pos, vel, positions, swap, moved = self.augment(b, length)
         else:  # validation: plain windows
             pos, vel, positions = b.pos, b.vel, b.positions
-            swap = moved = fast = torch.zeros(B, dtype=torch.bool, device=b.pos.device)
+            swap = moved = torch.zeros(B, dtype=torch.bool, device=b.pos.device)
         plain = (~swap & ~moved).to(b.pos.dtype)
         moved_f, swap_f = moved.to(b.pos.dtype), swap.to(b.pos.dtype)
         r = self.rollout(model, b, length, noise, pos=pos, vel=vel)
@@ -174,9 +171,6 @@ class SamplerObjective:
         if self.t.skate_weight > 0:
             parts["skate"] = foot_skate(r["positions"][:, :, self.feet_all], positions[:, :, self.feet_all],
                                         b.contacts, length) / L
-        if self.t.fast_skate_weight > 0 and fast.any():
-            parts["skate_fast"] = foot_skate(r["positions"][:, :, self.feet_all], positions[:, :, self.feet_all],
-                                             b.contacts, length, rows=fast) / L
         if self.style_model is not None and self.t.style_weight > 0:
             gen = generated_style_features(r["positions"], r["rot6d"], positions[:, CONTEXT - 1],
                                            b.rot6d[:, CONTEXT - 1], self.spec)
@@ -192,8 +186,6 @@ class SamplerObjective:
         phase = sum(parts[k] for k in PHASE_TERMS if k in parts)
         style = t.style_weight * parts["style"] if "style" in parts else 0.0
         skate = t.skate_weight * parts["skate"] if "skate" in parts else 0.0
-        if "skate_fast" in parts:
-            skate = skate + t.fast_skate_weight * parts["skate_fast"]
         return parts["pos"] + parts["rot"] + t.target_weight * parts["target"] + t.phase_weight * phase + \
             t.contact_weight * parts["contact"] + style + skate
 
