@@ -97,13 +97,12 @@ def test_controls_options_train_and_are_recorded(phased_cache, tmp_path, capsys)
     assert _train(phased_cache, out, "--max-steps", "2", "--checkpoint-every", "2", "--style-swap", "0.5",
                   "--move-fraction", "0.5", "--style-weight", "0.2", "--skate-weight", "0.3", "--move-range", "-1.5",
                   "2.5", "--warp-fraction", "0.5", "--warp-top", "0.5", "--warp-ease", "--short-fraction", "0.5",
-                  "--move-target-phase", "--move-root-weight", "0.5") == 0
+                  "--move-root-weight", "0.5") == 0
     train = json.loads((out / "config.json").read_text())["train"]
     assert (train["style_swap"], train["move_fraction"], train["style_weight"], train["skate_weight"]) == \
         (0.5, 0.5, 0.2, 0.3)
     assert (train["move_min"], train["move_max"], train["warp_fraction"], train["warp_top"]) == (-1.5, 2.5, 0.5, 0.5)
-    assert (train["warp_ease"], train["short_fraction"], train["move_target_phase"]) == (True, 0.5, True)
-    assert train["move_root_weight"] == 0.5
+    assert (train["warp_ease"], train["short_fraction"], train["move_root_weight"]) == (True, 0.5, 0.5)
     trainer, batch_at, objective, _ = sampler_session(str(phased_cache), str(MANIFOLD), str(tmp_path / "s"),
                                                       device="cpu", overrides=train, validate=False)
     b = batch_at(0)
@@ -111,21 +110,6 @@ def test_controls_options_train_and_are_recorded(phased_cache, tmp_path, capsys)
     assert b.swap.sum() == 2 and {"style", "style_swapped", "skate"} <= set(parts)
     assert all(torch.isfinite(v) for v in parts.values())
     assert parts["style_swapped"] > 0
-
-
-def test_moved_rows_get_the_phase_losses_at_the_target_frame_only_when_asked(phased_cache, tmp_path):
-    """Every row moved: without --move-target-phase no phase loss at all (the move changes the timing); with it, the
-    phase losses of the target frame alone (the same rollout's last frame against the captured phase)."""
-    got = {}
-    for on in (False, True):
-        over = {"move_fraction": 1.0, "move_target_phase": on, "steps": 1, "batch_size": 4}
-        trainer, batch_at, objective, _ = sampler_session(str(phased_cache), str(MANIFOLD), str(tmp_path / str(on)),
-                                                          device="cpu", overrides=over, validate=False)
-        torch.manual_seed(0)
-        got[on] = objective.losses(trainer.model, batch_at(0), 20)
-    for k in ("phase", "phase_hat", "amplitude", "frequency"):
-        assert got[False][k].item() == 0.0 and got[True][k].item() > 0.0, k
-    assert torch.isclose(got[False]["target"], got[True]["target"])  # the same rollout: only the phase terms differ
 
 
 def test_the_moved_root_path_term_scores_the_root_on_the_ramped_path(phased_cache, tmp_path):

@@ -56,7 +56,6 @@ class SamplerTrainConfig(RolloutTrainConfig):
     move_max: float = 2.0  # (d = 1: unmoved; the benchmark's Table 3 asks d = 2 and d = -1)
     move_target_weight: float = 1.0  # the target-frame loss of a moved row, times this
     move_root_weight: float = 0.0  # a moved row's root scored on the moved captured path (its ramp), times this
-    move_target_phase: bool = False  # a moved row also gets the phase losses at its target frame (the captured phase)
     warp_fraction: float = 0.0  # share of the other rows resampled in time (speed 0.5 to 2: durations)
     warp_top: float = 0.0  # share of the sped-up rows at the top speed: the whole crop's motion in L frames
     warp_ease: bool = False  # eased warps: the speed goes from 1 at the context to above s and back to 1 at the
@@ -162,14 +161,11 @@ class SamplerObjective:
             scale = sampler.manifold.phase_scale  # phase errors in units of each channel's mean amplitude
             sv = scale.repeat_interleave(2)
             gt_amp = gt_phase.reshape(*gt_phase.shape[:-1], -1, 2).norm(dim=-1)
-            # plain rows: every frame; moved rows (with move_target_phase): the target frame's captured phase only
-            at_target = moved_f if self.t.move_target_phase else None
-            ph = lambda e: per(row(e), plain) + (per(row(e[:, -1:]), at_target) if at_target is not None else 0.0)  # noqa: E731
             parts.update({
-                "phase_hat": ph(((r["phase_hat"] - gt_phase) / sv).pow(2)),
-                "amplitude": ph(((r["amplitude"] - gt_amp) / scale).pow(2)),
-                "frequency": ph((r["frequency"] - b.frequency[:, sl]).pow(2)),
-                "phase": ph(((r["phase"] - gt_phase) / sv).pow(2)),
+                "phase_hat": per(row(((r["phase_hat"] - gt_phase) / sv).pow(2)), plain),
+                "amplitude": per(row(((r["amplitude"] - gt_amp) / scale).pow(2)), plain),
+                "frequency": per(row((r["frequency"] - b.frequency[:, sl]).pow(2)), plain),
+                "phase": per(row(((r["phase"] - gt_phase) / sv).pow(2)), plain),
             })
         if self.t.skate_weight > 0:
             parts["skate"] = foot_skate(r["positions"][:, :, self.feet_all], positions[:, :, self.feet_all],
