@@ -96,13 +96,12 @@ def test_controls_options_train_and_are_recorded(phased_cache, tmp_path, capsys)
     out = tmp_path / "run"
     assert _train(phased_cache, out, "--max-steps", "2", "--checkpoint-every", "2", "--style-swap", "0.5",
                   "--move-fraction", "0.5", "--style-weight", "0.2", "--skate-weight", "0.3", "--move-range", "-1.5",
-                  "2.5", "--warp-fraction", "0.5", "--warp-top", "0.5", "--warp-ease", "--short-fraction", "0.5",
-                  "--move-root-weight", "0.5") == 0
+                  "2.5", "--warp-fraction", "0.5", "--warp-top", "0.5", "--warp-ease", "--short-fraction", "0.5") == 0
     train = json.loads((out / "config.json").read_text())["train"]
     assert (train["style_swap"], train["move_fraction"], train["style_weight"], train["skate_weight"]) == \
         (0.5, 0.5, 0.2, 0.3)
     assert (train["move_min"], train["move_max"], train["warp_fraction"], train["warp_top"]) == (-1.5, 2.5, 0.5, 0.5)
-    assert (train["warp_ease"], train["short_fraction"], train["move_root_weight"]) == (True, 0.5, 0.5)
+    assert (train["warp_ease"], train["short_fraction"]) == (True, 0.5)
     trainer, batch_at, objective, _ = sampler_session(str(phased_cache), str(MANIFOLD), str(tmp_path / "s"),
                                                       device="cpu", overrides=train, validate=False)
     b = batch_at(0)
@@ -110,20 +109,6 @@ def test_controls_options_train_and_are_recorded(phased_cache, tmp_path, capsys)
     assert b.swap.sum() == 2 and {"style", "style_swapped", "skate"} <= set(parts)
     assert all(torch.isfinite(v) for v in parts.values())
     assert parts["style_swapped"] > 0
-
-
-def test_the_moved_root_path_term_scores_the_root_on_the_ramped_path(phased_cache, tmp_path):
-    """Every row moved: --move-root-weight adds the root's frame-by-frame miss of the moved captured path (the same
-    rollout, so the difference of the position terms is that miss times the weight)."""
-    got = {}
-    for w in (0.0, 2.0):
-        over = {"move_fraction": 1.0, "move_root_weight": w, "steps": 1, "batch_size": 4}
-        trainer, batch_at, objective, _ = sampler_session(str(phased_cache), str(MANIFOLD), str(tmp_path / str(w)),
-                                                          device="cpu", overrides=over, validate=False)
-        torch.manual_seed(0)
-        got[w] = objective.losses(trainer.model, batch_at(0), 20)
-    assert torch.isclose(got[0.0]["target"], got[2.0]["target"])  # the same rollout and moved targets
-    assert got[2.0]["pos"].item() > got[0.0]["pos"].item() + 1e-4
 
 
 @pytest.mark.parametrize("args, message", [

@@ -171,8 +171,6 @@ def _parser() -> argparse.ArgumentParser:
                         "is 2, as the benchmark's dt = 0.5 asks")
     c.add_argument("--move-target-weight", type=float, default=None,
                    help="the target-frame loss of a moved window, times this (default 1)")
-    c.add_argument("--move-root-weight", type=float, default=None,
-                   help="a moved window's root also scored frame by frame on the moved captured path, times this")
     c.add_argument("--style-weight", type=float, default=None, help="weight of the style term")
     c.add_argument("--skate-weight", type=float, default=None,
                    help="weight of the foot-skate term (generated feet's speed where their own height says contact)")
@@ -378,11 +376,11 @@ def _train_overrides(args) -> dict:
     keys = ("steps", "batch_size", "lr", "seed", "checkpoint_every", "style_clips", "bf16", "style_swap",
             "switch_fraction", "move_fraction", "warp_fraction", "style_weight",
             "style_model", "move_target_weight", "decay_start", "skate_weight", "warp_top", "ema",
-            "short_fraction", "warp_ease", "move_root_weight")
+            "short_fraction", "warp_ease")
     for k, least in (("batch_size", 1), ("style_clips", 0), ("lr", 1e-12), ("style_swap", 0), ("move_fraction", 0),
                      ("warp_fraction", 0), ("switch_fraction", 0), ("style_weight", 0),
                      ("move_target_weight", 0), ("decay_start", 0), ("skate_weight", 0), ("warp_top", 0), ("ema", 0),
-                     ("short_fraction", 0), ("move_root_weight", 0)):
+                     ("short_fraction", 0)):
         v = getattr(args, k, None)
         if v is not None and not v >= least:
             raise RsmtError(f"--{k.replace('_', '-')} must be {'positive' if least else 'non-negative'}, got {v}")

@@ -18,9 +18,7 @@ Three changes to some rows of each batch reward the controls instead:
   by d ~ U(``move_min``, ``move_max``) on the ground (d = 1: unmoved; the benchmark's Table 3 asks d = 2 and d = −1),
   and the captured root path is moved by the same offset times a smooth ramp over the generated frames. Per-frame positions are scored relative to the root (the warped path alone would slide the
   feet), the target frame in absolute positions, plus contact; the phase losses, whose timing the move changes, are
-  left out. With ``move_root_weight`` the root is also scored on the moved path, frame by frame: left free, a far target's
-  root may jump to speed at the first generated frame (the feet then slide), where the ramp starts and ends at the
-  captured velocities.
+  left out.
 - **Time warps** (``warp_fraction`` of the rows that are neither swapped nor moved): the captured frames after the
   context are resampled in time by a speed s ~ U(0.5, min(2, frames available / L)), so L generated frames do the
   motion of s·L captured ones (positions and phases interpolated, 6D rotations interpolated and re-orthonormalised,

@@ -55,7 +55,6 @@ class SamplerTrainConfig(RolloutTrainConfig):
     move_min: float = -1.0  # the target's offset from the last context root is scaled by d ~ U(move_min, move_max)
     move_max: float = 2.0  # (d = 1: unmoved; the benchmark's Table 3 asks d = 2 and d = -1)
     move_target_weight: float = 1.0  # the target-frame loss of a moved row, times this
-    move_root_weight: float = 0.0  # a moved row's root scored on the moved captured path (its ramp), times this
     warp_fraction: float = 0.0  # share of the other rows resampled in time (speed 0.5 to 2: durations)
     warp_top: float = 0.0  # share of the sped-up rows at the top speed: the whole crop's motion in L frames
     warp_ease: bool = False  # eased warps: the speed goes from 1 at the context to above s and back to 1 at the
@@ -147,9 +146,7 @@ class SamplerObjective:
                                   contacts).detach()
             contacts = torch.where(swap[:, None, None], own, contacts)
         parts = {
-            "pos": per(row(pos_err), plain) + per(row(rel_err) + self.t.move_root_weight * row(pos_err[:, :, 0]),
-                                                  moved_f),
-            "rot": per(row(rot_err), 1 - swap_f),
+            "pos": per(row(pos_err), plain) + per(row(rel_err), moved_f), "rot": per(row(rot_err), 1 - swap_f),
             "target": ((row(pos_err[:, -1]) + row(rot_err[:, -1])) *
                        (1 + (self.t.move_target_weight - 1) * moved_f)).mean(),
             "contact": row(contacts * speed2).mean() / L ** 2,
