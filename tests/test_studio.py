@@ -245,7 +245,14 @@ def test_download_bvh(url, studio):
     # the page's poses with the bones set to the skeleton's lengths (as the engine does before its IK), then IK
     projected = studio.engine.ops.project_bones(torch.from_numpy(pos[:, 0]).to(studio.engine.ops.lengths)).numpy()
     assert np.abs(out[10:] - projected).max() < 1e-3
-    assert np.abs(out[10:] - pos[:, 0]).max() < 5.0
+    # so each joint moved from the page's pose by at most its chain's bone-length errors, a centimetre on average
+    ops, page = studio.engine.ops, pos[:, 0]
+    chain = np.zeros(page.shape[:2])
+    for j, p in enumerate(ops.parents[1:], start=1):
+        bone = np.linalg.norm(page[:, j] - page[:, p], axis=-1)
+        chain[:, j] = chain[:, p] + np.abs(bone - float(ops.lengths[j]))
+    moved = np.linalg.norm(out[10:] - page, axis=-1)
+    assert np.all(moved <= chain + 2e-3) and moved.mean() < 1.5
     status, _, err = call(url, "/api/bvh", {**REQUEST, "positions": [1.0, 2.0], "rotations": []})
     assert status == 400 and "generated positions" in err["error"]
 
