@@ -24,7 +24,7 @@ from rsmt.evaluation.benchmark import CONTEXT, ModelMethod, Scorer
 from rsmt.evaluation.metrics import SKATE_HEIGHT
 from rsmt.io import atomic_write_json
 from rsmt.phase.label import from_phase_vector
-from rsmt.training.controls import warp_time
+from rsmt.training.controls import resample, warp_time
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from controls import probe_arguments, probe_windows  # noqa: E402
@@ -56,12 +56,9 @@ def phase_rate(phase: np.ndarray) -> list[float]:
 
 def eased(p: np.ndarray, frames: int) -> np.ndarray:
     """``p`` (N, T, J, 3) with the frames after the context replayed by the training's eased time warp
-    (:func:`rsmt.training.controls.warp_time`) so that the captured frame 9 + L falls at 9 + ``frames``."""
-    tau = warp_time(torch.full((len(p),), L / frames), p.shape[1], frames)[0].numpy()
-    i0 = np.floor(tau).astype(int)
-    i1, a = np.minimum(i0 + 1, p.shape[1] - 1), (tau - i0)[..., None, None]
-    take = lambda i: np.take_along_axis(p, i[..., None, None], axis=1)  # noqa: E731
-    return take(i0) * (1 - a) + take(i1) * a
+    (:func:`rsmt.training.controls.warp_time`, :func:`~rsmt.training.controls.resample`) so that the captured frame 9 + L falls at 9 + ``frames``."""
+    tau = warp_time(torch.full((len(p),), L / frames), p.shape[1], frames)[0]
+    return resample(torch.from_numpy(p).double(), tau).numpy().astype(p.dtype)
 
 
 def main() -> None:

@@ -131,8 +131,10 @@ def _lerp(x: torch.Tensor, y: torch.Tensor, w: torch.Tensor) -> torch.Tensor:
     return x * (1 - w) + y * w
 
 
-def _resample(x: torch.Tensor, i0: torch.Tensor, i1: torch.Tensor, a: torch.Tensor) -> torch.Tensor:
-    """x (B, T, ...) at fractional frames: x[i0] (1 − a) + x[i1] a per row (i0, i1, a: (B, T))."""
+def resample(x: torch.Tensor, tau: torch.Tensor) -> torch.Tensor:
+    """x (B, T, ...) at the fractional frames tau (B, T) (within [0, T − 1]), linearly interpolated per row."""
+    i0 = tau.floor().long()
+    i1, a = (i0 + 1).clamp(max=x.shape[1] - 1), tau - i0
     shape = (*i0.shape, *([1] * (x.dim() - 2)))
     g = lambda i: torch.gather(x, 1, i.view(shape).expand_as(x))  # noqa: E731
     return _lerp(g(i0), g(i1), a)
@@ -176,18 +178,16 @@ def time_warp(b, speed: torch.Tensor, length: int | None = None):
     B, T = b.pos.shape[:2]
     k = torch.arange(T, device=b.pos.device)
     tau, rate = warp_time(speed, T, length)
-    i0 = tau.floor().long()
-    i1, a = (i0 + 1).clamp(max=T - 1), tau - i0
     warped = (speed != 1)[:, None, None] & (k >= CONTEXT)[None, :, None]  # (B, T, 1): resampled frames
-    pos = _resample(b.pos, i0, i1, a)
+    pos = resample(b.pos, tau)
     vel = torch.cat([b.vel[:, :CONTEXT], pos[:, CONTEXT:] - pos[:, CONTEXT - 1:-1]], dim=1)
     vel = torch.where(warped[..., None], vel, b.vel)
-    rot = _resample(b.rot6d, i0, i1, a)
+    rot = resample(b.rot6d, tau)
     rot = torch.where(warped[..., None], quat.orthonormalize_6d(rot), b.rot6d)
-    freq = _resample(b.frequency, i0, i1, a)
+    freq = resample(b.frequency, tau)
     freq = torch.where(warped, freq * rate.to(freq.dtype)[:, :, None], freq)
-    return replace(b, pos=pos, vel=vel, rot6d=rot, positions=_resample(b.positions, i0, i1, a),
-                   phase=_resample(b.phase, i0, i1, a), contacts=_resample(b.contacts, i0, i1, a), frequency=freq)
+    return replace(b, pos=pos, vel=vel, rot6d=rot, positions=resample(b.positions, tau),
+                   phase=resample(b.phase, tau), contacts=resample(b.contacts, tau), frequency=freq)
 
 
 def swap_style_clips(data, b, rng: np.random.Generator, clips: int, fraction: float, switch: float = 0.0) -> None:
