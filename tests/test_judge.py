@@ -151,3 +151,41 @@ def test_style_controls_score_an_oracle_high_and_zero_velocity_low(windows, phas
     md = "\n".join(B._controls_report(res, {"40": real}, {"styles": j.styles, "sessions": j.sessions}))
     assert "| oracle |" in md and "| zero_velocity | 0.0% / 0.0% | 100.0% |" in md and "Confusion at L = 40" in md
     json.dumps(res)
+
+
+def _second_judge():
+    import importlib.util
+    from pathlib import Path
+    path = Path(__file__).resolve().parents[1] / "benchmarks" / "second_judge.py"
+    spec = importlib.util.spec_from_file_location("second_judge", path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def test_second_judge_reads_real_styles_and_calls_trivial_methods_static(windows, phased_cache):
+    """benchmarks/second_judge.py's regression judge, fitted on the committed clips: the benchmark's style study
+    through it scores an oracle of the style clip's style high and zero velocity and interpolation static."""
+    from rsmt.training.classifier import train_styles
+
+    cache = load_cache(phased_cache)
+    sj = _second_judge()
+    styles = train_styles(cache)
+    j, info = sj.fit(cache, styles, [], seed=0, batches=4, l2=1e-3)
+    assert info["crops"] == 1024 and 0 < info["static_crops"] < 1024 and info["features"] == 3 * (
+        12 * cache.spec.skeleton.num_joints + 1)
+    L, C = 40, B.CONTEXT
+
+    def oracle(w, L_, skeleton, **_):
+        idx = [next(k for k in range(len(windows.style_clip)) if np.array_equal(c, windows.style_clip[k]))
+               for c in w.style_clip]
+        return windows.positions[idx, C:C + L_], windows.rotations[idx, C:C + L_]
+
+    res = B.style_controls({"oracle": oracle, "zero_velocity": B.zero_velocity, "interpolation": B.interpolation},
+                           windows, j, L, cache.skeleton, cache.spec)
+    m = res["methods"]
+    assert res["asked_known"] > 0 and m["oracle"]["transfer"]["asked"] > 0.8
+    for trivial in ("zero_velocity", "interpolation"):
+        assert m[trivial]["transfer"]["static"] == 1 and m[trivial]["transfer"]["asked"] == 0
+    real = B.judge_real(j, windows.positions[:, C:C + L], windows.rotations[:, C:C + L], windows.style)
+    assert real["accuracy"] > 0.8

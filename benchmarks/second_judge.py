@@ -1,0 +1,156 @@
+"""A second opinion on the style controls: another style judge, of another model family, trained here on the same
+training takes with another seed, and the style-control study (transfer S2, switch S3) run again by it.
+
+    .venv/bin/python benchmarks/second_judge.py --data cache/bandai [--checkpoint NAME=FOLDER ...] \
+        --json benchmarks/results/second-judge.json --report benchmarks/results/second-judge.md
+
+The bundled style judge (:mod:`rsmt.models.judge`) is a dilated convolution network over per-frame motion features.
+This one is a multinomial logistic regression on each crop's *summary statistics* of those features (mean, standard
+deviation and mean absolute value of every feature over the crop's frames): no temporal model, no network, so it
+cannot share the bundled judge's learnt blind spots, only the features' (which are motion, not pose: a held pose has
+all zeros). Like the bundled judge it has a ``static`` class, fitted on held poses and interpolations, so the trivial
+methods must be judged static before its verdict on a sampler means anything. It judges 40-frame crops (the study's
+L = 40), is fitted once per run (seconds) and never saved, and no training loss uses it.
+
+Reported, through :func:`rsmt.evaluation.benchmark.evaluate`: its accuracy on the held-out windows' real frames, and
+for each method the shares it judges the asked-for style Y and the context's X under S2 and S3 (the bundled judge's
+numbers for the same samplers are in ``results/controls.md``).
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+import numpy as np
+import torch
+
+from rsmt.data.cache import load_cache
+from rsmt.evaluation.benchmark import ModelMethod, build_windows, evaluate, interpolation, zero_velocity
+from rsmt.evaluation.judge import load_style_judge
+from rsmt.inference.transition import Transition
+from rsmt.io import atomic_write_json, atomic_write_text
+from rsmt.models.judge import STATIC, motion_features
+from rsmt.training.classifier import JudgeCrops, JudgeTrainConfig
+
+L = 40
+
+
+def summary(x: np.ndarray) -> np.ndarray:
+    """(N, T, F) per-frame features -> (N, 3F): mean, standard deviation and mean absolute value over the frames."""
+    return np.concatenate([x.mean(1), x.std(1), np.abs(x).mean(1)], axis=-1)
+
+
+class StatsJudge:
+    """The duck type of :class:`rsmt.evaluation.judge.StyleJudgeScorer` that the benchmark's style code reads
+    (``styles``, ``classes``, ``static``, ``logits``, ``predict``, ``probabilities``, ``session_of``)."""
+
+    def __init__(self, spec, styles: list[str], mean, std, weight, bias, sessions):
+        self.spec, self.styles, self.classes = spec, list(styles), list(styles) + [STATIC]
+        self.static = len(self.styles)
+        self.mean, self.std, self.weight, self.bias, self.sessions = mean, std, weight, bias, sessions
+
+    def logits(self, positions, rotations) -> np.ndarray:
+        p, q = np.asarray(positions, np.float64), np.asarray(rotations, np.float64)
+        x = summary(motion_features(p, q, self.spec))
+        return ((x - self.mean) / self.std) @ self.weight + self.bias
+
+    def probabilities(self, positions, rotations) -> np.ndarray:
+        z = self.logits(positions, rotations)
+        e = np.exp(z - z.max(-1, keepdims=True))
+        return e / e.sum(-1, keepdims=True)
+
+    def predict(self, positions, rotations) -> np.ndarray:
+        return self.logits(positions, rotations).argmax(-1)
+
+    def session_of(self, style: str) -> int:
+        return next((i for i, g in enumerate(self.sessions) if style in g), -1)
+
+
+def fit(cache, styles: list[str], sessions, seed: int, batches: int, l2: float) -> tuple[StatsJudge, dict]:
+    """Fit the regression on ``batches`` × 256 training crops of L frames (15% static), by L-BFGS."""
+    crops = JudgeCrops(cache, "train", styles)
+    t = JudgeTrainConfig(seed=seed, batch_size=256, min_length=L, max_length=L, long_fraction=0.0)
+    xs, ys = [], []
+    for step in range(batches):
+        b = crops.train_batch(step, t)
+        xs.append(summary(b.features.numpy().astype(np.float64))), ys.append(b.labels.numpy())
+    x, y = np.concatenate(xs), np.concatenate(ys)
+    mean, std = x.mean(0), np.maximum(x.std(0), 1e-6)
+    X, Y = torch.from_numpy((x - mean) / std), torch.from_numpy(y)
+    W = torch.zeros(X.shape[1], len(styles) + 1, dtype=torch.float64, requires_grad=True)
+    c = torch.zeros(len(styles) + 1, dtype=torch.float64, requires_grad=True)
+    opt = torch.optim.LBFGS([W, c], lr=1.0, max_iter=500, history_size=20, line_search_fn="strong_wolfe")
+
+    def closure():
+        opt.zero_grad()
+        loss = torch.nn.functional.cross_entropy(X @ W + c, Y) + l2 * (W ** 2).sum()
+        loss.backward()
+        return loss
+
+    opt.step(closure)
+    with torch.no_grad():
+        train_acc = float(((X @ W + c).argmax(-1) == Y).double().mean())
+    judge = StatsJudge(cache.spec, styles, mean, std, W.detach().numpy(), c.detach().numpy(), sessions)
+    return judge, {"crops": int(len(y)), "static_crops": int((y == len(styles)).sum()), "train_accuracy": train_acc,
+                   "features": int(X.shape[1]), "l2": l2, "seed": seed}
+
+
+def report(result: dict, info: dict, meta: dict) -> str:
+    pct = lambda x: "—" if x != x else f"{100 * x:.1f}%"  # noqa: E731
+    st, real = result["style_controls"], result["judge_real"][str(L)]
+    lines = [f"## The style controls by a second judge (L = {L}, {meta['windows']} held-out windows of {meta['data']})",
+             "", "A multinomial logistic regression on each 40-frame crop's mean, std and mean |x| of the motion "
+             f"features ({info['features']} inputs; {info['crops']} training crops, {info['static_crops']} of them "
+             f"static; seed {info['seed']}; training accuracy {pct(info['train_accuracy'])}). "
+             f"On the held-out windows' real frames: **{pct(real['accuracy'])}** right.", "",
+             "| method | S2: Y / X | S2 static | S3 clip Y: Y / X | S3 clip X: Y / X | same-style: right / static |",
+             "|---|---|---|---|---|---|"]
+    for name, r in st["methods"].items():
+        t, s3, s3x = r["transfer"], r["switch"], r["switch_own_clip"]
+        m = result["methods"][name][str(L)]
+        lines.append(f"| {name} | {pct(t['asked'])} / {pct(t['own'])} | {pct(t['static'])} | {pct(s3['asked'])} / "
+                     f"{pct(s3['own'])} | {pct(s3x['asked'])} / {pct(s3x['own'])} | {pct(m['judge_accuracy'])} / "
+                     f"{pct(m['judge_static'])} |")
+    lines += ["", "Checkpoints: " + ", ".join(f"`{k}` = {v}" for k, v in meta["checkpoints"].items()) +
+              f". {meta['wall_s']:.0f} s."]
+    return "\n".join(lines) + "\n"
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--data", required=True, help="cache from `rsmt prepare` (training takes and held-out windows)")
+    p.add_argument("--checkpoint", action="append", default=[], metavar="NAME=FOLDER",
+                   help="a sampler to judge (FOLDER 'bundled': the bundled one); default: rsmt=bundled")
+    p.add_argument("--seed", type=int, default=7)
+    p.add_argument("--batches", type=int, default=80, help="training crops, in batches of 256")
+    p.add_argument("--l2", type=float, default=1e-3, help="weight decay of the regression")
+    p.add_argument("--json", required=True)
+    p.add_argument("--report", default=None)
+    a = p.parse_args()
+    torch.set_num_threads(1)
+    t0 = time.perf_counter()
+    checkpoints = dict(c.split("=", 1) for c in a.checkpoint) or {"rsmt": "bundled"}
+    engines = {n: Transition(None if f == "bundled" else f) for n, f in checkpoints.items()}
+    cache = load_cache(a.data)
+    bundled = load_style_judge()  # only for its class list and capture sessions: the same styles, the same order
+    judge, info = fit(cache, bundled.styles, bundled.sessions, a.seed, a.batches, a.l2)
+    torch.manual_seed(0)
+    w = build_windows(cache, next(iter(engines.values())))
+    methods = {**{n: ModelMethod(e) for n, e in engines.items()}, "interpolation": interpolation,
+               "zero_velocity": zero_velocity}
+    result = evaluate(methods, w, cache.skeleton, cache.spec, (L,), seeds=1, judge=judge)
+    meta = {"data": a.data, "windows": int(len(w.positions)), "checkpoints": checkpoints,
+            "wall_s": round(time.perf_counter() - t0, 1)}
+    out = {**meta, "judge": info, "judge_real": result["judge_real"], "style_controls": result["style_controls"],
+           "same_style": {n: {k: m[str(L)][k] for k in ("judge_accuracy", "judge_static")}
+                          for n, m in result["methods"].items()}}
+    atomic_write_json(a.json, out)
+    text = report(result, info, meta)
+    if a.report:
+        atomic_write_text(a.report, text)
+    print(text)
+
+
+if __name__ == "__main__":
+    main()
