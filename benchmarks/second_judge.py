@@ -120,8 +120,9 @@ def report(result: dict, info: dict, meta: dict) -> str:
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--data", required=True, help="cache from `rsmt prepare` (training takes and held-out windows)")
-    p.add_argument("--checkpoint", action="append", default=[], metavar="NAME=FOLDER",
-                   help="a sampler to judge (FOLDER 'bundled': the bundled one); default: rsmt=bundled")
+    p.add_argument("--checkpoint", action="append", default=[], metavar="NAME=FOLDER[@W]",
+                   help="a sampler to judge (FOLDER 'bundled': the bundled one; @W: at style strength W); default: "
+                        "rsmt=bundled")
     p.add_argument("--seed", type=int, default=7)
     p.add_argument("--batches", type=int, default=80, help="training crops, in batches of 256")
     p.add_argument("--l2", type=float, default=1e-3, help="weight decay of the regression")
@@ -131,7 +132,10 @@ def main() -> None:
     torch.set_num_threads(1)
     t0 = time.perf_counter()
     checkpoints = dict(c.split("=", 1) for c in a.checkpoint) or {"rsmt": "bundled"}
-    engines = {n: Transition(None if f == "bundled" else f) for n, f in checkpoints.items()}
+    engines = {}
+    for n, f in checkpoints.items():
+        folder, _, w = f.partition("@")
+        engines[n] = Transition(None if folder == "bundled" else folder, style_strength=float(w) if w else None)
     cache = load_cache(a.data)
     bundled = load_style_judge()  # only for its class list and capture sessions: the same styles, the same order
     judge, info = fit(cache, bundled.styles, bundled.sessions, a.seed, a.batches, a.l2)
