@@ -39,6 +39,16 @@ def subset(w: Windows, every: int) -> Windows:
     return Windows(*(pick(getattr(w, f)) for f in w.__dataclass_fields__))
 
 
+def load_engines(checkpoints: dict[str, str]) -> dict[str, Transition]:
+    """``--checkpoint NAME=FOLDER[@W]`` values (name -> FOLDER[@W]) as engines: FOLDER ``bundled`` for the bundled
+    sampler, ``@W`` at style strength W."""
+    engines = {}
+    for n, f in checkpoints.items():
+        folder, _, w = f.partition("@")
+        engines[n] = Transition(None if folder == "bundled" else folder, style_strength=float(w) if w else None)
+    return engines
+
+
 def probe_arguments(doc: str, every: int) -> argparse.Namespace:
     """The command line of a one-sampler probe script (``--data``, ``--checkpoint``, ``--every``, ``--json``)."""
     ap = argparse.ArgumentParser(description=doc.splitlines()[0])
@@ -130,10 +140,7 @@ def main() -> None:
         meta = {k: first[k] for k in ("data", "windows", "every")} | {"checkpoints": {}, "wall_s": 0.0}
         return write(a, meta, {}, None)
     t0 = time.perf_counter()
-    engines = {}
-    for n, f in checkpoints.items():
-        folder, _, w = f.partition("@")
-        engines[n] = Transition(None if folder == "bundled" else folder, style_strength=float(w) if w else None)
+    engines = load_engines(checkpoints)
     first = next(iter(engines.values()))
     cache = load_cache(a.data)
     torch.manual_seed(0)

@@ -20,7 +20,9 @@ numbers for the same samplers are in ``results/controls.md``).
 from __future__ import annotations
 
 import argparse
+import sys
 import time
+from pathlib import Path
 
 import numpy as np
 import torch
@@ -28,10 +30,12 @@ import torch
 from rsmt.data.cache import load_cache
 from rsmt.evaluation.benchmark import ModelMethod, build_windows, evaluate, interpolation, zero_velocity
 from rsmt.evaluation.judge import load_style_judge
-from rsmt.inference.transition import Transition
 from rsmt.io import atomic_write_json, atomic_write_text
 from rsmt.models.judge import STATIC, motion_features
 from rsmt.training.classifier import JudgeCrops, JudgeTrainConfig
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from controls import load_engines  # noqa: E402
 
 L = 40
 
@@ -132,10 +136,7 @@ def main() -> None:
     torch.set_num_threads(1)
     t0 = time.perf_counter()
     checkpoints = dict(c.split("=", 1) for c in a.checkpoint) or {"rsmt": "bundled"}
-    engines = {}
-    for n, f in checkpoints.items():
-        folder, _, w = f.partition("@")
-        engines[n] = Transition(None if folder == "bundled" else folder, style_strength=float(w) if w else None)
+    engines = load_engines(checkpoints)
     cache = load_cache(a.data)
     bundled = load_style_judge()  # only for its class list and capture sessions: the same styles, the same order
     judge, info = fit(cache, bundled.styles, bundled.sessions, a.seed, a.batches, a.l2)
