@@ -3,7 +3,9 @@ at dt = 0.5 (the same target in 20 frames), the foot skate, the lowest foot's he
 phase's rate, against the captured frames, the captured frames played twice as fast and the captured frames replayed
 by the training's eased time warp (from the context's speed up and back down to the target's, 2.33× between); and
 at dt = 0.5 again with the target arriving twice as fast (the frame before it moved back), as a warp at one speed
-has it.
+has it. Last, what captured motion does at the pace dt = 0.5 asks for: every 20-frame stretch of the cache's original
+takes (all splits) binned by the root's pace, the stretches at twice each window's own pace (±10%), and the
+stretches that follow 10 frames at under half their pace (a gait that doubles its speed within a transition).
 
     .venv/bin/python benchmarks/duration_profile.py --data cache/bandai [--checkpoint RUN] [--every 4] [--json OUT]
 
@@ -54,6 +56,44 @@ def phase_rate(phase: np.ndarray) -> list[float]:
     return ((step * amp[:, 1:]).sum(-1) / np.maximum(amp[:, 1:].sum(-1), 1e-9)).mean(0).round(3).tolist()
 
 
+PACE_BINS = (0, 1, 2, 3, 4, 5, 6, 8, 12)  # cm/frame
+
+
+def pace(p: np.ndarray) -> np.ndarray:
+    """The root's mean speed on the ground (cm/frame) over each stretch p (N, T, J, 3), first frame to last."""
+    return np.linalg.norm(p[:, -1, 0, [0, 2]] - p[:, 0, 0, [0, 2]], axis=-1) / (p.shape[1] - 1)
+
+
+def captured_paces(cache, w, sc: Scorer, frames: int = L // 2, step: int = 2) -> dict:
+    """Foot skate of captured motion at the pace a halved duration asks for. Stretches of ``frames`` frames (plus the
+    frame before) every ``step`` frames of every original take in ``cache``, with the 10 frames before each, scored
+    with the benchmark's contact heights (``sc``): mean skate per pace bin; for each held-out window of ``w``, the
+    stretches within 10% of twice its pace over its L frames (their mean skate over the windows that have 5 or more,
+    against the windows' own captured skate); and the stretches at 1.9× or more the pace of the 10 frames before."""
+    pos = cache.arrays["positions"]
+    stretch, before = [], []
+    for i in cache.clip_indices(augmented=False):
+        p = pos[cache.clip_frames(i)]
+        for a in range(CONTEXT, len(p) - frames, step):
+            stretch.append(p[a:a + frames + 1])
+            before.append(p[a - CONTEXT:a + 1, :1])
+    stretch, before = np.stack(stretch), np.stack(before)
+    paces, skates = pace(stretch), np.array([sc.skate(s[None]) for s in stretch])
+    gt = sc.skate(w.positions[:, CONTEXT - 1:CONTEXT + L])
+    bins = {f"{lo}-{hi}": {"stretches": int(m.sum()), "skate": round(float(skates[m].mean()), 3)}
+            for lo, hi in zip(PACE_BINS[:-1], PACE_BINS[1:]) if (m := (paces >= lo) & (paces < hi)).sum()}
+    matched = [skates[m].mean() for p2 in 2 * pace(w.positions[:, CONTEXT - 1:CONTEXT + L])
+               if (m := np.abs(paces - p2) <= 0.1 * p2).sum() >= 5]
+    faster = paces >= 1.9 * pace(before)
+    return {"frames": frames, "stretches": int(len(stretch)), "ground_truth_skate": round(float(gt), 3),
+            "held_out_pace": round(float(pace(w.positions[:, CONTEXT - 1:CONTEXT + L]).mean()), 2), "by_pace": bins,
+            "twice_the_pace": {"windows": len(matched), "skate": round(float(np.mean(matched)), 3),
+                               "x_ground_truth": round(float(np.mean(matched) / gt), 2)},
+            "doubling_within": {"stretches": int(faster.sum()),
+                                "pace_before_max": round(float(pace(before)[faster].max()), 2) if faster.any() else None,
+                                "skate": round(float(skates[faster].mean()), 3) if faster.any() else None}}
+
+
 def eased(p: np.ndarray, frames: int) -> np.ndarray:
     """``p`` (N, T, J, 3) with the frames after the context replayed by the training's eased time warp
     (:func:`rsmt.training.controls.warp_time`, :func:`~rsmt.training.controls.resample`) so that the captured frame 9 + L falls at 9 + ``frames``."""
@@ -82,12 +122,21 @@ def main() -> None:
         row["phase_rate"] = phase_rate(np.concatenate([w.phase[:, CONTEXT - 1:CONTEXT],
                                                        engine.out_phase.cpu().numpy()], 1))
         out[name] = row
+    out["captured_paces"] = cp = captured_paces(cache, w, sc)
     for k, r in out.items():
-        if isinstance(r, dict):
+        if isinstance(r, dict) and "skate" in r:
             print(f"{k}: skate {r['skate']:.2f} cm/frame")
             for q in ("root_speed_cm", "lowest_foot_cm", "phase_rate"):
                 if q in r:
                     print(f"  {q:15s} first 10 frames {np.mean(r[q][:10]):6.3f}, the rest {np.mean(r[q][10:]):6.3f}")
+    print(f"captured {cp['frames']}-frame stretches ({cp['stretches']}), skate by root pace (cm/frame): " +
+          ", ".join(f"{k}: {b['skate']:.2f}" for k, b in cp["by_pace"].items()))
+    t, d = cp["twice_the_pace"], cp["doubling_within"]
+    print(f"  at twice each window's pace ({t['windows']} windows): skate {t['skate']:.2f} cm/frame, "
+          f"{t['x_ground_truth']:.2f}x the windows' own {cp['ground_truth_skate']:.2f}")
+    print(f"  doubling the pace of the 10 frames before: {d['stretches']} stretches" +
+          (f", from paces up to {d['pace_before_max']:.2f} cm/frame (held-out windows: {cp['held_out_pace']:.2f}), "
+           f"skate {d['skate']:.2f}" if d["stretches"] else ""))
     if a.json:
         atomic_write_json(a.json, out)
 

@@ -28,7 +28,8 @@ import numpy as np
 import torch
 
 from rsmt.data.cache import load_cache
-from rsmt.evaluation.benchmark import ModelMethod, build_windows, evaluate, interpolation, zero_velocity
+from rsmt.evaluation.benchmark import (ModelMethod, build_windows, by_style_table, evaluate, interpolation,
+                                     zero_velocity)
 from rsmt.evaluation.judge import load_style_judge
 from rsmt.io import atomic_write_json, atomic_write_text
 from rsmt.models.judge import STATIC, motion_features
@@ -116,6 +117,7 @@ def report(result: dict, info: dict, meta: dict) -> str:
         lines.append(f"| {name} | {pct(t['asked'])} / {pct(t['own'])} | {pct(t['static'])} | {pct(s3['asked'])} / "
                      f"{pct(s3['own'])} | {pct(s3x['asked'])} / {pct(s3x['own'])} | {pct(m['judge_accuracy'])} / "
                      f"{pct(m['judge_static'])} |")
+    lines += by_style_table(st)
     lines += ["", "Checkpoints: " + ", ".join(f"`{k}` = {v}" for k, v in meta["checkpoints"].items()) +
               f". {meta['wall_s']:.0f} s."]
     return "\n".join(lines) + "\n"

@@ -145,11 +145,16 @@ def test_style_controls_score_an_oracle_high_and_zero_velocity_low(windows, phas
     assert z["transfer"]["asked"] == 0 and z["transfer"]["own"] == 0 and z["transfer"]["static"] == 1
     assert z["switch"]["asked"] == 0 and z["effect"]["style_cm"] == 0 and np.isnan(z["effect"]["ratio"])
     assert m["oracle"]["effect"]["style_cm"] > 1 and np.isnan(m["oracle"]["effect"]["ratio"])  # no noise: no ratio
+    asked = B.style_donors(windows)[0]  # per asked-for style: every style asked for, averaging to the overall share
+    per, n = m["oracle"]["transfer_by_style"], {s: asked.count(s) for s in set(asked)}
+    assert set(per) == set(n) and set(z["switch_by_style"].values()) == {0.0}
+    assert np.isclose(sum(per[s] * n[s] for s in per) / len(asked), m["oracle"]["transfer"]["asked"])
     real = B.judge_real(j, windows.positions[:, C:C + L], windows.rotations[:, C:C + L], windows.style)
     assert real["accuracy"] > 0.8 and np.array(real["confusion"]).sum() == len(windows.style)
     res["judge_real"] = {"40": real}
     md = "\n".join(B._controls_report(res, {"40": real}, {"styles": j.styles, "sessions": j.sessions}))
     assert "| oracle |" in md and "| zero_velocity | 0.0% / 0.0% | 100.0% |" in md and "Confusion at L = 40" in md
+    assert "Per asked-for style Y" in md and "| zero_velocity | " + " | ".join(["0 / 0%"] * len(per)) + " |" in md
     json.dumps(res)
 
 

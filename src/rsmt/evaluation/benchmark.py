@@ -338,6 +338,13 @@ def shares(got: np.ndarray, judge, asked, own) -> dict:
     return {"asked": mean((got == a)[a >= 0]), "own": mean((got == o)[o >= 0]), "static": mean(got == judge.static)}
 
 
+def by_style(got: np.ndarray, judge, asked) -> dict:
+    """Of the judged classes ``got``: the share judged the asked-for style among the windows asking for each style
+    the judge knows (style → share; a style no window asks for is left out)."""
+    a = _classes(judge, asked)
+    return {s: float((got == a)[a == i].mean()) for i, s in enumerate(judge.styles) if (a == i).any()}
+
+
 def judge_scores(judge, p, q, styles) -> dict:
     """Same-style windows: the share judged the window's style, and the share judged static."""
     sh = shares(judge.predict(p, q), judge, styles, styles)
@@ -406,6 +413,7 @@ def style_controls(methods: dict, w: Windows, judge, L: int, skeleton, spec, pro
     - switch (S3): the target pose from a window of Y (:func:`switch_windows`), with the style clip of Y and, against
       it, with the window's own (X): shares judged Y and X under each;
     - ``transfer_forced``: S2 with the judge made to pick a style (``static`` left out): what the motion alone reads as;
+    - ``transfer_by_style``, ``switch_by_style``: the share judged Y of S2 and S3 (clip Y) per asked-for style Y;
     - effect size: pose distance between outputs under the style clips of X and of Y (noise seed 0) over that
       between noise seeds 0 and 1 (style clip X) (:func:`effect_size`); methods without noise have none.
     ``real``: the judge on the ground truth of the windows (own style) and of their donors (Y), and the pose distance
@@ -426,10 +434,13 @@ def style_controls(methods: dict, w: Windows, judge, L: int, skeleton, spec, pro
     bar = tqdm(methods.items(), desc="style controls", unit="method", disable=not progress or None)
     for name, fn in bar:
         logits = judge.logits(*fn(swapped, L, skeleton))
+        switched = judge.predict(*fn(sw_y, L, skeleton))
         row = {"transfer": shares(logits.argmax(-1), judge, asked, w.style),
                "transfer_forced": shares(logits[:, :judge.static].argmax(-1), judge, asked, w.style),
-               "switch": shares(judge.predict(*fn(sw_y, L, skeleton)), judge, asked, w.style),
-               "switch_own_clip": shares(judge.predict(*fn(sw_x, L, skeleton)), judge, asked, w.style)}
+               "switch": shares(switched, judge, asked, w.style),
+               "switch_own_clip": shares(judge.predict(*fn(sw_x, L, skeleton)), judge, asked, w.style),
+               "transfer_by_style": by_style(logits.argmax(-1), judge, asked),
+               "switch_by_style": by_style(switched, judge, asked)}
         if isinstance(fn, ModelMethod):
             own, other, reseeded = (fn(x, L, skeleton, noise_seed=s)[0] for x, s in ((w, 0), (swapped, 0), (w, 1)))
         else:
@@ -439,6 +450,20 @@ def style_controls(methods: dict, w: Windows, judge, L: int, skeleton, spec, pro
         out["methods"][name] = {k: {m: round(float(x), 6) for m, x in v.items()} for k, v in row.items()}
     out["real"] = {k: ({m: round(float(x), 6) for m, x in v.items()} if isinstance(v, dict) else round(v, 6))
                    for k, v in out["real"].items()}
+    return out
+
+
+def by_style_table(st: dict) -> list[str]:
+    """Report lines: S2 and S3 (clip Y), share judged Y, per asked-for style Y, for every method that has them."""
+    rows = {n: st["methods"][n] for n in _names(st["methods"]) if "transfer_by_style" in st["methods"][n]}
+    if not rows:
+        return []
+    styles = list(next(iter(rows.values()))["transfer_by_style"])
+    out = ["", "Per asked-for style Y: S2 / S3 (clip Y), share judged Y.", "",
+           "| method | " + " | ".join(styles) + " |", "|---|" + "---|" * len(styles)]
+    for n, r in rows.items():
+        out.append(f"| {n} | " + " | ".join(f"{100 * r['transfer_by_style'][s]:.0f} / {100 * r['switch_by_style'][s]:.0f}%"
+                                            for s in styles) + " |")
     return out
 
 
@@ -464,6 +489,7 @@ def _controls_report(st: dict, jr: dict | None, judge_info: dict | None) -> list
                    f"{pct(s3['own'])} | {pct(s3x['asked'])} / {pct(s3x['own'])} | "
                    f"{100 * (s3['asked'] - s3x['asked']):+.1f} | {e['style_cm']:.2f} | {e['noise_cm']:.2f} | "
                    f"{num(e['ratio'])} |")
+    out += by_style_table(st)
     real = st["real"]
     out += ["", f"Real motion of the same windows: judged X {pct(real['own']['own'])}; the donor windows' own motion "
             f"judged Y {pct(real['donor']['asked'])}; pose distance between a window's and its donor's real motion "
