@@ -12,6 +12,11 @@ all zeros). Like the bundled judge it has a ``static`` class, fitted on held pos
 methods must be judged static before its verdict on a sampler means anything. It judges 40-frame crops (the study's
 L = 40), is fitted once per run (seconds) and never saved, and no training loss uses it.
 
+It knows every style of the cache, the bundled judge's and those no sampler trained on (the ``unseen`` split, e.g.
+Bandai-Namco's youthful): an unseen style's crops come from every other one of its takes (sorted by clip, the first,
+third, ...), so the benchmark can ask for that style too, and its accuracy on real frames is counted on the windows
+of the takes it was not fitted on.
+
 Reported, through :func:`rsmt.evaluation.benchmark.evaluate`: its accuracy on the held-out windows' real frames, and
 for each method the shares it judges the asked-for style Y and the context's X under S2 and S3 (the bundled judge's
 numbers for the same samplers are in ``results/controls.md``).
@@ -22,14 +27,15 @@ from __future__ import annotations
 import argparse
 import sys
 import time
+from collections import Counter
 from pathlib import Path
 
 import numpy as np
 import torch
 
 from rsmt.data.cache import load_cache
-from rsmt.evaluation.benchmark import (ModelMethod, build_windows, by_style_table, evaluate, interpolation,
-                                     zero_velocity)
+from rsmt.evaluation.benchmark import (CONTEXT, ModelMethod, build_windows, by_style, by_style_table, evaluate,
+                                     interpolation, judge_real, style_donors, zero_velocity)
 from rsmt.evaluation.judge import load_style_judge
 from rsmt.io import atomic_write_json, atomic_write_text
 from rsmt.models.judge import STATIC, motion_features
@@ -72,9 +78,10 @@ class StatsJudge:
         return next((i for i, g in enumerate(self.sessions) if style in g), -1)
 
 
-def fit(cache, styles: list[str], sessions, seed: int, batches: int, l2: float) -> tuple[StatsJudge, dict]:
-    """Fit the regression on ``batches`` × 256 training crops of L frames (15% static), by L-BFGS."""
-    crops = JudgeCrops(cache, "train", styles)
+def fit(cache, styles: list[str], sessions, seed: int, batches: int, l2: float,
+        clips: list[int]) -> tuple[StatsJudge, dict]:
+    """Fit the regression on ``batches`` × 256 crops of L frames (15% static) of the cache's ``clips``, by L-BFGS."""
+    crops = JudgeCrops(cache, "train", styles, clips=clips)
     t = JudgeTrainConfig(seed=seed, batch_size=256, min_length=L, max_length=L, long_fraction=0.0)
     xs, ys = [], []
     for step in range(batches):
@@ -98,25 +105,69 @@ def fit(cache, styles: list[str], sessions, seed: int, batches: int, l2: float) 
         train_acc = float(((X @ W + c).argmax(-1) == Y).double().mean())
     judge = StatsJudge(cache.spec, styles, mean, std, W.detach().numpy(), c.detach().numpy(), sessions)
     return judge, {"crops": int(len(y)), "static_crops": int((y == len(styles)).sum()), "train_accuracy": train_acc,
-                   "features": int(X.shape[1]), "l2": l2, "seed": seed}
+                   "features": int(X.shape[1]), "l2": l2, "seed": seed, "styles": styles}
+
+
+def fitting_clips(cache, known: list[str]) -> tuple[list[str], list[int]]:
+    """The judge's styles (``known``, then the unseen split's other styles) and the clips it is fitted on: every
+    training clip, and every other original take (the first, third, ...) of each unseen style."""
+    unseen = [i for i in cache.clip_indices("unseen", augmented=False) if cache.clips[i]["style"] not in known]
+    extra = sorted({cache.clips[i]["style"] for i in unseen})
+    takes = [i for s in extra for i in [j for j in unseen if cache.clips[j]["style"] == s][::2]]
+    return list(known) + extra, cache.clip_indices("train") + takes
+
+
+def weighted(share: dict, counts: Counter, styles) -> float:
+    """The share over the windows of ``styles`` from per-style shares and per-style window counts (NaN: none)."""
+    n = sum(counts[s] for s in styles if s in share)
+    return sum(share[s] * counts[s] for s in styles if s in share) / n if n else float("nan")
+
+
+def by_group(methods: dict, st: dict, w, judge, trained: list[str], skeleton) -> dict:
+    """Per method: S2 and S3 (clip Y) over the windows asking for a trained style, and the same-style share judged
+    the window's style over the windows of trained and of unseen styles (the same-style transitions regenerated),
+    and what the unseen styles' same-style transitions are judged (class → windows)."""
+    asked, own = Counter(style_donors(w)[0]), Counter(w.style)
+    unseen = [s for s in judge.styles if s not in trained]
+    out = {}
+    for name, fn in methods.items():
+        r = st["methods"][name]
+        got = judge.predict(*fn(w, L, skeleton))
+        same = by_style(got, judge, w.style)
+        judged = Counter(judge.classes[g] for g, s in zip(got, w.style) if s in unseen)
+        out[name] = {"transfer_trained": weighted(r["transfer_by_style"], asked, trained),
+                     "switch_trained": weighted(r["switch_by_style"], asked, trained),
+                     "same_trained": weighted(same, own, trained), "same_unseen": weighted(same, own, unseen),
+                     "same_by_style": same, "unseen_judged_as": dict(judged.most_common())}
+    return out
 
 
 def report(result: dict, info: dict, meta: dict) -> str:
     pct = lambda x: "—" if x != x else f"{100 * x:.1f}%"  # noqa: E731
-    st, real = result["style_controls"], result["judge_real"][str(L)]
+    st, real = result["style_controls"], result["judge_real_unfitted"]
     lines = [f"## The style controls by a second judge (L = {L}, {meta['windows']} held-out windows of {meta['data']})",
              "", "A multinomial logistic regression on each 40-frame crop's mean, std and mean |x| of the motion "
              f"features ({info['features']} inputs; {info['crops']} training crops, {info['static_crops']} of them "
              f"static; seed {info['seed']}; training accuracy {pct(info['train_accuracy'])}). "
-             f"On the held-out windows' real frames: **{pct(real['accuracy'])}** right.", "",
-             "| method | S2: Y / X | S2 static | S3 clip Y: Y / X | S3 clip X: Y / X | same-style: right / static |",
-             "|---|---|---|---|---|---|"]
+             f"Styles: {', '.join(info['styles'])}. On the real frames of the {real['windows']} held-out windows of takes "
+             f"it was not fitted on: **{pct(real['accuracy'])}** right.", "",
+             f"Trained styles: the {len(info['trained'])} the samplers trained on ({', '.join(info['trained'])}); "
+             "the S2 and S3 columns for them count the windows asking for one of them, the same-style column the "
+             "windows of one of them (and of the other styles: unseen).", "",
+             "| method | S2: Y / X | S2 static | S3 clip Y: Y / X | S3 clip X: Y / X | same-style: right / static | "
+             "S2 Y, trained styles | S3 Y, trained styles | same-style right: trained / unseen |",
+             "|---|---|---|---|---|---|---|---|---|"]
     for name, r in st["methods"].items():
         t, s3, s3x = r["transfer"], r["switch"], r["switch_own_clip"]
-        m = result["methods"][name][str(L)]
+        m, g = result["methods"][name][str(L)], result["by_group"][name]
         lines.append(f"| {name} | {pct(t['asked'])} / {pct(t['own'])} | {pct(t['static'])} | {pct(s3['asked'])} / "
                      f"{pct(s3['own'])} | {pct(s3x['asked'])} / {pct(s3x['own'])} | {pct(m['judge_accuracy'])} / "
-                     f"{pct(m['judge_static'])} |")
+                     f"{pct(m['judge_static'])} | {pct(g['transfer_trained'])} | {pct(g['switch_trained'])} | "
+                     f"{pct(g['same_trained'])} / {pct(g['same_unseen'])} |")
+    judged = {n: g["unseen_judged_as"] for n, g in result["by_group"].items() if g["unseen_judged_as"]}
+    if judged:
+        lines += ["", "Same-style windows of the unseen styles (context, target and style clip of one), judged:", ""]
+        lines += [f"- {n}: " + ", ".join(f"{k} {v}" for k, v in c.items()) for n, c in judged.items()]
     lines += by_style_table(st)
     lines += ["", "Checkpoints: " + ", ".join(f"`{k}` = {v}" for k, v in meta["checkpoints"].items()) +
               f". {meta['wall_s']:.0f} s."]
@@ -141,15 +192,25 @@ def main() -> None:
     engines = load_engines(checkpoints)
     cache = load_cache(a.data)
     bundled = load_style_judge()  # only for its class list and capture sessions: the same styles, the same order
-    judge, info = fit(cache, bundled.styles, bundled.sessions, a.seed, a.batches, a.l2)
+    styles, clips = fitting_clips(cache, bundled.styles)
+    judge, info = fit(cache, styles, bundled.sessions, a.seed, a.batches, a.l2, clips)
     torch.manual_seed(0)
     w = build_windows(cache, next(iter(engines.values())))
+    fitted = {cache.clips[i]["name"] for i in clips if cache.clips[i]["split"] != "train"}
+    keep = np.array([n.rsplit("@", 1)[0] not in fitted for n in w.names])
     methods = {**{n: ModelMethod(e) for n, e in engines.items()}, "interpolation": interpolation,
                "zero_velocity": zero_velocity}
     result = evaluate(methods, w, cache.skeleton, cache.spec, (L,), seeds=1, judge=judge)
+    result["by_group"] = by_group(methods, result["style_controls"], w, judge, bundled.styles, cache.skeleton)
+    info["trained"] = list(bundled.styles)
+    sl = slice(CONTEXT, CONTEXT + L)
+    result["judge_real_unfitted"] = judge_real(judge, w.positions[keep, sl], w.rotations[keep, sl],
+                                               [x for x, k in zip(w.style, keep) if k])
     meta = {"data": a.data, "windows": int(len(w.positions)), "checkpoints": checkpoints,
             "wall_s": round(time.perf_counter() - t0, 1)}
-    out = {**meta, "judge": info, "judge_real": result["judge_real"], "style_controls": result["style_controls"],
+    out = {**meta, "judge": info, "judge_real": result["judge_real"],
+           "judge_real_unfitted": result["judge_real_unfitted"], "style_controls": result["style_controls"],
+           "by_group": result["by_group"],
            "same_style": {n: {k: m[str(L)][k] for k in ("judge_accuracy", "judge_static")}
                           for n, m in result["methods"].items()}}
     atomic_write_json(a.json, out)

@@ -175,8 +175,8 @@ def test_second_judge_reads_real_styles_and_calls_trivial_methods_static(windows
 
     cache = load_cache(phased_cache)
     sj = _second_judge()
-    styles = train_styles(cache)
-    j, info = sj.fit(cache, styles, [], seed=0, batches=4, l2=1e-3)
+    styles, clips = sj.fitting_clips(cache, train_styles(cache))
+    j, info = sj.fit(cache, styles, [], seed=0, batches=4, l2=1e-3, clips=clips)
     assert info["crops"] == 1024 and 0 < info["static_crops"] < 1024 and info["features"] == 3 * (
         12 * cache.spec.skeleton.num_joints + 1)
     L, C = 40, B.CONTEXT
@@ -186,11 +186,31 @@ def test_second_judge_reads_real_styles_and_calls_trivial_methods_static(windows
                for c in w.style_clip]
         return windows.positions[idx, C:C + L_], windows.rotations[idx, C:C + L_]
 
-    res = B.style_controls({"oracle": oracle, "zero_velocity": B.zero_velocity, "interpolation": B.interpolation},
-                           windows, j, L, cache.skeleton, cache.spec)
+    methods = {"oracle": oracle, "zero_velocity": B.zero_velocity, "interpolation": B.interpolation}
+    res = B.style_controls(methods, windows, j, L, cache.skeleton, cache.spec)
     m = res["methods"]
     assert res["asked_known"] > 0 and m["oracle"]["transfer"]["asked"] > 0.8
+    g = sj.by_group(methods, res, windows, j, styles, cache.skeleton)  # every style trained: the overall shares
+    assert np.isclose(g["oracle"]["transfer_trained"], m["oracle"]["transfer"]["asked"])
+    assert g["zero_velocity"]["same_trained"] == 0 and np.isnan(g["zero_velocity"]["same_unseen"])
     for trivial in ("zero_velocity", "interpolation"):
         assert m[trivial]["transfer"]["static"] == 1 and m[trivial]["transfer"]["asked"] == 0
     real = B.judge_real(j, windows.positions[:, C:C + L], windows.rotations[:, C:C + L], windows.style)
     assert real["accuracy"] > 0.8
+
+
+def test_second_judge_fits_an_unseen_style_on_every_other_take(phased_cache):
+    """A style no sampler trained on (the unseen split) is a class of the second judge, fitted on every other one of
+    its original takes, so that the windows of the others stay unseen by the judge too."""
+    from dataclasses import replace
+
+    cache = load_cache(phased_cache)
+    clips = [dict(c, style="youthful", split="unseen") if c["style"] == "normal" else c for c in cache.clips]
+    cache = replace(cache, meta={**cache.meta, "clips": clips})
+    sj = _second_judge()
+    styles, fit = sj.fitting_clips(cache, ["active", "elderly"])
+    takes = cache.clip_indices("unseen", augmented=False)
+    assert styles == ["active", "elderly", "youthful"] and len(takes) >= 2
+    assert [i for i in fit if i in takes] == takes[::2] and set(cache.clip_indices("train")) <= set(fit)
+    j, info = sj.fit(cache, styles, [], seed=0, batches=2, l2=1e-3, clips=fit)
+    assert j.classes == styles + ["static"] and info["train_accuracy"] > 0.8

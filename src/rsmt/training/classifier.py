@@ -152,10 +152,12 @@ class JudgeCrops(StyleCrops):
     a real pose held (with jitter) or the interpolation between two real poses (lerp root, slerp local rotations),
     as the ``zero_velocity`` and ``interpolation`` baselines make them."""
 
-    def __init__(self, cache, split: str, classes: list[str], augmented: bool = True):
+    def __init__(self, cache, split: str, classes: list[str], augmented: bool = True, clips: list[int] | None = None):
+        """Crops of the ``split`` clips of the styles ``classes`` (``clips``: these clip indices instead)."""
         self.classes, self.spec, self.cache = list(classes), cache.spec, cache
         a = cache.arrays
-        clips = [i for i in cache.clip_indices(split, augmented) if cache.clips[i]["style"] in self.classes]
+        clips = [i for i in (cache.clip_indices(split, augmented) if clips is None else clips)
+                 if cache.clips[i]["style"] in self.classes]
         if not clips:
             raise DataError(f"{cache.root}: no {split} clips of the styles {', '.join(self.classes)}")
         feats, starts, lengths, labels, frames, offset = [], [], [], [], [], 0
