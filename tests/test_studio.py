@@ -173,8 +173,7 @@ def test_style_strength_is_checked_and_fed_only_where_the_model_has_a_null_style
     from rsmt.studio.server import Studio, make_server
 
     _, _, info = call(url, "/api/info")
-    chosen = (json.loads((bundled("sampler") / "config.json").read_text()).get("inference") or {}).get("style_strength")
-    assert info["null_style"] is True and info["style_strength"] == (1.0 if chosen is None else chosen)
+    assert info["null_style"] is True and info["style_strength"] == bundled_strength()
     status, _, x = call(url, "/api/transition", {**REQUEST, "style_strength": 2.0})
     assert status == 200 and "style_strength" in x["inputs"], x
     for bad in (-1.0, float("nan")):
@@ -494,10 +493,16 @@ def test_dropping_a_malformed_bvh_shows_the_message(page, url):
     assert r["ok"], r
 
 
+def bundled_strength() -> float:
+    """The bundled sampler's default style strength, as its config records it (1 where it records none)."""
+    chosen = (json.loads((bundled("sampler") / "config.json").read_text()).get("inference") or {}).get("style_strength")
+    return 1.0 if chosen is None else chosen
+
+
 def test_page_style_strength_slider_starts_at_the_bundled_models_default(page):
     slider = page.find_element("id", "style-strength")
     assert slider.get_attribute("type") == "range" and slider.get_attribute("min") == "0"
-    assert slider.get_attribute("max") == "2" and float(slider.get_attribute("value")) == 1.0
+    assert slider.get_attribute("max") == "2" and float(slider.get_attribute("value")) == bundled_strength()
     assert slider.is_enabled()  # the bundled sampler has a null style
 
 
