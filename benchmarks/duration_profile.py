@@ -85,12 +85,12 @@ def captured_paces(cache, w, sc: Scorer, frames: int = L // 2, step: int = 2) ->
     matched = [skates[m].mean() for p2 in 2 * pace(w.positions[:, CONTEXT - 1:CONTEXT + L])
                if (m := np.abs(paces - p2) <= 0.1 * p2).sum() >= 5]
     faster = paces >= 1.9 * pace(before)
+    top = round(float(pace(before)[faster].max()), 2) if faster.any() else None
     return {"frames": frames, "stretches": int(len(stretch)), "ground_truth_skate": round(float(gt), 3),
             "held_out_pace": round(float(pace(w.positions[:, CONTEXT - 1:CONTEXT + L]).mean()), 2), "by_pace": bins,
             "twice_the_pace": {"windows": len(matched), "skate": round(float(np.mean(matched)), 3),
                                "x_ground_truth": round(float(np.mean(matched) / gt), 2)},
-            "doubling_within": {"stretches": int(faster.sum()),
-                                "pace_before_max": round(float(pace(before)[faster].max()), 2) if faster.any() else None,
+            "doubling_within": {"stretches": int(faster.sum()), "pace_before_max": top,
                                 "skate": round(float(skates[faster].mean()), 3) if faster.any() else None}}
 
 

@@ -149,8 +149,8 @@ def report(result: dict, info: dict, meta: dict) -> str:
              "", "A multinomial logistic regression on each 40-frame crop's mean, std and mean |x| of the motion "
              f"features ({info['features']} inputs; {info['crops']} training crops, {info['static_crops']} of them "
              f"static; seed {info['seed']}; training accuracy {pct(info['train_accuracy'])}). "
-             f"Styles: {', '.join(info['styles'])}. On the real frames of the {real['windows']} held-out windows of takes "
-             f"it was not fitted on: **{pct(real['accuracy'])}** right.", "",
+             f"Styles: {', '.join(info['styles'])}. On the real frames of the {real['windows']} held-out windows of "
+             f"takes it was not fitted on: **{pct(real['accuracy'])}** right.", "",
              f"Trained styles: the {len(info['trained'])} the samplers trained on ({', '.join(info['trained'])}); "
              "the S2 and S3 columns for them count the windows asking for one of them, the same-style column the "
              "windows of one of them (and of the other styles: unseen).", "",

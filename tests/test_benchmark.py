@@ -113,3 +113,28 @@ def test_attention_figure(windows, engine, tmp_path):
     assert out.stat().st_size > 1000
     with pytest.raises(Exception, match="no benchmark window of style"):
         B.attention_figure(engine, windows, "no-such-style", out)
+
+
+def test_captured_paces_bin_every_stretch_and_score_them_as_the_benchmark(windows, phased_cache):
+    """benchmarks/duration_profile.py's captured_paces: every 20-frame stretch of the original takes is in one pace
+    bin, the skate of each is the benchmark's, and the ratio at twice the pace is over the windows' own skate."""
+    import importlib.util
+    import sys
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[1] / "benchmarks"
+    sys.path.insert(0, str(root))
+    spec = importlib.util.spec_from_file_location("duration_profile", root / "duration_profile.py")
+    dp = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(dp)
+    cache = load_cache(phased_cache)
+    sc = B.Scorer(windows, cache.spec)
+    out = dp.captured_paces(cache, windows, sc, step=5)
+    assert out["stretches"] > 50 and sum(b["stretches"] for b in out["by_pace"].values()) <= out["stretches"]
+    gt = sc.skate(windows.positions[:, B.CONTEXT - 1:B.CONTEXT + 40])
+    assert out["ground_truth_skate"] == round(gt, 3) and 0 < out["held_out_pace"] < 20
+    t = out["twice_the_pace"]
+    if t["windows"]:
+        assert t["x_ground_truth"] == pytest.approx(t["skate"] / gt, abs=0.01)
+    held = np.zeros((1, 21, *cache.arrays["positions"].shape[1:]))  # a held pose: no pace
+    assert dp.pace(held) == 0

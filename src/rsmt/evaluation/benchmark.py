@@ -434,12 +434,12 @@ def style_controls(methods: dict, w: Windows, judge, L: int, skeleton, spec, pro
     bar = tqdm(methods.items(), desc="style controls", unit="method", disable=not progress or None)
     for name, fn in bar:
         logits = judge.logits(*fn(swapped, L, skeleton))
-        switched = judge.predict(*fn(sw_y, L, skeleton))
-        row = {"transfer": shares(logits.argmax(-1), judge, asked, w.style),
+        transferred, switched = logits.argmax(-1), judge.predict(*fn(sw_y, L, skeleton))
+        row = {"transfer": shares(transferred, judge, asked, w.style),
                "transfer_forced": shares(logits[:, :judge.static].argmax(-1), judge, asked, w.style),
                "switch": shares(switched, judge, asked, w.style),
                "switch_own_clip": shares(judge.predict(*fn(sw_x, L, skeleton)), judge, asked, w.style),
-               "transfer_by_style": by_style(logits.argmax(-1), judge, asked),
+               "transfer_by_style": by_style(transferred, judge, asked),
                "switch_by_style": by_style(switched, judge, asked)}
         if isinstance(fn, ModelMethod):
             own, other, reseeded = (fn(x, L, skeleton, noise_seed=s)[0] for x, s in ((w, 0), (swapped, 0), (w, 1)))
@@ -462,8 +462,8 @@ def by_style_table(st: dict) -> list[str]:
     out = ["", "Per asked-for style Y: S2 / S3 (clip Y), share judged Y.", "",
            "| method | " + " | ".join(styles) + " |", "|---|" + "---|" * len(styles)]
     for n, r in rows.items():
-        out.append(f"| {n} | " + " | ".join(f"{100 * r['transfer_by_style'][s]:.0f} / {100 * r['switch_by_style'][s]:.0f}%"
-                                            for s in styles) + " |")
+        t, sw = r["transfer_by_style"], r["switch_by_style"]
+        out.append(f"| {n} | " + " | ".join(f"{100 * t[s]:.0f} / {100 * sw[s]:.0f}%" for s in styles) + " |")
     return out
 
 
