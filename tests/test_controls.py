@@ -96,12 +96,13 @@ def test_controls_options_train_and_are_recorded(phased_cache, tmp_path, capsys)
     out = tmp_path / "run"
     assert _train(phased_cache, out, "--max-steps", "2", "--checkpoint-every", "2", "--style-swap", "0.5",
                   "--move-fraction", "0.5", "--style-weight", "0.2", "--skate-weight", "0.3", "--move-range", "-1.5",
-                  "2.5", "--warp-fraction", "0.5", "--warp-top", "0.5", "--warp-ease", "--short-fraction", "0.5") == 0
+                  "2.5", "--warp-fraction", "0.5", "--warp-top", "0.5", "--warp-ease", "--short-fraction", "0.5",
+                  "--pace-switch", "0.25") == 0
     train = json.loads((out / "config.json").read_text())["train"]
     assert (train["style_swap"], train["move_fraction"], train["style_weight"], train["skate_weight"]) == \
         (0.5, 0.5, 0.2, 0.3)
     assert (train["move_min"], train["move_max"], train["warp_fraction"], train["warp_top"]) == (-1.5, 2.5, 0.5, 0.5)
-    assert (train["warp_ease"], train["short_fraction"]) == (True, 0.5)
+    assert (train["warp_ease"], train["short_fraction"], train["pace_switch"]) == (True, 0.5, 0.25)
     trainer, batch_at, objective, _ = sampler_session(str(phased_cache), str(MANIFOLD), str(tmp_path / "s"),
                                                       device="cpu", overrides=train, validate=False)
     b = batch_at(0)
@@ -115,6 +116,7 @@ def test_controls_options_train_and_are_recorded(phased_cache, tmp_path, capsys)
     (["--style-swap", "1.5"], "--style-swap is a share, between 0 and 1"),
     (["--decay-start", "2"], "--decay-start is a share, between 0 and 1"),
     (["--move-fraction", "-0.1"], "--move-fraction must be non-negative"),
+    (["--pace-switch", "-0.5"], "--pace-switch must be non-negative"),
     (["--move-range", "2", "-1"], "--move-range needs LO < HI"),
     (["--warp-top", "1.5"], "--warp-top is a share"),
     (["--init", "MANIFOLD"], "not a sampler"),
@@ -319,3 +321,30 @@ def test_a_style_switch_cross_fades_into_a_placed_window_of_the_clip_style(phase
     assert torch.allclose(r[:, :3].norm(dim=-1), torch.ones(len(r)), atol=1e-4)
     assert torch.allclose(b.vel[switched, CONTEXT:], b.pos[switched, CONTEXT:] - b.pos[switched, CONTEXT - 1:-1],
                           atol=1e-3)
+
+
+def test_a_pace_switch_cross_fades_into_a_faster_window_of_the_same_style(phased_cache):
+    """--pace-switch: a row whose style has a window walking 1.8-2.6x its context's ground speed gets that window,
+    cross-faded in after the context, as its truth; a row without one stays as it was. The committed unseen-split
+    normal clips have no window twice as fast as another, so first nothing switches; then one window's pace is
+    declared twice the others' and the rows switch into it."""
+    from rsmt.training.controls import window_paces
+
+    data = SamplerData(load_cache(phased_cache), "unseen", SamplerTrainConfig())
+    plain = data.train_batch(0, 16, 0, 0)
+    b = data.train_batch(0, 16, 0, 0, pace_switch=1.0)
+    ground = lambda x: (x[:, 1:, 0, ::2] - x[:, :-1, 0, ::2]).norm(dim=-1).mean(1)  # noqa: E731  root speed
+    assert np.allclose(data.paces, window_paces(data)) and len(data.paces) == len(data.window_start)
+    for w in range(len(data.paces)):  # each window's pace is its captured root's mean ground speed
+        g, lo, hi = data.window_start[w], data.crop_lo[w], data.crop_hi[w] + data.crop
+        root = torch.as_tensor(data.cache.arrays["positions"][g + lo:g + hi][None])
+        assert data.paces[w] == pytest.approx(float(ground(root)[0]), rel=1e-5)
+    assert torch.equal(b.positions, plain.positions)  # no window here is twice as fast as a context
+    context = float(ground(plain.positions[:, :CONTEXT]).mean())
+    data.paces = np.full(len(data.paces), context)
+    data.paces[0] = 2 * context
+    b = data.train_batch(0, 16, 0, 0, pace_switch=1.0)
+    switched = (b.positions - plain.positions).flatten(1).abs().amax(1) > 1e-4
+    assert switched.sum() >= 8 and torch.equal(b.positions[:, :CONTEXT], plain.positions[:, :CONTEXT])
+    assert torch.allclose(b.positions[~switched], plain.positions[~switched], atol=1e-4)  # (a row of window 0 may
+    # switch into its own frames: placed where it already is)

@@ -166,6 +166,9 @@ def _parser() -> argparse.ArgumentParser:
     c.add_argument("--warp-ease", action="store_true", default=None,
                    help="eased time warps: from the context's speed up and back down to the target's captured "
                         "speed (the target keeps its velocity, as at inference), instead of one speed throughout")
+    c.add_argument("--pace-switch", type=float, default=None, metavar="SHARE",
+                   help="share of the other windows switched, after the context, into a window of their style that "
+                        "walks about twice as fast (cross-faded truth): a faster gait for shorter durations")
     c.add_argument("--short-fraction", type=float, default=None, metavar="SHARE",
                    help="share of the updates at the shortest length (20 frames), the only one where the top speed "
                         "is 2, as the benchmark's dt = 0.5 asks")
@@ -376,11 +379,11 @@ def _train_overrides(args) -> dict:
     keys = ("steps", "batch_size", "lr", "seed", "checkpoint_every", "style_clips", "bf16", "style_swap",
             "switch_fraction", "move_fraction", "warp_fraction", "style_weight",
             "style_model", "move_target_weight", "decay_start", "skate_weight", "warp_top", "ema",
-            "short_fraction", "warp_ease")
+            "short_fraction", "warp_ease", "pace_switch")
     for k, least in (("batch_size", 1), ("style_clips", 0), ("lr", 1e-12), ("style_swap", 0), ("move_fraction", 0),
                      ("warp_fraction", 0), ("switch_fraction", 0), ("style_weight", 0),
                      ("move_target_weight", 0), ("decay_start", 0), ("skate_weight", 0), ("warp_top", 0), ("ema", 0),
-                     ("short_fraction", 0)):
+                     ("short_fraction", 0), ("pace_switch", 0)):
         v = getattr(args, k, None)
         if v is not None and not v >= least:
             raise RsmtError(f"--{k.replace('_', '-')} must be {'positive' if least else 'non-negative'}, got {v}")

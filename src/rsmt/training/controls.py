@@ -14,6 +14,10 @@ Three changes to some rows of each batch reward the controls instead:
   over :data:`CROSSFADE` frames (positions, phases, contacts lerped; 6D lerped and re-orthonormalised), as motion
   graphs blend, and the target is Y's. Every loss applies: "context X, target and style clip Y → turn into Y" with
   real supervision.
+- **Pace switches** (``pace_switch`` of the rows not swapped): a style switch into a window of the row's own style
+  whose root walks 1.8–2.6× the context's ground speed (:func:`pace_switches`): a faster gait of the same style,
+  captured, as the truth of a row whose target is farther than its own gait would reach, where a time warp only
+  replays the same gait faster (and its feet slide as much faster).
 - **Moved targets** (``move_fraction`` of the other rows): the target's offset from the last context root is scaled
   by d ~ U(``move_min``, ``move_max``) on the ground (d = 1: unmoved; the benchmark's Table 3 asks d = 2 and d = −1),
   and the captured root path is moved by the same offset times a smooth ramp over the generated frames. Per-frame positions are scored relative to the root (the warped path alone would slide the
@@ -220,18 +224,53 @@ def swap_style_clips(data, b, rng: np.random.Generator, clips: int, fraction: fl
             b.swap[torch.as_tensor(rows)] = False  # they have a ground truth: every loss applies
 
 
+PACE_RANGE = (1.8, 2.6)  # a pace switch's donor walks this many times the context's ground speed
+
+
+def window_paces(data) -> np.ndarray:
+    """Each window's mean ground speed of the root (cm/frame) over its usable frames."""
+    root = data.cache.arrays["positions"][:, 0, ::2]  # (N, 2): x, z
+    out = np.empty(len(data.window_start))
+    for k, (g, lo, hi) in enumerate(zip(data.window_start, data.crop_lo, data.crop_hi + data.crop)):
+        out[k] = np.linalg.norm(np.diff(root[g + lo:g + hi], axis=0), axis=-1).mean()
+    return out
+
+
+def pace_switches(data, b, rng: np.random.Generator, fraction: float) -> None:
+    """Make a ``fraction`` of the rows that are not swapped into pace switches, in place: style switches
+    (:func:`switch_into`) into a window of the row's own style whose root walks :data:`PACE_RANGE` times the
+    context's ground speed, so that the truth speeds the gait up (a faster gait of the same style, not the same gait
+    replayed faster) and the target is that gait's. Rows without such a window stay as they are."""
+    B = len(b.style)
+    free = ~b.swap.numpy() if b.swap is not None else np.ones(B, dtype=bool)
+    rows = np.flatnonzero(free & (rng.random(B) < fraction))
+    root = b.positions[:, :CONTEXT, 0, ::2]
+    pace = (root[:, 1:] - root[:, :-1]).norm(dim=-1).mean(1).numpy()  # (B,) the context's ground speed
+    pools, keep = [], []
+    for r in rows:
+        own = data.by_style[b.style[r]]
+        lo, hi = PACE_RANGE[0] * pace[r], PACE_RANGE[1] * pace[r]
+        pool = own[(data.paces[own] >= lo) & (data.paces[own] <= hi)]
+        if len(pool) and pace[r] > 0.5:
+            pools.append(pool), keep.append(r)
+    if keep:
+        switch_into(data, b, np.array(keep), [b.style[r] for r in keep], rng, pools)
+
+
 def _phase_match(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Agreement of phase vectors (..., 2M) interleaved: amplitude-weighted cosine of each channel's angle, summed."""
     a2, b2 = a.reshape(*a.shape[:-1], -1, 2), b.reshape(*b.shape[:-1], -1, 2)
     return (a2 * b2).sum(-1).sum(-1)
 
 
-def switch_into(data, b, rows: np.ndarray, styles: list[str], rng: np.random.Generator) -> None:
-    """Make ``rows`` of the batch style switches into ``styles`` (one per row), in place (module docstring)."""
+def switch_into(data, b, rows: np.ndarray, styles: list[str], rng: np.random.Generator, pools=None) -> None:
+    """Make ``rows`` of the batch style switches into ``styles`` (one per row), in place (module docstring);
+    ``pools``: per row, the windows to draw the donor from (default: every window of its style)."""
     a = data.cache.arrays
     wins, starts = [], []
-    for r, y in zip(rows, styles):
-        w = data.by_style[y][rng.integers(len(data.by_style[y]))]
+    for i, (r, y) in enumerate(zip(rows, styles)):
+        pool = data.by_style[y] if pools is None else pools[i]
+        w = pool[rng.integers(len(pool))]
         cands = np.arange(data.crop_lo[w], data.crop_hi[w] + 1)
         ph = a["phase_vector"][data.window_start[w] + cands + CONTEXT - 1]
         wins.append(w)

@@ -25,7 +25,8 @@ from rsmt.models.manifold import PhaseManifold
 from rsmt.models.constants import CONTEXT_FRAMES as CONTEXT, STYLE_FRAMES
 from rsmt.models.sampler import SamplerConfig, StyleSampler
 from rsmt.training.controls import (foot_skate, generated_style_features, height_contacts, load_style_model,
-                                    move_targets, style_distance, swap_style_clips, time_warp)
+                                    move_targets, pace_switches, style_distance, swap_style_clips, time_warp,
+                                    window_paces)
 from rsmt.training.distributed import cleanup, init_distributed, wrap_model
 from rsmt.training.loop import (RolloutTrainConfig, Trainer, bf16_on, init_record, rollout_lr, run, step_seed,
                                 validation_means, warm_start_files)
@@ -59,6 +60,8 @@ class SamplerTrainConfig(RolloutTrainConfig):
     warp_top: float = 0.0  # share of the sped-up rows at the top speed: the whole crop's motion in L frames
     warp_ease: bool = False  # eased warps: the speed goes from 1 at the context to above s and back to 1 at the
     # target (rsmt.training.controls.time_warp), so the target keeps its captured velocity, as at inference
+    pace_switch: float = 0.0  # share of the other rows switched into a window of their style at twice the pace
+    # (rsmt.training.controls.pace_switches): a faster gait as truth for shorter durations
     short_fraction: float = 0.0  # share of the updates at min_length, where the top speed is 2 (the crop's 40 frames
     # in 20: the benchmark's dt = 0.5); the others' lengths are uniform up to the ramped maximum
     style_weight: float = 0.0  # weight of the style term (a frozen style classifier's statistics)
@@ -199,6 +202,7 @@ class SamplerData(WindowData):
         styles = self.style_windows(style_split or split)
         fallback = self.style_windows("train")
         self.style_starts = {s: styles.get(s, fallback.get(s)) for s in self.style_names}
+        self.paces = None  # each window's root ground speed, for pace switches (computed when first asked)
         missing = [s for s, v in self.style_starts.items() if v is None or len(v) == 0]
         if missing:
             raise DataError(f"{cache.root}: no {STYLE_FRAMES}-frame style clip for style {missing[0]!r}")
@@ -219,7 +223,7 @@ class SamplerData(WindowData):
         return b
 
     def train_batch(self, step, batch_size, seed, rank=0, style_clips: int = 0, style_swap: float = 0.0,
-                    style_switch: float = 0.0):
+                    style_switch: float = 0.0, pace_switch: float = 0.0):
         b = super().train_batch(step, batch_size, seed, rank)
         if style_clips and batch_size % style_clips:
             raise DataError(f"batch size {batch_size} is not a multiple of style_clips={style_clips}")
@@ -227,6 +231,10 @@ class SamplerData(WindowData):
         if style_swap > 0:
             swap_style_clips(self, b, np.random.default_rng([seed, step, rank, 5]), style_clips, style_swap,
                              style_switch)
+        if pace_switch > 0:
+            if self.paces is None:
+                self.paces = window_paces(self)
+            pace_switches(self, b, np.random.default_rng([seed, step, rank, 7]), pace_switch)
         return b
 
     def fixed_batches(self, batch_size, limit=None):
@@ -324,7 +332,7 @@ def sampler_session(data: str, manifold_run: str, out: str, size: str = "small",
     def batch_at(step):
         torch.manual_seed(step_seed(t.seed, step, ctx.rank))  # dropout and sampling noise resume exactly
         return train.train_batch(step, t.batch_size, t.seed, ctx.rank, t.style_clips, t.style_swap,
-                                 t.switch_fraction).to(ctx.device)
+                                 t.switch_fraction, t.pace_switch).to(ctx.device)
 
     def evaluate(module):
         return validation_means(val.fixed_batches(32, t.val_windows), ctx.device,
