@@ -39,6 +39,12 @@ def subset(w: Windows, every: int) -> Windows:
     return Windows(*(pick(getattr(w, f)) for f in w.__dataclass_fields__))
 
 
+def footer(meta: dict) -> str:
+    """A report's last line: each row name's checkpoint, and the wall time."""
+    return "Checkpoints: " + ", ".join(f"`{k}` = {v}" for k, v in meta["checkpoints"].items()) + \
+        f". {meta['wall_s']:.0f} s."
+
+
 def load_engines(checkpoints: dict[str, str]) -> dict[str, Transition]:
     """``--checkpoint NAME=FOLDER[@W]`` values (name -> FOLDER[@W]) as engines: FOLDER ``bundled`` for the bundled
     sampler, ``@W`` at style strength W."""
@@ -111,8 +117,7 @@ def report(study: dict, meta: dict) -> str:
     lines.append(f"| *target* | *within 10%* | *within 10%* | *≤ {t['skate']}* | *≥ {pct(t['s2'])} Y* | "
                  f"*≥ {pct(t['s3'])} Y* | *≥ {t['effect']:g}* | *≤ {t['moved']:g}* | *≤ {t['moved']:g}* | "
                  f"*≤ {t['dt_skate']:g}* |")
-    lines += ["", "Checkpoints: " + ", ".join(f"`{k}` = {v}" for k, v in meta["checkpoints"].items()) +
-              f". {meta['wall_s']:.0f} s."]
+    lines += ["", footer(meta)]
     return "\n".join(lines) + "\n"
 
 

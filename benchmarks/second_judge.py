@@ -34,15 +34,15 @@ import numpy as np
 import torch
 
 from rsmt.data.cache import load_cache
-from rsmt.evaluation.benchmark import (CONTEXT, ModelMethod, build_windows, by_style, by_style_table, evaluate,
-                                     interpolation, judge_real, style_donors, zero_velocity)
+from rsmt.evaluation.benchmark import (CONTEXT, ModelMethod, build_windows, by_style_table, evaluate, interpolation,
+                                     judge_real, style_donors, zero_velocity)
 from rsmt.evaluation.judge import load_style_judge
 from rsmt.io import atomic_write_json, atomic_write_text
 from rsmt.models.judge import STATIC, motion_features
 from rsmt.training.classifier import JudgeCrops, JudgeTrainConfig
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from controls import load_engines  # noqa: E402
+from controls import footer, load_engines  # noqa: E402
 
 L = 40
 
@@ -123,22 +123,21 @@ def weighted(share: dict, counts: Counter, styles) -> float:
     return sum(share[s] * counts[s] for s in styles if s in share) / n if n else float("nan")
 
 
-def by_group(methods: dict, st: dict, w, judge, trained: list[str], skeleton) -> dict:
-    """Per method: S2 and S3 (clip Y) over the windows asking for a trained style, and the same-style share judged
-    the window's style over the windows of trained and of unseen styles (the same-style transitions regenerated),
-    and what the unseen styles' same-style transitions are judged (class → windows)."""
+def by_group(result: dict, judge, w, trained: list[str]) -> dict:
+    """Per method of :func:`evaluate`'s ``result``: S2 and S3 (clip Y) over the windows asking for a trained style,
+    the same-style share judged the window's style over the windows of trained and of unseen styles, and what the
+    unseen styles' same-style transitions were judged (class → windows)."""
     asked, own = Counter(style_donors(w)[0]), Counter(w.style)
     unseen = [s for s in judge.styles if s not in trained]
     out = {}
-    for name, fn in methods.items():
-        r = st["methods"][name]
-        got = judge.predict(*fn(w, L, skeleton))
-        same = by_style(got, judge, w.style)
-        judged = Counter(judge.classes[g] for g, s in zip(got, w.style) if s in unseen)
+    for name, r in result["style_controls"]["methods"].items():
+        judged = result["methods"][name][str(L)]["judged"]
+        same = {s: c.get(s, 0) / sum(c.values()) for s, c in judged.items() if s in judge.styles}
+        as_unseen = sum((Counter(judged[s]) for s in unseen if s in judged), Counter())
         out[name] = {"transfer_trained": weighted(r["transfer_by_style"], asked, trained),
                      "switch_trained": weighted(r["switch_by_style"], asked, trained),
                      "same_trained": weighted(same, own, trained), "same_unseen": weighted(same, own, unseen),
-                     "same_by_style": same, "unseen_judged_as": dict(judged.most_common())}
+                     "same_by_style": same, "unseen_judged_as": dict(as_unseen.most_common())}
     return out
 
 
@@ -169,8 +168,7 @@ def report(result: dict, info: dict, meta: dict) -> str:
         lines += ["", "Same-style windows of the unseen styles (context, target and style clip of one), judged:", ""]
         lines += [f"- {n}: " + ", ".join(f"{k} {v}" for k, v in c.items()) for n, c in judged.items()]
     lines += by_style_table(st)
-    lines += ["", "Checkpoints: " + ", ".join(f"`{k}` = {v}" for k, v in meta["checkpoints"].items()) +
-              f". {meta['wall_s']:.0f} s."]
+    lines += ["", footer(meta)]
     return "\n".join(lines) + "\n"
 
 
@@ -201,7 +199,7 @@ def main() -> None:
     methods = {**{n: ModelMethod(e) for n, e in engines.items()}, "interpolation": interpolation,
                "zero_velocity": zero_velocity}
     result = evaluate(methods, w, cache.skeleton, cache.spec, (L,), seeds=1, judge=judge)
-    result["by_group"] = by_group(methods, result["style_controls"], w, judge, bundled.styles, cache.skeleton)
+    result["by_group"] = by_group(result, judge, w, bundled.styles)
     info["trained"] = list(bundled.styles)
     sl = slice(CONTEXT, CONTEXT + L)
     result["judge_real_unfitted"] = judge_real(judge, w.positions[keep, sl], w.rotations[keep, sl],

@@ -190,7 +190,9 @@ def test_second_judge_reads_real_styles_and_calls_trivial_methods_static(windows
     res = B.style_controls(methods, windows, j, L, cache.skeleton, cache.spec)
     m = res["methods"]
     assert res["asked_known"] > 0 and m["oracle"]["transfer"]["asked"] > 0.8
-    g = sj.by_group(methods, res, windows, j, styles, cache.skeleton)  # every style trained: the overall shares
+    same = {n: {"40": B.judge_scores(j, *fn(windows, L, cache.skeleton), windows.style)} for n, fn in methods.items()}
+    g = sj.by_group({"style_controls": res, "methods": same}, j, windows, styles)  # all trained: the overall shares
+    assert sum(same["zero_velocity"]["40"]["judged"][s]["static"] for s in set(windows.style)) == len(windows.style)
     assert np.isclose(g["oracle"]["transfer_trained"], m["oracle"]["transfer"]["asked"])
     assert g["zero_velocity"]["same_trained"] == 0 and np.isnan(g["zero_velocity"]["same_unseen"])
     for trivial in ("zero_velocity", "interpolation"):

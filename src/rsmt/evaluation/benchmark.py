@@ -11,6 +11,7 @@ frame (facing +Z at frame 9, origin under its root). Methods: the RSMT model and
 from __future__ import annotations
 
 import tempfile
+from collections import Counter
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -236,7 +237,7 @@ def evaluate(methods: dict, w: Windows, skeleton, spec, lengths=(10, 20, 40), se
         jobs += [(name, c) for name in models for c in conditions]
     bar = tqdm(jobs, desc=f"benchmark {desc}".strip(), unit="run", disable=not progress or None)
     gt_style = {}
-    rnd = lambda row: {k: round(float(v), 6) for k, v in row.items()}  # noqa: E731
+    rnd = lambda row: {k: v if isinstance(v, dict) else round(float(v), 6) for k, v in row.items()}  # noqa: E731
     for name, L in bar:
         bar.set_postfix_str(f"{name} {'L=' if isinstance(L, int) else ''}{L}")
         fn = methods[name]
@@ -346,9 +347,15 @@ def by_style(got: np.ndarray, judge, asked) -> dict:
 
 
 def judge_scores(judge, p, q, styles) -> dict:
-    """Same-style windows: the share judged the window's style, and the share judged static."""
-    sh = shares(judge.predict(p, q), judge, styles, styles)
-    return {"judge_accuracy": sh["own"], "judge_static": sh["static"]}
+    """Same-style windows: the share judged the window's style, the share judged static, and what each window style
+    was judged (``judged``: style → class → windows)."""
+    got = judge.predict(p, q)
+    sh = shares(got, judge, styles, styles)
+    judged: dict[str, Counter] = {}
+    for s, g in zip(styles, got):
+        judged.setdefault(s, Counter())[judge.classes[g]] += 1
+    return {"judge_accuracy": sh["own"], "judge_static": sh["static"],
+            "judged": {s: dict(c.most_common()) for s, c in sorted(judged.items())}}
 
 
 def judge_real(judge, p, q, styles) -> dict:

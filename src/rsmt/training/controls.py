@@ -220,7 +220,7 @@ def swap_style_clips(data, b, rng: np.random.Generator, clips: int, fraction: fl
     if switch and swap.any():
         rows = np.flatnonzero(swap & (rng.random(B) < switch))
         if len(rows):
-            switch_into(data, b, rows, [clip_style[i] for i in rows], rng)
+            switch_into(data, b, rows, [data.by_style[clip_style[i]] for i in rows], rng)
             b.swap[torch.as_tensor(rows)] = False  # they have a ground truth: every loss applies
 
 
@@ -254,7 +254,7 @@ def pace_switches(data, b, rng: np.random.Generator, fraction: float) -> None:
         if len(pool) and pace[r] > 0.5:
             pools.append(pool), keep.append(r)
     if keep:
-        switch_into(data, b, np.array(keep), [b.style[r] for r in keep], rng, pools)
+        switch_into(data, b, np.array(keep), pools, rng)
 
 
 def _phase_match(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -263,13 +263,12 @@ def _phase_match(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return (a2 * b2).sum(-1).sum(-1)
 
 
-def switch_into(data, b, rows: np.ndarray, styles: list[str], rng: np.random.Generator, pools=None) -> None:
-    """Make ``rows`` of the batch style switches into ``styles`` (one per row), in place (module docstring);
-    ``pools``: per row, the windows to draw the donor from (default: every window of its style)."""
+def switch_into(data, b, rows: np.ndarray, pools: list[np.ndarray], rng: np.random.Generator) -> None:
+    """Make ``rows`` of the batch switches into a window drawn from each row's ``pools`` entry (window indices), in
+    place (module docstring)."""
     a = data.cache.arrays
     wins, starts = [], []
-    for i, (r, y) in enumerate(zip(rows, styles)):
-        pool = data.by_style[y] if pools is None else pools[i]
+    for r, pool in zip(rows, pools):
         w = pool[rng.integers(len(pool))]
         cands = np.arange(data.crop_lo[w], data.crop_hi[w] + 1)
         ph = a["phase_vector"][data.window_start[w] + cands + CONTEXT - 1]
