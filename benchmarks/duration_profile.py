@@ -3,7 +3,9 @@ at dt = 0.5 (the same target in 20 frames), the foot skate, the lowest foot's he
 phase's rate, against the captured frames, the captured frames played twice as fast and the captured frames replayed
 by the training's eased time warp (from the context's speed up and back down to the target's, 2.33× between); and
 at dt = 0.5 again with the target arriving twice as fast (the frame before it moved back), as a warp at one speed
-has it. Last, what captured motion does at the pace dt = 0.5 asks for: every 20-frame stretch of the cache's original
+has it. Then the sampler re-timed rather than asked for speed: its L = 40 transition, and the same target reached
+over 36 frames, each replayed at a uniform speed in 20 frames (whether its own gait, played faster, would meet the
+2×). Last, what captured motion does at the pace dt = 0.5 asks for: every 20-frame stretch of the cache's original
 takes (all splits) binned by the root's pace, the stretches at twice each window's own pace (±10%), and the
 stretches that follow 10 frames at under half their pace (a gait that doubles its speed within a transition).
 
@@ -101,6 +103,18 @@ def eased(p: np.ndarray, frames: int) -> np.ndarray:
     return resample(torch.from_numpy(p).double(), tau).numpy().astype(p.dtype)
 
 
+RETIMED = 36  # a transition generated over this many frames and replayed in L / 2: the re-timing with least skate
+
+
+def replayed(p: np.ndarray, frames: int) -> np.ndarray:
+    """``p`` (N, T + 1, J, 3; frame 0 the last context frame) replayed at a uniform speed in ``frames`` frames
+    (linearly interpolated between its frames), frame 0 kept."""
+    tau = np.linspace(0, p.shape[1] - 1, frames + 1)
+    i = np.minimum(tau.astype(int), p.shape[1] - 2)
+    a = (tau - i)[:, None, None]
+    return (1 - a) * p[:, i] + a * p[:, i + 1]
+
+
 def main() -> None:
     a = probe_arguments(__doc__, every=4)
     engine, cache, w = probe_windows(a)
@@ -116,12 +130,19 @@ def main() -> None:
     fast = w.positions.copy()
     fast[:, CONTEXT + L - 2] = 2 * w.positions[:, CONTEXT + L - 2] - w.positions[:, CONTEXT + L - 1]
     for name, frames, ww in ((f"model_{L}_frames", L, w), (f"model_{L // 2}_frames", L // 2, w),
-                             (f"model_{L // 2}_frames_target_twice_as_fast", L // 2, replace(w, positions=fast))):
+                             (f"model_{L // 2}_frames_target_twice_as_fast", L // 2, replace(w, positions=fast)),
+                             (f"model_{RETIMED}_frames", RETIMED, w)):
         p, _ = method(ww, L, cache.skeleton, frames=frames)
-        row = profile(np.concatenate([last, p], 1), sc)
+        p = np.concatenate([last, p], 1)
+        if frames == RETIMED:  # only its re-timed replay below
+            out[f"model_{RETIMED}_frames_replayed_in_{L // 2}"] = profile(replayed(p, L // 2), sc)
+            continue
+        row = profile(p, sc)
         row["phase_rate"] = phase_rate(np.concatenate([w.phase[:, CONTEXT - 1:CONTEXT],
                                                        engine.out_phase.cpu().numpy()], 1))
         out[name] = row
+        if frames == L:  # the sampler's own gait at the captured pace, replayed twice as fast
+            out[f"model_{L}_frames_replayed_in_{L // 2}"] = profile(replayed(p, L // 2), sc)
     out["captured_paces"] = cp = captured_paces(cache, w, sc)
     for k, r in out.items():
         if isinstance(r, dict) and "skate" in r:

@@ -15,7 +15,8 @@ L = 40), is fitted once per run (seconds) and never saved, and no training loss 
 It knows every style of the cache, the bundled judge's and those no sampler trained on (the ``unseen`` split, e.g.
 Bandai-Namco's youthful): an unseen style's crops come from every other one of its takes (sorted by clip, the first,
 third, ...), so the benchmark can ask for that style too, and its accuracy on real frames is counted on the windows
-of the takes it was not fitted on.
+of the takes it was not fitted on. With ``--trained-only`` it knows the bundled judge's styles alone, fitted on the
+training takes alone: where the two judges then agree, their difference is the unseen style's.
 
 Reported, through :func:`rsmt.evaluation.benchmark.evaluate`: its accuracy on the held-out windows' real frames, and
 for each method the shares it judges the asked-for style Y and the context's X under S2 and S3 (the bundled judge's
@@ -168,6 +169,11 @@ def report(result: dict, info: dict, meta: dict) -> str:
         lines += ["", "Same-style windows of the unseen styles (context, target and style clip of one), judged:", ""]
         lines += [f"- {n}: " + ", ".join(f"{k} {v}" for k, v in c.items()) for n, c in judged.items()]
     lines += by_style_table(st)
+    first = next(iter(st["methods"]))  # the first sampler: what its transfers were judged where they missed
+    missed = {y: {k: v for k, v in c.items() if k != y} for y, c in st["methods"][first]["transfer_judged"].items()}
+    lines += ["", f"{first}'s S2 windows asking for each style, judged otherwise (class: windows):", ""]
+    lines += [f"- {y} ({sum(st['methods'][first]['transfer_judged'][y].values())}): " +
+              (", ".join(f"{k} {v}" for k, v in c.items()) or "none") for y, c in missed.items()]
     lines += ["", footer(meta)]
     return "\n".join(lines) + "\n"
 
@@ -181,6 +187,8 @@ def main() -> None:
     p.add_argument("--seed", type=int, default=7)
     p.add_argument("--batches", type=int, default=80, help="training crops, in batches of 256")
     p.add_argument("--l2", type=float, default=1e-3, help="weight decay of the regression")
+    p.add_argument("--trained-only", action="store_true",
+                   help="know only the samplers' training styles (the bundled judge's), as the bundled judge does")
     p.add_argument("--json", required=True)
     p.add_argument("--report", default=None)
     a = p.parse_args()
@@ -190,7 +198,8 @@ def main() -> None:
     engines = load_engines(checkpoints)
     cache = load_cache(a.data)
     bundled = load_style_judge()  # only for its class list and capture sessions: the same styles, the same order
-    styles, clips = fitting_clips(cache, bundled.styles)
+    styles, clips = ((list(bundled.styles), cache.clip_indices("train")) if a.trained_only
+                     else fitting_clips(cache, bundled.styles))
     judge, info = fit(cache, styles, bundled.sessions, a.seed, a.batches, a.l2, clips)
     torch.manual_seed(0)
     w = build_windows(cache, next(iter(engines.values())))

@@ -115,9 +115,8 @@ def test_attention_figure(windows, engine, tmp_path):
         B.attention_figure(engine, windows, "no-such-style", out)
 
 
-def test_captured_paces_bin_every_stretch_and_score_them_as_the_benchmark(windows, phased_cache):
-    """benchmarks/duration_profile.py's captured_paces: every 20-frame stretch of the original takes is in one pace
-    bin, the skate of each is the benchmark's, and the ratio at twice the pace is over the windows' own skate."""
+def _duration_profile():
+    """benchmarks/duration_profile.py as a module."""
     import importlib.util
     import sys
     from pathlib import Path
@@ -127,6 +126,13 @@ def test_captured_paces_bin_every_stretch_and_score_them_as_the_benchmark(window
     spec = importlib.util.spec_from_file_location("duration_profile", root / "duration_profile.py")
     dp = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(dp)
+    return dp
+
+
+def test_captured_paces_bin_every_stretch_and_score_them_as_the_benchmark(windows, phased_cache):
+    """benchmarks/duration_profile.py's captured_paces: every 20-frame stretch of the original takes is in one pace
+    bin, the skate of each is the benchmark's, and the ratio at twice the pace is over the windows' own skate."""
+    dp = _duration_profile()
     cache = load_cache(phased_cache)
     sc = B.Scorer(windows, cache.spec)
     out = dp.captured_paces(cache, windows, sc, step=5)
@@ -138,3 +144,15 @@ def test_captured_paces_bin_every_stretch_and_score_them_as_the_benchmark(window
         assert t["x_ground_truth"] == pytest.approx(t["skate"] / gt, abs=0.01)
     held = np.zeros((1, 21, *cache.arrays["positions"].shape[1:]))  # a held pose: no pace
     assert dp.pace(held) == 0
+
+
+def test_a_replay_in_half_the_frames_is_every_other_frame_and_keeps_both_ends(windows):
+    """duration_profile.replayed: 41 frames replayed in 20 are frames 0, 2, …, 40; 37 frames in 20 start on the
+    first frame, end on the last and step 1.8 frames between (linearly interpolated)."""
+    dp = _duration_profile()
+    p = windows.positions[:3, B.CONTEXT - 1:B.CONTEXT + 40]
+    np.testing.assert_allclose(dp.replayed(p, 20), p[:, ::2], atol=1e-9)
+    q = dp.replayed(p[:, :37], 20)
+    assert q.shape[1] == 21
+    np.testing.assert_allclose(q[:, [0, -1]], p[:, [0, 36]], atol=1e-9)
+    np.testing.assert_allclose(q[:, 1], 0.2 * p[:, 1] + 0.8 * p[:, 2], atol=1e-6)

@@ -149,6 +149,10 @@ def test_style_controls_score_an_oracle_high_and_zero_velocity_low(windows, phas
     per, n = m["oracle"]["transfer_by_style"], {s: asked.count(s) for s in set(asked)}
     assert set(per) == set(n) and set(z["switch_by_style"].values()) == {0.0}
     assert np.isclose(sum(per[s] * n[s] for s in per) / len(asked), m["oracle"]["transfer"]["asked"])
+    judged = m["oracle"]["transfer_judged"]  # what each asked style was judged: every window once, the share agrees
+    assert {s: sum(c.values()) for s, c in judged.items()} == n
+    assert all(np.isclose(judged[s].get(s, 0) / n[s], per[s]) for s in per)
+    assert m["zero_velocity"]["transfer_judged"] == {s: {"static": k} for s, k in n.items()}
     real = B.judge_real(j, windows.positions[:, C:C + L], windows.rotations[:, C:C + L], windows.style)
     assert real["accuracy"] > 0.8 and np.array(real["confusion"]).sum() == len(windows.style)
     res["judge_real"] = {"40": real}

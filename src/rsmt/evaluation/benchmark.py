@@ -346,16 +346,20 @@ def by_style(got: np.ndarray, judge, asked) -> dict:
     return {s: float((got == a)[a == i].mean()) for i, s in enumerate(judge.styles) if (a == i).any()}
 
 
+def judged_as(got: np.ndarray, judge, asked) -> dict:
+    """What the windows asking for each style were judged: asked style → class → windows (most first)."""
+    out: dict[str, Counter] = {}
+    for s, g in zip(asked, got):
+        out.setdefault(s, Counter())[judge.classes[g]] += 1
+    return {s: dict(c.most_common()) for s, c in sorted(out.items())}
+
+
 def judge_scores(judge, p, q, styles) -> dict:
     """Same-style windows: the share judged the window's style, the share judged static, and what each window style
     was judged (``judged``: style → class → windows)."""
     got = judge.predict(p, q)
     sh = shares(got, judge, styles, styles)
-    judged: dict[str, Counter] = {}
-    for s, g in zip(styles, got):
-        judged.setdefault(s, Counter())[judge.classes[g]] += 1
-    return {"judge_accuracy": sh["own"], "judge_static": sh["static"],
-            "judged": {s: dict(c.most_common()) for s, c in sorted(judged.items())}}
+    return {"judge_accuracy": sh["own"], "judge_static": sh["static"], "judged": judged_as(got, judge, styles)}
 
 
 def judge_real(judge, p, q, styles) -> dict:
@@ -421,6 +425,7 @@ def style_controls(methods: dict, w: Windows, judge, L: int, skeleton, spec, pro
       it, with the window's own (X): shares judged Y and X under each;
     - ``transfer_forced``: S2 with the judge made to pick a style (``static`` left out): what the motion alone reads as;
     - ``transfer_by_style``, ``switch_by_style``: the share judged Y of S2 and S3 (clip Y) per asked-for style Y;
+      ``transfer_judged``: what S2's windows asking for each style were judged (:func:`judged_as`);
     - effect size: pose distance between outputs under the style clips of X and of Y (noise seed 0) over that
       between noise seeds 0 and 1 (style clip X) (:func:`effect_size`); methods without noise have none.
     ``real``: the judge on the ground truth of the windows (own style) and of their donors (Y), and the pose distance
@@ -447,14 +452,16 @@ def style_controls(methods: dict, w: Windows, judge, L: int, skeleton, spec, pro
                "switch": shares(switched, judge, asked, w.style),
                "switch_own_clip": shares(judge.predict(*fn(sw_x, L, skeleton)), judge, asked, w.style),
                "transfer_by_style": by_style(transferred, judge, asked),
-               "switch_by_style": by_style(switched, judge, asked)}
+               "switch_by_style": by_style(switched, judge, asked),
+               "transfer_judged": judged_as(transferred, judge, asked)}
         if isinstance(fn, ModelMethod):
             own, other, reseeded = (fn(x, L, skeleton, noise_seed=s)[0] for x, s in ((w, 0), (swapped, 0), (w, 1)))
         else:
             own, other = fn(w, L, skeleton)[0], fn(swapped, L, skeleton)[0]
             reseeded = own
         row["effect"] = effect_size(own, other, reseeded, spec)
-        out["methods"][name] = {k: {m: round(float(x), 6) for m, x in v.items()} for k, v in row.items()}
+        out["methods"][name] = {k: {m: x if isinstance(x, dict) else round(float(x), 6) for m, x in v.items()}
+                                for k, v in row.items()}
     out["real"] = {k: ({m: round(float(x), 6) for m, x in v.items()} if isinstance(v, dict) else round(v, 6))
                    for k, v in out["real"].items()}
     return out
