@@ -79,9 +79,31 @@ class StatsJudge:
         return next((i for i, g in enumerate(self.sessions) if style in g), -1)
 
 
+class NeighbourJudge(StatsJudge):
+    """The same standardised summaries, judged by their :data:`NEIGHBOURS` nearest training crops (Euclidean): the
+    logits are the log of each class's share of the votes. No fitted weights at all: it says which real crops a
+    motion is nearest, where the regression may extrapolate."""
+
+    def __init__(self, spec, styles, mean, std, crops, labels, sessions):
+        super().__init__(spec, styles, mean, std, None, None, sessions)
+        self.crops, self.labels = crops, labels
+
+    def logits(self, positions, rotations) -> np.ndarray:
+        p, q = np.asarray(positions, np.float64), np.asarray(rotations, np.float64)
+        x = (summary(motion_features(p, q, self.spec)) - self.mean) / self.std
+        d = (x ** 2).sum(1)[:, None] - 2 * x @ self.crops.T + (self.crops ** 2).sum(1)[None]
+        near = self.labels[np.argpartition(d, NEIGHBOURS, axis=1)[:, :NEIGHBOURS]]
+        votes = np.stack([(near == c).sum(1) for c in range(len(self.classes))], axis=1) / NEIGHBOURS
+        return np.log(votes + 1e-6)
+
+
+NEIGHBOURS = 15
+
+
 def fit(cache, styles: list[str], sessions, seed: int, batches: int, l2: float,
-        clips: list[int]) -> tuple[StatsJudge, dict]:
-    """Fit the regression on ``batches`` × 256 crops of L frames (15% static) of the cache's ``clips``, by L-BFGS."""
+        clips: list[int], family: str = "regression") -> tuple[StatsJudge, dict]:
+    """Fit the regression (by L-BFGS), or keep the crops of the neighbour judge, on ``batches`` × 256 crops of L
+    frames (15% static) of the cache's ``clips``."""
     crops = JudgeCrops(cache, "train", styles, clips=clips)
     t = JudgeTrainConfig(seed=seed, batch_size=256, min_length=L, max_length=L, long_fraction=0.0)
     xs, ys = [], []
@@ -90,6 +112,11 @@ def fit(cache, styles: list[str], sessions, seed: int, batches: int, l2: float,
         xs.append(summary(b.features.numpy().astype(np.float64))), ys.append(b.labels.numpy())
     x, y = np.concatenate(xs), np.concatenate(ys)
     mean, std = x.mean(0), np.maximum(x.std(0), 1e-6)
+    info = {"family": family, "crops": int(len(y)), "static_crops": int((y == len(styles)).sum()),
+            "features": int(x.shape[1]), "seed": seed, "styles": styles}
+    if family == "neighbours":
+        judge = NeighbourJudge(cache.spec, styles, mean, std, (x - mean) / std, y, sessions)
+        return judge, {**info, "neighbours": NEIGHBOURS}
     X, Y = torch.from_numpy((x - mean) / std), torch.from_numpy(y)
     W = torch.zeros(X.shape[1], len(styles) + 1, dtype=torch.float64, requires_grad=True)
     c = torch.zeros(len(styles) + 1, dtype=torch.float64, requires_grad=True)
@@ -105,8 +132,7 @@ def fit(cache, styles: list[str], sessions, seed: int, batches: int, l2: float,
     with torch.no_grad():
         train_acc = float(((X @ W + c).argmax(-1) == Y).double().mean())
     judge = StatsJudge(cache.spec, styles, mean, std, W.detach().numpy(), c.detach().numpy(), sessions)
-    return judge, {"crops": int(len(y)), "static_crops": int((y == len(styles)).sum()), "train_accuracy": train_acc,
-                   "features": int(X.shape[1]), "l2": l2, "seed": seed, "styles": styles}
+    return judge, {**info, "train_accuracy": train_acc, "l2": l2}
 
 
 def fitting_clips(cache, known: list[str]) -> tuple[list[str], list[int]]:
@@ -146,9 +172,12 @@ def report(result: dict, info: dict, meta: dict) -> str:
     pct = lambda x: "—" if x != x else f"{100 * x:.1f}%"  # noqa: E731
     st, real = result["style_controls"], result["judge_real_unfitted"]
     lines = [f"## The style controls by a second judge (L = {L}, {meta['windows']} held-out windows of {meta['data']})",
-             "", "A multinomial logistic regression on each 40-frame crop's mean, std and mean |x| of the motion "
+             "", (f"The {info['neighbours']} nearest training crops (votes)" if info["family"] == "neighbours" else
+                  "A multinomial logistic regression") +
+             " on each 40-frame crop's mean, std and mean |x| of the motion "
              f"features ({info['features']} inputs; {info['crops']} training crops, {info['static_crops']} of them "
-             f"static; seed {info['seed']}; training accuracy {pct(info['train_accuracy'])}). "
+             f"static; seed {info['seed']}" +
+             (f"; training accuracy {pct(info['train_accuracy'])}). " if "train_accuracy" in info else "). ") +
              f"Styles: {', '.join(info['styles'])}. On the real frames of the {real['windows']} held-out windows of "
              f"takes it was not fitted on: **{pct(real['accuracy'])}** right.", "",
              f"Trained styles: the {len(info['trained'])} the samplers trained on ({', '.join(info['trained'])}); "
@@ -187,6 +216,8 @@ def main() -> None:
     p.add_argument("--seed", type=int, default=7)
     p.add_argument("--batches", type=int, default=80, help="training crops, in batches of 256")
     p.add_argument("--l2", type=float, default=1e-3, help="weight decay of the regression")
+    p.add_argument("--family", choices=("regression", "neighbours"), default="regression",
+                   help="the judge: the regression, or the nearest training crops' vote on the same summaries")
     p.add_argument("--trained-only", action="store_true",
                    help="know only the samplers' training styles (the bundled judge's), as the bundled judge does")
     p.add_argument("--json", required=True)
@@ -200,7 +231,7 @@ def main() -> None:
     bundled = load_style_judge()  # only for its class list and capture sessions: the same styles, the same order
     styles, clips = ((list(bundled.styles), cache.clip_indices("train")) if a.trained_only
                      else fitting_clips(cache, bundled.styles))
-    judge, info = fit(cache, styles, bundled.sessions, a.seed, a.batches, a.l2, clips)
+    judge, info = fit(cache, styles, bundled.sessions, a.seed, a.batches, a.l2, clips, a.family)
     torch.manual_seed(0)
     w = build_windows(cache, next(iter(engines.values())))
     fitted = {cache.clips[i]["name"] for i in clips if cache.clips[i]["split"] != "train"}

@@ -172,16 +172,18 @@ def _second_judge():
     return mod
 
 
-def test_second_judge_reads_real_styles_and_calls_trivial_methods_static(windows, phased_cache):
-    """benchmarks/second_judge.py's regression judge, fitted on the committed clips: the benchmark's style study
-    through it scores an oracle of the style clip's style high and zero velocity and interpolation static."""
+@pytest.mark.parametrize("family", ["regression", "neighbours"])
+def test_second_judge_reads_real_styles_and_calls_trivial_methods_static(windows, phased_cache, family):
+    """benchmarks/second_judge.py's judges (the regression, the nearest crops' vote), fitted on the committed clips:
+    the benchmark's style study through each scores an oracle of the style clip's style high and zero velocity and
+    interpolation static."""
     from rsmt.training.classifier import train_styles
 
     cache = load_cache(phased_cache)
     sj = _second_judge()
     styles, clips = sj.fitting_clips(cache, train_styles(cache))
-    j, info = sj.fit(cache, styles, [], seed=0, batches=4, l2=1e-3, clips=clips)
-    assert info["crops"] == 1024 and 0 < info["static_crops"] < 1024 and info["features"] == 3 * (
+    j, info = sj.fit(cache, styles, [], seed=0, batches=4, l2=1e-3, clips=clips, family=family)
+    assert info["family"] == family and info["crops"] == 1024 and 0 < info["static_crops"] < 1024 and info["features"] == 3 * (
         12 * cache.spec.skeleton.num_joints + 1)
     L, C = 40, B.CONTEXT
 
