@@ -36,7 +36,7 @@ import torch
 
 from rsmt.data.cache import load_cache
 from rsmt.evaluation.benchmark import (CONTEXT, ModelMethod, build_windows, by_style_table, evaluate, interpolation,
-                                     judge_real, style_donors, zero_velocity)
+                                     judge_real, judged_as, style_donors, zero_velocity)
 from rsmt.evaluation.judge import load_style_judge
 from rsmt.io import atomic_write_json, atomic_write_text
 from rsmt.models.judge import STATIC, motion_features
@@ -197,6 +197,9 @@ def report(result: dict, info: dict, meta: dict) -> str:
     if judged:
         lines += ["", "Same-style windows of the unseen styles (context, target and style clip of one), judged:", ""]
         lines += [f"- {n}: " + ", ".join(f"{k} {v}" for k, v in c.items()) for n, c in judged.items()]
+    for y, c in result.get("real_unknown_judged", {}).items():
+        lines += ["", f"The real frames of the {sum(c.values())} windows of `{y}`, a style it does not know, judged: " +
+                  ", ".join(f"{k} {v}" for k, v in c.items())]
     lines += by_style_table(st)
     first = next(iter(st["methods"]))  # the first sampler: what its transfers were judged where they missed
     missed = {y: {k: v for k, v in c.items() if k != y} for y, c in st["methods"][first]["transfer_judged"].items()}
@@ -244,10 +247,15 @@ def main() -> None:
     sl = slice(CONTEXT, CONTEXT + L)
     result["judge_real_unfitted"] = judge_real(judge, w.positions[keep, sl], w.rotations[keep, sl],
                                                [x for x, k in zip(w.style, keep) if k])
+    unknown = np.array([s not in judge.styles for s in w.style])  # windows of a style this judge does not know
+    if unknown.any():  # what their real frames are judged (with --trained-only: the unseen style's)
+        result["real_unknown_judged"] = judged_as(judge.predict(w.positions[unknown, sl], w.rotations[unknown, sl]),
+                                                  judge, [s for s, u in zip(w.style, unknown) if u])
     meta = {"data": a.data, "windows": int(len(w.positions)), "checkpoints": checkpoints,
             "wall_s": round(time.perf_counter() - t0, 1)}
     out = {**meta, "judge": info, "judge_real": result["judge_real"],
            "judge_real_unfitted": result["judge_real_unfitted"], "style_controls": result["style_controls"],
+           "real_unknown_judged": result.get("real_unknown_judged", {}),
            "by_group": result["by_group"],
            "same_style": {n: {k: m[str(L)][k] for k in ("judge_accuracy", "judge_static")}
                           for n, m in result["methods"].items()}}
