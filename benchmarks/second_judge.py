@@ -10,7 +10,10 @@ deviation and mean absolute value of every feature over the crop's frames): no t
 cannot share the bundled judge's learnt blind spots, only the features' (which are motion, not pose: a held pose has
 all zeros). Like the bundled judge it has a ``static`` class, fitted on held poses and interpolations, so the trivial
 methods must be judged static before its verdict on a sampler means anything. It judges 40-frame crops (the study's
-L = 40), is fitted once per run (seconds) and never saved, and no training loss uses it.
+L = 40), is fitted once per run (seconds) and never saved, and no training loss uses it. With ``--family neighbours``
+a third family judges instead: the same summaries with no fitted weights, each crop given the vote of its
+:data:`NEIGHBOURS` nearest training crops (which real crops the motion is nearest, where a regression may
+extrapolate).
 
 It knows every style of the cache, the bundled judge's and those no sampler trained on (the ``unseen`` split, e.g.
 Bandai-Namco's youthful): an unseen style's crops come from every other one of its takes (sorted by clip, the first,
@@ -79,6 +82,9 @@ class StatsJudge:
         return next((i for i, g in enumerate(self.sessions) if style in g), -1)
 
 
+NEIGHBOURS = 15  # the neighbour judge's vote: this many nearest training crops
+
+
 class NeighbourJudge(StatsJudge):
     """The same standardised summaries, judged by their :data:`NEIGHBOURS` nearest training crops (Euclidean): the
     logits are the log of each class's share of the votes. No fitted weights at all: it says which real crops a
@@ -95,9 +101,6 @@ class NeighbourJudge(StatsJudge):
         near = self.labels[np.argpartition(d, NEIGHBOURS, axis=1)[:, :NEIGHBOURS]]
         votes = np.stack([(near == c).sum(1) for c in range(len(self.classes))], axis=1) / NEIGHBOURS
         return np.log(votes + 1e-6)
-
-
-NEIGHBOURS = 15
 
 
 def fit(cache, styles: list[str], sessions, seed: int, batches: int, l2: float,

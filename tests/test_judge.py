@@ -183,8 +183,8 @@ def test_second_judge_reads_real_styles_and_calls_trivial_methods_static(windows
     sj = _second_judge()
     styles, clips = sj.fitting_clips(cache, train_styles(cache))
     j, info = sj.fit(cache, styles, [], seed=0, batches=4, l2=1e-3, clips=clips, family=family)
-    assert info["family"] == family and info["crops"] == 1024 and 0 < info["static_crops"] < 1024 and info["features"] == 3 * (
-        12 * cache.spec.skeleton.num_joints + 1)
+    assert info["family"] == family and info["crops"] == 1024 and 0 < info["static_crops"] < 1024
+    assert info["features"] == 3 * (12 * cache.spec.skeleton.num_joints + 1)
     L, C = 40, B.CONTEXT
 
     def oracle(w, L_, skeleton, **_):
