@@ -43,7 +43,7 @@ from rsmt.evaluation.benchmark import (CONTEXT, ModelMethod, build_windows, by_s
 from rsmt.evaluation.judge import load_style_judge
 from rsmt.io import atomic_write_json, atomic_write_text
 from rsmt.models.judge import STATIC, motion_features
-from rsmt.training.classifier import JudgeCrops, JudgeTrainConfig
+from rsmt.training.classifier import JudgeCrops, JudgeTrainConfig, fitting_clips
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from controls import footer, load_engines  # noqa: E402
@@ -136,15 +136,6 @@ def fit(cache, styles: list[str], sessions, seed: int, batches: int, l2: float,
         train_acc = float(((X @ W + c).argmax(-1) == Y).double().mean())
     judge = StatsJudge(cache.spec, styles, mean, std, W.detach().numpy(), c.detach().numpy(), sessions)
     return judge, {**info, "train_accuracy": train_acc, "l2": l2}
-
-
-def fitting_clips(cache, known: list[str]) -> tuple[list[str], list[int]]:
-    """The judge's styles (``known``, then the unseen split's other styles) and the clips it is fitted on: every
-    training clip, and every other original take (the first, third, ...) of each unseen style."""
-    unseen = [i for i in cache.clip_indices("unseen", augmented=False) if cache.clips[i]["style"] not in known]
-    extra = sorted({cache.clips[i]["style"] for i in unseen})
-    takes = [i for s in extra for i in [j for j in unseen if cache.clips[j]["style"] == s][::2]]
-    return list(known) + extra, cache.clip_indices("train") + takes
 
 
 def weighted(share: dict, counts: Counter, styles) -> float:

@@ -15,7 +15,7 @@ from rsmt.data.cache import load_cache
 from rsmt.evaluation import benchmark as B
 from rsmt.evaluation.judge import load_style_judge
 from rsmt.models.judge import STATIC, motion_features
-from rsmt.training.classifier import JudgeCrops, JudgeTrainConfig, train_classifier
+from rsmt.training.classifier import JudgeCrops, JudgeTrainConfig, fitting_clips, train_classifier
 
 HAS_JUDGE = (bundled("style-judge") / "model.safetensors").exists()
 needs_judge = pytest.mark.skipif(not HAS_JUDGE, reason="no bundled style judge")
@@ -68,6 +68,28 @@ def test_train_judge_writes_a_loadable_judge_with_a_static_class(bandai_cache, t
                  "--device", "cpu", "--sessions", "active,elderly", "normal"]) == 0
     assert json.loads((tmp_path / "cli" / "config.json").read_text())["sessions"] == [["active", "elderly"], ["normal"]]
     capsys.readouterr()
+
+
+def test_a_judge_fitted_on_the_unseen_takes_knows_their_style_and_is_scored_on_the_others(bandai_cache, windows,
+                                                                                           tmp_path, capsys):
+    """``rsmt train judge --unseen-takes``: the unseen split's style is a class, fitted on every other one of its
+    takes (recorded as ``fitted_takes``), and the benchmark scores the judge's real accuracy without those takes."""
+    from rsmt.training.classifier import train_styles
+
+    cache = load_cache(bandai_cache)
+    assert main(["train", "judge", "--data", str(bandai_cache), "--out", str(tmp_path / "seven"), "--steps", "2",
+                 "--device", "cpu", "--unseen-takes"]) == 0
+    capsys.readouterr()
+    j = load_style_judge(tmp_path / "seven")
+    styles, clips = fitting_clips(cache, train_styles(cache))
+    unseen = {c["name"] for c in cache.clips if c["split"] == "unseen"}
+    assert j.styles == styles and len(styles) > len(train_styles(cache))
+    assert j.fitted_takes == {cache.clips[i]["name"] for i in clips} & unseen and 0 < len(j.fitted_takes) < len(unseen)
+    keep = B._unfitted(j, windows)
+    names = [n.rsplit("@", 1)[0] for n in windows.names]
+    assert not keep.all() and all((n not in j.fitted_takes) == k for n, k in zip(names, keep))
+    if HAS_JUDGE:  # the bundled judge was fitted on no unseen take
+        assert B._unfitted(load_style_judge(), windows).all()
 
 
 @needs_judge
@@ -216,7 +238,7 @@ def test_second_judge_fits_an_unseen_style_on_every_other_take(phased_cache):
     clips = [dict(c, style="youthful", split="unseen") if c["style"] == "normal" else c for c in cache.clips]
     cache = replace(cache, meta={**cache.meta, "clips": clips})
     sj = _second_judge()
-    styles, fit = sj.fitting_clips(cache, ["active", "elderly"])
+    styles, fit = fitting_clips(cache, ["active", "elderly"])
     takes = cache.clip_indices("unseen", augmented=False)
     assert styles == ["active", "elderly", "youthful"] and len(takes) >= 2
     assert [i for i in fit if i in takes] == takes[::2] and set(cache.clip_indices("train")) <= set(fit)

@@ -195,6 +195,9 @@ def _parser() -> argparse.ArgumentParser:
                            "and interpolations, that scores the benchmark's style controls (docs/design.md §5.6).")
     t.add_argument("--sessions", nargs="*", default=None, metavar="STYLE,STYLE",
                    help="capture sessions, each a comma-separated group of styles (recorded for the confusion report)")
+    t.add_argument("--unseen-takes", action="store_true",
+                   help="also know the styles of the unseen split, fitted on every other one of their takes (the "
+                        "benchmark scores its accuracy on the others)")
     t.set_defaults(func=cmd_train_judge)
 
     s = add("transition", "Generate a stylized transition from a context frame to a target frame; writes a BVH.")
@@ -440,7 +443,8 @@ def cmd_train_judge(args) -> int:
 
     sessions = [[x for x in g.split(",") if x] for g in args.sessions or []]
     return _train(args, train_classifier, args.data, args.out, steps=args.steps, seed=args.seed,
-                  checkpoint_every=args.checkpoint_every, judge=True, sessions=sessions)
+                  checkpoint_every=args.checkpoint_every, judge=True, sessions=sessions,
+                  unseen_takes=args.unseen_takes)
 
 
 def cmd_transition(args) -> int:

@@ -245,6 +245,16 @@ def train_styles(cache) -> list[str]:
     return [s for s in cache.meta["styles"] if s in present]
 
 
+def fitting_clips(cache, known: list[str]) -> tuple[list[str], list[int]]:
+    """A judge that also knows the styles no model trains on: its styles (``known``, then the unseen split's other
+    styles) and the clips it is fitted on: every training clip, and every other original take (the first, third,
+    ...) of each unseen style, so that the windows of the others stay unseen by the judge too."""
+    unseen = [i for i in cache.clip_indices("unseen", augmented=False) if cache.clips[i]["style"] not in known]
+    extra = sorted({cache.clips[i]["style"] for i in unseen})
+    takes = [i for s in extra for i in [j for j in unseen if cache.clips[j]["style"] == s][::2]]
+    return list(known) + extra, cache.clip_indices("train") + takes
+
+
 def build_classifier(cache, classes: list[str]) -> StyleClassifier:
     cfg = ClassifierConfig(features=int(cache.stats["style_mean"].shape[0]), num_styles=len(classes),
                            num_joints=cache.spec.skeleton.num_joints)
@@ -268,11 +278,13 @@ def run_config(cache, model, t: ClassifierTrainConfig, classes: list[str], kind:
 def train_classifier(data: str, out: str, steps: int | None = None, resume: bool = False,
                      max_steps: int | None = None, seed: int = 0, device: str | None = None,
                      checkpoint_every: int | None = None, judge: bool = False,
-                     sessions: list[list[str]] | None = None) -> dict | None:
+                     sessions: list[list[str]] | None = None, unseen_takes: bool = False) -> dict | None:
     """Train (or resume) a style classifier in run folder ``out``; rank 0 returns the step, loss, wall time,
     parameter count and the last validation row. ``judge``: the style judge instead (:mod:`rsmt.models.judge`:
     motion features, a ``static`` class; ``sessions``, the capture sessions as groups of styles, is recorded in its
-    config for the benchmark's confusion report)."""
+    config for the benchmark's confusion report; ``unseen_takes``: the judge also knows the styles of the unseen split,
+    fitted on every other one of their takes (:func:`fitting_clips`), whose names its config records as
+    ``fitted_takes`` so that the benchmark scores its accuracy on the others)."""
     ctx = init_distributed(device)
     try:
         torch.manual_seed(seed)
@@ -284,7 +296,15 @@ def train_classifier(data: str, out: str, steps: int | None = None, resume: bool
         t = (JudgeTrainConfig if judge else ClassifierTrainConfig)(seed=seed, **({"steps": steps} if steps else {}),
                                   **({"checkpoint_every": checkpoint_every} if checkpoint_every else {}))
         crops = JudgeCrops if judge else StyleCrops
-        train = crops(cache, "train", classes)
+        fitted = []
+        if judge and unseen_takes:
+            classes, clips = fitting_clips(cache, classes)
+            fitted = sorted({cache.clips[i]["name"] for i in clips if cache.clips[i]["split"] == "unseen"})
+            if not fitted:
+                raise DataError(f"{cache.root}: --unseen-takes, but the cache has no unseen-split takes")
+            train = JudgeCrops(cache, "train", classes, clips=clips)
+        else:
+            train = crops(cache, "train", classes)
         if train.longest < t.min_length:
             raise DataError(f"{cache.root}: train clips are too short for {t.min_length}-frame crops")
         try:
@@ -294,7 +314,8 @@ def train_classifier(data: str, out: str, steps: int | None = None, resume: bool
         if judge:
             model = build_judge(cache, classes, train)
             config = run_config(cache, model, t, classes, "style-judge",
-                                {"static": STATIC, "sessions": [list(g) for g in sessions or []]})
+                                {"static": STATIC, "sessions": [list(g) for g in sessions or []],
+                                 "fitted_takes": fitted})
         else:
             model = build_classifier(cache, classes)
             config = run_config(cache, model, t, classes)
