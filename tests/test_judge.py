@@ -92,6 +92,22 @@ def test_a_judge_fitted_on_the_unseen_takes_knows_their_style_and_is_scored_on_t
         assert B._unfitted(load_style_judge(), windows).all()
 
 
+
+def test_unseen_takes_without_an_unseen_split_is_a_one_line_error(bandai_cache, tmp_path, capsys):
+    import shutil
+
+    data = tmp_path / "cache"
+    shutil.copytree(bandai_cache, data)
+    meta = json.loads((data / "meta.json").read_text())
+    meta["clips"] = [dict(c, split="test") if c["split"] == "unseen" else c for c in meta["clips"]]
+    (data / "meta.json").write_text(json.dumps(meta))
+    code = main(["train", "judge", "--data", str(data), "--out", str(tmp_path / "j"), "--steps", "1",
+                 "--device", "cpu", "--unseen-takes"])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code == 2 and err[-1].startswith("rsmt: error:") and "no unseen-split takes" in err[-1], err
+    assert not (tmp_path / "j" / "model.safetensors").exists()
+
+
 @needs_judge
 def test_bundled_judge_rejects_a_frozen_pose(bandai_cache):
     """Real motion of the committed clips is judged its style; the same crops with their first pose held still get
