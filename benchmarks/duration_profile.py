@@ -129,20 +129,21 @@ def main() -> None:
     # the target of a sampler taught by warps at one speed: its frame before moved so that it arrives twice as fast
     fast = w.positions.copy()
     fast[:, CONTEXT + L - 2] = 2 * w.positions[:, CONTEXT + L - 2] - w.positions[:, CONTEXT + L - 1]
+
+    def generated(ww, frames):  # the context's last frame, then the generated ones
+        return np.concatenate([last, method(ww, L, cache.skeleton, frames=frames)[0]], 1)
+
+    seqs = {}
     for name, frames, ww in ((f"model_{L}_frames", L, w), (f"model_{L // 2}_frames", L // 2, w),
-                             (f"model_{L // 2}_frames_target_twice_as_fast", L // 2, replace(w, positions=fast)),
-                             (f"model_{RETIMED}_frames", RETIMED, w)):
-        p, _ = method(ww, L, cache.skeleton, frames=frames)
-        p = np.concatenate([last, p], 1)
-        if frames == RETIMED:  # only its re-timed replay below
-            out[f"model_{RETIMED}_frames_replayed_in_{L // 2}"] = profile(replayed(p, L // 2), sc)
-            continue
-        row = profile(p, sc)
+                             (f"model_{L // 2}_frames_target_twice_as_fast", L // 2, replace(w, positions=fast))):
+        seqs[name] = generated(ww, frames)
+        row = profile(seqs[name], sc)
         row["phase_rate"] = phase_rate(np.concatenate([w.phase[:, CONTEXT - 1:CONTEXT],
                                                        engine.out_phase.cpu().numpy()], 1))
         out[name] = row
-        if frames == L:  # the sampler's own gait at the captured pace, replayed twice as fast
-            out[f"model_{L}_frames_replayed_in_{L // 2}"] = profile(replayed(p, L // 2), sc)
+    # the sampler re-timed: its own gait at the captured pace (L frames) and over RETIMED, replayed in L / 2
+    for frames, p in ((L, seqs[f"model_{L}_frames"]), (RETIMED, generated(w, RETIMED))):
+        out[f"model_{frames}_frames_replayed_in_{L // 2}"] = profile(replayed(p, L // 2), sc)
     out["captured_paces"] = cp = captured_paces(cache, w, sc)
     for k, r in out.items():
         if isinstance(r, dict) and "skate" in r:

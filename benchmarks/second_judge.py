@@ -39,11 +39,11 @@ import torch
 
 from rsmt.data.cache import load_cache
 from rsmt.evaluation.benchmark import (CONTEXT, ModelMethod, build_windows, by_style_table, evaluate, interpolation,
-                                     judge_real, judged_as, style_donors, zero_velocity)
+                                     judged_as, style_donors, zero_velocity)
 from rsmt.evaluation.judge import load_style_judge
 from rsmt.io import atomic_write_json, atomic_write_text
 from rsmt.models.judge import STATIC, motion_features
-from rsmt.training.classifier import JudgeCrops, JudgeTrainConfig, fitting_clips
+from rsmt.training.classifier import JudgeCrops, JudgeTrainConfig, fitted_takes, fitting_clips
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from controls import footer, load_engines  # noqa: E402
@@ -64,6 +64,7 @@ class StatsJudge:
         self.spec, self.styles, self.classes = spec, list(styles), list(styles) + [STATIC]
         self.static = len(self.styles)
         self.mean, self.std, self.weight, self.bias, self.sessions = mean, std, weight, bias, sessions
+        self.fitted_takes: set[str] = set()  # held-out takes it was fitted on (the benchmark scores it on the others)
 
     def logits(self, positions, rotations) -> np.ndarray:
         p, q = np.asarray(positions, np.float64), np.asarray(rotations, np.float64)
@@ -115,10 +116,12 @@ def fit(cache, styles: list[str], sessions, seed: int, batches: int, l2: float,
         xs.append(summary(b.features.numpy().astype(np.float64))), ys.append(b.labels.numpy())
     x, y = np.concatenate(xs), np.concatenate(ys)
     mean, std = x.mean(0), np.maximum(x.std(0), 1e-6)
+    fitted = set(fitted_takes(cache, clips))
     info = {"family": family, "crops": int(len(y)), "static_crops": int((y == len(styles)).sum()),
             "features": int(x.shape[1]), "seed": seed, "styles": styles}
     if family == "neighbours":
         judge = NeighbourJudge(cache.spec, styles, mean, std, (x - mean) / std, y, sessions)
+        judge.fitted_takes = fitted
         return judge, {**info, "neighbours": NEIGHBOURS}
     X, Y = torch.from_numpy((x - mean) / std), torch.from_numpy(y)
     W = torch.zeros(X.shape[1], len(styles) + 1, dtype=torch.float64, requires_grad=True)
@@ -135,6 +138,7 @@ def fit(cache, styles: list[str], sessions, seed: int, batches: int, l2: float,
     with torch.no_grad():
         train_acc = float(((X @ W + c).argmax(-1) == Y).double().mean())
     judge = StatsJudge(cache.spec, styles, mean, std, W.detach().numpy(), c.detach().numpy(), sessions)
+    judge.fitted_takes = fitted
     return judge, {**info, "train_accuracy": train_acc, "l2": l2}
 
 
@@ -164,7 +168,7 @@ def by_group(result: dict, judge, w, trained: list[str]) -> dict:
 
 def report(result: dict, info: dict, meta: dict) -> str:
     pct = lambda x: "—" if x != x else f"{100 * x:.1f}%"  # noqa: E731
-    st, real = result["style_controls"], result["judge_real_unfitted"]
+    st, real = result["style_controls"], result["judge_real"][str(L)]  # on the takes it was not fitted on
     lines = [f"## The style controls by a second judge (L = {L}, {meta['windows']} held-out windows of {meta['data']})",
              "", (f"The {info['neighbours']} nearest training crops (votes)" if info["family"] == "neighbours" else
                   "A multinomial logistic regression") +
@@ -231,24 +235,20 @@ def main() -> None:
     judge, info = fit(cache, styles, bundled.sessions, a.seed, a.batches, a.l2, clips, a.family)
     torch.manual_seed(0)
     w = build_windows(cache, next(iter(engines.values())))
-    fitted = {cache.clips[i]["name"] for i in clips if cache.clips[i]["split"] != "train"}
-    keep = np.array([n.rsplit("@", 1)[0] not in fitted for n in w.names])
     methods = {**{n: ModelMethod(e) for n, e in engines.items()}, "interpolation": interpolation,
                "zero_velocity": zero_velocity}
     result = evaluate(methods, w, cache.skeleton, cache.spec, (L,), seeds=1, judge=judge)
     result["by_group"] = by_group(result, judge, w, bundled.styles)
     info["trained"] = list(bundled.styles)
     sl = slice(CONTEXT, CONTEXT + L)
-    result["judge_real_unfitted"] = judge_real(judge, w.positions[keep, sl], w.rotations[keep, sl],
-                                               [x for x, k in zip(w.style, keep) if k])
     unknown = np.array([s not in judge.styles for s in w.style])  # windows of a style this judge does not know
     if unknown.any():  # what their real frames are judged (with --trained-only: the unseen style's)
         result["real_unknown_judged"] = judged_as(judge.predict(w.positions[unknown, sl], w.rotations[unknown, sl]),
                                                   judge, [s for s, u in zip(w.style, unknown) if u])
     meta = {"data": a.data, "windows": int(len(w.positions)), "checkpoints": checkpoints,
             "wall_s": round(time.perf_counter() - t0, 1)}
-    out = {**meta, "judge": info, "judge_real": result["judge_real"],
-           "judge_real_unfitted": result["judge_real_unfitted"], "style_controls": result["style_controls"],
+    out = {**meta, "judge": info, "judge_real_unfitted": result["judge_real"][str(L)],
+           "style_controls": result["style_controls"],
            "real_unknown_judged": result.get("real_unknown_judged", {}),
            "by_group": result["by_group"],
            "same_style": {n: {k: m[str(L)][k] for k in ("judge_accuracy", "judge_static")}

@@ -85,11 +85,11 @@ def test_a_judge_fitted_on_the_unseen_takes_knows_their_style_and_is_scored_on_t
     unseen = {c["name"] for c in cache.clips if c["split"] == "unseen"}
     assert j.styles == styles and len(styles) > len(train_styles(cache))
     assert j.fitted_takes == {cache.clips[i]["name"] for i in clips} & unseen and 0 < len(j.fitted_takes) < len(unseen)
-    keep = B._unfitted(j, windows)
+    keep = B.unfitted_windows(j, windows)
     names = [n.rsplit("@", 1)[0] for n in windows.names]
     assert not keep.all() and all((n not in j.fitted_takes) == k for n, k in zip(names, keep))
     if HAS_JUDGE:  # the bundled judge was fitted on no unseen take
-        assert B._unfitted(load_style_judge(), windows).all()
+        assert B.unfitted_windows(load_style_judge(), windows).all()
 
 
 

@@ -258,7 +258,7 @@ def evaluate(methods: dict, w: Windows, skeleton, spec, lengths=(10, 20, 40), se
         row = {**sc.motion(pred_p, pred_q, gt_p, gt_q), **sc.styles(pred_p, pred_q, gt_style.get(L))}
         if judge is not None:
             if str(L) not in result.setdefault("judge_real", {}):
-                k = _unfitted(judge, w)  # its accuracy on takes it was not fitted on
+                k = unfitted_windows(judge, w)  # its accuracy on takes it was not fitted on
                 result["judge_real"][str(L)] = judge_real(judge, gt_p[k], gt_q[k], [s for s, x in zip(w.style, k) if x])
                 result["ground_truth"].setdefault(str(L), {}).update(
                     rnd(judge_scores(judge, gt_p, gt_q, w.style)))
@@ -363,9 +363,9 @@ def judge_scores(judge, p, q, styles) -> dict:
     return {"judge_accuracy": sh["own"], "judge_static": sh["static"], "judged": judged_as(got, judge, styles)}
 
 
-def _unfitted(judge, w: Windows) -> np.ndarray:
+def unfitted_windows(judge, w: Windows) -> np.ndarray:
     """(N,) bool: the windows not from a take the judge was fitted on (``fitted_takes``: unseen-split takes of a judge
-    trained with ``--unseen-takes``; none otherwise)."""
+    trained with ``--unseen-takes`` or of a second judge; none otherwise)."""
     fitted = getattr(judge, "fitted_takes", ())
     return np.array([n.rsplit("@", 1)[0] not in fitted for n in w.names], dtype=bool)
 

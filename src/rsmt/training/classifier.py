@@ -255,6 +255,11 @@ def fitting_clips(cache, known: list[str]) -> tuple[list[str], list[int]]:
     return list(known) + extra, cache.clip_indices("train") + takes
 
 
+def fitted_takes(cache, clips: list[int]) -> list[str]:
+    """The names of the unseen-split takes among ``clips`` (those :func:`fitting_clips` added), sorted."""
+    return sorted({cache.clips[i]["name"] for i in clips if cache.clips[i]["split"] == "unseen"})
+
+
 def build_classifier(cache, classes: list[str]) -> StyleClassifier:
     cfg = ClassifierConfig(features=int(cache.stats["style_mean"].shape[0]), num_styles=len(classes),
                            num_joints=cache.spec.skeleton.num_joints)
@@ -299,7 +304,7 @@ def train_classifier(data: str, out: str, steps: int | None = None, resume: bool
         fitted = []
         if judge and unseen_takes:
             classes, clips = fitting_clips(cache, classes)
-            fitted = sorted({cache.clips[i]["name"] for i in clips if cache.clips[i]["split"] == "unseen"})
+            fitted = fitted_takes(cache, clips)
             if not fitted:
                 raise DataError(f"{cache.root}: --unseen-takes, but the cache has no unseen-split takes")
             train = JudgeCrops(cache, "train", classes, clips=clips)
