@@ -25,7 +25,7 @@ import torch
 
 from rsmt.data.cache import load_cache
 from rsmt.evaluation.benchmark import (CONDITIONS, ModelMethod, Windows, _classifier, build_windows, evaluate,
-                                       interpolation, zero_velocity)
+                                       interpolation, trained_takes, zero_velocity)
 from rsmt.inference.transition import Transition
 from rsmt.io import atomic_write_json, atomic_write_text
 
@@ -34,9 +34,7 @@ TARGETS = {"s2": 0.50, "s3": 0.75, "effect": 3.0, "moved": 2.0, "dt_skate": 2.0,
 
 
 def subset(w: Windows, every: int) -> Windows:
-    idx = np.arange(0, len(w.positions), every)
-    pick = lambda x: [x[i] for i in idx] if isinstance(x, list) else x[idx]  # noqa: E731
-    return Windows(*(pick(getattr(w, f)) for f in w.__dataclass_fields__))
+    return w.take(np.arange(0, len(w.positions), every))
 
 
 def footer(meta: dict) -> str:
@@ -149,7 +147,7 @@ def main() -> None:
     first = next(iter(engines.values()))
     cache = load_cache(a.data)
     torch.manual_seed(0)
-    w = subset(build_windows(cache, first), a.every)
+    w = subset(build_windows(cache, first, leave_out=trained_takes(engines.values())), a.every)
     methods = {n: ModelMethod(e) for n, e in engines.items()}
     if a.baselines:
         methods.update(interpolation=interpolation, zero_velocity=zero_velocity)

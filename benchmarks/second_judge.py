@@ -39,11 +39,11 @@ import torch
 
 from rsmt.data.cache import load_cache
 from rsmt.evaluation.benchmark import (CONTEXT, ModelMethod, build_windows, by_style_table, evaluate, interpolation,
-                                     judged_as, style_donors, zero_velocity)
+                                     judged_as, style_donors, trained_takes, zero_velocity)
 from rsmt.evaluation.judge import load_style_judge
 from rsmt.io import atomic_write_json, atomic_write_text
 from rsmt.models.judge import STATIC, motion_features
-from rsmt.training.classifier import JudgeCrops, JudgeTrainConfig, fitted_takes, fitting_clips
+from rsmt.training.classifier import JudgeCrops, JudgeTrainConfig, fitting_clips
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from controls import footer, load_engines  # noqa: E402
@@ -116,7 +116,7 @@ def fit(cache, styles: list[str], sessions, seed: int, batches: int, l2: float,
         xs.append(summary(b.features.numpy().astype(np.float64))), ys.append(b.labels.numpy())
     x, y = np.concatenate(xs), np.concatenate(ys)
     mean, std = x.mean(0), np.maximum(x.std(0), 1e-6)
-    fitted = set(fitted_takes(cache, clips))
+    fitted = set(cache.take_names(clips))
     info = {"family": family, "crops": int(len(y)), "static_crops": int((y == len(styles)).sum()),
             "features": int(x.shape[1]), "seed": seed, "styles": styles}
     if family == "neighbours":
@@ -234,7 +234,7 @@ def main() -> None:
                      else fitting_clips(cache, bundled.styles))
     judge, info = fit(cache, styles, bundled.sessions, a.seed, a.batches, a.l2, clips, a.family)
     torch.manual_seed(0)
-    w = build_windows(cache, next(iter(engines.values())))
+    w = build_windows(cache, next(iter(engines.values())), leave_out=trained_takes(engines.values()))
     methods = {**{n: ModelMethod(e) for n, e in engines.items()}, "interpolation": interpolation,
                "zero_velocity": zero_velocity}
     result = evaluate(methods, w, cache.skeleton, cache.spec, (L,), seeds=1, judge=judge)

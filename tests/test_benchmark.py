@@ -156,3 +156,43 @@ def test_a_replay_in_half_the_frames_is_every_other_frame_and_keeps_both_ends(wi
     assert q.shape[1] == 21
     np.testing.assert_allclose(q[:, [0, -1]], p[:, [0, 36]], atol=1e-9)
     np.testing.assert_allclose(q[:, 1], 0.2 * p[:, 1] + 0.8 * p[:, 2], atol=1e-6)
+
+
+def test_the_takes_a_sampler_trained_on_are_left_out_of_windows_and_style_clips(windows, phased_cache, engine):
+    """A sampler trained with ``--unseen-takes`` records ``fitted_takes``; the benchmark leaves those takes out, as
+    windows and as style clips, so every score is on takes no model saw."""
+    from types import SimpleNamespace
+
+    from rsmt.data import features
+
+    cache, a = load_cache(phased_cache), load_cache(phased_cache).arrays
+
+    def stretches(name):  # the take's 120-frame style-clip stretches, as the benchmark cuts them
+        c = next(i for i, x in enumerate(cache.clips) if x["name"] == name and x["augmentation"] == "none")
+        fr = cache.clip_frames(c)
+        return [features.style_features(a["positions"][fr.start + s:fr.start + s + 120].astype(np.float64),
+                                        a["global_rotations"][fr.start + s:fr.start + s + 120].astype(np.float64),
+                                        cache.spec).astype(np.float32)
+                for s in range(0, cache.clips[c]["length"] - 120 + 1, 120)]
+
+    def used(w, name):
+        return any(np.array_equal(x, t) for x in w.style_clip for t in stretches(name))
+
+    names = sorted({n.rsplit("@", 1)[0] for n in windows.names})
+    gone = next(n for n in names if used(windows, n))  # a take that gives a style clip
+    fake = [SimpleNamespace(config={"fitted_takes": [gone]}), SimpleNamespace(config={})]
+    assert B.trained_takes(fake) == {gone} and B.trained_takes([engine]) == set()
+    w = B.build_windows(cache, engine, all_clips=True, leave_out=B.trained_takes(fake))
+    kept = [n for n in windows.names if n.rsplit("@", 1)[0] != gone]
+    assert w.names == kept and 0 < len(kept) < len(windows.names)
+    assert not used(w, gone)
+
+
+def test_windows_take_picks_by_index_or_mask(windows):
+    idx = np.array([2, 0])
+    t = windows.take(idx)
+    assert t.names == [windows.names[2], windows.names[0]] and np.array_equal(t.positions, windows.positions[idx])
+    mask = np.zeros(len(windows.names), dtype=bool)
+    mask[[0, 2]] = True
+    assert windows.take(mask).names == [windows.names[0], windows.names[2]]
+    assert windows.take(mask).split == [windows.split[0], windows.split[2]]

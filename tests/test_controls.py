@@ -348,3 +348,46 @@ def test_a_pace_switch_cross_fades_into_a_faster_window_of_the_same_style(phased
     assert switched.sum() >= 8 and torch.equal(b.positions[:, :CONTEXT], plain.positions[:, :CONTEXT])
     assert torch.allclose(b.positions[~switched], plain.positions[~switched], atol=1e-4)  # (a row of window 0 may
     # switch into its own frames: placed where it already is)
+
+
+def test_unseen_takes_train_on_every_other_unseen_take_at_their_share_of_the_batches(phased_cache, tmp_path, capsys):
+    """``--unseen-takes SHARE``: every other take of the unseen split's style joins the training windows and style
+    clips, its batches drawn SHARE of the updates; the config records the takes as ``fitted_takes``."""
+    cache = load_cache(phased_cache)
+    takes = cache.unseen_takes()
+    unseen = {c["name"] for c in cache.clips if c["split"] == "unseen"}
+    style = {cache.clips[i]["style"] for i in takes}
+    assert len(style) == 1 and 0 < len(cache.take_names(takes)) < len(unseen)
+    (style,) = style
+    plain = SamplerData(cache, "train", SamplerTrainConfig())
+    assert style not in plain.style_names
+    data = SamplerData(cache, "train", SamplerTrainConfig(unseen_takes=0.5), extra=takes)
+    odds = dict(zip(data.style_names, data.style_odds))
+    assert odds[style] == pytest.approx(0.5) and sum(odds.values()) == pytest.approx(1.0)
+    assert {k: v / (1 - odds[style]) for k, v in odds.items() if k != style} == \
+        pytest.approx(dict(zip(plain.style_names, plain.style_odds)))  # the others keep their proportions
+    assert len(data.style_starts[style]) > 0
+    drawn = [data.train_batch(s, 2, 0, 0).style[0] for s in range(60)]
+    assert 0.3 < drawn.count(style) / len(drawn) < 0.7
+    assert _train(phased_cache, tmp_path / "run", "--max-steps", "1", "--checkpoint-every", "1",
+                  "--unseen-takes", "0.5") == 0
+    config = json.loads((tmp_path / "run" / "config.json").read_text())
+    assert config["train"]["unseen_takes"] == 0.5 and config["fitted_takes"] == cache.take_names(takes)
+    capsys.readouterr()
+
+
+def test_unseen_takes_without_an_unseen_split_or_out_of_range_are_one_line_errors(phased_cache, tmp_path, capsys):
+    import shutil
+
+    code = _train(phased_cache, tmp_path / "a", "--max-steps", "1", "--unseen-takes", "1.5")
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code == 2 and "--unseen-takes is a share" in err[-1], err
+    data = tmp_path / "cache"
+    shutil.copytree(phased_cache, data)
+    meta = json.loads((data / "meta.json").read_text())
+    meta["clips"] = [dict(c, split="test") if c["split"] == "unseen" else c for c in meta["clips"]]
+    (data / "meta.json").write_text(json.dumps(meta))
+    code = _train(data, tmp_path / "b", "--max-steps", "1", "--unseen-takes", "0.5")
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code == 2 and err[-1].startswith("rsmt: error:") and "no unseen-split takes" in err[-1], err
+    assert not (tmp_path / "b" / "model.safetensors").exists()

@@ -180,6 +180,9 @@ def _parser() -> argparse.ArgumentParser:
     c.add_argument("--style-dropout", type=float, default=0.0, metavar="SHARE",
                    help="share of style clips replaced by a learned null style, so that --style-strength can "
                         "strengthen a style at inference")
+    c.add_argument("--unseen-takes", type=float, default=None, metavar="SHARE",
+                   help="also train on every other take of the unseen split's styles (recorded as fitted_takes; the "
+                        "benchmark leaves their windows out), drawing this share of the batches from them")
     c.add_argument("--style-model", default=None, metavar="RUN",
                    help="the frozen style classifier of the style term (default: the bundled one; never the judge)")
     t.add_argument("--init", default=None, metavar="RUN",
@@ -382,16 +385,16 @@ def _train_overrides(args) -> dict:
     keys = ("steps", "batch_size", "lr", "seed", "checkpoint_every", "style_clips", "bf16", "style_swap",
             "switch_fraction", "move_fraction", "warp_fraction", "style_weight",
             "style_model", "move_target_weight", "decay_start", "skate_weight", "warp_top", "ema",
-            "short_fraction", "warp_ease", "pace_switch")
+            "short_fraction", "warp_ease", "pace_switch", "unseen_takes")
     for k, least in (("batch_size", 1), ("style_clips", 0), ("lr", 1e-12), ("style_swap", 0), ("move_fraction", 0),
                      ("warp_fraction", 0), ("switch_fraction", 0), ("style_weight", 0),
                      ("move_target_weight", 0), ("decay_start", 0), ("skate_weight", 0), ("warp_top", 0), ("ema", 0),
-                     ("short_fraction", 0), ("pace_switch", 0)):
+                     ("short_fraction", 0), ("pace_switch", 0), ("unseen_takes", 0)):
         v = getattr(args, k, None)
         if v is not None and not v >= least:
             raise RsmtError(f"--{k.replace('_', '-')} must be {'positive' if least else 'non-negative'}, got {v}")
     for k in ("style_swap", "move_fraction", "warp_fraction", "switch_fraction", "decay_start", "warp_top",
-              "short_fraction"):
+              "short_fraction", "unseen_takes"):
         v = getattr(args, k, None)
         if v is not None and v > 1:
             raise RsmtError(f"--{k.replace('_', '-')} is a share, between 0 and 1, got {v}")

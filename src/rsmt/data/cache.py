@@ -88,13 +88,27 @@ class Cache:
         return [i for i, c in enumerate(self.clips)
                 if (split is None or c["split"] == split) and (augmented or c["augmentation"] == "none")]
 
-    def window_list(self, kind: str, split: str | None = None) -> np.ndarray:
-        """(W, 2) [clip, start] of the ``kind`` windows, optionally only those of clips in ``split``."""
+    def window_list(self, kind: str, split: str | None = None, extra=()) -> np.ndarray:
+        """(W, 2) [clip, start] of the ``kind`` windows, optionally only those of clips in ``split`` (and of the clips
+        ``extra``)."""
         w = np.stack([self.windows[f"{kind}_clip"], self.windows[f"{kind}_start"]], axis=1)
         if split is None:
             return w
-        keep = np.array([self.clips[c]["split"] == split for c in w[:, 0]], dtype=bool)
+        extra = set(extra)
+        keep = np.array([self.clips[c]["split"] == split or c in extra for c in w[:, 0]], dtype=bool)
         return w[keep]
+
+    def unseen_takes(self) -> list[int]:
+        """Every other original take (the first, third, ...) of each unseen-split style that no train clip has: the
+        clips a model that also learns those styles fits on, so that the windows of the other takes stay unseen by it."""
+        trained = {c["style"] for c in self.clips if c["split"] == "train"}
+        unseen = [i for i in self.clip_indices("unseen", augmented=False) if self.clips[i]["style"] not in trained]
+        return [i for s in sorted({self.clips[i]["style"] for i in unseen})
+                for i in [j for j in unseen if self.clips[j]["style"] == s][::2]]
+
+    def take_names(self, clips) -> list[str]:
+        """The names of the unseen-split takes among ``clips`` (those :meth:`unseen_takes` gives), sorted."""
+        return sorted({self.clips[i]["name"] for i in clips if self.clips[i]["split"] == "unseen"})
 
     def write_arrays(self, filename: str, arrays: dict, meta_update: dict | None = None) -> None:
         """Add (or replace) an extra npz beside frames.npz, record it and ``meta_update`` in meta.json."""

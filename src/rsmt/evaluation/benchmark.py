@@ -48,20 +48,34 @@ class Windows:
     split: list[str]  # each window's clip split: "test" (held-out take of a training style), "unseen" (a style never
     # trained on) or "all" (a BVH folder the project never saw)
 
+    def take(self, idx) -> "Windows":
+        """The windows ``idx`` (indices, or a boolean mask), in that order."""
+        idx = np.asarray(idx)
+        idx = np.flatnonzero(idx) if idx.dtype == bool else idx
+        pick = lambda x: [x[i] for i in idx] if isinstance(x, list) else x[idx]  # noqa: E731
+        return Windows(*(pick(getattr(self, f)) for f in self.__dataclass_fields__))
 
-def select_windows(cache: Cache, all_clips: bool = False) -> list[tuple[int, int]]:
+
+def select_windows(cache: Cache, all_clips: bool = False, leave_out=()) -> list[tuple[int, int]]:
     out = []
     for i, c in enumerate(cache.clips):
-        if c["augmentation"] != "none" or (not all_clips and c["split"] == "train"):
+        if c["augmentation"] != "none" or (not all_clips and c["split"] == "train") or c["name"] in leave_out:
             continue
         for s in range(0, c["length"] - WINDOW + 1, STEP):
             out.append((i, s))
     return out
 
 
-def build_windows(cache: Cache, engine, all_clips: bool = False) -> Windows:
-    """The benchmark windows of ``cache``, with phases from the engine's phase model (per clip)."""
-    sel = select_windows(cache, all_clips)
+def trained_takes(engines) -> set[str]:
+    """The held-out takes any of these samplers trained on (``fitted_takes``, ``rsmt train sampler --unseen-takes``):
+    the benchmark leaves them out, windows and style clips."""
+    return {n for e in engines for n in e.config.get("fitted_takes") or []}
+
+
+def build_windows(cache: Cache, engine, all_clips: bool = False, leave_out=()) -> Windows:
+    """The benchmark windows of ``cache``, with phases from the engine's phase model (per clip); none of, and no style
+    clip from, the takes named in ``leave_out`` (:func:`trained_takes`)."""
+    sel = select_windows(cache, all_clips, leave_out)
     if not sel:
         raise DataError(f"{cache.root}: no held-out clip of at least {WINDOW} frames to benchmark on")
     a, spec = cache.arrays, cache.spec
@@ -79,19 +93,19 @@ def build_windows(cache: Cache, engine, all_clips: bool = False) -> Windows:
     local = a["rotations"][idx].astype(np.float64)
     local[:, :, 0] = wr[:, :, 0]  # the root's local rotation is its global one
     styles = [cache.clips[c]["style"] for c, _ in sel]
-    style_clip = _style_clips(cache, sel, styles, all_clips)
+    style_clip = _style_clips(cache, sel, styles, all_clips, leave_out)
     phase = np.stack([phases[c][s:s + WINDOW] for c, s in sel])
     return Windows(wp, quat.unroll(wr, 1), local, wp[:, :, 0].copy(), phase, a["contacts"][idx], styles, style_clip,
                    [f"{cache.clips[c]['name']}@{s}" for c, s in sel],
                    ["all" if all_clips else cache.clips[c]["split"] for c, _ in sel])
 
 
-def _style_clips(cache, sel, styles, all_clips) -> np.ndarray:
+def _style_clips(cache, sel, styles, all_clips, leave_out=()) -> np.ndarray:
     """For each window, 120 frames of the same style from another held-out clip where there is one."""
     L = STYLE_FRAMES
     pool: dict[str, list[tuple[int, int]]] = {}
     for i, c in enumerate(cache.clips):
-        if c["augmentation"] == "none" and (all_clips or c["split"] != "train"):
+        if c["augmentation"] == "none" and (all_clips or c["split"] != "train") and c["name"] not in leave_out:
             for s in range(0, c["length"] - L + 1, L):
                 pool.setdefault(c["style"], []).append((i, s))
     a = cache.arrays
@@ -591,6 +605,9 @@ def report(result: dict, title: str) -> str:
     lengths = [str(L) for L in result["lengths"]]
     out = [f"## {title}", "",
            f"{result['windows']} windows of {WINDOW} frames; {CONTEXT} context frames; L = transition length.", ""]
+    if result.get("left_out_takes"):
+        out += [f"Left out (windows and style clips): the {len(result['left_out_takes'])} held-out takes a sampler "
+                "trained on (`--unseen-takes`).", ""]
     out += _table(result, lengths) + _ratios(result, lengths)
     labels = {"test": "held-out takes of the training styles", "unseen": "styles never seen in training"}
     for k, part in result.get("subsets", {}).items():
@@ -704,7 +721,8 @@ def run_benchmark(data: str, checkpoints: dict[str, str | None], json_out: str, 
             raise SkeletonError(f"{data}: its skeleton ({cache.skeleton.num_joints} joints) does not match the "
                                 f"checkpoint's ({first.config['dataset']}, {first.skeleton.num_joints} joints)")
         torch.manual_seed(0)
-        w = build_windows(cache, first, all_clips)
+        left_out = trained_takes(engines.values())
+        w = build_windows(cache, first, all_clips, left_out)
         skeleton, spec = cache.skeleton, cache.spec
     methods = {name: ModelMethod(e) for name, e in engines.items()}
     methods["interpolation"] = interpolation
@@ -713,6 +731,8 @@ def run_benchmark(data: str, checkpoints: dict[str, str | None], json_out: str, 
                       conditions=CONDITIONS if conditions else None, judge=judge_)
     result["data"] = str(data)
     result["checkpoints"] = {k: str(v) if v else "bundled" for k, v in checkpoints.items()}
+    if left_out:
+        result["left_out_takes"] = sorted(left_out)
     if scorer is not None:
         result["style_classifier"] = {"folder": str(classifier or "bundled"), "styles": scorer.styles}
     if judge_ is not None:

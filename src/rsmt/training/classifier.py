@@ -247,17 +247,11 @@ def train_styles(cache) -> list[str]:
 
 def fitting_clips(cache, known: list[str]) -> tuple[list[str], list[int]]:
     """A judge that also knows the styles no model trains on: its styles (``known``, then the unseen split's other
-    styles) and the clips it is fitted on: every training clip, and every other original take (the first, third,
-    ...) of each unseen style, so that the windows of the others stay unseen by the judge too."""
-    unseen = [i for i in cache.clip_indices("unseen", augmented=False) if cache.clips[i]["style"] not in known]
-    extra = sorted({cache.clips[i]["style"] for i in unseen})
-    takes = [i for s in extra for i in [j for j in unseen if cache.clips[j]["style"] == s][::2]]
+    styles) and the clips it is fitted on: every training clip, and every other original take of each unseen style
+    (:meth:`~rsmt.data.cache.Cache.unseen_takes`)."""
+    takes = [i for i in cache.unseen_takes() if cache.clips[i]["style"] not in known]
+    extra = sorted({cache.clips[i]["style"] for i in takes})
     return list(known) + extra, cache.clip_indices("train") + takes
-
-
-def fitted_takes(cache, clips: list[int]) -> list[str]:
-    """The names of the unseen-split takes among ``clips`` (those :func:`fitting_clips` added), sorted."""
-    return sorted({cache.clips[i]["name"] for i in clips if cache.clips[i]["split"] == "unseen"})
 
 
 def build_classifier(cache, classes: list[str]) -> StyleClassifier:
@@ -304,7 +298,7 @@ def train_classifier(data: str, out: str, steps: int | None = None, resume: bool
         fitted = []
         if judge and unseen_takes:
             classes, clips = fitting_clips(cache, classes)
-            fitted = fitted_takes(cache, clips)
+            fitted = cache.take_names(clips)
             if not fitted:
                 raise DataError(f"{cache.root}: --unseen-takes, but the cache has no unseen-split takes")
             train = JudgeCrops(cache, "train", classes, clips=clips)

@@ -43,12 +43,16 @@ class Batch:
 class WindowData:
     """Manifold windows of one split with a valid phase, and the crops of them."""
 
-    def __init__(self, cache: Cache, split: str, crop: int, window_kind: str = "manifold"):
+    def __init__(self, cache: Cache, split: str, crop: int, window_kind: str = "manifold", extra=(),
+                 extra_share: float = 0.0):
+        """``extra``: clips of another split to use as well (:meth:`~rsmt.data.cache.Cache.unseen_takes`), their
+        styles drawn for ``extra_share`` of the batches (0: by window count, as the others)."""
         if "phase_vector" not in cache.arrays:
             raise DataError(f"{cache.root}: cache has no phase labels; run `rsmt label-phase --data {cache.root}` first")
         self.cache, self.crop, self.spec = cache, crop, cache.spec
+        self.extra, self.extra_share = set(extra), extra_share
         w_all = cache.window_list(window_kind)
-        keep = np.array([cache.clips[c]["split"] == split for c in w_all[:, 0]], dtype=bool)
+        keep = np.array([cache.clips[c]["split"] == split or c in self.extra for c in w_all[:, 0]], dtype=bool)
         length = cache.meta["windows"][window_kind][0]
         valid = cache.arrays["phase_valid"].astype(bool)
         starts, lo, hi, idx = [], [], [], []
@@ -72,10 +76,17 @@ class WindowData:
         self.styles = [cache.clips[int(w_all[k, 0])]["style"] for k in idx]
         self.style_names = sorted(set(self.styles))
         self.by_style = {s: np.array([i for i, t in enumerate(self.styles) if t == s]) for s in self.style_names}
+        self.style_odds = np.array([len(self.by_style[s]) for s in self.style_names], dtype=np.float64)
+        extra_styles = {cache.clips[int(w_all[k, 0])]["style"] for k in idx if int(w_all[k, 0]) in self.extra}
+        if extra_share > 0 and extra_styles:  # the extra clips' styles get extra_share of the odds, by window count
+            e = np.array([s in extra_styles for s in self.style_names])
+            self.style_odds = np.where(e, extra_share * self.style_odds / self.style_odds[e].sum(),
+                                       (1 - extra_share) * self.style_odds / max(self.style_odds[~e].sum(), 1.0))
+        self.style_odds /= self.style_odds.sum()
 
     def style_windows(self, split: str) -> dict[str, np.ndarray]:
         """Global first-frame indices of the 120-frame style windows of ``split``, by style."""
-        w = self.cache.window_list("style", split)
+        w = self.cache.window_list("style", split, self.extra)
         out: dict[str, list[int]] = {}
         for c, s in w:
             out.setdefault(self.cache.clips[int(c)]["style"], []).append(self.cache.clip_frames(int(c)).start + int(s))
@@ -112,8 +123,7 @@ class WindowData:
     def train_batch(self, step: int, batch_size: int, seed: int, rank: int = 0) -> Batch:
         """A random single-style batch for ``step`` (deterministic in seed, step, rank)."""
         rng = np.random.default_rng([seed, step, rank])
-        weights = np.array([len(self.by_style[s]) for s in self.style_names], dtype=np.float64)
-        style = self.style_names[rng.choice(len(self.style_names), p=weights / weights.sum())]
+        style = self.style_names[rng.choice(len(self.style_names), p=self.style_odds)]
         pool = self.by_style[style]
         windows = pool[rng.integers(0, len(pool), batch_size)]
         crops = rng.integers(self.crop_lo[windows], self.crop_hi[windows] + 1)

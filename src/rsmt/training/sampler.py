@@ -67,6 +67,8 @@ class SamplerTrainConfig(RolloutTrainConfig):
     style_weight: float = 0.0  # weight of the style term (a frozen style classifier's statistics)
     skate_weight: float = 0.0  # weight of the foot-skate term: generated feet's speed where their height says contact
     style_model: str = ""  # that classifier's folder ("": the bundled style classifier)
+    unseen_takes: float = 0.0  # > 0: also train on every other take of the unseen split's styles (the config's
+    # fitted_takes; the benchmark leaves their windows out), their batches drawn this share of the updates
 
 
 def load_manifold(folder: str | Path, cache=None) -> tuple[PhaseManifold, dict]:
@@ -195,8 +197,8 @@ class SamplerObjective:
 class SamplerData(WindowData):
     """Windows of ``CONTEXT + max_length`` frames plus a same-style style clip per sample."""
 
-    def __init__(self, cache, split: str, t: SamplerTrainConfig, style_split: str | None = None):
-        super().__init__(cache, split, CONTEXT + t.max_length)
+    def __init__(self, cache, split: str, t: SamplerTrainConfig, style_split: str | None = None, extra=()):
+        super().__init__(cache, split, CONTEXT + t.max_length, extra=extra, extra_share=t.unseen_takes)
         if "phase_velocity" not in cache.arrays:
             raise DataError(f"{cache.root}: cache has no phase frequencies; rerun `rsmt label-phase`")
         styles = self.style_windows(style_split or split)
@@ -308,7 +310,11 @@ def sampler_session(data: str, manifold_run: str, out: str, size: str = "small",
     torch.manual_seed(t.seed)
     cache = load_cache(data)
     manifold, mcfg = load_manifold(manifold_run, cache)
-    train = SamplerData(cache, "train", t)
+    extra = cache.unseen_takes() if t.unseen_takes > 0 else []
+    if t.unseen_takes > 0 and not extra:
+        raise DataError(f"{cache.root}: --unseen-takes, but the cache has no unseen-split takes of a style it does "
+                        "not train on")
+    train = SamplerData(cache, "train", t, extra=extra)
     val = None
     if validate:
         try:
@@ -317,6 +323,8 @@ def sampler_session(data: str, manifold_run: str, out: str, size: str = "small",
             pass
     model = build_sampler(cache, manifold, size, use_attention, style_dropout)
     config = run_config(cache, model, t, mcfg, manifold_run)
+    if extra:
+        config["fitted_takes"] = cache.take_names(extra)
     if isinstance(init, dict):  # a resumed warm-started run: the checkpoint holds the weights, keep the record
         config["init"] = init
     elif init is not None:
