@@ -48,8 +48,10 @@ def asked_unseen(methods: dict, w, judge, style: str, skeleton) -> dict:
     are judged (the share judged ``style``, and class → windows)."""
     own = np.flatnonzero([s == style for s in w.style])
     test = w.take(np.array([s == "test" for s in w.split]))
-    test.style_clip = w.style_clip[own[np.arange(len(test.positions)) % len(own)]]
     out = {"windows": int(len(test.positions)), "methods": {}}
+    if not len(test.positions):
+        return out
+    test.style_clip = w.style_clip[own[np.arange(len(test.positions)) % len(own)]]
     for name, fn in methods.items():
         got = judge.predict(*fn(test, L, skeleton))
         out["methods"][name] = {"share": round(float((got == judge.styles.index(style)).mean()), 6),
@@ -70,12 +72,15 @@ def report(result: dict, meta: dict) -> str:
                 f"| method | asked: judged `{style}` | asked: judged otherwise (most) | same style: judged right | "
                 f"same style: L2P | same style: foot skate | training styles: L2P | training styles: judged right | "
                 "S2 / S3 (all asked styles) |", "|---|---|---|---|---|---|---|---|---|"]
-        for n, row in a["methods"].items():
-            other = ", ".join(f"{k} {v}" for k, v in list(row["judged"].items())[:3] if k != style)
-            s, t, c = same["methods"][n], result["trained"][n], result["controls"][n]
-            out.append(f"| {n} | {100 * row['share']:.1f}% | {other} | {100 * s['right']:.1f}% | {s['l2p']:.3f} | "
-                       f"{s['foot_skate']:.3f} | {t['l2p']:.3f} | {100 * t['right']:.1f}% | "
-                       f"{100 * c['s2']:.1f}% / {100 * c['s3']:.1f}% |")
+        pct = lambda x: "—" if x is None or x != x else f"{100 * x:.1f}%"  # noqa: E731
+        num = lambda x: "—" if x != x else f"{x:.3f}"  # noqa: E731
+        for n, s in same["methods"].items():
+            row = a["methods"].get(n, {"share": None, "judged": {}})
+            other = ", ".join(f"{k} {v}" for k, v in list(row["judged"].items())[:3] if k != style) or "—"
+            t, c = result["trained"][n], result["controls"][n]
+            out.append(f"| {n} | {pct(row['share'])} | {other} | {pct(s['right'])} | {num(s['l2p'])} | "
+                       f"{num(s['foot_skate'])} | {num(t['l2p'])} | {pct(t['right'])} | "
+                       f"{pct(c['s2'])} / {pct(c['s3'])} |")
         out.append("")
     return "\n".join(out + [footer(meta)]) + "\n"
 
@@ -116,7 +121,7 @@ def run(a) -> None:
     methods = {"interpolation": interpolation, "zero_velocity": zero_velocity,
                **{n: ModelMethod(e) for n, e in engines.items()}}
     res = evaluate(methods, w, cache.skeleton, cache.spec, (L,), seeds=1, judge=judge)
-    sl = slice(CONTEXT, CONTEXT + L)
+    sl, nan = slice(CONTEXT, CONTEXT + L), float("nan")
     gt_p, gt_q = w.positions[:, sl], w.rotations[:, sl]
     sc = Scorer(w, cache.spec)  # the study's statistics and foot floor
     masks = {s: np.array([x == s for x in w.style]) for s in unseen}
@@ -130,10 +135,11 @@ def run(a) -> None:
         judged = res["methods"][name][str(L)]["judged"]
         pred_p, pred_q = fn(w, L, cache.skeleton)
         result["trained"][name] = {
-            "l2p": sc.motion(pred_p[known], pred_q[known], gt_p[known], gt_q[known])["l2p"],
-            "right": sum(judged.get(s, {}).get(s, 0) for s in trained) / int(known.sum())}
-        st = res["style_controls"]["methods"][name]
-        result["controls"][name] = {"s2": st["transfer"]["asked"], "s3": st["switch"]["asked"]}
+            "l2p": sc.motion(pred_p[known], pred_q[known], gt_p[known], gt_q[known])["l2p"] if known.any() else nan,
+            "right": sum(judged.get(s, {}).get(s, 0) for s in trained) / known.sum() if known.any() else nan}
+        st = res.get("style_controls", {}).get("methods", {}).get(name)  # none with a single style
+        result["controls"][name] = {"s2": st["transfer"]["asked"] if st else nan,
+                                    "s3": st["switch"]["asked"] if st else nan}
         for s, k in masks.items():
             m = sc.motion(pred_p[k], pred_q[k], gt_p[k], gt_q[k])
             result["same_style"][s]["methods"][name] = {"right": judged[s].get(s, 0) / int(k.sum()),

@@ -200,11 +200,12 @@ def test_style_controls_score_an_oracle_high_and_zero_velocity_low(windows, phas
     json.dumps(res)
 
 
-def _second_judge():
+def _script(name):
+    """A benchmark script (benchmarks/NAME.py) as a module."""
     import importlib.util
     from pathlib import Path
-    path = Path(__file__).resolve().parents[1] / "benchmarks" / "second_judge.py"
-    spec = importlib.util.spec_from_file_location("second_judge", path)
+    path = Path(__file__).resolve().parents[1] / "benchmarks" / f"{name}.py"
+    spec = importlib.util.spec_from_file_location(name, path)
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
     return mod
@@ -218,7 +219,7 @@ def test_second_judge_reads_real_styles_and_calls_trivial_methods_static(windows
     from rsmt.training.classifier import train_styles
 
     cache = load_cache(phased_cache)
-    sj = _second_judge()
+    sj = _script("second_judge")
     styles, clips = sj.fitting_clips(cache, train_styles(cache))
     j, info = sj.fit(cache, styles, [], seed=0, batches=4, l2=1e-3, clips=clips, family=family)
     assert info["family"] == family and info["crops"] == 1024 and 0 < info["static_crops"] < 1024
@@ -253,10 +254,71 @@ def test_second_judge_fits_an_unseen_style_on_every_other_take(phased_cache):
     cache = load_cache(phased_cache)
     clips = [dict(c, style="youthful", split="unseen") if c["style"] == "normal" else c for c in cache.clips]
     cache = replace(cache, meta={**cache.meta, "clips": clips})
-    sj = _second_judge()
+    sj = _script("second_judge")
     styles, fit = fitting_clips(cache, ["active", "elderly"])
     takes = cache.clip_indices("unseen", augmented=False)
     assert styles == ["active", "elderly", "youthful"] and len(takes) >= 2
     assert [i for i in fit if i in takes] == takes[::2] and set(cache.clip_indices("train")) <= set(fit)
     j, info = sj.fit(cache, styles, [], seed=0, batches=2, l2=1e-3, clips=fit)
     assert j.classes == styles + ["static"] and info["train_accuracy"] > 0.8
+
+
+
+def test_unseen_style_study_leaves_out_fitted_takes_and_calls_trivial_methods_static(phased_cache, windows, tmp_path,
+                                                                                    capsys):
+    """benchmarks/unseen_style.py: the unseen style asked of the training styles' windows and its own windows, on
+    takes neither the judge nor a taught sampler was fitted on; the trivial methods are judged static."""
+    import argparse
+
+    import torch
+
+    from rsmt import checkpoint as ckpt
+    from rsmt.training.manifold import build_model
+    from rsmt.training.sampler import SamplerTrainConfig, build_sampler, run_config
+
+    assert main(["train", "judge", "--data", str(phased_cache), "--out", str(tmp_path / "seven"), "--steps", "200",
+                 "--device", "cpu", "--unseen-takes"]) == 0
+    cache = load_cache(phased_cache)
+    # the committed clips have three takes of their unseen style; fitted on two, the third is too short for a style
+    # clip: record the short one as fitted instead (as a judge with another take order would be)
+    net, cfg = ckpt.load(tmp_path / "seven", "style-judge")
+    short = min((c for c in cache.clips if c["split"] == "unseen" and c["length"] >= 65), key=lambda c: c["length"])
+    ckpt.save_model(tmp_path / "seven", net, {**cfg, "fitted_takes": [short["name"]]})
+    judge = load_style_judge(tmp_path / "seven")
+    (style,) = [s for s in judge.styles if not any(c["style"] == s for c in cache.clips if c["split"] == "train")]
+    torch.manual_seed(0)
+    sampler = build_sampler(cache, build_model(cache, "small", True).eval(), "small", True)
+    config = run_config(cache, sampler, SamplerTrainConfig(), {"model": sampler.manifold.cfg.to_json(),
+                                                               "digest": "test"}, "test")
+    (tmp_path / "taught").mkdir()
+    ckpt.save_model(tmp_path / "taught", sampler, {**config, "fitted_takes": sorted(judge.fitted_takes)})
+    us = _script("unseen_style")
+    a = argparse.Namespace(data=str(phased_cache), judge=str(tmp_path / "seven"),
+                           checkpoint=[f"taught={tmp_path / 'taught'}"], json=str(tmp_path / "u.json"),
+                           report=str(tmp_path / "u.md"))
+    us.run(a)
+    r = json.loads((tmp_path / "u.json").read_text())
+    assert set(r["left_out"]) == judge.fitted_takes and r["windows"] > 0
+    same = r["same_style"][style]
+    assert same["windows"] == r["windows"]  # the committed clips hold no held-out take of a training style
+    for base in ("interpolation", "zero_velocity"):
+        assert same["methods"][base]["right"] == 0
+    assert 0 <= same["methods"]["taught"]["right"] <= 1 and same["methods"]["taught"]["l2p"] > 0
+    assert "| taught |" in (tmp_path / "u.md").read_text()
+    # the asked part, on windows of the training styles (all the committed clips' windows, the trained ones as `test`)
+    w = windows.take(np.arange(len(windows.names)))
+    w.split = ["test" if s != style else "unseen" for s in w.style]
+    got = us.asked_unseen({"interpolation": B.interpolation, "zero_velocity": B.zero_velocity}, w, judge, style,
+                          cache.skeleton)
+    assert got["windows"] == w.split.count("test") > 0
+    assert all(m["share"] == 0 and m["judged"] == {"static": got["windows"]} for m in got["methods"].values())
+    capsys.readouterr()
+    # a judge of the training styles alone cannot judge the unseen one: a one-line error, no output
+    from rsmt.errors import RsmtError
+
+    assert main(["train", "judge", "--data", str(phased_cache), "--out", str(tmp_path / "six"), "--steps", "2",
+                 "--device", "cpu"]) == 0
+    capsys.readouterr()
+    with pytest.raises(RsmtError, match="knows no style the cache does not train on"):
+        us.run(argparse.Namespace(**{**vars(a), "judge": str(tmp_path / "six"), "json": str(tmp_path / "no.json")}))
+    assert not (tmp_path / "no.json").exists()
