@@ -37,6 +37,14 @@ def subset(w: Windows, every: int) -> Windows:
     return w.take(np.arange(0, len(w.positions), every))
 
 
+def publish(a, data: dict, text: str) -> None:
+    """A study script's outputs: the JSON (``a.json``), the Markdown (``a.report``, if given) and the Markdown printed."""
+    atomic_write_json(a.json, data)
+    if a.report:
+        atomic_write_text(a.report, text)
+    print(text)
+
+
 def footer(meta: dict) -> str:
     """A report's last line: each row name's checkpoint, and the wall time."""
     return "Checkpoints: " + ", ".join(f"`{k}` = {v}" for k, v in meta["checkpoints"].items()) + \
@@ -175,12 +183,8 @@ def write(a, meta: dict, study: dict, result) -> None:
         study = {new if k == old else k: v for k, v in study.items()}
         meta["checkpoints"] = {new if k == old else k: v for k, v in meta["checkpoints"].items()}
     # every row; "evaluate" holds this run's full results (the earlier ones are in their own JSON files)
-    atomic_write_json(a.json, {**meta, "with": a.previous, "targets": TARGETS, "study": study,
-                               **({"evaluate": result} if result is not None else {})})
-    text = report(study, meta)
-    if a.report:
-        atomic_write_text(a.report, text)
-    print(text)
+    publish(a, {**meta, "with": a.previous, "targets": TARGETS, "study": study,
+                **({"evaluate": result} if result is not None else {})}, report(study, meta))
 
 
 if __name__ == "__main__":

@@ -41,12 +41,11 @@ from rsmt.data.cache import load_cache
 from rsmt.evaluation.benchmark import (CONTEXT, ModelMethod, build_windows, by_style_table, evaluate, interpolation,
                                      judged_as, style_donors, trained_takes, zero_velocity)
 from rsmt.evaluation.judge import load_style_judge
-from rsmt.io import atomic_write_json, atomic_write_text
 from rsmt.models.judge import STATIC, motion_features
 from rsmt.training.classifier import JudgeCrops, JudgeTrainConfig, fitting_clips
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from controls import footer, load_engines  # noqa: E402
+from controls import footer, load_engines, publish  # noqa: E402
 
 L = 40
 
@@ -253,11 +252,7 @@ def main() -> None:
            "by_group": result["by_group"],
            "same_style": {n: {k: m[str(L)][k] for k in ("judge_accuracy", "judge_static")}
                           for n, m in result["methods"].items()}}
-    atomic_write_json(a.json, out)
-    text = report(result, info, meta)
-    if a.report:
-        atomic_write_text(a.report, text)
-    print(text)
+    publish(a, out, report(result, info, meta))
 
 
 if __name__ == "__main__":

@@ -35,10 +35,9 @@ from rsmt.errors import RsmtError
 from rsmt.evaluation.benchmark import (CONTEXT, ModelMethod, Scorer, build_windows, evaluate, interpolation,
                                        judged_as, trained_takes, zero_velocity)
 from rsmt.evaluation.judge import load_style_judge
-from rsmt.io import atomic_write_json, atomic_write_text
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from controls import footer, load_engines  # noqa: E402
+from controls import footer, load_engines, publish  # noqa: E402
 
 L = 40
 
@@ -148,11 +147,7 @@ def run(a) -> None:
         result["asked"][s] = asked_unseen(methods, w, judge, s, cache.skeleton)
     meta = {"data": a.data, "judge": a.judge, "windows": int(len(w.positions)), "left_out": sorted(left_out),
             "checkpoints": checkpoints, "wall_s": round(time.perf_counter() - t0, 1)}
-    atomic_write_json(a.json, {**meta, **result})
-    text = report(result, meta)
-    if a.report:
-        atomic_write_text(a.report, text)
-    print(text)
+    publish(a, {**meta, **result}, report(result, meta))
 
 
 if __name__ == "__main__":
