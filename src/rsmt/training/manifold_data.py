@@ -50,7 +50,7 @@ class WindowData:
         if "phase_vector" not in cache.arrays:
             raise DataError(f"{cache.root}: cache has no phase labels; run `rsmt label-phase --data {cache.root}` first")
         self.cache, self.crop, self.spec = cache, crop, cache.spec
-        self.extra, self.extra_share = set(extra), extra_share
+        self.extra = set(extra)
         w_all = cache.window_list(window_kind)
         keep = np.array([cache.clips[c]["split"] == split or c in self.extra for c in w_all[:, 0]], dtype=bool)
         length = cache.meta["windows"][window_kind][0]
