@@ -196,3 +196,29 @@ def test_windows_take_picks_by_index_or_mask(windows):
     mask[[0, 2]] = True
     assert windows.take(mask).names == [windows.names[0], windows.names[2]]
     assert windows.take(mask).split == [windows.split[0], windows.split[2]]
+
+
+def test_rsmt_benchmark_leaves_out_and_reports_the_takes_a_sampler_trained_on(phased_cache, tmp_path):
+    import torch
+
+    from rsmt import checkpoint as ckpt
+    from rsmt.training.manifold import build_model
+    from rsmt.training.sampler import SamplerTrainConfig, build_sampler, run_config
+
+    cache = load_cache(phased_cache)
+    held = [c for c in cache.clips if c["split"] != "train" and c["augmentation"] == "none" and c["length"] >= 65]
+    gone = min(held, key=lambda c: c["length"])["name"]  # the shortest: the others still give a style clip
+    torch.manual_seed(0)
+    sampler = build_sampler(cache, build_model(cache, "small", True).eval(), "small", True)
+    config = run_config(cache, sampler, SamplerTrainConfig(), {"model": sampler.manifold.cfg.to_json(),
+                                                               "digest": "test"}, "test")
+    (tmp_path / "taught").mkdir()
+    ckpt.save_model(tmp_path / "taught", sampler, {**config, "fitted_takes": [gone]})
+    out = tmp_path / "bench.json"
+    text = B.run_benchmark(str(phased_cache), {"rsmt": str(tmp_path / "taught")}, str(out), None, lengths=(10,),
+                           seeds=1, classifier="none", conditions=False, judge="none")
+    r = json.loads(out.read_text())
+    every = B.select_windows(cache)
+    assert r["left_out_takes"] == [gone] and r["windows"] == len(every) - sum(cache.clips[c]["name"] == gone
+                                                                               for c, _ in every)
+    assert "Left out, as windows and as style clips: 1 held-out take that a sampler trained on" in text

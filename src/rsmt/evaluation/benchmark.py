@@ -606,8 +606,9 @@ def report(result: dict, title: str) -> str:
     out = [f"## {title}", "",
            f"{result['windows']} windows of {WINDOW} frames; {CONTEXT} context frames; L = transition length.", ""]
     if result.get("left_out_takes"):
-        out += [f"Left out (windows and style clips): the {len(result['left_out_takes'])} held-out takes a sampler "
-                "trained on (`--unseen-takes`).", ""]
+        n = len(result["left_out_takes"])
+        out += [f"Left out, as windows and as style clips: {n} held-out take{'s' * (n != 1)} that a sampler trained "
+                "on (`--unseen-takes`).", ""]
     out += _table(result, lengths) + _ratios(result, lengths)
     labels = {"test": "held-out takes of the training styles", "unseen": "styles never seen in training"}
     for k, part in result.get("subsets", {}).items():
