@@ -32,8 +32,9 @@ import torch
 
 from rsmt.data.cache import load_cache
 from rsmt.errors import RsmtError
-from rsmt.evaluation.benchmark import (CONTEXT, ModelMethod, Scorer, build_windows, evaluate, interpolation,
-                                       judged_as, trained_takes, zero_velocity)
+from rsmt.evaluation.benchmark import (CONTEXT, ModelMethod, Scorer, build_windows, interpolation, judge_real,
+                                       judge_scores, judged_as, style_controls, trained_takes, unfitted_windows,
+                                       zero_velocity)
 from rsmt.evaluation.judge import load_style_judge
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
@@ -119,24 +120,27 @@ def run(a) -> None:
         raise RsmtError(f"{a.data}: no held-out window of {missing[0]!r} on a take no model was fitted on")
     methods = {"interpolation": interpolation, "zero_velocity": zero_velocity,
                **{n: ModelMethod(e) for n, e in engines.items()}}
-    res = evaluate(methods, w, cache.skeleton, cache.spec, (L,), seeds=1, judge=judge)
     sl, nan = slice(CONTEXT, CONTEXT + L), float("nan")
     gt_p, gt_q = w.positions[:, sl], w.rotations[:, sl]
     sc = Scorer(w, cache.spec)  # the study's statistics and foot floor
     masks = {s: np.array([x == s for x in w.style]) for s in unseen}
     known = np.array([x in trained for x in w.style])
-    result = {"judge_styles": list(judge.styles), "judge_real": res["judge_real"][str(L)], "asked": {},
+    k = unfitted_windows(judge, w)
+    study = style_controls(methods, w, judge, L, cache.skeleton, cache.spec)["methods"] if len(set(w.style)) > 1 \
+        else {}
+    result = {"judge_styles": list(judge.styles),
+              "judge_real": judge_real(judge, gt_p[k], gt_q[k], [s for s, x in zip(w.style, k) if x]), "asked": {},
               "same_style": {s: {"windows": int(k.sum()), "gt_skate": sc.skate(gt_p[k]),
                                  "real_right": float((judge.predict(gt_p[k], gt_q[k]) == judge.styles.index(s)).mean()),
                                  "methods": {}} for s, k in masks.items()},
               "trained": {}, "controls": {}}
     for name, fn in methods.items():
-        judged = res["methods"][name][str(L)]["judged"]
         pred_p, pred_q = fn(w, L, cache.skeleton)
+        judged = judge_scores(judge, pred_p, pred_q, w.style)["judged"]
         result["trained"][name] = {
             "l2p": sc.motion(pred_p[known], pred_q[known], gt_p[known], gt_q[known])["l2p"] if known.any() else nan,
             "right": sum(judged.get(s, {}).get(s, 0) for s in trained) / known.sum() if known.any() else nan}
-        st = res.get("style_controls", {}).get("methods", {}).get(name)  # none with a single style
+        st = study.get(name)  # none with a single style
         result["controls"][name] = {"s2": st["transfer"]["asked"] if st else nan,
                                     "s3": st["switch"]["asked"] if st else nan}
         for s, k in masks.items():
