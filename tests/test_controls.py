@@ -391,3 +391,34 @@ def test_unseen_takes_without_an_unseen_split_or_out_of_range_are_one_line_error
     err = capsys.readouterr().err.strip().splitlines()
     assert code == 2 and err[-1].startswith("rsmt: error:") and "no unseen-split takes" in err[-1], err
     assert not (tmp_path / "b" / "model.safetensors").exists()
+
+
+def test_a_classifier_that_knows_the_unseen_takes_drives_a_taught_samplers_style_term(phased_cache, tmp_path,
+                                                                                        capsys):
+    """``rsmt train classifier --unseen-takes``: the unseen split's style becomes a class, fitted on the takes that
+    ``rsmt train sampler --unseen-takes`` teaches (recorded as ``fitted_takes``); its layers give the style term of
+    such a sampler (``--style-model``), which the bundled six-style classifier cannot tell that style by."""
+    from rsmt.training.classifier import fitting_clips, train_styles
+
+    cache = load_cache(phased_cache)
+    out = tmp_path / "classifier"
+    assert main(["train", "classifier", "--data", str(phased_cache), "--out", str(out), "--steps", "2",
+                 "--device", "cpu", "--unseen-takes"]) == 0
+    capsys.readouterr()
+    config = json.loads((out / "config.json").read_text())
+    styles, clips = fitting_clips(cache, train_styles(cache))
+    assert config["styles"] == styles and len(styles) == len(train_styles(cache)) + 1 and config["not_classes"] == []
+    assert config["fitted_takes"] == cache.take_names(cache.unseen_takes())
+    model = load_style_model(str(out), cache.meta["skeleton"]["names"], "cpu")
+    assert model.head.out_features == len(styles) and all(not p.requires_grad for p in model.parameters())
+    assert _train(phased_cache, tmp_path / "sampler", "--max-steps", "1", "--checkpoint-every", "1",
+                  "--unseen-takes", "0.5", "--style-weight", "0.35", "--style-model", str(out)) == 0
+    sampler = json.loads((tmp_path / "sampler" / "config.json").read_text())
+    assert sampler["train"]["style_model"] == str(out) and sampler["fitted_takes"] == config["fitted_takes"]
+    capsys.readouterr()
+    plain = tmp_path / "plain"  # without the option: the classes and config as before
+    assert main(["train", "classifier", "--data", str(phased_cache), "--out", str(plain), "--steps", "1",
+                 "--device", "cpu"]) == 0
+    capsys.readouterr()
+    config = json.loads((plain / "config.json").read_text())
+    assert config["styles"] == train_styles(cache) and "fitted_takes" not in config

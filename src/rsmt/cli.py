@@ -192,6 +192,9 @@ def _parser() -> argparse.ArgumentParser:
 
     t = add_train("classifier", "Train the style classifier on real clips that scores generated motion "
                                 "(docs/design.md §5.5).")
+    t.add_argument("--unseen-takes", action="store_true",
+                   help="also know the styles of the unseen split, fitted on every other one of their takes (for a "
+                        "sampler's style term, --style-model, whose sampler learns those styles)")
     t.set_defaults(func=cmd_train_classifier)
 
     t = add_train("judge", "Train the style judge: a classifier of motion, not posture, with a class for held poses "
@@ -438,7 +441,7 @@ def cmd_train_classifier(args) -> int:
     from rsmt.training.classifier import train_classifier
 
     return _train(args, train_classifier, args.data, args.out, steps=args.steps, seed=args.seed,
-                  checkpoint_every=args.checkpoint_every)
+                  checkpoint_every=args.checkpoint_every, unseen_takes=args.unseen_takes)
 
 
 def cmd_train_judge(args) -> int:

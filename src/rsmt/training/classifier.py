@@ -72,10 +72,12 @@ class CropBatch:
 class StyleCrops:
     """The clips of one split whose style is a class, their per-frame style features, and crops of them."""
 
-    def __init__(self, cache, split: str, classes: list[str], augmented: bool = True):
+    def __init__(self, cache, split: str, classes: list[str], augmented: bool = True, clips: list[int] | None = None):
+        """Crops of the ``split`` clips of the styles ``classes`` (``clips``: these clip indices instead)."""
         self.classes, self.spec = list(classes), cache.spec
         a = cache.arrays
-        clips = [i for i in cache.clip_indices(split, augmented) if cache.clips[i]["style"] in self.classes]
+        clips = [i for i in (cache.clip_indices(split, augmented) if clips is None else clips)
+                 if cache.clips[i]["style"] in self.classes]
         if not clips:
             raise DataError(f"{cache.root}: no {split} clips of the styles {', '.join(self.classes)}")
         feats, starts, lengths, labels, offset = [], [], [], [], 0
@@ -246,7 +248,7 @@ def train_styles(cache) -> list[str]:
 
 
 def fitting_clips(cache, known: list[str]) -> tuple[list[str], list[int]]:
-    """A judge that also knows the styles no model trains on: its styles (``known``, then the unseen split's other
+    """A judge or classifier that also knows the styles of the unseen split: its styles (``known``, then the unseen split's other
     styles) and the clips it is fitted on: every training clip, and every other original take of each unseen style
     (:meth:`~rsmt.data.cache.Cache.unseen_takes`)."""
     takes = [i for i in cache.unseen_takes() if cache.clips[i]["style"] not in known]
@@ -281,9 +283,10 @@ def train_classifier(data: str, out: str, steps: int | None = None, resume: bool
     """Train (or resume) a style classifier in run folder ``out``; rank 0 returns the step, loss, wall time,
     parameter count and the last validation row. ``judge``: the style judge instead (:mod:`rsmt.models.judge`:
     motion features, a ``static`` class; ``sessions``, the capture sessions as groups of styles, is recorded in its
-    config for the benchmark's confusion report; ``unseen_takes``: the judge also knows the styles of the unseen split,
-    fitted on every other one of their takes (:func:`fitting_clips`), whose names its config records as
-    ``fitted_takes`` so that the benchmark scores its accuracy on the others)."""
+    config for the benchmark's confusion report). ``unseen_takes``: the model (judge or classifier) also knows the
+    styles of the unseen split, fitted on every other one of their takes (:func:`fitting_clips`), whose names its
+    config records as ``fitted_takes``: the benchmark scores a judge's accuracy on the others, and a sampler's style
+    term can then tell those styles apart (``rsmt train sampler --style-model``)."""
     ctx = init_distributed(device)
     try:
         torch.manual_seed(seed)
@@ -296,12 +299,12 @@ def train_classifier(data: str, out: str, steps: int | None = None, resume: bool
                                   **({"checkpoint_every": checkpoint_every} if checkpoint_every else {}))
         crops = JudgeCrops if judge else StyleCrops
         fitted = []
-        if judge and unseen_takes:
+        if unseen_takes:
             classes, clips = fitting_clips(cache, classes)
             fitted = cache.take_names(clips)
             if not fitted:
                 raise DataError(f"{cache.root}: --unseen-takes, but the cache has no unseen-split takes")
-            train = JudgeCrops(cache, "train", classes, clips=clips)
+            train = crops(cache, "train", classes, clips=clips)
         else:
             train = crops(cache, "train", classes)
         if train.longest < t.min_length:
@@ -317,7 +320,7 @@ def train_classifier(data: str, out: str, steps: int | None = None, resume: bool
                                  "fitted_takes": fitted})
         else:
             model = build_classifier(cache, classes)
-            config = run_config(cache, model, t, classes)
+            config = run_config(cache, model, t, classes, extra={"fitted_takes": fitted} if fitted else None)
         ddp = wrap_model(model, ctx)
         opt = torch.optim.AdamW(ddp.parameters(), lr=t.lr, weight_decay=t.weight_decay)
         objective = ClassifierObjective(t)
