@@ -7,7 +7,8 @@ takes (`rsmt train sampler --unseen-takes SHARE`), judged on the other takes by 
         --json benchmarks/results/unseen-style.json --report benchmarks/results/unseen-style.md
 
 The judge must know the unseen style (`rsmt train judge --unseen-takes`, fitted on the same every-other takes as
-`--unseen-takes` samplers are); the bundled judge does not. The windows and style clips are those of the benchmark
+`--unseen-takes` samplers are); the bundled judge does not. `--judge regression` or `--judge neighbours` judges with
+second_judge.py's other families instead, fitted in the run on the training takes and those same unseen takes. The windows and style clips are those of the benchmark
 less every take a sampler or the judge was fitted on, so each number is on takes none of the models saw. Reported per
 sampler, at L = 40:
 
@@ -36,10 +37,13 @@ from rsmt.evaluation.benchmark import (CONTEXT, ModelMethod, Scorer, build_windo
                                        judge_scores, judged_as, style_controls, trained_takes, unfitted_windows,
                                        zero_velocity)
 from rsmt.evaluation.judge import load_style_judge
+from rsmt.training.classifier import fitting_clips, train_styles
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from controls import footer, load_engines, publish  # noqa: E402
+from second_judge import fit  # noqa: E402
 
+FAMILIES = ("regression", "neighbours")  # --judge: second_judge.py's judges instead of a trained one
 L = 40
 
 
@@ -88,7 +92,9 @@ def report(result: dict, meta: dict) -> str:
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--data", required=True, help="cache from `rsmt prepare` (held-out windows)")
-    p.add_argument("--judge", required=True, help="a style judge that knows the unseen style (--unseen-takes)")
+    p.add_argument("--judge", required=True,
+                   help="a style judge that knows the unseen style (--unseen-takes), or 'regression' / 'neighbours': "
+                        "second_judge.py's families, fitted here on the same takes (seed 7)")
     p.add_argument("--checkpoint", action="append", default=[], metavar="NAME=FOLDER[@W]",
                    help="a sampler (FOLDER 'bundled': the bundled one; @W: at style strength W); repeat")
     p.add_argument("--json", required=True)
@@ -106,7 +112,12 @@ def run(a) -> None:
     checkpoints = dict(c.split("=", 1) for c in a.checkpoint) or {"rsmt": "bundled"}
     engines = load_engines(checkpoints)
     cache = load_cache(a.data)
-    judge = load_style_judge(a.judge)
+    if a.judge in FAMILIES:  # fitted on the training takes and every other unseen take, as second_judge.py does
+        styles, clips = fitting_clips(cache, train_styles(cache))
+        judge, _ = fit(cache, styles, load_style_judge().sessions, seed=7, batches=80, l2=1e-3, clips=clips,
+                       family=a.judge)
+    else:
+        judge = load_style_judge(a.judge)
     trained = {c["style"] for c in cache.clips if c["split"] == "train"}
     unseen = [s for s in judge.styles if s not in trained]
     if not unseen:

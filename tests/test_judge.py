@@ -265,9 +265,10 @@ def test_second_judge_fits_an_unseen_style_on_every_other_take(phased_cache):
 
 
 def test_unseen_style_study_leaves_out_fitted_takes_and_calls_trivial_methods_static(phased_cache, windows, tmp_path,
-                                                                                    capsys):
+                                                                                    capsys, monkeypatch):
     """benchmarks/unseen_style.py: the unseen style asked of the training styles' windows and its own windows, on
-    takes neither the judge nor a taught sampler was fitted on; the trivial methods are judged static."""
+    takes neither the judge nor a taught sampler was fitted on, by a trained judge or by another family fitted in
+    the run; the trivial methods are judged static."""
     import argparse
 
     import torch
@@ -312,6 +313,17 @@ def test_unseen_style_study_leaves_out_fitted_takes_and_calls_trivial_methods_st
                           cache.skeleton)
     assert got["windows"] == w.split.count("test") > 0
     assert all(m["share"] == 0 and m["judged"] == {"static": got["windows"]} for m in got["methods"].values())
+    capsys.readouterr()
+    # --judge neighbours: second_judge.py's family, fitted in the run on the training takes and the unseen take that
+    # the trained judge above records (here too the short one, so that a window is left)
+    train, unseen_index = cache.clip_indices("train"), [i for i, c in enumerate(cache.clips) if c is short]
+    monkeypatch.setattr(us, "fitting_clips", lambda c, known: (list(known) + [style], train + unseen_index))
+    us.run(argparse.Namespace(**{**vars(a), "judge": "neighbours", "json": str(tmp_path / "n.json"),
+                                 "report": None}))
+    n = json.loads((tmp_path / "n.json").read_text())
+    assert n["judge_styles"][-1] == style and set(n["left_out"]) == judge.fitted_takes and n["windows"] > 0
+    assert all(n["same_style"][style]["methods"][b]["right"] == 0 for b in ("interpolation", "zero_velocity"))
+    assert 0 <= n["same_style"][style]["methods"]["taught"]["right"] <= 1
     capsys.readouterr()
     # a judge of the training styles alone cannot judge the unseen one: a one-line error, no output
     from rsmt.errors import RsmtError
