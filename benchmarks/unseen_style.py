@@ -8,9 +8,9 @@ takes (`rsmt train sampler --unseen-takes SHARE`), judged on the other takes by 
 
 The judge must know the unseen style (`rsmt train judge --unseen-takes`, fitted on the same every-other takes as
 `--unseen-takes` samplers are); the bundled judge does not. `--judge regression` or `--judge neighbours` judges with
-second_judge.py's other families instead, fitted in the run on the training takes and those same unseen takes. The windows and style clips are those of the benchmark
-less every take a sampler or the judge was fitted on, so each number is on takes none of the models saw. Reported per
-sampler, at L = 40:
+second_judge.py's other families instead, fitted in the run on the training takes and those same unseen takes. The
+windows and style clips are those of the benchmark less every take a sampler or the judge was fitted on, so each
+number is on takes none of the models saw. Reported per sampler, at L = 40:
 
 - **asked**: every window of a training style (the `test` takes) given the style clip of an unseen-style window (in
   turn): the share judged that style, and what the rest were judged;
