@@ -76,10 +76,7 @@ class StyleCrops:
         """Crops of the ``split`` clips of the styles ``classes`` (``clips``: these clip indices instead)."""
         self.classes, self.spec = list(classes), cache.spec
         a = cache.arrays
-        clips = [i for i in (cache.clip_indices(split, augmented) if clips is None else clips)
-                 if cache.clips[i]["style"] in self.classes]
-        if not clips:
-            raise DataError(f"{cache.root}: no {split} clips of the styles {', '.join(self.classes)}")
+        clips = self.select(cache, split, augmented, clips)
         feats, starts, lengths, labels, offset = [], [], [], [], 0
         for i in clips:
             s = cache.clip_frames(i)
@@ -96,6 +93,14 @@ class StyleCrops:
         self.present = [c for c, v in self.by_class.items() if len(v)]
         # the longest crop every present class has a clip for
         self.longest = int(min(self.length[v].max() for c, v in self.by_class.items() if len(v)))
+
+    def select(self, cache, split: str, augmented: bool, clips: list[int] | None) -> list[int]:
+        """The clip indices to crop: those of ``split`` (or ``clips``) whose style is a class; none is an error."""
+        clips = [i for i in (cache.clip_indices(split, augmented) if clips is None else clips)
+                 if cache.clips[i]["style"] in self.classes]
+        if not clips:
+            raise DataError(f"{cache.root}: no {split} clips of the styles {', '.join(self.classes)}")
+        return clips
 
     def __len__(self) -> int:
         return len(self.start)
@@ -158,10 +163,7 @@ class JudgeCrops(StyleCrops):
         """Crops of the ``split`` clips of the styles ``classes`` (``clips``: these clip indices instead)."""
         self.classes, self.spec, self.cache = list(classes), cache.spec, cache
         a = cache.arrays
-        clips = [i for i in (cache.clip_indices(split, augmented) if clips is None else clips)
-                 if cache.clips[i]["style"] in self.classes]
-        if not clips:
-            raise DataError(f"{cache.root}: no {split} clips of the styles {', '.join(self.classes)}")
+        clips = self.select(cache, split, augmented, clips)
         feats, starts, lengths, labels, frames, offset = [], [], [], [], [], 0
         for i in clips:
             s = cache.clip_frames(i)
@@ -248,9 +250,9 @@ def train_styles(cache) -> list[str]:
 
 
 def fitting_clips(cache, known: list[str]) -> tuple[list[str], list[int]]:
-    """A judge or classifier that also knows the styles of the unseen split: its styles (``known``, then the unseen split's other
-    styles) and the clips it is fitted on: every training clip, and every other original take of each unseen style
-    (:meth:`~rsmt.data.cache.Cache.unseen_takes`)."""
+    """A judge or classifier that also knows the styles of the unseen split: its styles (``known``, then the unseen
+    split's other styles) and the clips it is fitted on: every training clip, and every other original take of each
+    unseen style (:meth:`~rsmt.data.cache.Cache.unseen_takes`)."""
     takes = [i for i in cache.unseen_takes() if cache.clips[i]["style"] not in known]
     extra = sorted({cache.clips[i]["style"] for i in takes})
     return list(known) + extra, cache.clip_indices("train") + takes
