@@ -173,8 +173,8 @@ def ik(positions, global_rot_hint, skeleton: Skeleton):
         cur = quat.mul_vec(hint, offsets[c] + positions[..., j, :] * 0)
         aimed = quat.normalize(quat.mul(quat.between(cur, positions[..., c, :] - positions[..., j, :]), hint))
         rest_dirs = skeleton.offsets[kids] / np.linalg.norm(skeleton.offsets[kids], axis=-1, keepdims=True)
-        if len(kids) == 1 or np.linalg.matrix_rank(rest_dirs, tol=1e-6) < 2:  # collinear children: one bone's rule
-            g_rot[j] = aimed  # (decided from the skeleton, so no degenerate SVD enters the graph: finite gradients)
+        if np.linalg.matrix_rank(rest_dirs, tol=1e-6) < 2:  # one child, or collinear ones: the one-bone rule,
+            g_rot[j] = aimed  # decided from the skeleton, so no degenerate SVD enters the graph (finite gradients)
         else:
             rest = quat._stack([offsets[c] + positions[..., j, :] * 0 for c in kids], axis=-2)  # (..., K, 3)
             want = quat._stack([positions[..., c, :] - positions[..., j, :] for c in kids], axis=-2)
