@@ -14,12 +14,15 @@ $(STAMP): pyproject.toml
 	$(BIN)/python -m pip install --quiet -e ".[test]"
 	touch $(STAMP)
 
-# the fast tier (CI): every behaviour, the long versions deselected; test-all adds them (tests marked slow)
+# the fast tier (CI): every behaviour, the long versions deselected; test-all adds them (tests marked slow). Two
+# pytest workers, a test file each at a time (its module fixtures built once): every test runs torch on one thread
+# and waits on its training subprocesses, so one worker leaves the second core idle
+XDIST := -n 2 --dist loadfile
 test: $(STAMP)
-	$(BIN)/python -m pytest -m "not slow"
+	$(BIN)/python -m pytest -m "not slow" $(XDIST)
 
 test-all: $(STAMP)
-	$(BIN)/python -m pytest
+	$(BIN)/python -m pytest $(XDIST)
 
 demo: $(STAMP)
 	$(BIN)/rsmt demo --out demo-output

@@ -104,3 +104,31 @@ def dropout_engine(phased_cache, tmp_path_factory):
     mcfg = {"model": manifold.cfg.to_json(), "digest": "test"}
     ckpt.save_model(folder, sampler, run_config(cache, sampler, SamplerTrainConfig(), mcfg, "test"))
     return Transition(folder)
+
+
+@pytest.fixture(scope="session")
+def manifold_reference(phased_cache, tmp_path_factory):
+    """losses(steps): step -> training loss of an uninterrupted `rsmt train manifold` run of that many updates, in a
+    subprocess on one thread: what the stopped and killed runs of test_stop.py and test_resume.py must reproduce.
+    Each length trains once per session (the curve does not depend on --checkpoint-every: batches and noise are
+    functions of the step)."""
+    import subprocess
+    import sys
+
+    from rsmt.training.loop import read_loss_log
+
+    done = {}
+
+    def losses(steps: int) -> dict:
+        if steps not in done:
+            out = tmp_path_factory.mktemp("reference") / "run"
+            cmd = [sys.executable, "-m", "rsmt", "train", "manifold", "--data", str(phased_cache), "--steps",
+                   str(steps), "--checkpoint-every", "100", "--device", "cpu", "--out", str(out)]
+            r = subprocess.run(cmd, env={**os.environ, "OMP_NUM_THREADS": "1"}, capture_output=True, text=True,
+                               timeout=300)
+            assert r.returncode == 0, r.stderr[-1500:]
+            done[steps] = {row["step"]: row["loss"] for row in read_loss_log(out / "loss.jsonl") if "loss" in row}
+            assert sorted(done[steps]) == list(range(1, steps + 1))
+        return done[steps]
+
+    return losses

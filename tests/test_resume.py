@@ -18,20 +18,16 @@ def _train(args, env):
 
 
 # (steps, checkpoint every, kill once this many steps are logged: at least kill_from, fewer than kill_before): the
-# fast tier kills an 8-step run after its first or second checkpoint, the slow tier a 24-step run after one of its first
-# four; both with steps left to run
-@pytest.mark.parametrize("steps, every, kill_from, kill_before", [(8, 2, 3, 6),
+# fast tier kills a 12-step run after one of its first two checkpoints (the uninterrupted 12-step run is test_stop.py's
+# too), the slow tier a 24-step run after one of its first four; both with steps left to run
+@pytest.mark.parametrize("steps, every, kill_from, kill_before", [(12, 2, 3, 6),
                                                                    pytest.param(24, 4, 5, 17, marks=pytest.mark.slow)],
-                         ids=["8-steps", "24-steps"])
-def test_kill_minus_9_then_resume_matches_the_uninterrupted_run(phased_cache, tmp_path, steps, every, kill_from,
-                                                                 kill_before):
+                         ids=["12-steps", "24-steps"])
+def test_kill_minus_9_then_resume_matches_the_uninterrupted_run(phased_cache, manifold_reference, tmp_path, steps,
+                                                                 every, kill_from, kill_before):
     env = {**os.environ, "OMP_NUM_THREADS": "1"}
     common = ["--data", str(phased_cache), "--steps", str(steps), "--checkpoint-every", str(every), "--device", "cpu"]
-    full = tmp_path / "full"
-    r = subprocess.run(_train(common + ["--out", str(full)], env), env=env, capture_output=True, text=True, timeout=300)
-    assert r.returncode == 0, r.stderr[-1500:]
-    reference = {row["step"]: row["loss"] for row in read_loss_log(full / "loss.jsonl") if "loss" in row}
-    assert len(reference) == steps
+    reference = manifold_reference(steps)
 
     run = tmp_path / "killed"
     p = subprocess.Popen(_train(common + ["--out", str(run)], env), env=env, stdout=subprocess.DEVNULL,

@@ -15,14 +15,12 @@ def _train(args):
     return [sys.executable, "-m", "rsmt", "train", "manifold", *args]
 
 
-def test_sigterm_saves_the_step_reached_and_resume_matches_the_uninterrupted_run(phased_cache, tmp_path):
+def test_sigterm_saves_the_step_reached_and_resume_matches_the_uninterrupted_run(phased_cache, manifold_reference,
+                                                                                  tmp_path):
     env = {**os.environ, "OMP_NUM_THREADS": "1"}
     # one checkpoint at the end only: without the stop handler every update before it would be lost
     common = ["--data", str(phased_cache), "--steps", "12", "--checkpoint-every", "100", "--device", "cpu"]
-    full = tmp_path / "full"
-    r = subprocess.run(_train(common + ["--out", str(full)]), env=env, capture_output=True, text=True, timeout=300)
-    assert r.returncode == 0, r.stderr[-1500:]
-    reference = {row["step"]: row["loss"] for row in read_loss_log(full / "loss.jsonl") if "loss" in row}
+    reference = manifold_reference(12)
 
     run = tmp_path / "stopped"
     p = subprocess.Popen(_train(common + ["--out", str(run)]), env=env, stdout=subprocess.PIPE,

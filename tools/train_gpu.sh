@@ -39,16 +39,19 @@ mkdir -p "$OUT"
 rsmt() { "$PYTHON" -m rsmt "$@"; }
 left() { echo $((BUDGET - (SECONDS - START))); }
 
+DEVICE_NAME=
 log_call() {  # stage, status
     local step=null
-    if [ -f "$OUT/$1/checkpoint.safetensors" ]; then
-        step=$("$PYTHON" -c "import sys; from rsmt.checkpoint import load_tensors; \
-print(load_tensors(sys.argv[1])[1]['step'])" "$OUT/$1/checkpoint.safetensors")
+    if [ -f "$OUT/$1/checkpoint.safetensors" ]; then  # from the file's header: no torch to import
+        step=$("$PYTHON" -c "import json, sys; from safetensors import safe_open; \
+print(json.loads(safe_open(sys.argv[1], 'numpy').metadata()['meta'])['step'])" "$OUT/$1/checkpoint.safetensors")
     fi
-    local device
-    device=$("$PYTHON" -c "import torch; print(torch.cuda.get_device_name() if torch.cuda.is_available() else 'cpu')")
+    if [ -z "$DEVICE_NAME" ]; then  # once a call: importing torch takes seconds
+        DEVICE_NAME=$("$PYTHON" -c "import torch; \
+print(torch.cuda.get_device_name() if torch.cuda.is_available() else 'cpu')")
+    fi
     printf '{"time": "%s", "host": "%s", "device": "%s", "stage": "%s", "status": "%s", "step": %s}\n' \
-        "$(date -u +%FT%TZ)" "$(hostname)" "$device" "$1" "$2" "$step" >>"$OUT/calls.jsonl"
+        "$(date -u +%FT%TZ)" "$(hostname)" "$DEVICE_NAME" "$1" "$2" "$step" >>"$OUT/calls.jsonl"
     echo "$1: $2 at step $step"
 }
 
