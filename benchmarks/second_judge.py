@@ -83,6 +83,7 @@ class StatsJudge:
 
 
 NEIGHBOURS = 15  # the neighbour judge's vote: this many nearest training crops
+FAMILIES = ("regression", "neighbours", "recurrent")  # --family
 
 
 class NeighbourJudge(StatsJudge):
@@ -103,12 +104,74 @@ class NeighbourJudge(StatsJudge):
         return np.log(votes + 1e-6)
 
 
+class GRUNet(torch.nn.Module):
+    """A one-layer GRU over the frames, its last state and its mean state over the frames into a linear head."""
+
+    def __init__(self, features: int, classes: int, hidden: int = 96):
+        super().__init__()
+        self.gru = torch.nn.GRU(features, hidden, batch_first=True)
+        self.head = torch.nn.Linear(2 * hidden, classes)
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        h, last = self.gru(x)
+        return self.head(torch.cat([last[0], h.mean(1)], dim=-1))
+
+
+class RecurrentJudge(StatsJudge):
+    """A recurrent network over the standardised per-frame motion features, fitted here: a temporal model, as the
+    bundled judge is, of another architecture (a GRU, no convolution, no pooling over a dilated stack)."""
+
+    def __init__(self, spec, styles, mean, std, net, sessions):
+        super().__init__(spec, styles, mean, std, None, None, sessions)
+        self.net = net.eval()
+
+    def logits(self, positions, rotations) -> np.ndarray:
+        p, q = np.asarray(positions, np.float64), np.asarray(rotations, np.float64)
+        x = (motion_features(p, q, self.spec) - self.mean) / self.std
+        with torch.no_grad():
+            return self.net(torch.from_numpy(x).float()).double().numpy()
+
+
+def fit_recurrent(crops, t, styles, sessions, batches: int, seed: int) -> tuple[RecurrentJudge, dict]:
+    """The GRU, by Adam (lr 2e-3, then 2e-4 for the last fifth) on ``batches`` × 8 fresh batches of 256 crops, the
+    features standardised by the first 8 batches' mean and std."""
+    first = np.concatenate([crops.train_batch(s, t).features.numpy() for s in range(8)])
+    mean, std = first.mean((0, 1)), np.maximum(first.std((0, 1)), 1e-6)
+    torch.manual_seed(seed)
+    net = GRUNet(first.shape[-1], len(styles) + 1)
+    opt = torch.optim.Adam(net.parameters(), lr=2e-3)
+    m, sd = torch.from_numpy(mean).float(), torch.from_numpy(std).float()
+    updates, right, seen, static = batches * 8, 0, 0, 0
+    for step in range(updates):
+        if step == updates * 4 // 5:
+            for g in opt.param_groups:
+                g["lr"] = 2e-4
+        b = crops.train_batch(step, t)
+        static += int((b.labels == len(styles)).sum())
+        z = net((b.features.float() - m) / sd)
+        loss = torch.nn.functional.cross_entropy(z, b.labels)
+        opt.zero_grad()
+        loss.backward()
+        opt.step()
+        if step >= updates - 40:  # the training accuracy of the last 40 batches
+            right, seen = right + int((z.argmax(-1) == b.labels).sum()), seen + len(b.labels)
+    judge = RecurrentJudge(crops.spec, styles, mean, std, net, sessions)
+    return judge, {"crops": updates * t.batch_size, "static_crops": static, "train_accuracy": right / seen,
+                   "updates": updates,
+                   "hidden": net.gru.hidden_size, "features": int(first.shape[-1])}
+
+
 def fit(cache, styles: list[str], sessions, seed: int, batches: int, l2: float,
         clips: list[int], family: str = "regression") -> tuple[StatsJudge, dict]:
     """Fit the regression (by L-BFGS), or keep the crops of the neighbour judge, on ``batches`` × 256 crops of L
-    frames (15% static) of the cache's ``clips``."""
+    frames (15% static) of the cache's ``clips``; or fit the recurrent judge (:func:`fit_recurrent`) on 8 times as
+    many, drawn fresh each update."""
     crops = JudgeCrops(cache, "train", styles, clips=clips)
     t = JudgeTrainConfig(seed=seed, batch_size=256, min_length=L, max_length=L, long_fraction=0.0)
+    if family == "recurrent":
+        judge, info = fit_recurrent(crops, t, styles, sessions, batches, seed)
+        judge.fitted_takes = set(cache.take_names(clips))
+        return judge, {"family": family, "seed": seed, "styles": styles, **info}
     xs, ys = [], []
     for step in range(batches):
         b = crops.train_batch(step, t)
@@ -165,16 +228,25 @@ def by_group(result: dict, judge, w, trained: list[str]) -> dict:
     return out
 
 
+def describe(info: dict, pct) -> str:
+    """The report's sentence on the judge that judged."""
+    if info["family"] == "recurrent":
+        return (f"A GRU ({info['hidden']} units) over each 40-frame crop's standardised motion features "
+                f"({info['features']} per frame), its last and mean state into a linear head; {info['updates']} Adam "
+                f"updates on {info['crops']} fresh training crops (15% static); seed {info['seed']}; training accuracy "
+                f"{pct(info['train_accuracy'])} (last 40 batches). ")
+    return ((f"The {info['neighbours']} nearest training crops (votes)" if info["family"] == "neighbours" else
+             "A multinomial logistic regression") + " on each 40-frame crop's mean, std and mean |x| of the motion "
+            f"features ({info['features']} inputs; {info['crops']} training crops, {info['static_crops']} of them "
+            f"static; seed {info['seed']}" +
+            (f"; training accuracy {pct(info['train_accuracy'])}). " if "train_accuracy" in info else "). "))
+
+
 def report(result: dict, info: dict, meta: dict) -> str:
     pct = lambda x: "—" if x != x else f"{100 * x:.1f}%"  # noqa: E731
     st, real = result["style_controls"], result["judge_real"][str(L)]  # on the takes it was not fitted on
     lines = [f"## The style controls by a second judge (L = {L}, {meta['windows']} held-out windows of {meta['data']})",
-             "", (f"The {info['neighbours']} nearest training crops (votes)" if info["family"] == "neighbours" else
-                  "A multinomial logistic regression") +
-             " on each 40-frame crop's mean, std and mean |x| of the motion "
-             f"features ({info['features']} inputs; {info['crops']} training crops, {info['static_crops']} of them "
-             f"static; seed {info['seed']}" +
-             (f"; training accuracy {pct(info['train_accuracy'])}). " if "train_accuracy" in info else "). ") +
+             "", describe(info, pct) +
              f"Styles: {', '.join(info['styles'])}. On the real frames of the {real['windows']} held-out windows of "
              f"takes it was not fitted on: **{pct(real['accuracy'])}** right.", "",
              f"Trained styles: the {len(info['trained'])} the samplers trained on ({', '.join(info['trained'])}); "
@@ -216,8 +288,9 @@ def main() -> None:
     p.add_argument("--seed", type=int, default=7)
     p.add_argument("--batches", type=int, default=80, help="training crops, in batches of 256")
     p.add_argument("--l2", type=float, default=1e-3, help="weight decay of the regression")
-    p.add_argument("--family", choices=("regression", "neighbours"), default="regression",
-                   help="the judge: the regression, or the nearest training crops' vote on the same summaries")
+    p.add_argument("--family", choices=FAMILIES, default="regression",
+                   help="the judge: the regression, the nearest training crops' vote on the same summaries, or a GRU "
+                        "over the frames")
     p.add_argument("--trained-only", action="store_true",
                    help="know only the samplers' training styles (the bundled judge's), as the bundled judge does")
     p.add_argument("--json", required=True)

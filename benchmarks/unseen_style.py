@@ -7,8 +7,8 @@ takes (`rsmt train sampler --unseen-takes SHARE`), judged on the other takes by 
         --json benchmarks/results/unseen-style.json --report benchmarks/results/unseen-style.md
 
 The judge must know the unseen style (`rsmt train judge --unseen-takes`, fitted on the same every-other takes as
-`--unseen-takes` samplers are); the bundled judge does not. `--judge regression` or `--judge neighbours` judges with
-second_judge.py's other families instead, fitted in the run on the training takes and those same unseen takes. The
+`--unseen-takes` samplers are); the bundled judge does not. `--judge regression`, `neighbours` or `recurrent` judges
+with second_judge.py's other families instead, fitted in the run on the training takes and those same unseen takes. The
 windows and style clips are those of the benchmark less every take a sampler or the judge was fitted on, so each
 number is on takes none of the models saw. Reported per sampler, at L = 40:
 
@@ -41,9 +41,8 @@ from rsmt.training.classifier import fitting_clips, train_styles
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from controls import footer, load_engines, publish  # noqa: E402
-from second_judge import fit  # noqa: E402
+from second_judge import FAMILIES, fit  # noqa: E402
 
-FAMILIES = ("regression", "neighbours")  # --judge: second_judge.py's judges instead of a trained one
 L = 40
 
 
@@ -93,7 +92,8 @@ def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--data", required=True, help="cache from `rsmt prepare` (held-out windows)")
     p.add_argument("--judge", required=True,
-                   help="a style judge that knows the unseen style (--unseen-takes), or 'regression' / 'neighbours': "
+                   help="a style judge that knows the unseen style (--unseen-takes), or 'regression' / 'neighbours' / "
+                        "'recurrent': "
                         "second_judge.py's families, fitted here on the same takes (seed 7)")
     p.add_argument("--checkpoint", action="append", default=[], metavar="NAME=FOLDER[@W]",
                    help="a sampler (FOLDER 'bundled': the bundled one; @W: at style strength W); repeat")

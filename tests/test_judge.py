@@ -211,19 +211,22 @@ def _script(name):
     return mod
 
 
-@pytest.mark.parametrize("family", ["regression", "neighbours"])
+@pytest.mark.parametrize("family", ["regression", "neighbours", "recurrent"])
 def test_second_judge_reads_real_styles_and_calls_trivial_methods_static(windows, phased_cache, family):
-    """benchmarks/second_judge.py's judges (the regression, the nearest crops' vote), fitted on the committed clips:
-    the benchmark's style study through each scores an oracle of the style clip's style high and zero velocity and
-    interpolation static."""
+    """benchmarks/second_judge.py's judges (the regression, the nearest crops' vote, the GRU), fitted on the committed
+    clips: the benchmark's style study through each scores an oracle of the style clip's style high and zero velocity
+    and interpolation static."""
     from rsmt.training.classifier import train_styles
 
     cache = load_cache(phased_cache)
     sj = _script("second_judge")
     styles, clips = sj.fitting_clips(cache, train_styles(cache))
-    j, info = sj.fit(cache, styles, [], seed=0, batches=4, l2=1e-3, clips=clips, family=family)
-    assert info["family"] == family and info["crops"] == 1024 and 0 < info["static_crops"] < 1024
-    assert info["features"] == 3 * (12 * cache.spec.skeleton.num_joints + 1)
+    j, info = sj.fit(cache, styles, [], seed=0, batches=8 if family == "recurrent" else 4, l2=1e-3, clips=clips,
+                     family=family)
+    crops = 1024 * (16 if family == "recurrent" else 1)  # the GRU: 8 fresh batches per batch of the others, 8 of them
+    assert info["family"] == family and info["crops"] == crops and 0 < info["static_crops"] < crops
+    per_frame = 12 * cache.spec.skeleton.num_joints + 1
+    assert info["features"] == (per_frame if family == "recurrent" else 3 * per_frame)
     L, C = 40, B.CONTEXT
 
     def oracle(w, L_, skeleton, **_):
