@@ -13,7 +13,8 @@ methods must be judged static before its verdict on a sampler means anything. It
 L = 40), is fitted once per run (seconds) and never saved, and no training loss uses it. With ``--family neighbours``
 a third family judges instead: the same summaries with no fitted weights, each crop given the vote of its
 :data:`NEIGHBOURS` nearest training crops (which real crops the motion is nearest, where a regression may
-extrapolate).
+extrapolate). With ``--family recurrent`` a fourth: a GRU over the per-frame features themselves, fitted here by Adam
+(:func:`fit_recurrent`), a model of the frames' time course as the bundled judge is, of another architecture.
 
 It knows every style of the cache, the bundled judge's and those no sampler trained on (the ``unseen`` split, e.g.
 Bandai-Namco's youthful): an unseen style's crops come from every other one of its takes (sorted by clip, the first,
