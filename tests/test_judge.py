@@ -223,7 +223,7 @@ def test_second_judge_reads_real_styles_and_calls_trivial_methods_static(windows
     styles, clips = sj.fitting_clips(cache, train_styles(cache))
     j, info = sj.fit(cache, styles, [], seed=0, batches=8 if family == "recurrent" else 4, l2=1e-3, clips=clips,
                      family=family)
-    crops = 1024 * (16 if family == "recurrent" else 1)  # the GRU: 8 fresh batches per batch of the others, 8 of them
+    crops = 1024 * (16 if family == "recurrent" else 1)  # the GRU: 8 fresh batches of 256 per --batches, 8 here
     assert info["family"] == family and info["crops"] == crops and 0 < info["static_crops"] < crops
     per_frame = 12 * cache.spec.skeleton.num_joints + 1
     assert info["features"] == (per_frame if family == "recurrent" else 3 * per_frame)
