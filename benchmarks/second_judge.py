@@ -158,8 +158,7 @@ def fit_recurrent(crops, t, styles, sessions, batches: int, seed: int) -> tuple[
             right, seen = right + int((z.argmax(-1) == b.labels).sum()), seen + len(b.labels)
     judge = RecurrentJudge(crops.spec, styles, mean, std, net, sessions)
     return judge, {"crops": updates * t.batch_size, "static_crops": static, "train_accuracy": right / seen,
-                   "updates": updates,
-                   "hidden": net.gru.hidden_size, "features": int(first.shape[-1])}
+                   "updates": updates, "hidden": net.gru.hidden_size, "features": int(first.shape[-1])}
 
 
 def fit(cache, styles: list[str], sessions, seed: int, batches: int, l2: float,
@@ -234,8 +233,8 @@ def describe(info: dict, pct) -> str:
     if info["family"] == "recurrent":
         return (f"A GRU ({info['hidden']} units) over each 40-frame crop's standardised motion features "
                 f"({info['features']} per frame), its last and mean state into a linear head; {info['updates']} Adam "
-                f"updates on {info['crops']} fresh training crops (15% static); seed {info['seed']}; training accuracy "
-                f"{pct(info['train_accuracy'])} (last 40 batches). ")
+                f"updates on {info['crops']} fresh training crops, {info['static_crops']} of them static; seed "
+                f"{info['seed']}; training accuracy {pct(info['train_accuracy'])} (last 40 batches). ")
     return ((f"The {info['neighbours']} nearest training crops (votes)" if info["family"] == "neighbours" else
              "A multinomial logistic regression") + " on each 40-frame crop's mean, std and mean |x| of the motion "
             f"features ({info['features']} inputs; {info['crops']} training crops, {info['static_crops']} of them "
@@ -287,7 +286,8 @@ def main() -> None:
                    help="a sampler to judge (FOLDER 'bundled': the bundled one; @W: at style strength W); default: "
                         "rsmt=bundled")
     p.add_argument("--seed", type=int, default=7)
-    p.add_argument("--batches", type=int, default=80, help="training crops, in batches of 256")
+    p.add_argument("--batches", type=int, default=80,
+                   help="training crops, in batches of 256 (the GRU: 8 times as many)")
     p.add_argument("--l2", type=float, default=1e-3, help="weight decay of the regression")
     p.add_argument("--family", choices=FAMILIES, default="regression",
                    help="the judge: the regression, the nearest training crops' vote on the same summaries, or a GRU "
