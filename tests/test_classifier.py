@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 import torch
 
+import rsmt.cpu
 from rsmt.cli import main
 from rsmt.data.cache import load_cache
 from rsmt.errors import DataError, SkeletonError
@@ -135,6 +136,9 @@ def test_cli_trains_writes_the_run_and_resumes(bandai_cache, tmp_path, capsys):
               "--checkpoint-every", "2", "--device", "cpu"]
     assert main(common + ["--max-steps", "4"]) == 0
     assert (out / "config.json").exists() and (out / "model.safetensors").exists()
+    # the loop flushes denormals to zero while it trains, and gives the caller's setting back (numpy, hypothesis
+    # and any code after an in-process run see the thread's floating-point state)
+    assert not rsmt.cpu.denormals_flushed()
     assert json.loads(capsys.readouterr().out.strip().splitlines()[-1])["step"] == 4
     assert main(common) == 2  # already a run there
     assert "already holds a run" in capsys.readouterr().err

@@ -29,3 +29,13 @@ def cpu_flags(names=(), prefixes=()) -> list[str]:
 
 def has_bf16_units() -> bool:
     return bool(cpu_flags(BF16_FLAGS))
+
+
+def denormals_flushed() -> bool:
+    """Whether this thread's floating-point unit flushes denormal floats to zero now (``torch.set_flush_denormal``
+    sets it; numpy and everything else in the thread then see it too). No framework has a getter: a float32
+    multiplication whose exact result is denormal tells."""
+    import numpy as np
+
+    tiny = np.array([2.0 ** -140], dtype=np.float32)  # a float32 denormal (the smallest normal is 2**-126)
+    return bool((tiny * np.float32(1.0))[0] == 0.0)

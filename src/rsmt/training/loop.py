@@ -298,9 +298,11 @@ class Trainer:
         bar = tqdm(total=until, initial=self.step, desc=self.desc, unit="step", dynamic_ncols=True,
                    disable=not self.ctx.is_main, mininterval=1.0 if sys.stderr.isatty() else 30.0)  # a log file too
         self.model.train()
+        # Gradients through the attention's softmax reach denormal floats, which x86 cores compute up to ~100x slower;
+        # flushing them to zero changes the loss by far less than float32 rounding does. The setting is the thread's,
+        # so the caller's comes back after the loop (code after an in-process run may need denormals).
+        flushed_before = rsmt.cpu.denormals_flushed()
         if self.ctx.device.type == "cpu":
-            # Gradients through the attention's softmax reach denormal floats, which x86 cores compute up to ~100x
-            # slower; flushing them to zero changes the loss by far less than float32 rounding does.
             torch.set_flush_denormal(True)
         t0, ema = time.perf_counter(), None
         stop = _StopRequest()
@@ -346,6 +348,7 @@ class Trainer:
                         log.flush()
                     self.save()
         finally:
+            torch.set_flush_denormal(flushed_before)
             stop.restore()
             bar.close()
             if log:
