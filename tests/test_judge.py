@@ -18,7 +18,9 @@ from rsmt.models.judge import STATIC, motion_features
 from rsmt.training.classifier import JudgeCrops, JudgeTrainConfig, fitting_clips, train_classifier
 
 HAS_JUDGE = (bundled("style-judge") / "model.safetensors").exists()
+HAS_SECOND = (bundled(B.SECOND_JUDGE) / "model.safetensors").exists()
 needs_judge = pytest.mark.skipif(not HAS_JUDGE, reason="no bundled style judge")
+needs_second = pytest.mark.skipif(not HAS_SECOND, reason="no bundled second judge")
 
 
 def _crops(cache, L=40, step=20):
@@ -67,7 +69,19 @@ def test_train_judge_writes_a_loadable_judge_with_a_static_class(bandai_cache, t
     assert main(["train", "judge", "--data", str(bandai_cache), "--out", str(tmp_path / "cli"), "--steps", "2",
                  "--device", "cpu", "--sessions", "active,elderly", "normal"]) == 0
     assert json.loads((tmp_path / "cli" / "config.json").read_text())["sessions"] == [["active", "elderly"], ["normal"]]
+    assert j.architecture == "conv"
+    # the second judge's network: a GRU on the same inputs, classes and training
+    assert main(["train", "judge", "--data", str(bandai_cache), "--out", str(tmp_path / "gru"), "--steps", "2",
+                 "--device", "cpu", "--architecture", "recurrent"]) == 0
+    g = load_style_judge(tmp_path / "gru")
+    assert g.architecture == "recurrent" and g.classes == j.classes and hasattr(g.model, "gru")
+    assert not hasattr(g.model, "convs") and not hasattr(j.model, "gru")
+    for L in (10, 40):
+        assert g.logits(p[:3, :L], q[:3, :L]).shape == (3, len(g.styles) + 1)
     capsys.readouterr()
+    assert main(["train", "judge", "--data", str(bandai_cache), "--out", str(tmp_path / "bad"), "--steps", "1",
+                 "--architecture", "transformer"]) == 2
+    assert "--architecture: invalid choice" in capsys.readouterr().err
 
 
 def test_a_judge_fitted_on_the_unseen_takes_knows_their_style_and_is_scored_on_the_others(bandai_cache, windows,
@@ -108,11 +122,12 @@ def test_unseen_takes_without_an_unseen_split_is_a_one_line_error(bandai_cache, 
     assert not (tmp_path / "j" / "model.safetensors").exists()
 
 
-@needs_judge
-def test_bundled_judge_rejects_a_frozen_pose(bandai_cache):
-    """Real motion of the committed clips is judged its style; the same crops with their first pose held still get
-    little of the style's probability, and are judged static."""
-    j = load_style_judge()
+@pytest.mark.parametrize("name", [pytest.param("style-judge", marks=needs_judge),
+                                  pytest.param(B.SECOND_JUDGE, marks=needs_second)])
+def test_bundled_judges_reject_a_frozen_pose(bandai_cache, name):
+    """Real motion of the committed clips is judged its style by both bundled judges; the same crops with their
+    first pose held still get little of the style's probability, and are judged static."""
+    j = load_style_judge(bundled(name))
     cache = load_cache(bandai_cache)
     p, q, styles = _crops(cache)
     want = np.array([j.styles.index(s) for s in styles])
@@ -122,6 +137,38 @@ def test_bundled_judge_rejects_a_frozen_pose(bandai_cache):
     rows = np.arange(len(want))
     assert frozen[rows, want].mean() < 0.2 < real[rows, want].mean()
     assert (frozen.argmax(-1) == j.static).all()
+
+
+@needs_judge
+@needs_second
+def test_rsmt_benchmark_reads_the_study_by_a_second_judge(tmp_path, capsys):
+    """`rsmt benchmark` on the committed Bandai clips (a BVH folder: every clip; the baselines alone, no sampler)
+    reads the style-control study by both bundled judges: the second one's real-window accuracy and its shares are
+    reported beside the first's, the trivial methods static by both; ``--second-judge none`` leaves it out, and a
+    folder that is not a judge is a one-line error."""
+    from conftest import DATA
+
+    data = str(DATA / "bandai")
+    out, md = tmp_path / "b.json", tmp_path / "b.md"
+    B.run_benchmark(data, {}, str(out), str(md), lengths=(40,), seeds=1, classifier="none", conditions=False)
+    r = json.loads(out.read_text())
+    assert r["second_judge"]["architecture"] == "recurrent" and r["style_judge"]["architecture"] == "conv"
+    assert r["second_judge_real"]["40"]["accuracy"] > 0.8 and r["second_judge_real"]["40"]["windows"] > 0
+    sec = r["style_controls"]["second"]
+    assert set(sec["methods"]) == {"interpolation", "zero_velocity"}
+    assert all(m["transfer"]["static"] > 0.9 and m["switch"]["asked"] < 0.1 for m in sec["methods"].values())
+    text = md.read_text()
+    assert "#### The same motion by a second judge (recurrent network" in text
+    assert "| zero_velocity | 0.0% / 0.0% | 100.0% | +0.0 |" in text
+    B.run_benchmark(data, {}, str(out), None, lengths=(40,), seeds=1, classifier="none", conditions=False,
+                    second_judge="none")
+    r = json.loads(out.read_text())
+    assert "second" not in r["style_controls"] and "second_judge" not in r and "second_judge_real" not in r
+    code = main(["benchmark", "--data", data, "--lengths", "40", "--seeds", "1", "--no-conditions",
+                 "--classifier", "none", "--second-judge", str(bundled("manifold")), "--json", str(tmp_path / "x.json")])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code == 2 and err[-1].startswith("rsmt: error:") and "manifold" in err[-1], err
+    assert not (tmp_path / "x.json").exists()
 
 
 def test_effect_size_on_a_toy_case(bandai_cache):
@@ -172,8 +219,9 @@ def test_style_controls_score_an_oracle_high_and_zero_velocity_low(windows, phas
     def target_follower(w, L_, skeleton, **_):  # the frames after the context, as given (the donor's in S3)
         return w.positions[:, C:C + L_], w.rotations[:, C:C + L_]
 
+    second = load_style_judge(bundled(B.SECOND_JUDGE)) if HAS_SECOND else None
     res = B.style_controls({"oracle": oracle, "follower": target_follower, "zero_velocity": B.zero_velocity},
-                           windows, j, L, cache.skeleton, cache.spec)
+                           windows, j, L, cache.skeleton, cache.spec, second=second)
     m = res["methods"]
     assert res["asked_known"] == len(windows.style)
     assert m["oracle"]["transfer"]["asked"] > 0.8 > m["oracle"]["transfer"]["own"]
@@ -198,6 +246,18 @@ def test_style_controls_score_an_oracle_high_and_zero_velocity_low(windows, phas
     assert "| oracle |" in md and "| zero_velocity | 0.0% / 0.0% | 100.0% |" in md and "Confusion at L = 40" in md
     assert "Per asked-for style Y" in md and "| zero_velocity | " + " | ".join(["0 / 0%"] * len(per)) + " |" in md
     json.dumps(res)
+    if second is None:
+        return
+    # the second judge reads the same motion: the oracle high, the follower's switch high, zero velocity static
+    s2 = res["second"]["methods"]
+    assert set(s2) == set(m) and "effect" not in s2["oracle"]
+    assert s2["oracle"]["transfer"]["asked"] > 0.8 and s2["follower"]["switch"]["asked"] > 0.8
+    assert s2["zero_velocity"]["transfer"]["static"] == 1 and s2["zero_velocity"]["switch"]["asked"] == 0
+    assert res["second"]["real"]["own"]["own"] > 0.8
+    real2 = B.judge_real(second, windows.positions[:, C:C + L], windows.rotations[:, C:C + L], windows.style)
+    md = "\n".join(B._second_report(res, {"40": real2}, {"architecture": second.architecture}))
+    assert "by a second judge (recurrent network" in md and "| zero_velocity | 0.0% / 0.0% | 100.0% | +0.0 |" in md
+    assert "| 40 | " in md
 
 
 def _script(name):

@@ -1,4 +1,4 @@
-"""Ship a finished sampler or manifold run as a bundled model: float16 weights, its config, and a summary.json of the run.
+"""Ship a finished run as a bundled model: float16 weights (``--float32``: as trained), its config, and a summary.json.
 
     .venv/bin/python tools/bundle_run.py runs/sampler-no-phase src/rsmt/assets/sampler-no-phase \
         --what "w/o phase ablation ..." --command "OMP_NUM_THREADS=1 rsmt train sampler ..."
@@ -81,10 +81,11 @@ def main() -> None:
     ap.add_argument("--machine", default="2 CPU cores shared with other training jobs (OMP_NUM_THREADS=1 per run)")
     ap.add_argument("--style-strength", type=float, default=None,
                     help="the engine's default style strength for this model (the one the controls study chose)")
+    ap.add_argument("--float32", action="store_true", help="keep the weights in float32 (small models: the judges)")
     args = ap.parse_args()
     extra = summary(Path(args.run), args.what, args.command, args.machine)
     inference = {"style_strength": args.style_strength} if args.style_strength is not None else None
-    digest = bundle_model(args.run, args.dest, half=True, extra=extra, inference=inference)
+    digest = bundle_model(args.run, args.dest, half=not args.float32, extra=extra, inference=inference)
     print(f"{args.dest}: {extra['steps']} steps, {extra['wall_time_s']} s, validation {extra['validation']}, "
           f"weights {digest[:12]}")
 

@@ -207,6 +207,9 @@ def _parser() -> argparse.ArgumentParser:
     t.add_argument("--unseen-takes", action="store_true",
                    help="also know the styles of the unseen split, fitted on every other one of their takes (the "
                         "benchmark scores its accuracy on the others)")
+    t.add_argument("--architecture", choices=("conv", "recurrent"), default="conv",
+                   help="the network: dilated convolutions (the style judge) or a GRU (the benchmark's second judge, "
+                        "another architecture on the same inputs)")
     t.set_defaults(func=cmd_train_judge)
 
     s = add("transition", "Generate a stylized transition from a context frame to a target frame; writes a BVH.")
@@ -268,6 +271,9 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("--judge", default=None,
                    help='style judge for the style-control study, transfer/switch/effect size (default: the bundled '
                         'one; "none" for no study)')
+    s.add_argument("--second-judge", default=None,
+                   help='a style judge of another architecture that reads the same study\'s motion again (default: '
+                        'the bundled recurrent one; "none" for no second reading)')
     s.add_argument("--no-conditions", action="store_true", help="skip the duration/location study (Table 3)")
     s.add_argument("--attention-style", default=None, help="style of the attention figure (default: the first)")
     s.set_defaults(func=cmd_benchmark)
@@ -453,7 +459,7 @@ def cmd_train_judge(args) -> int:
     sessions = [[x for x in g.split(",") if x] for g in args.sessions or []]
     return _train(args, train_classifier, args.data, args.out, steps=args.steps, seed=args.seed,
                   checkpoint_every=args.checkpoint_every, judge=True, sessions=sessions,
-                  unseen_takes=args.unseen_takes)
+                  unseen_takes=args.unseen_takes, architecture=args.architecture)
 
 
 def cmd_transition(args) -> int:
@@ -509,7 +515,7 @@ def cmd_benchmark(args) -> int:
             checkpoints[name] = given or str(folder)
     print(run_benchmark(args.data, checkpoints, args.json, args.report, tuple(args.lengths), args.seeds,
                         args.dataset, classifier=args.classifier, judge=args.judge, conditions=not args.no_conditions,
-                        attention_style=args.attention_style))
+                        attention_style=args.attention_style, second_judge=args.second_judge))
     return 0
 
 

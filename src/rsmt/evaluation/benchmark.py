@@ -232,13 +232,15 @@ def _subsets(w: Windows) -> dict[str, np.ndarray]:
 
 def evaluate(methods: dict, w: Windows, skeleton, spec, lengths=(10, 20, 40), seeds: int = 3,
              progress: bool = True, classifier=None, conditions: dict | None = None, desc: str = "",
-             judge=None) -> dict:
+             judge=None, second_judge=None) -> dict:
     """Every method at every length on the same windows. Model methods (:class:`ModelMethod`) are run once without
     target noise (the scores) and ``seeds`` times with it (diversity and the spread of the scores over samples);
     ``conditions`` (name → (dt, d)) adds Table 3 for the model methods at L = 40 (or the longest length).
     ``judge`` (a style judge, :mod:`rsmt.evaluation.judge`) adds its accuracy and confusions on the real windows of
     each length, its style accuracy and static share per method, and the style-control study
-    (:func:`style_controls`) of every method at the longest length."""
+    (:func:`style_controls`) of every method at the longest length; ``second_judge`` (another style judge: the
+    benchmark's second reading) its accuracy on the real windows and its reading of the same generated motion in that
+    study."""
     sc = Scorer(w, spec, classifier)
     subsets = _subsets(w)
     result = {"methods": {}, "ground_truth": {}, "windows": int(len(w.positions)), "lengths": list(lengths),
@@ -277,6 +279,10 @@ def evaluate(methods: dict, w: Windows, skeleton, spec, lengths=(10, 20, 40), se
                 result["ground_truth"].setdefault(str(L), {}).update(
                     rnd(judge_scores(judge, gt_p, gt_q, w.style)))
             row.update(judge_scores(judge, pred_p, pred_q, w.style))
+        if second_judge is not None and str(L) not in result.setdefault("second_judge_real", {}):
+            k = unfitted_windows(second_judge, w)
+            result["second_judge_real"][str(L)] = judge_real(second_judge, gt_p[k], gt_q[k],
+                                                             [s for s, x in zip(w.style, k) if x])
         sub_rows = {k: sc.motion(pred_p[m], pred_q[m], gt_p[m], gt_q[m]) for k, m in subsets.items()}
         row["diversity"] = row["apd"] = 0.0
         for k in sub_rows:
@@ -303,7 +309,8 @@ def evaluate(methods: dict, w: Windows, skeleton, spec, lengths=(10, 20, 40), se
     if classifier is not None and models and len(set(w.style)) > 1:
         result["style_transfer"] = style_transfer({n: methods[n] for n in models}, w, sc, max(lengths), skeleton)
     if judge is not None and len(set(w.style)) > 1:
-        result["style_controls"] = style_controls(methods, w, judge, max(lengths), skeleton, spec, progress)
+        result["style_controls"] = style_controls(methods, w, judge, max(lengths), skeleton, spec, progress,
+                                                  second_judge)
     return result
 
 
@@ -439,7 +446,24 @@ def switch_windows(w: Windows, clip_of_target: bool = True) -> tuple[Windows, li
     return out, asked
 
 
-def style_controls(methods: dict, w: Windows, judge, L: int, skeleton, spec, progress: bool = False) -> dict:
+def _readings(judge, logits: np.ndarray, switched, switched_own, asked, own) -> dict:
+    """One judge's reading of S2 (its ``logits``) and of S3 (the motions ``switched``, ``switched_own``: (p, q))."""
+    transferred, s3 = logits.argmax(-1), judge.predict(*switched)
+    return {"transfer": shares(transferred, judge, asked, own),
+            "transfer_forced": shares(logits[:, :judge.static].argmax(-1), judge, asked, own),
+            "switch": shares(s3, judge, asked, own),
+            "switch_own_clip": shares(judge.predict(*switched_own), judge, asked, own),
+            "transfer_by_style": by_style(transferred, judge, asked),
+            "switch_by_style": by_style(s3, judge, asked),
+            "transfer_judged": judged_as(transferred, judge, asked)}
+
+
+def _rounded(row: dict) -> dict:
+    return {k: {m: x if isinstance(x, dict) else round(float(x), 6) for m, x in v.items()} for k, v in row.items()}
+
+
+def style_controls(methods: dict, w: Windows, judge, L: int, skeleton, spec, progress: bool = False,
+                   second=None) -> dict:
     """Do the style clip and a target of another style steer the motion, as the style judge sees it (L frames)?
 
     - transfer (S2): context and target of the window's style X, the style clip of Y: shares judged Y and X;
@@ -451,7 +475,8 @@ def style_controls(methods: dict, w: Windows, judge, L: int, skeleton, spec, pro
     - effect size: pose distance between outputs under the style clips of X and of Y (noise seed 0) over that
       between noise seeds 0 and 1 (style clip X) (:func:`effect_size`); methods without noise have none.
     ``real``: the judge on the ground truth of the windows (own style) and of their donors (Y), and the pose distance
-    between the two, for scale."""
+    between the two, for scale. ``second`` (another judge): ``second`` holds its readings of the same motions (the
+    study's judge-dependent rows, and its ``real``), generated once for both."""
     swapped, asked = swap_styles(w)
     sw_y, _ = switch_windows(w, True)
     sw_x, _ = switch_windows(w, False)
@@ -466,24 +491,24 @@ def style_controls(methods: dict, w: Windows, judge, L: int, skeleton, spec, pro
                                                              axis=-1).mean())},
            "methods": {}}
     bar = tqdm(methods.items(), desc="style controls", unit="method", disable=not progress or None)
+    if second is not None:
+        out["second"] = {"real": _rounded({"own": shares(second.predict(*gt), second, asked, w.style),
+                                           "donor": shares(second.predict(gt[0][d], gt[1][d]), second, asked,
+                                                           w.style)}),
+                         "asked_known": int((_classes(second, asked) >= 0).sum()), "methods": {}}
     for name, fn in bar:
-        logits = judge.logits(*fn(swapped, L, skeleton))
-        transferred, switched = logits.argmax(-1), judge.predict(*fn(sw_y, L, skeleton))
-        row = {"transfer": shares(transferred, judge, asked, w.style),
-               "transfer_forced": shares(logits[:, :judge.static].argmax(-1), judge, asked, w.style),
-               "switch": shares(switched, judge, asked, w.style),
-               "switch_own_clip": shares(judge.predict(*fn(sw_x, L, skeleton)), judge, asked, w.style),
-               "transfer_by_style": by_style(transferred, judge, asked),
-               "switch_by_style": by_style(switched, judge, asked),
-               "transfer_judged": judged_as(transferred, judge, asked)}
+        transferred, switched, switched_own = (fn(x, L, skeleton) for x in (swapped, sw_y, sw_x))
+        row = _readings(judge, judge.logits(*transferred), switched, switched_own, asked, w.style)
+        if second is not None:
+            out["second"]["methods"][name] = _rounded(_readings(second, second.logits(*transferred), switched,
+                                                                switched_own, asked, w.style))
         if isinstance(fn, ModelMethod):
             own, other, reseeded = (fn(x, L, skeleton, noise_seed=s)[0] for x, s in ((w, 0), (swapped, 0), (w, 1)))
         else:
             own, other = fn(w, L, skeleton)[0], fn(swapped, L, skeleton)[0]
             reseeded = own
         row["effect"] = effect_size(own, other, reseeded, spec)
-        out["methods"][name] = {k: {m: x if isinstance(x, dict) else round(float(x), 6) for m, x in v.items()}
-                                for k, v in row.items()}
+        out["methods"][name] = _rounded(row)
     out["real"] = {k: ({m: round(float(x), 6) for m, x in v.items()} if isinstance(v, dict) else round(v, 6))
                    for k, v in out["real"].items()}
     return out
@@ -552,6 +577,35 @@ def _controls_report(st: dict, jr: dict | None, judge_info: dict | None) -> list
         sessions = (judge_info or {}).get("sessions")
         if sessions:
             out += ["", "Capture sessions: " + "; ".join("{" + ", ".join(g) + "}" for g in sessions) + "."]
+    return out
+
+
+def _second_report(st: dict, jr: dict | None, info: dict | None) -> list[str]:
+    """Report lines: the second judge's reading of the same motions beside the judge's, and its real-window accuracy."""
+    pct = lambda x: "—" if x != x else f"{100 * x:.1f}%"  # noqa: E731
+    pts = lambda a, b: "—" if a != a or b != b else f"{100 * (a - b):+.1f}"  # noqa: E731
+    sec, what = st["second"], (info or {}).get("architecture", "another")
+    out = ["", f"#### The same motion by a second judge ({what} network; {sec['asked_known']} windows ask for a style "
+           "it knows)", "",
+           "Another style judge, of another architecture on the same motion features (`rsmt train judge "
+           "--architecture`), reads the very transitions the study above generated. Cells: share judged Y / share "
+           "judged X, and the difference from the judge's share judged Y, in points. Where the two agree "
+           "within a few points, the verdict does not hang on one network.", "",
+           "| method | S2: Y / X | S2 static | Δ S2 Y | S3 clip Y: Y / X | Δ S3 Y | S3 clip X: Y / X |",
+           "|---|---|---|---|---|---|---|"]
+    for n in _names(sec["methods"]):
+        r, f = sec["methods"][n], st["methods"][n]
+        t, s3, s3x = r["transfer"], r["switch"], r["switch_own_clip"]
+        out.append(f"| {n} | {pct(t['asked'])} / {pct(t['own'])} | {pct(t['static'])} | "
+                   f"{pts(t['asked'], f['transfer']['asked'])} | {pct(s3['asked'])} / {pct(s3['own'])} | "
+                   f"{pts(s3['asked'], f['switch']['asked'])} | {pct(s3x['asked'])} / {pct(s3x['own'])} |")
+    out += by_style_table(sec)
+    real = sec["real"]
+    out += ["", f"Real motion: the windows judged X {pct(real['own']['own'])}, their donors judged Y "
+            f"{pct(real['donor']['asked'])} by the second judge."]
+    if jr:
+        out += ["", "| L | windows | second judge's accuracy on real held-out windows |", "|---|---|---|"]
+        out += [f"| {L} | {r['windows']} | {pct(r['accuracy'])} |" for L, r in jr.items()]
     return out
 
 
@@ -641,6 +695,8 @@ def report(result: dict, title: str) -> str:
             out.append(f"| {n} | {100 * st[n]['asked_style']:.1f}% | {100 * st[n]['own_style']:.1f}% |")
     if result.get("style_controls"):
         out += _controls_report(result["style_controls"], result.get("judge_real"), result.get("style_judge"))
+    if result.get("style_controls", {}).get("second"):
+        out += _second_report(result["style_controls"], result.get("second_judge_real"), result.get("second_judge"))
     return "\n".join(out) + "\n"
 
 
@@ -693,12 +749,13 @@ def attention_figure(engine, w: Windows, style: str, path, L: int = 40) -> None:
 def run_benchmark(data: str, checkpoints: dict[str, str | None], json_out: str, report_out: str | None,
                   lengths=(10, 20, 40), seeds: int = 3, dataset: str | None = None, title: str | None = None,
                   classifier: str | None = None, conditions: bool = True, attention_style: str | None = None,
-                  judge: str | None = None) -> str:
+                  judge: str | None = None, second_judge: str | None = None) -> str:
     """Evaluate the sampler checkpoints (name → folder, None = bundled) and the baselines on ``data`` (a cache's
     held-out windows, or every clip of a BVH folder); write the JSON, and with ``report_out`` the Markdown, a plot
     (.png beside it) and the attention figure (-attention.png). ``classifier``: a style-classifier folder, None for
     the bundled one, "none" for no style scores; ``judge``: a style-judge folder for the style-control study, None for
-    the bundled one, "none" for none."""
+    the bundled one, "none" for none; ``second_judge``: the same for the second judge, which reads the study's motion
+    again (default: the bundled recurrent judge, :data:`SECOND_JUDGE`)."""
     from rsmt.inference.transition import Transition
     from rsmt.io import check_output_path
 
@@ -709,6 +766,8 @@ def run_benchmark(data: str, checkpoints: dict[str, str | None], json_out: str, 
     first = next(iter(engines.values()), None)
     scorer = None if classifier == "none" else _classifier(classifier, first)
     judge_ = None if judge == "none" else _classifier(judge, first, judge=True)
+    second = None if second_judge == "none" or judge_ is None else \
+        _classifier(second_judge, first, judge=True, default=SECOND_JUDGE)
     path = Path(data)
     with tempfile.TemporaryDirectory(prefix="rsmt-bench-") as tmp:
         if (path / "meta.json").exists():
@@ -729,7 +788,7 @@ def run_benchmark(data: str, checkpoints: dict[str, str | None], json_out: str, 
     methods["interpolation"] = interpolation
     methods["zero_velocity"] = zero_velocity
     result = evaluate(methods, w, skeleton, spec, lengths, seeds, classifier=scorer,
-                      conditions=CONDITIONS if conditions else None, judge=judge_)
+                      conditions=CONDITIONS if conditions else None, judge=judge_, second_judge=second)
     result["data"] = str(data)
     result["checkpoints"] = {k: str(v) if v else "bundled" for k, v in checkpoints.items()}
     if left_out:
@@ -738,7 +797,10 @@ def run_benchmark(data: str, checkpoints: dict[str, str | None], json_out: str, 
         result["style_classifier"] = {"folder": str(classifier or "bundled"), "styles": scorer.styles}
     if judge_ is not None:
         result["style_judge"] = {"folder": str(judge or "bundled"), "styles": judge_.styles,
-                                 "sessions": judge_.sessions}
+                                 "sessions": judge_.sessions, "architecture": judge_.architecture}
+    if second is not None:
+        result["second_judge"] = {"folder": str(second_judge or f"bundled {SECOND_JUDGE}"), "styles": second.styles,
+                                  "architecture": second.architecture}
     atomic_write_json(json_out, result)
     text = report(result, title or f"Benchmark on {data}")
     if report_out:
@@ -751,17 +813,20 @@ def run_benchmark(data: str, checkpoints: dict[str, str | None], json_out: str, 
     return text
 
 
-def _classifier(folder: str | None, engine, judge: bool = False):
-    """The style classifier (``judge``: the style judge), or None where there is none (not bundled) or it was trained
-    on another skeleton."""
+SECOND_JUDGE = "style-judge-recurrent"  # the bundled second judge (a GRU: rsmt.models.judge, architecture="recurrent")
+
+
+def _classifier(folder: str | None, engine, judge: bool = False, default: str | None = None):
+    """The style classifier (``judge``: the style judge; ``default``: the bundled model of that name where ``folder``
+    is None), or None where there is none (not bundled) or it was trained on another skeleton."""
     from rsmt.checkpoint import bundled
     from rsmt.evaluation import judge as J, style as S
 
     kind, load, what = (J.KIND, J.load_style_judge, "style judge") if judge else \
         (S.KIND, S.load_style_classifier, "style classifier")
-    if folder is None and not (bundled(kind) / "model.safetensors").exists():
+    if folder is None and not (bundled(default or kind) / "model.safetensors").exists():
         return None
-    c = load(folder)
+    c = load(folder if folder is not None or default is None else bundled(default))
     if engine is not None and c.skeleton_names != engine.skeleton.names:
         if folder:
             raise DataError(f"{what} {folder} was trained on another skeleton than the checkpoint's")

@@ -28,6 +28,7 @@ class StyleJudgeScorer(StyleScorer):
         self.static = len(self.styles)
         self.sessions: list[list[str]] = [list(g) for g in config.get("sessions") or []]
         self.fitted_takes: set[str] = set(config.get("fitted_takes") or [])  # unseen-split takes it was fitted on
+        self.architecture: str = model.cfg.architecture  # "conv" or "recurrent" (rsmt.models.judge.ARCHITECTURES)
 
     def _features(self, p: np.ndarray, q: np.ndarray) -> np.ndarray:
         return motion_features(p, q, self.spec)

@@ -10,6 +10,11 @@ frozen or interpolated crop is judged "no style" instead of whichever style its 
 The network differs from the style classifier (:mod:`rsmt.models.classifier`, which a training loss may use): dilated
 Conv1d layers with GELU, and mean and max pooling over time concatenated before the linear head. Any crop of at least
 ``min_frames`` frames gets one set of logits over ``styles + ["static"]``.
+
+``architecture="recurrent"`` (``rsmt train judge --architecture recurrent``) is the benchmark's second judge: the same
+inputs, classes and training, another network: a one-layer GRU of ``channels`` units over the frames, its last state
+and its mean state over the frames into the linear head. Where the two judges' readings of the style controls differ,
+the difference is a judge's, not the motion's (docs/design.md §5.6).
 """
 
 from __future__ import annotations
@@ -26,6 +31,7 @@ from rsmt.motion import quat
 
 STD_FLOOR = 0.005  # motion features are small (6D changes ~0.01 per frame): a lower floor than the classifier's
 STATIC = "static"  # the rejection class, last
+ARCHITECTURES = ("conv", "recurrent")
 
 
 def motion_features(positions, rotations, spec) -> np.ndarray:
@@ -64,6 +70,7 @@ class JudgeConfig:
     dilations: list[int] = field(default_factory=lambda: [1, 2, 4, 1])
     dropout: float = 0.2
     min_frames: int = 10
+    architecture: str = "conv"  # or "recurrent" (ARCHITECTURES)
 
     def to_json(self) -> dict:
         return asdict(self)
@@ -81,6 +88,8 @@ class StyleJudge(nn.Module):
         if cfg.features <= 0 or cfg.num_styles < 2:
             raise ValueError(f"a style judge needs features and at least 2 styles (got {cfg.features}, "
                              f"{cfg.num_styles})")
+        if cfg.architecture not in ARCHITECTURES:
+            raise ValueError(f"judge architecture {cfg.architecture!r}: not one of {', '.join(ARCHITECTURES)}")
         if len(cfg.kernels) != len(cfg.dilations) or any(k % 2 == 0 for k in cfg.kernels):
             raise ValueError(f"judge kernels must be odd and one per dilation, got {cfg.kernels} / {cfg.dilations}")
         self.cfg = cfg
@@ -90,13 +99,20 @@ class StyleJudge(nn.Module):
         self.register_buffer("feature_mean", torch.as_tensor(np.asarray(mean, dtype=np.float32)))
         self.register_buffer("feature_std", torch.as_tensor(np.asarray(std, dtype=np.float32)))
         C = cfg.channels
-        self.convs = nn.ModuleList([nn.Conv1d(cfg.features if i == 0 else C, C, k, padding=d * (k // 2), dilation=d)
-                                    for i, (k, d) in enumerate(zip(cfg.kernels, cfg.dilations))])
+        if cfg.architecture == "recurrent":
+            self.gru = nn.GRU(cfg.features, C, batch_first=True)
+        else:
+            self.convs = nn.ModuleList([nn.Conv1d(cfg.features if i == 0 else C, C, k, padding=d * (k // 2),
+                                                  dilation=d) for i, (k, d) in enumerate(zip(cfg.kernels, cfg.dilations))])
         self.dropout = nn.Dropout(cfg.dropout)
         self.head = nn.Linear(2 * C, cfg.num_styles + 1)
 
     def embed(self, x: torch.Tensor) -> torch.Tensor:
-        h = ((x - self.feature_mean) / self.feature_std).transpose(1, 2)
+        x = (x - self.feature_mean) / self.feature_std
+        if self.cfg.architecture == "recurrent":
+            h, last = self.gru(x)
+            return self.dropout(torch.cat([last[0], h.mean(dim=1)], dim=1))
+        h = x.transpose(1, 2)
         for i, conv in enumerate(self.convs):
             y = F.gelu(conv(h))
             h = y if i == 0 else h + y

@@ -264,9 +264,9 @@ def build_classifier(cache, classes: list[str]) -> StyleClassifier:
     return StyleClassifier(cfg, {k: cache.stats[k] for k in ("style_mean", "style_std")})
 
 
-def build_judge(cache, classes: list[str], train: "JudgeCrops"):
+def build_judge(cache, classes: list[str], train: "JudgeCrops", architecture: str = "conv"):
     cfg = JudgeConfig(features=int(train.features.shape[1]), num_styles=len(classes),
-                      num_joints=cache.spec.skeleton.num_joints)
+                      num_joints=cache.spec.skeleton.num_joints, architecture=architecture)
     return StyleJudge(cfg, train.stats())
 
 
@@ -281,14 +281,16 @@ def run_config(cache, model, t: ClassifierTrainConfig, classes: list[str], kind:
 def train_classifier(data: str, out: str, steps: int | None = None, resume: bool = False,
                      max_steps: int | None = None, seed: int = 0, device: str | None = None,
                      checkpoint_every: int | None = None, judge: bool = False,
-                     sessions: list[list[str]] | None = None, unseen_takes: bool = False) -> dict | None:
+                     sessions: list[list[str]] | None = None, unseen_takes: bool = False,
+                     architecture: str = "conv") -> dict | None:
     """Train (or resume) a style classifier in run folder ``out``; rank 0 returns the step, loss, wall time,
     parameter count and the last validation row. ``judge``: the style judge instead (:mod:`rsmt.models.judge`:
     motion features, a ``static`` class; ``sessions``, the capture sessions as groups of styles, is recorded in its
-    config for the benchmark's confusion report). ``unseen_takes``: the model (judge or classifier) also knows the
-    styles of the unseen split, fitted on every other one of their takes (:func:`fitting_clips`), whose names its
-    config records as ``fitted_takes``: the benchmark scores a judge's accuracy on the others, and a sampler's style
-    term can then tell those styles apart (``rsmt train sampler --style-model``)."""
+    config for the benchmark's confusion report; ``architecture``, its network: :data:`rsmt.models.judge.ARCHITECTURES`).
+    ``unseen_takes``: the model (judge or classifier) also knows the styles of the unseen split, fitted on every other
+    one of their takes (:func:`fitting_clips`), whose names its config records as ``fitted_takes``: the benchmark
+    scores a judge's accuracy on the others, and a sampler's style term can then tell those styles apart (``rsmt
+    train sampler --style-model``)."""
     ctx = init_distributed(device)
     try:
         torch.manual_seed(seed)
@@ -316,7 +318,7 @@ def train_classifier(data: str, out: str, steps: int | None = None, resume: bool
         except DataError:  # a tiny dataset may hold out nothing: train without validation
             val = None
         if judge:
-            model = build_judge(cache, classes, train)
+            model = build_judge(cache, classes, train, architecture)
             config = run_config(cache, model, t, classes, "style-judge",
                                 {"static": STATIC, "sessions": [list(g) for g in sessions or []],
                                  "fitted_takes": fitted})
