@@ -14,7 +14,7 @@ from rsmt.checkpoint import bundled
 from rsmt.cli import main
 from rsmt.data.cache import load_cache
 from rsmt.models.constants import CONTEXT_FRAMES as CONTEXT
-from rsmt.training.controls import CROSSFADE, load_style_model, move_targets, style_distance, switch_into
+from rsmt.training.controls import load_style_model, move_targets, style_distance
 from rsmt.training.sampler import SamplerData, SamplerTrainConfig, sampler_session
 
 MANIFOLD = bundled("manifold")
@@ -58,42 +58,6 @@ def test_a_moved_target_moves_the_root_path_smoothly_and_not_the_context(phased_
     assert torch.allclose(positions - b.positions, shift[:, :, :1].expand_as(positions - b.positions), atol=1e-3)
 
 
-def test_a_velocity_crossfade_blends_the_root_velocity_and_keeps_the_context(phased_cache):
-    """A switch with ``velocity``: the context exactly as captured; every joint moved from the position cross-fade
-    by one ground shift per frame; the root's ground velocity the cross-fade of the two velocities; after the fade
-    the donor's motion, frame to frame; and the planted feet slide less than under the position cross-fade."""
-    from rsmt.evaluation.metrics import foot_skate
-
-    cache = load_cache(phased_cache)
-    data = SamplerData(cache, "train", SamplerTrainConfig())
-    rows = np.arange(8)
-    pools = [data.by_style[data.style_names[1 - data.style_names.index(data.train_batch(4, 8, 0).style[0])]]] * 8
-    own, blend, fade = (data.train_batch(4, 8, 0) for _ in range(3))
-    switch_into(data, blend, rows, pools, np.random.default_rng(3), velocity=False)
-    switch_into(data, fade, rows, pools, np.random.default_rng(3), velocity=True)
-    k, g = CONTEXT - 1, torch.tensor([1.0, 0.0, 1.0])
-    assert torch.equal(fade.positions[:, :CONTEXT], own.positions[:, :CONTEXT])
-    assert torch.equal(fade.rot6d, blend.rot6d) and torch.equal(fade.contacts, blend.contacts)
-    shift = fade.positions - blend.positions
-    assert torch.allclose(shift, shift[:, :, :1].expand_as(shift), atol=1e-3) and shift[..., 1].abs().max() < 1e-4
-    assert shift[:, k + 5:, 0].norm(dim=-1).max() > 1.0  # it does move the fade
-    assert torch.allclose(fade.pos - blend.pos, shift[:, :, :1].expand_as(fade.pos), atol=1e-3)
-    w = ((torch.arange(own.pos.shape[1]) - k) / CROSSFADE).clamp(0, 1)
-    w = (w * w * (3 - 2 * w))[None, :, None]
-    a, m = own.positions[:, :, 0] * g, blend.positions[:, :, 0] * g
-    donor = (m - (1 - w) * a) / w.clamp_min(1e-6)  # the placed donor's root, from the position cross-fade
-    want = (1 - w[:, k + 2:]) * torch.diff(a, dim=1)[:, k + 1:] + w[:, k + 2:] * torch.diff(donor, dim=1)[:, k + 1:]
-    got = torch.diff(fade.positions[:, :, 0] * g, dim=1)[:, k + 1:]
-    assert torch.allclose(got, want, atol=1e-2)
-    after = slice(k + CROSSFADE, None)
-    assert torch.allclose(torch.diff(fade.positions[:, after], dim=1), torch.diff(blend.positions[:, after], dim=1),
-                          atol=1e-3)
-    feet = list(cache.spec.feet)
-    floor = np.array([float(own.positions[..., f, 1].min()) + 1.0 for f in feet])
-    skate = [foot_skate(b.positions[:, k:k + 21].numpy(), feet, floor) for b in (blend, fade)]
-    assert skate[1] < skate[0], skate
-
-
 def test_the_style_term_tells_styles_apart(phased_cache):
     cache = load_cache(phased_cache)
     data = SamplerData(cache, "train", SamplerTrainConfig())
@@ -133,13 +97,12 @@ def test_controls_options_train_and_are_recorded(phased_cache, tmp_path, capsys)
     assert _train(phased_cache, out, "--max-steps", "2", "--checkpoint-every", "2", "--style-swap", "0.5",
                   "--move-fraction", "0.5", "--style-weight", "0.2", "--skate-weight", "0.3", "--move-range", "-1.5",
                   "2.5", "--warp-fraction", "0.5", "--warp-top", "0.5", "--warp-ease", "--short-fraction", "0.5",
-                  "--pace-switch", "0.25", "--velocity-crossfade") == 0
+                  "--pace-switch", "0.25") == 0
     train = json.loads((out / "config.json").read_text())["train"]
     assert (train["style_swap"], train["move_fraction"], train["style_weight"], train["skate_weight"]) == \
         (0.5, 0.5, 0.2, 0.3)
     assert (train["move_min"], train["move_max"], train["warp_fraction"], train["warp_top"]) == (-1.5, 2.5, 0.5, 0.5)
-    assert (train["warp_ease"], train["short_fraction"], train["pace_switch"], train["velocity_crossfade"]) == \
-        (True, 0.5, 0.25, True)
+    assert (train["warp_ease"], train["short_fraction"], train["pace_switch"]) == (True, 0.5, 0.25)
     trainer, batch_at, objective, _ = sampler_session(str(phased_cache), str(MANIFOLD), str(tmp_path / "s"),
                                                       device="cpu", overrides=train, validate=False)
     b = batch_at(0)

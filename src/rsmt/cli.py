@@ -169,9 +169,6 @@ def _parser() -> argparse.ArgumentParser:
     c.add_argument("--pace-switch", type=float, default=None, metavar="SHARE",
                    help="share of the other windows switched, after the context, into a window of their style that "
                         "walks about twice as fast (cross-faded truth): a faster gait for shorter durations")
-    c.add_argument("--velocity-crossfade", action="store_true", default=None,
-                   help="style and pace switches cross-fade the root's velocity and the poses about the root, not "
-                        "the joints' positions (whose two diverging root paths drag planted feet)")
     c.add_argument("--short-fraction", type=float, default=None, metavar="SHARE",
                    help="share of the updates at the shortest length (20 frames), the only one where the top speed "
                         "is 2, as the benchmark's dt = 0.5 asks")
@@ -397,7 +394,7 @@ def _train_overrides(args) -> dict:
     keys = ("steps", "batch_size", "lr", "seed", "checkpoint_every", "style_clips", "bf16", "style_swap",
             "switch_fraction", "move_fraction", "warp_fraction", "style_weight",
             "style_model", "move_target_weight", "decay_start", "skate_weight", "warp_top", "ema",
-            "short_fraction", "warp_ease", "pace_switch", "velocity_crossfade", "unseen_takes")
+            "short_fraction", "warp_ease", "pace_switch", "unseen_takes")
     for k, least in (("batch_size", 1), ("style_clips", 0), ("lr", 1e-12), ("style_swap", 0), ("move_fraction", 0),
                      ("warp_fraction", 0), ("switch_fraction", 0), ("style_weight", 0),
                      ("move_target_weight", 0), ("decay_start", 0), ("skate_weight", 0), ("warp_top", 0), ("ema", 0),

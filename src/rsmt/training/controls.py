@@ -194,8 +194,7 @@ def time_warp(b, speed: torch.Tensor, length: int | None = None):
                    phase=resample(b.phase, tau), contacts=resample(b.contacts, tau), frequency=freq)
 
 
-def swap_style_clips(data, b, rng: np.random.Generator, clips: int, fraction: float, switch: float = 0.0,
-                     velocity: bool = False) -> None:
+def swap_style_clips(data, b, rng: np.random.Generator, clips: int, fraction: float, switch: float = 0.0) -> None:
     """Give ``round(fraction · groups)`` of the batch's style-clip groups a clip of another style (in place):
     ``b.swap`` (B,) bool marks their rows that have no ground truth, ``b.clip_style`` names each row's clip style;
     a ``switch`` share of those rows become style switches (:func:`switch_into`) and leave ``b.swap``."""
@@ -221,7 +220,7 @@ def swap_style_clips(data, b, rng: np.random.Generator, clips: int, fraction: fl
     if switch and swap.any():
         rows = np.flatnonzero(swap & (rng.random(B) < switch))
         if len(rows):
-            switch_into(data, b, rows, [data.by_style[clip_style[i]] for i in rows], rng, velocity)
+            switch_into(data, b, rows, [data.by_style[clip_style[i]] for i in rows], rng)
             b.swap[torch.as_tensor(rows)] = False  # they have a ground truth: every loss applies
 
 
@@ -237,7 +236,7 @@ def window_paces(data) -> np.ndarray:
     return out
 
 
-def pace_switches(data, b, rng: np.random.Generator, fraction: float, velocity: bool = False) -> None:
+def pace_switches(data, b, rng: np.random.Generator, fraction: float) -> None:
     """Make a ``fraction`` of the rows that are not swapped into pace switches, in place: style switches
     (:func:`switch_into`) into a window of the row's own style whose root walks :data:`PACE_RANGE` times the
     context's ground speed, so that the truth speeds the gait up (a faster gait of the same style, not the same gait
@@ -255,7 +254,7 @@ def pace_switches(data, b, rng: np.random.Generator, fraction: float, velocity: 
         if len(pool) and pace[r] > 0.5:
             pools.append(pool), keep.append(r)
     if keep:
-        switch_into(data, b, np.array(keep), pools, rng, velocity)
+        switch_into(data, b, np.array(keep), pools, rng)
 
 
 def _phase_match(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -264,28 +263,9 @@ def _phase_match(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return (a2 * b2).sum(-1).sum(-1)
 
 
-def _root_velocity_blend(a: torch.Tensor, d: torch.Tensor, w: torch.Tensor) -> torch.Tensor:
-    """The ground shift (n, T, 1, 3) that turns a cross-fade of root positions ``a`` and ``d`` (n, T, 3) into one of
-    their velocities, integrated from the last context frame, with the poses carried about the blended root.
-
-    A position cross-fade moves every joint by w'(t)·(d − a) per frame on top of the blended motion: two gaits' root
-    paths drift apart as the faster one pulls ahead, so a foot planted in both slides by that drift (a pace switch's
-    truth skates 2.06× its rows' own captured feet, 1.70× with this; a throw-away count over 540 training rows)."""
-    g = a.new_tensor([1.0, 0.0, 1.0])
-    a, d = a * g, d * g
-    w3 = w.reshape(1, -1, 1).to(a.dtype)
-    v = (1 - w3[:, 1:]) * torch.diff(a, dim=1) + w3[:, 1:] * torch.diff(d, dim=1)
-    root = torch.cat([a[:, :1], a[:, :1] + torch.cumsum(v, dim=1)], dim=1)
-    shift = root - (a * (1 - w3) + d * w3)
-    shift[:, :CONTEXT] = 0.0  # the context exactly as captured
-    return shift[:, :, None]
-
-
-def switch_into(data, b, rows: np.ndarray, pools: list[np.ndarray], rng: np.random.Generator,
-                velocity: bool = False) -> None:
+def switch_into(data, b, rows: np.ndarray, pools: list[np.ndarray], rng: np.random.Generator) -> None:
     """Make ``rows`` of the batch switches into a window drawn from each row's ``pools`` entry (window indices), in
-    place (module docstring). ``velocity``: blend the root's ground velocity rather than its position, and the poses
-    about the root (:func:`_root_velocity_blend`)."""
+    place (module docstring)."""
     a = data.cache.arrays
     wins, starts = [], []
     for r, pool in zip(rows, pools):
@@ -310,12 +290,10 @@ def switch_into(data, b, rows: np.ndarray, pools: list[np.ndarray], rng: np.rand
     s = ((t - k) / CROSSFADE).clamp(0.0, 1.0)
     w = s * s * (3 - 2 * s)  # 0 up to the last context frame, 1 from CROSSFADE frames after it
     mix = lambda x, y: _lerp(x, y, w)  # noqa: E731
-    placed = place(d.positions)
-    shift = _root_velocity_blend(b.positions[r, :, 0], placed[:, :, 0], w) if velocity else 0.0
-    pos = mix(b.pos[r], place(d.pos)) + shift
+    pos = mix(b.pos[r], place(d.pos))
     b.pos[r] = pos
     b.vel[r] = torch.cat([b.vel[r][:, :CONTEXT], pos[:, CONTEXT:] - pos[:, CONTEXT - 1:-1]], dim=1)
-    b.positions[r] = mix(b.positions[r], placed) + shift
+    b.positions[r] = mix(b.positions[r], place(d.positions))
     rot = quat.orthonormalize_6d(mix(b.rot6d[r], rot6(d.rot6d)))
     b.rot6d[r] = torch.cat([b.rot6d[r][:, :CONTEXT], rot[:, CONTEXT:]], dim=1)  # the context exactly as captured
     b.phase[r] = mix(b.phase[r], d.phase)

@@ -62,8 +62,6 @@ class SamplerTrainConfig(RolloutTrainConfig):
     # target (rsmt.training.controls.time_warp), so the target keeps its captured velocity, as at inference
     pace_switch: float = 0.0  # share of the other rows switched into a window of their style at twice the pace
     # (rsmt.training.controls.pace_switches): a faster gait as truth for shorter durations
-    velocity_crossfade: bool = False  # style and pace switches blend the root's velocity, not its position
-    # (rsmt.training.controls._root_velocity_blend): no drag from two gaits' root paths drifting apart
     short_fraction: float = 0.0  # share of the updates at min_length, where the top speed is 2 (the crop's 40 frames
     # in 20: the benchmark's dt = 0.5); the others' lengths are uniform up to the ramped maximum
     style_weight: float = 0.0  # weight of the style term (a frozen style classifier's statistics)
@@ -227,18 +225,18 @@ class SamplerData(WindowData):
         return b
 
     def train_batch(self, step, batch_size, seed, rank=0, style_clips: int = 0, style_swap: float = 0.0,
-                    style_switch: float = 0.0, pace_switch: float = 0.0, velocity_crossfade: bool = False):
+                    style_switch: float = 0.0, pace_switch: float = 0.0):
         b = super().train_batch(step, batch_size, seed, rank)
         if style_clips and batch_size % style_clips:
             raise DataError(f"batch size {batch_size} is not a multiple of style_clips={style_clips}")
         b = self.with_style(b, np.random.default_rng([seed, step, rank, 3]), style_clips)
         if style_swap > 0:
             swap_style_clips(self, b, np.random.default_rng([seed, step, rank, 5]), style_clips, style_swap,
-                             style_switch, velocity_crossfade)
+                             style_switch)
         if pace_switch > 0:
             if self.paces is None:
                 self.paces = window_paces(self)
-            pace_switches(self, b, np.random.default_rng([seed, step, rank, 7]), pace_switch, velocity_crossfade)
+            pace_switches(self, b, np.random.default_rng([seed, step, rank, 7]), pace_switch)
         return b
 
     def fixed_batches(self, batch_size, limit=None):
@@ -342,7 +340,7 @@ def sampler_session(data: str, manifold_run: str, out: str, size: str = "small",
     def batch_at(step):
         torch.manual_seed(step_seed(t.seed, step, ctx.rank))  # dropout and sampling noise resume exactly
         return train.train_batch(step, t.batch_size, t.seed, ctx.rank, t.style_clips, t.style_swap,
-                                 t.switch_fraction, t.pace_switch, t.velocity_crossfade).to(ctx.device)
+                                 t.switch_fraction, t.pace_switch).to(ctx.device)
 
     def evaluate(module):
         return validation_means(val.fixed_batches(32, t.val_windows), ctx.device,
