@@ -256,6 +256,32 @@ def test_download_bvh(url, studio):
     assert status == 400 and "generated positions" in err["error"]
 
 
+def test_judge_verdicts(url, studio):
+    """/api/judge: both bundled judges on the page's generated frames: a most likely class with its probability
+    among all the classes'; the context clip's own captured continuation is judged its style (active) by both, the
+    generated frames held still static; a bad body is a JSON error."""
+    pos, rot = python_loop(studio, REQUEST)
+    body = {**REQUEST, "positions": pos[:, 0].tolist(), "rotations": rot[:, 0].tolist()}
+    status, _, out = call(url, "/api/judge", body)
+    assert status == 200 and [v["judge"] for v in out["verdicts"]] == ["style judge", "second judge"], out
+    assert [v["architecture"] for v in out["verdicts"]] == ["conv", "recurrent"]
+    for v in out["verdicts"]:
+        p = v["probabilities"]
+        assert v["style"] == max(p, key=p.get) and v["probability"] == p[v["style"]] and abs(sum(p.values()) - 1) < 1e-3
+    g_rot, g_pos = studio.clip(SAMPLE).motion.fk()  # frames 61..90 of the context clip, as captured
+    real = {**body, "positions": g_pos[61:91].tolist(), "rotations": g_rot[61:91].tolist()}
+    status, _, out = call(url, "/api/judge", real)
+    assert status == 200 and [v["style"] for v in out["verdicts"]] == ["active", "active"], out
+    held = {**body, "positions": np.repeat(pos[:1, 0], 30, 0).tolist(), "rotations": np.repeat(rot[:1, 0], 30, 0).tolist()}
+    status, _, out = call(url, "/api/judge", held)
+    assert status == 200 and {v["style"] for v in out["verdicts"]} == {"static"}, out
+    status, _, err = call(url, "/api/judge", {**REQUEST, "positions": [1.0], "rotations": []})
+    assert status == 400 and "judge request needs the generated positions" in err["error"]
+    status, _, err = call(url, "/api/judge", {**body, "frames": 5, "positions": pos[:5, 0].tolist(),
+                                              "rotations": rot[:5, 0].tolist()})
+    assert status == 400 and "at least 10 generated frames" in err["error"], err
+
+
 def test_clips_of_other_skeletons(url, studio):
     """A 100STYLE and a CMU clip uploaded: retargeted onto the checkpoint's skeleton as the commands do, a transition
     between them, and its download written back in the context clip's own hierarchy, channels and rate."""
@@ -403,6 +429,12 @@ def test_page_transition_matches_the_python_loop(page, studio):
     # and it is a transition: it ends near the moved target
     target = studio.arrays(REQUEST)[3][0, -1, 0]
     assert np.linalg.norm(pos[-1, 0, 0] - target) < 10.0
+    # the bundled judges' verdicts on these frames, as the server gives them, shown under the status line
+    want = studio.judge({**REQUEST, "positions": pos[:, 0].tolist(), "rotations": rot[:, 0].tolist()})["verdicts"]
+    assert [(v["judge"], v["style"]) for v in r["verdicts"]] == [(v["judge"], v["style"]) for v in want]
+    shown = page.execute_script("return document.getElementById('verdict').textContent")
+    assert shown == "judged " + " · ".join(f"{v['style']} {round(100 * v['probability'])}% ({v['judge']})"
+                                           for v in want), shown
 
 
 def test_page_int8_step(page, studio):

@@ -184,6 +184,30 @@ function finish() {
   const sc = $('scrub');
   sc.max = r.frames - 1; sc.value = r.frames - 1; sc.disabled = false;
   $('scrub-v').textContent = `${r.frames} / ${r.frames}`;
+  app.verdict = r.B === 1 ? judge() : Promise.resolve(null); // a crowd is not judged
+}
+
+// the first character's generated world poses, as the server's /api/bvh and /api/judge take them
+function firstCharacter() {
+  const r = app.runner, J = r.J, B = r.B, pos = [], rot = [];
+  for (let i = 0; i < r.frames; i++) {
+    pos.push(...r.positions.subarray(i * B * J * 3, i * B * J * 3 + J * 3));
+    rot.push(...r.rotations.subarray(i * B * J * 4, i * B * J * 4 + J * 4));
+  }
+  return { ...app.request, crowd: 1, style: [app.request.style].flat()[0], positions: pos, rotations: rot };
+}
+
+// the bundled style judges' verdicts on the generated frames, shown under the status line
+async function judge() {
+  const el = $('verdict');
+  el.textContent = '';
+  if (!app.info.judge_frames || app.runner.frames < app.info.judge_frames) return null;
+  try {
+    const { verdicts } = await api('/api/judge', firstCharacter());
+    el.textContent = verdicts.length ? 'judged ' + verdicts.map((v) =>
+      `${v.style} ${Math.round(100 * v.probability)}% (${v.judge})`).join(' · ') : '';
+    return verdicts;
+  } catch (e) { el.textContent = `no verdict: ${e.message}`; return null; }
 }
 
 function showFrame(i) {
@@ -213,7 +237,8 @@ app.generate = async (req = request()) => {
     finish();
     showFrame(app.runner.frames - 1);
     app.view.render();
-    return { ok: true, frames: app.result.frames, batch: app.result.batch, stepMs: app.result.stepMs };
+    const verdicts = await app.verdict;
+    return { ok: true, frames: app.result.frames, batch: app.result.batch, stepMs: app.result.stepMs, verdicts };
   } catch (e) {
     message(e.message);
     return { ok: false, error: e.message };
@@ -276,15 +301,9 @@ async function play() {
 
 async function download() {
   if (!app.result) return;
-  const r = app.runner, J = r.J, F = r.frames, B = r.B;
-  const pos = [], rot = [];
-  for (let i = 0; i < F; i++) { // first character
-    pos.push(...r.positions.subarray(i * B * J * 3, i * B * J * 3 + J * 3));
-    rot.push(...r.rotations.subarray(i * B * J * 4, i * B * J * 4 + J * 4));
-  }
   try {
     const r2 = await fetch('/api/bvh', { method: 'POST', headers: { 'Content-Type': 'application/json' },
-      body: JSON.stringify({ ...app.request, crowd: 1, style: [app.request.style].flat()[0], positions: pos, rotations: rot }) });
+      body: JSON.stringify(firstCharacter()) });
     if (!r2.ok) throw new Error((await r2.json()).error);
     const name = (r2.headers.get('Content-Disposition') || '').match(/filename="(.+)"/)?.[1] || 'transition.bvh';
     const a = document.createElement('a');

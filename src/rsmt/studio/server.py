@@ -16,7 +16,9 @@ onnxruntime-web; this server only does what needs the Python library once per tr
   ``style_strength`` (checked as the runners check it) as the prepare graph's ``style_strength`` input where the model
   has a null style (``null_style`` in ``/api/info`` and the sidecar);
 - ``POST /api/bvh``: the context and the page's generated world poses written as BVH in the context clip's layout
-  (retargeted back onto its own skeleton, at its rate, when it is another one).
+  (retargeted back onto its own skeleton, at its rate, when it is another one);
+- ``POST /api/judge`` (the same body): what the bundled style judges (the benchmark's two, docs/design.md §5.6)
+  call the page's generated frames: per judge, its most likely style (or ``static``) and every class's probability.
 
 Every input mistake (a malformed BVH, a skeleton the checkpoint cannot take, impossible frames) is answered with
 status 400 and ``{"error": "..."}`` (the :class:`rsmt.errors.RsmtError` message); the server keeps serving. It listens
@@ -95,6 +97,7 @@ class Studio:
         self._phase: dict[str, np.ndarray] = {}
         self._style: dict[str, np.ndarray] = {}
         self.skipped: list[str] = []  # --clips files that could not be used, with the reason
+        self._judges: list | None = None  # the bundled style judges of this skeleton (loaded when first asked)
         self.model_dir = self._export(cache_dir)
         for p in sorted(SAMPLES.glob("*.bvh")):
             self._add_path(p, "sample")
@@ -179,6 +182,8 @@ class Studio:
                 "max_crowd": MAX_CROWD, "dataset": self.engine.config.get("dataset"),
                 "null_style": bool(sc.get("null_style")),  # the prepare graph takes style_strength (0..2 in the page)
                 "style_strength": 1.0 if sc.get("style_strength_default") is None else sc["style_strength_default"],
+                # the frames the style judges need (/api/judge); 0: no bundled judge reads this skeleton
+                "judge_frames": max((j.min_frames for _, j in self.judges), default=0),
                 "model": {"step": "/model/step.onnx", "prepare": "/model/prepare.onnx",
                           "step_int8": "/model/step.int8.onnx", "sidecar": "/model/sidecar.json"}}
 
@@ -332,6 +337,61 @@ class Studio:
                          np.broadcast_to(t[:, None, :], (frames, len(parents), 1)))
         return fk(rot, root, sk)[1]
 
+    def _generated(self, req: dict, what: str):
+        """The request's context (10, J, ·) and the page's generated world poses (frames, J, ·) of its first
+        character, the bones set to the skeleton's lengths and the quaternions normalised, as the engine's
+        ``generated()`` gives them; call with the lock held."""
+        import torch
+
+        from rsmt.motion import quat
+
+        cp, cr, *_, frames, _ = self.arrays({**req, "crowd": 1})
+        J = self.engine.skeleton.num_joints
+        try:
+            pos = np.asarray(req["positions"], dtype=np.float64).reshape(frames, J, 3)
+            rot = np.asarray(req["rotations"], dtype=np.float64).reshape(frames, J, 4)
+        except (KeyError, TypeError, ValueError) as e:
+            raise DataError(f"the {what} request needs the generated positions ({frames}×{J}×3) and rotations "
+                            f"({frames}×{J}×4): {e}") from None
+        if not (np.isfinite(pos).all() and np.isfinite(rot).all()):
+            raise DataError("the generated poses hold non-finite numbers")
+        with torch.no_grad():
+            pos = self.engine.ops.project_bones(torch.from_numpy(pos).to(self.engine.ops.lengths)).double().numpy()
+        return cp[0], cr[0], pos, quat.normalize(rot)
+
+    @property
+    def judges(self) -> list:
+        """The bundled style judges that read this checkpoint's skeleton: (name, scorer), the style judge first and
+        the benchmark's second judge (docs/design.md §5.6); none for a checkpoint of another skeleton."""
+        if self._judges is None:
+            from rsmt.checkpoint import bundled
+            from rsmt.evaluation.benchmark import SECOND_JUDGE
+            from rsmt.evaluation.judge import KIND, load_style_judge
+
+            self._judges = []
+            for name, folder in (("style judge", KIND), ("second judge", SECOND_JUDGE)):
+                if (bundled(folder) / "model.safetensors").exists():
+                    j = load_style_judge(bundled(folder))
+                    if j.skeleton_names == self.engine.skeleton.names:
+                        self._judges.append((name, j))
+        return self._judges
+
+    def judge(self, req: dict) -> dict:
+        """What the bundled style judges call the page's generated frames (first character): per judge its most
+        likely class and the probabilities of all of them (``classes``: the styles and ``static``)."""
+        with self.lock:
+            _, _, pos, rot = self._generated(req, "judge")
+            out = []
+            for name, j in self.judges:
+                if len(pos) < j.min_frames:
+                    raise DataError(f"the style judges need at least {j.min_frames} generated frames, got {len(pos)}")
+                prob = j.probabilities(pos[None], rot[None])[0]
+                k = int(prob.argmax())
+                out.append({"judge": name, "architecture": j.architecture, "style": j.classes[k],
+                            "probability": round(float(prob[k]), 4),
+                            "probabilities": {c: round(float(x), 4) for c, x in zip(j.classes, prob)}})
+            return {"verdicts": out}
+
     def bvh(self, req: dict) -> tuple[str, str]:
         """(file name, BVH text) of the context's 10 frames and the page's generated frames (first character)."""
         from rsmt.motion import quat
@@ -340,23 +400,9 @@ class Studio:
         from rsmt.motion.skeleton import ik
 
         with self.lock:
-            one = {**req, "crowd": 1}
-            cp, cr, *_ , frames, _ = self.arrays(one)
-            J = self.engine.skeleton.num_joints
-            try:
-                pos = np.asarray(req["positions"], dtype=np.float64).reshape(frames, J, 3)
-                rot = np.asarray(req["rotations"], dtype=np.float64).reshape(frames, J, 4)
-            except (KeyError, TypeError, ValueError) as e:
-                raise DataError(f"the BVH request needs the generated positions ({frames}×{J}×3) and rotations "
-                                f"({frames}×{J}×4): {e}") from None
-            if not (np.isfinite(pos).all() and np.isfinite(rot).all()):
-                raise DataError("the generated poses hold non-finite numbers")
-            import torch
-
-            with torch.no_grad():  # bones to the skeleton's lengths, as the engine's generated() before its IK
-                pos = self.engine.ops.project_bones(torch.from_numpy(pos).to(self.engine.ops.lengths)).double().numpy()
-            positions = np.concatenate([cp[0], pos])
-            rotations = np.concatenate([cr[0], quat.normalize(rot)])
+            cp, cr, pos, rot = self._generated(req, "BVH")
+            positions = np.concatenate([cp, pos])
+            rotations = np.concatenate([cr, rot])
             local, root = ik(positions, rotations, self.engine.skeleton)
             cclip = self.clip(str(req["context"]["clip"]))
             m = Motion(cclip.motion.skeleton, quat.unroll(local, 0), root, self.fps, {"name": "studio"})
@@ -465,6 +511,8 @@ class Handler(BaseHTTPRequestHandler):
             raise DataError("the request body must be a JSON object")
         if path == "/api/transition":
             return self._json(st.transition(req))
+        if path == "/api/judge":
+            return self._json(st.judge(req))
         if path == "/api/bvh":
             name, text = st.bvh(req)
             return self._send(200, text.encode(), "text/plain; charset=utf-8",
