@@ -67,8 +67,12 @@ def test_style_scores_conditions_and_seed_spread(windows, phased_cache, engine, 
     styles = sorted(set(windows.style))
     methods = {"rsmt": B.ModelMethod(engine), "interpolation": B.interpolation}
     conditions = {"dt=2, d=1": (2.0, 1.0), "dt=1, d=-1": (1.0, -1.0)}
+    from rsmt.checkpoint import bundled
+    from rsmt.evaluation.judge import load_style_judge
+
+    judges = {"judge": load_style_judge(), "second_judge": load_style_judge(bundled(B.SECOND_JUDGE))}
     res = B.evaluate(methods, windows, cache.skeleton, cache.spec, lengths=(10,), seeds=2, progress=False,
-                     classifier=ConstantClassifier(styles + ["not-in-data"]), conditions=conditions)
+                     classifier=ConstantClassifier(styles + ["not-in-data"]), conditions=conditions, **judges)
     share = np.mean([s == styles[0] for s in windows.style])
     for name in methods:
         assert res["methods"][name]["10"]["style_accuracy"] == pytest.approx(share, abs=1e-6)
@@ -78,6 +82,9 @@ def test_style_scores_conditions_and_seed_spread(windows, phased_cache, engine, 
     assert set(res["conditions"]) == {"rsmt"}
     assert res["conditions"]["rsmt"]["dt=2, d=1"]["frames"] == 20
     assert res["conditions"]["rsmt"]["dt=1, d=-1"]["frames"] == 10
+    for c in conditions:  # each condition's transitions judged by both judges: its own style, or static
+        row = res["conditions"]["rsmt"][c]
+        assert all(0 <= row[f"{p}judge_{k}"] <= 1 for p in ("", "second_") for k in ("accuracy", "static"))
     spread = res["seed_spread"]["rsmt"]["10"]
     assert spread["l2p"]["std"] > 0 and spread["l2p"]["mean"] > 0  # samples with target noise differ
     st = res["style_transfer"]  # the constant classifier: asked-for = share of windows asked for styles[0]
@@ -85,6 +92,7 @@ def test_style_scores_conditions_and_seed_spread(windows, phased_cache, engine, 
     assert st["rsmt"]["asked_style"] == pytest.approx(np.mean([a == styles[0] for a in asked]), abs=1e-6)
     md = B.report(res, "test")
     assert "Style accuracy" in md and "Table 3" in md and "±" in md and "Style transfer" in md
+    assert "| Judged its own style (second judge) | rsmt |" in md and "| Judged static (judge) | rsmt |" in md
 
 
 def test_moved_target_is_where_the_model_is_sent(windows, phased_cache, engine):

@@ -235,7 +235,8 @@ def evaluate(methods: dict, w: Windows, skeleton, spec, lengths=(10, 20, 40), se
              judge=None, second_judge=None) -> dict:
     """Every method at every length on the same windows. Model methods (:class:`ModelMethod`) are run once without
     target noise (the scores) and ``seeds`` times with it (diversity and the spread of the scores over samples);
-    ``conditions`` (name → (dt, d)) adds Table 3 for the model methods at L = 40 (or the longest length).
+    ``conditions`` (name → (dt, d)) adds Table 3 for the model methods at L = 40 (or the longest length), with the
+    judges' share of each condition's transitions judged the window's own style (and static).
     ``judge`` (a style judge, :mod:`rsmt.evaluation.judge`) adds its accuracy and confusions on the real windows of
     each length, its style accuracy and static share per method, and the style-control study
     (:func:`style_controls`) of every method at the longest length; ``second_judge`` (another style judge: the
@@ -260,10 +261,14 @@ def evaluate(methods: dict, w: Windows, skeleton, spec, lengths=(10, 20, 40), se
         if not isinstance(L, int):  # a Table 3 condition
             dt, d = conditions[L]
             base = max(lengths)
-            pred_p, _ = fn(w, base, skeleton, frames=int(round(dt * base)), distance=d)
+            pred_p, pred_q = fn(w, base, skeleton, frames=int(round(dt * base)), distance=d)
             target = moved_target(w, base, d)[:, 1:]
             row = {"frames": int(round(dt * base)), "last_l2p": sc.last_l2p(pred_p, target),
                    "foot_skate": sc.skate(pred_p)}
+            for prefix, j in (("", judge), ("second_", second_judge)):  # does the motion keep the window's style?
+                if j is not None:
+                    js = judge_scores(j, pred_p, pred_q, w.style)
+                    row[f"{prefix}judge_accuracy"], row[f"{prefix}judge_static"] = js["judge_accuracy"], js["judge_static"]
             result.setdefault("conditions", {}).setdefault(name, {})[L] = rnd(row)
             continue
         pred_p, pred_q = fn(w, L, skeleton)
@@ -682,9 +687,13 @@ def report(result: dict, title: str) -> str:
         keys = list(cond[names[0]])
         out += ["", f"### Duration and location (supplemental Table 3; L = {max(result['lengths'])}, duration ×dt, "
                 "target offset ×d)", "", "| metric | method | " + " | ".join(keys) + " |", "|---|---|" + "---|" * len(keys)]
-        for title_, key in [("Last-frame L2P", "last_l2p"), ("Foot skate (cm/frame)", "foot_skate")]:
+        for title_, key in [("Last-frame L2P", "last_l2p"), ("Foot skate (cm/frame)", "foot_skate"),
+                            ("Judged its own style (judge)", "judge_accuracy"), ("Judged static (judge)", "judge_static"),
+                            ("Judged its own style (second judge)", "second_judge_accuracy"),
+                            ("Judged static (second judge)", "second_judge_static")]:
             for n in names:
-                out.append(f"| {title_} | {n} | " + " | ".join(_fmt(cond[n][c][key], key) for c in keys) + " |")
+                if key in cond[n][keys[0]]:
+                    out.append(f"| {title_} | {n} | " + " | ".join(_fmt(cond[n][c][key], key) for c in keys) + " |")
     st = result.get("style_transfer")
     if st:
         out += ["", f"### Style transfer, by the old style classifier (L = {st['length']}; style clip of another style, "
@@ -701,7 +710,7 @@ def report(result: dict, title: str) -> str:
 
 
 def _fmt(v: float, key: str) -> str:
-    if key.startswith(("style", "judge")):
+    if key.startswith(("style", "judge", "second_judge")):
         return f"{100 * v:.1f}%"
     return f"{v:.5f}" if key.startswith("npss") else f"{v:.3f}"
 
