@@ -24,7 +24,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from rsmt.evaluation.benchmark import CONTEXT, ModelMethod, Scorer
+from rsmt.evaluation.benchmark import CONTEXT, ModelMethod, Scorer, replayed
 from rsmt.evaluation.metrics import SKATE_HEIGHT
 from rsmt.io import atomic_write_json
 from rsmt.phase.label import from_phase_vector
@@ -104,15 +104,6 @@ def eased(p: np.ndarray, frames: int) -> np.ndarray:
 
 
 RETIMED = 36  # a transition generated over this many frames and replayed in L / 2: the re-timing with least skate
-
-
-def replayed(p: np.ndarray, frames: int) -> np.ndarray:
-    """``p`` (N, T + 1, J, 3; frame 0 the last context frame) replayed at a uniform speed in ``frames`` frames
-    (linearly interpolated between its frames), frame 0 kept."""
-    tau = np.linspace(0, p.shape[1] - 1, frames + 1)
-    i = np.minimum(tau.astype(int), p.shape[1] - 2)
-    a = (tau - i)[:, None, None]
-    return (1 - a) * p[:, i] + a * p[:, i + 1]
 
 
 def main() -> None:

@@ -85,6 +85,10 @@ def test_style_scores_conditions_and_seed_spread(windows, phased_cache, engine, 
     for c in conditions:  # each condition's transitions judged by both judges: its own style, or static
         row = res["conditions"]["rsmt"][c]
         assert all(0 <= row[f"{p}judge_{k}"] <= 1 for p in ("", "second_") for k in ("accuracy", "static"))
+    # the reference where one exists: the captured frames replayed at the condition's pace (d = 1 only)
+    ref = res["conditions_captured"]
+    assert set(ref) == {"dt=2, d=1"} and ref["dt=2, d=1"]["frames"] == 20 and ref["dt=2, d=1"]["foot_skate"] > 0
+    assert ref["dt=2, d=1"]["judge_static"] < 0.5  # real motion at half its pace still moves
     spread = res["seed_spread"]["rsmt"]["10"]
     assert spread["l2p"]["std"] > 0 and spread["l2p"]["mean"] > 0  # samples with target noise differ
     st = res["style_transfer"]  # the constant classifier: asked-for = share of windows asked for styles[0]
@@ -93,6 +97,7 @@ def test_style_scores_conditions_and_seed_spread(windows, phased_cache, engine, 
     md = B.report(res, "test")
     assert "Style accuracy" in md and "Table 3" in md and "±" in md and "Style transfer" in md
     assert "| Judged its own style (second judge) | rsmt |" in md and "| Judged static (judge) | rsmt |" in md
+    assert "| Judged static (judge) | captured, replayed at that pace | " in md and "| Last-frame L2P | captured" not in md
 
 
 def test_moved_target_is_where_the_model_is_sent(windows, phased_cache, engine):
@@ -155,14 +160,20 @@ def test_captured_paces_bin_every_stretch_and_score_them_as_the_benchmark(window
 
 
 def test_a_replay_in_half_the_frames_is_every_other_frame_and_keeps_both_ends(windows):
-    """duration_profile.replayed: 41 frames replayed in 20 are frames 0, 2, …, 40; 37 frames in 20 start on the
-    first frame, end on the last and step 1.8 frames between (linearly interpolated)."""
-    dp = _duration_profile()
+    """benchmark.replayed: 41 frames replayed in 20 are frames 0, 2, …, 40 (rotations too); 37 frames in 20 start on
+    the first frame, end on the last and step 1.8 frames between (linearly interpolated); in 80, every other frame
+    is a captured one and the rotations stay unit quaternions."""
     p = windows.positions[:3, B.CONTEXT - 1:B.CONTEXT + 40]
-    np.testing.assert_allclose(dp.replayed(p, 20), p[:, ::2], atol=1e-9)
-    q = dp.replayed(p[:, :37], 20)
+    r = windows.rotations[:3, B.CONTEXT - 1:B.CONTEXT + 40]
+    np.testing.assert_allclose(B.replayed(p, 20), p[:, ::2], atol=1e-9)
+    p2, r2 = B.replayed(p, 20, r)
+    np.testing.assert_allclose(p2, p[:, ::2], atol=1e-9) and np.testing.assert_allclose(r2, r[:, ::2], atol=1e-9)
+    q = B.replayed(p[:, :37], 20)
     assert q.shape[1] == 21
     np.testing.assert_allclose(q[:, [0, -1]], p[:, [0, 36]], atol=1e-9)
+    p8, r8 = B.replayed(p, 80, r)
+    np.testing.assert_allclose(p8[:, ::2], p, atol=1e-9) and np.testing.assert_allclose(r8[:, ::2], r, atol=1e-9)
+    np.testing.assert_allclose(np.linalg.norm(r8, axis=-1), 1.0, atol=1e-6)
     np.testing.assert_allclose(q[:, 1], 0.2 * p[:, 1] + 0.8 * p[:, 2], atol=1e-6)
 
 

@@ -139,6 +139,19 @@ def interpolation(w: Windows, L: int, skeleton) -> tuple[np.ndarray, np.ndarray]
     return g_pos, g_rot
 
 
+def replayed(p: np.ndarray, frames: int, q: np.ndarray | None = None):
+    """``p`` (N, T + 1, J, 3; frame 0 the last context frame) replayed at a uniform speed in ``frames`` frames
+    (linearly interpolated between its frames), frame 0 kept: (N, frames + 1, J, 3); with ``q`` (N, T + 1, J, 4)
+    its rotations too, slerped: (positions, rotations)."""
+    tau = np.linspace(0, p.shape[1] - 1, frames + 1)
+    i = np.minimum(tau.astype(int), p.shape[1] - 2)
+    a = (tau - i)[:, None, None]
+    pos = (1 - a) * p[:, i] + a * p[:, i + 1]
+    if q is None:
+        return pos
+    return pos, quat.slerp(q[:, i], q[:, i + 1], np.broadcast_to(a[None], q[:, i].shape[:-1] + (1,)))
+
+
 def moved_target(w: Windows, L: int, distance: float = 1.0) -> np.ndarray:
     """The target frame 9 + L and the frame before it (N, 2, J, 3), the target's root offset from the last context
     root scaled by ``distance`` (Table 3's d): the whole pose moved in XZ (the window's origin is under the last
@@ -309,6 +322,8 @@ def evaluate(methods: dict, w: Windows, skeleton, spec, lengths=(10, 20, 40), se
         for k, m in subsets.items():
             result["subsets"][k]["methods"].setdefault(name, {})[str(L)] = rnd(sub_rows[k])
             result["subsets"][k]["ground_truth"][str(L)] = {"foot_skate": round(sc.skate(gt_p[m]), 6)}
+    if result.get("conditions") and (judge is not None or second_judge is not None):
+        result["conditions_captured"] = captured_conditions(w, conditions, max(lengths), sc, judge, second_judge)
     if "seed_spread" in result:
         result["seed_spread"]["seeds"] = seeds
     if classifier is not None and models and len(set(w.style)) > 1:
@@ -317,6 +332,28 @@ def evaluate(methods: dict, w: Windows, skeleton, spec, lengths=(10, 20, 40), se
         result["style_controls"] = style_controls(methods, w, judge, max(lengths), skeleton, spec, progress,
                                                   second_judge)
     return result
+
+
+def captured_conditions(w: Windows, conditions: dict, L: int, sc, judge=None, second_judge=None) -> dict:
+    """Table 3's reference where there is one: for each condition that only changes the duration (d = 1), the
+    captured L frames after the context replayed at a uniform speed in dt·L frames (:func:`replayed`), with their
+    foot skate and the judges' share judged the window's own style (and static): what the measures and the judges
+    make of real motion played at that pace."""
+    out = {}
+    for name, (dt, d) in conditions.items():
+        if d != 1.0:
+            continue
+        sl = slice(CONTEXT - 1, CONTEXT + L)
+        p, q = replayed(w.positions[:, sl], int(round(dt * L)), w.rotations[:, sl])
+        p, q = p[:, 1:], q[:, 1:]
+        row = {"frames": int(round(dt * L)), "foot_skate": round(sc.skate(p), 6)}
+        for prefix, j in (("", judge), ("second_", second_judge)):
+            if j is not None:
+                js = judge_scores(j, p, q, w.style)
+                row[f"{prefix}judge_accuracy"] = round(js["judge_accuracy"], 6)
+                row[f"{prefix}judge_static"] = round(js["judge_static"], 6)
+        out[name] = row
+    return out
 
 
 def style_donors(w: Windows) -> tuple[list[str], list[int]]:
@@ -694,6 +731,10 @@ def report(result: dict, title: str) -> str:
             for n in names:
                 if key in cond[n][keys[0]]:
                     out.append(f"| {title_} | {n} | " + " | ".join(_fmt(cond[n][c][key], key) for c in keys) + " |")
+            ref = result.get("conditions_captured", {})
+            if any(key in r for r in ref.values()):
+                out.append(f"| {title_} | captured, replayed at that pace | " + " | ".join(
+                    _fmt(ref[c][key], key) if key in ref.get(c, {}) else "—" for c in keys) + " |")
     st = result.get("style_transfer")
     if st:
         out += ["", f"### Style transfer, by the old style classifier (L = {st['length']}; style clip of another style, "
