@@ -166,6 +166,7 @@ function fitCrowd(x) {
 
 // fetch the once-per-transition inputs and start the runner; returns the server's answer
 async function begin(req) {
+  $('verdict').textContent = ''; // the last result's verdict goes with it
   const x = await api('/api/transition', req);
   if (req.crowd > 1 && !req.seed) fitCrowd(x);
   x.context_frames = app.info.context_frames;
@@ -197,7 +198,7 @@ function firstCharacter() {
   return { ...app.request, crowd: 1, style: [app.request.style].flat()[0], positions: pos, rotations: rot };
 }
 
-// the bundled style judges' verdicts on the generated frames, shown under the status line
+// the bundled style judges' verdicts on the generated frames, shown under the result slider
 async function judge() {
   const el = $('verdict');
   el.textContent = '';

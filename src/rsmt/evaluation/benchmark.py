@@ -277,11 +277,7 @@ def evaluate(methods: dict, w: Windows, skeleton, spec, lengths=(10, 20, 40), se
             pred_p, pred_q = fn(w, base, skeleton, frames=int(round(dt * base)), distance=d)
             target = moved_target(w, base, d)[:, 1:]
             row = {"frames": int(round(dt * base)), "last_l2p": sc.last_l2p(pred_p, target),
-                   "foot_skate": sc.skate(pred_p)}
-            for prefix, j in (("", judge), ("second_", second_judge)):  # does the motion keep the window's style?
-                if j is not None:
-                    js = judge_scores(j, pred_p, pred_q, w.style)
-                    row[f"{prefix}judge_accuracy"], row[f"{prefix}judge_static"] = js["judge_accuracy"], js["judge_static"]
+                   "foot_skate": sc.skate(pred_p), **kept_style(pred_p, pred_q, w.style, judge, second_judge)}
             result.setdefault("conditions", {}).setdefault(name, {})[L] = rnd(row)
             continue
         pred_p, pred_q = fn(w, L, skeleton)
@@ -346,14 +342,21 @@ def captured_conditions(w: Windows, conditions: dict, L: int, sc, judge=None, se
         sl = slice(CONTEXT - 1, CONTEXT + L)
         p, q = replayed(w.positions[:, sl], int(round(dt * L)), w.rotations[:, sl])
         p, q = p[:, 1:], q[:, 1:]
-        row = {"frames": int(round(dt * L)), "foot_skate": round(sc.skate(p), 6)}
-        for prefix, j in (("", judge), ("second_", second_judge)):
-            if j is not None:
-                js = judge_scores(j, p, q, w.style)
-                row[f"{prefix}judge_accuracy"] = round(js["judge_accuracy"], 6)
-                row[f"{prefix}judge_static"] = round(js["judge_static"], 6)
-        out[name] = row
+        row = {"frames": int(round(dt * L)), "foot_skate": sc.skate(p),
+               **kept_style(p, q, w.style, judge, second_judge)}
+        out[name] = {k: round(float(v), 6) if k != "frames" else v for k, v in row.items()}
     return out
+
+
+def kept_style(p, q, styles, judge=None, second_judge=None) -> dict:
+    """Does the motion keep each window's own style? Each judge's share judged it (``judge_accuracy``, windows of a
+    style the judge knows) and judged ``static`` (``second_judge_…`` for the second one)."""
+    row = {}
+    for prefix, j in (("", judge), ("second_", second_judge)):
+        if j is not None:
+            js = judge_scores(j, p, q, styles)
+            row[f"{prefix}judge_accuracy"], row[f"{prefix}judge_static"] = js["judge_accuracy"], js["judge_static"]
+    return row
 
 
 def style_donors(w: Windows) -> tuple[list[str], list[int]]:
@@ -725,7 +728,8 @@ def report(result: dict, title: str) -> str:
         out += ["", f"### Duration and location (supplemental Table 3; L = {max(result['lengths'])}, duration ×dt, "
                 "target offset ×d)", "", "| metric | method | " + " | ".join(keys) + " |", "|---|---|" + "---|" * len(keys)]
         for title_, key in [("Last-frame L2P", "last_l2p"), ("Foot skate (cm/frame)", "foot_skate"),
-                            ("Judged its own style (judge)", "judge_accuracy"), ("Judged static (judge)", "judge_static"),
+                            ("Judged its own style (judge)", "judge_accuracy"),
+                            ("Judged static (judge)", "judge_static"),
                             ("Judged its own style (second judge)", "second_judge_accuracy"),
                             ("Judged static (second judge)", "second_judge_static")]:
             for n in names:

@@ -102,8 +102,9 @@ class StyleJudge(nn.Module):
         if cfg.architecture == "recurrent":
             self.gru = nn.GRU(cfg.features, C, batch_first=True)
         else:
-            self.convs = nn.ModuleList([nn.Conv1d(cfg.features if i == 0 else C, C, k, padding=d * (k // 2),
-                                                  dilation=d) for i, (k, d) in enumerate(zip(cfg.kernels, cfg.dilations))])
+            self.convs = nn.ModuleList([
+                nn.Conv1d(cfg.features if i == 0 else C, C, k, padding=d * (k // 2), dilation=d)
+                for i, (k, d) in enumerate(zip(cfg.kernels, cfg.dilations))])
         self.dropout = nn.Dropout(cfg.dropout)
         self.head = nn.Linear(2 * C, cfg.num_styles + 1)
 

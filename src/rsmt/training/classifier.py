@@ -286,7 +286,8 @@ def train_classifier(data: str, out: str, steps: int | None = None, resume: bool
     """Train (or resume) a style classifier in run folder ``out``; rank 0 returns the step, loss, wall time,
     parameter count and the last validation row. ``judge``: the style judge instead (:mod:`rsmt.models.judge`:
     motion features, a ``static`` class; ``sessions``, the capture sessions as groups of styles, is recorded in its
-    config for the benchmark's confusion report; ``architecture``, its network: :data:`rsmt.models.judge.ARCHITECTURES`).
+    config for the benchmark's confusion report; ``architecture``, its network, one of
+    :data:`rsmt.models.judge.ARCHITECTURES`).
     ``unseen_takes``: the model (judge or classifier) also knows the styles of the unseen split, fitted on every other
     one of their takes (:func:`fitting_clips`), whose names its config records as ``fitted_takes``: the benchmark
     scores a judge's accuracy on the others, and a sampler's style term can then tell those styles apart (``rsmt
