@@ -171,6 +171,43 @@ def test_rsmt_benchmark_reads_the_study_by_a_second_judge(tmp_path, capsys):
     assert not (tmp_path / "x.json").exists()
 
 
+@needs_judge
+@needs_second
+def test_rsmt_judge_reads_a_clip_or_a_transition_of_any_skeleton(tmp_path, capsys):
+    """`rsmt judge CLIP [--frames A:B]`: both bundled judges on a committed elderly walk say elderly; on the generated
+    frames of `rsmt transition` (its first 10 frames the context) they name a class each; a 100STYLE clip (another
+    skeleton, 60 fps) is retargeted and resampled first; too few frames, a malformed file and a bad range are
+    one-line errors."""
+    from conftest import DATA
+
+    walk = DATA / "bandai" / "dataset-2_walk_elderly_001.bvh"
+    assert main(["judge", str(walk)]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert lines[1].split()[:3] == ["style", "judge", "elderly"] and lines[2].split()[:3] == ["second", "judge", "elderly"]
+    assert main(["judge", str(walk), "--frames", "30:90", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["frames"] == [30, 90] and out["judged_frames"] == 60 and len(out["judges"]) == 2
+    for j in out["judges"]:
+        p = list(j["classes"].values())
+        assert p == sorted(p, reverse=True) and abs(sum(p) - 1) < 1e-3 and next(iter(j["classes"])) == "elderly"
+    other = DATA / "bandai" / "dataset-2_walk_normal_001.bvh"
+    assert main(["transition", "--context", f"{other}:60", "--target", f"{other}:100", "--frames", "40", "--style",
+                 str(walk), "--out", str(tmp_path / "t.bvh")]) == 0
+    capsys.readouterr()
+    assert main(["judge", str(tmp_path / "t.bvh"), "--frames", "10:", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["judged_frames"] == 40 and all(len(j["classes"]) == 7 for j in out["judges"])
+    assert main(["judge", str(DATA / "100style" / "Angry_FW.bvh"), "--frames", "0:120", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["judged_frames"] == 60  # 120 frames at 60 fps, judged at 30
+    (tmp_path / "bad.bvh").write_text("HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 abc\n")
+    for args, words in ((["--frames", "0:5"], "needs at least 10"), (["--frames", "x:y"], "frame range 'x:y'"),
+                        ([str(tmp_path / "bad.bvh")], "bad.bvh")):
+        clip = [] if args[0].endswith(".bvh") else [str(walk)]
+        assert main(["judge", *clip, *args]) == 2
+        err = capsys.readouterr().err.strip().splitlines()
+        assert len(err) == 1 and err[0].startswith("rsmt: error:") and words in err[0], err
+
+
 def test_effect_size_on_a_toy_case(bandai_cache):
     """Non-root joints moved up by 2 cm under another style clip and by 1 cm under another seed: 2 : 1."""
     spec = load_cache(bandai_cache).spec

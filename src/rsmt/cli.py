@@ -19,6 +19,7 @@ STRENGTH = ("how much of the style clip's style: 1 as trained, 0 none, above 1 m
 EXAMPLES = {
     "info": "rsmt info tests/data/bandai/dataset-2_walk_normal_001.bvh --json",
     "render": "rsmt render clip.bvh --out clip.gif --frames 0:90 [--mirror-beside]",
+    "judge": "rsmt judge out.bvh --frames 10: [--json]",
     "prepare": "rsmt prepare --dataset bandai --root ~/.cache/rsmt-data/bandai-namco-ds2-locomotion --out cache/bandai",
     "train": "rsmt train manifold --config small --data cache/bandai --out runs/manifold",
     "train manifold": "torchrun --standalone --nproc_per_node 2 -m rsmt train manifold --config small "
@@ -82,6 +83,17 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("clip", help="BVH file")
     s.add_argument("--json", action="store_true", help="print JSON instead of text")
     s.set_defaults(func=cmd_info)
+
+    s = add("judge", "What style the bundled style judges call a BVH clip's motion (any humanoid skeleton), e.g. the "
+                     "generated frames of a transition.")
+    s.add_argument("clip", help="BVH file")
+    s.add_argument("--frames", default=None, metavar="A:B",
+                   help="the frames to judge (end exclusive; e.g. 10: for a file of `rsmt transition`, whose first 10 "
+                        "frames are the context); default all")
+    s.add_argument("--map", default=None, metavar="MAP.json",
+                   help="joint roles by hand for a skeleton the automatic mapping gets wrong (docs/retarget.md)")
+    s.add_argument("--json", action="store_true", help="print JSON instead of text")
+    s.set_defaults(func=cmd_judge)
 
     s = add("render", "Render a BVH clip as an animated skeleton (GIF or MP4).")
     s.add_argument("clip", help="BVH file")
@@ -367,6 +379,23 @@ def cmd_info(args) -> int:
         lo, hi = info["root_height_range"]
         print(f"{info['skeleton']} skeleton, root ({info['root']}) height {lo:.1f} .. {hi:.1f}")
         print("joints: " + " ".join(bvh.names))
+    return 0
+
+
+def cmd_judge(args) -> int:
+    from rsmt.evaluation.judge import judge_clip
+    from rsmt.inference.cli import _roles
+
+    out = judge_clip(args.clip, args.frames, given=_roles(args))
+    if args.json:
+        print(json.dumps(out, indent=2))
+        return 0
+    a, b = out["frames"]
+    print(f"{out['clip']}: frames {a}:{b} ({out['judged_frames']} frames judged)")
+    width = max(len(j["judge"]) for j in out["judges"])
+    for j in out["judges"]:
+        top = list(j["classes"].items())[:3]
+        print(f"  {j['judge']:<{width}}  " + "  ".join(f"{c} {100 * p:.0f}%" for c, p in top))
     return 0
 
 

@@ -3,6 +3,7 @@ rotations: it reads motion, and calls a held pose or an interpolation ``static``
 
 >>> judge = load_style_judge()                       # the bundled one (Bandai-Namco skeleton, 6 styles + static)
 >>> judge.predict(positions, rotations)              # (N,) indices into judge.classes (styles, then "static")
+>>> judge_clip("transition.bvh", "10:")              # `rsmt judge`: both bundled judges on a clip's frames
 """
 
 from __future__ import annotations
@@ -41,3 +42,45 @@ class StyleJudgeScorer(StyleScorer):
 def load_style_judge(folder: str | Path | None = None, device: str = "cpu") -> StyleJudgeScorer:
     """The style judge in a run or model folder; default: the bundled one."""
     return load_scorer(StyleJudgeScorer, KIND, folder, device)
+
+
+def bundled_judges() -> list[tuple[str, StyleJudgeScorer]]:
+    """The bundled judges by name: the style judge, then the benchmark's second judge (docs/design.md §5.6)."""
+    from rsmt.checkpoint import bundled
+    from rsmt.evaluation.benchmark import SECOND_JUDGE
+
+    return [(name, load_style_judge(bundled(folder))) for name, folder in (("style judge", KIND),
+                                                                           ("second judge", SECOND_JUDGE))
+            if (bundled(folder) / "model.safetensors").exists()]
+
+
+def judge_clip(path: str | Path, frames: str | None = None, judges=None, given: dict | None = None) -> dict:
+    """``rsmt judge``: what each judge (name, scorer; default :func:`bundled_judges`) calls the frames ``frames``
+    (``A:B`` in the file's own frames, end exclusive; default all) of a BVH clip of any humanoid skeleton
+    (retargeted onto the judges' as the commands load clips; ``given``: joint roles by hand). Per judge: the classes
+    by probability, most likely first."""
+    from rsmt.errors import DataError
+    from rsmt.inference.foreign import load_clip_for
+    from rsmt.motion.motion import frame_range
+
+    judges = bundled_judges() if judges is None else judges
+    if not judges:
+        raise DataError("no style judge is bundled")
+    first = judges[0][1]
+    _, motion, _ = load_clip_for(first.skeleton, first.spec.spec.root, path, "clip", given)
+    sl = frame_range(frames, motion.num_frames)
+    fps = float(first.config.get("fps", 30.0))
+    motion = motion.slice(sl.start, sl.stop).resample(fps)
+    rot, pos = motion.fk()
+    out = {"clip": str(path), "frames": [sl.start, sl.stop], "judged_frames": int(motion.num_frames), "judges": []}
+    for name, j in judges:
+        if j.skeleton_names != first.skeleton_names:
+            raise DataError(f"the {name} reads another skeleton than the {judges[0][0]}")
+        if motion.num_frames < j.min_frames:
+            raise DataError(f"{path}: frames {sl.start}:{sl.stop} give {motion.num_frames} frames at {fps:g} fps; the "
+                            f"{name} needs at least {j.min_frames}")
+        prob = j.probabilities(pos[None], rot[None])[0]
+        order = np.argsort(-prob)
+        out["judges"].append({"judge": name, "architecture": j.architecture, "folder": str(j.folder),
+                              "classes": {j.classes[k]: round(float(prob[k]), 4) for k in order}})
+    return out

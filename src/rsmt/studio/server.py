@@ -364,16 +364,9 @@ class Studio:
         """The bundled style judges that read this checkpoint's skeleton: (name, scorer), the style judge first and
         the benchmark's second judge (docs/design.md §5.6); none for a checkpoint of another skeleton."""
         if self._judges is None:
-            from rsmt.checkpoint import bundled
-            from rsmt.evaluation.benchmark import SECOND_JUDGE
-            from rsmt.evaluation.judge import KIND, load_style_judge
+            from rsmt.evaluation.judge import bundled_judges
 
-            self._judges = []
-            for name, folder in (("style judge", KIND), ("second judge", SECOND_JUDGE)):
-                if (bundled(folder) / "model.safetensors").exists():
-                    j = load_style_judge(bundled(folder))
-                    if j.skeleton_names == self.engine.skeleton.names:
-                        self._judges.append((name, j))
+            self._judges = [(n, j) for n, j in bundled_judges() if j.skeleton_names == self.engine.skeleton.names]
         return self._judges
 
     def judge(self, req: dict) -> dict:
