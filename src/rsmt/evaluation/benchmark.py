@@ -23,6 +23,7 @@ from rsmt.data import features, sources
 from rsmt.data.cache import WINDOWS, Cache, load_cache
 from rsmt.errors import DataError, SkeletonError
 from rsmt.evaluation import metrics as M
+from rsmt.evaluation.judge import SECOND_JUDGE
 from rsmt.io import atomic_write_json, atomic_write_text
 from rsmt.models.constants import CONTEXT_FRAMES as CONTEXT, STYLE_FRAMES
 from rsmt.motion import quat
@@ -865,9 +866,6 @@ def run_benchmark(data: str, checkpoints: dict[str, str | None], json_out: str, 
             attention_figure(first, w, style, Path(report_out).with_name(Path(report_out).stem + "-attention.png"),
                              max(lengths))
     return text
-
-
-SECOND_JUDGE = "style-judge-recurrent"  # the bundled second judge (a GRU: rsmt.models.judge, architecture="recurrent")
 
 
 def _classifier(folder: str | None, engine, judge: bool = False, default: str | None = None):

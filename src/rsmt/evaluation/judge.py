@@ -16,6 +16,7 @@ from rsmt.evaluation.style import StyleScorer, load_scorer
 from rsmt.models.judge import STATIC, motion_features
 
 KIND = "style-judge"
+SECOND_JUDGE = "style-judge-recurrent"  # the bundled second judge (rsmt.models.judge, architecture="recurrent")
 
 
 class StyleJudgeScorer(StyleScorer):
@@ -47,7 +48,6 @@ def load_style_judge(folder: str | Path | None = None, device: str = "cpu") -> S
 def bundled_judges() -> list[tuple[str, StyleJudgeScorer]]:
     """The bundled judges by name: the style judge, then the benchmark's second judge (docs/design.md §5.6)."""
     from rsmt.checkpoint import bundled
-    from rsmt.evaluation.benchmark import SECOND_JUDGE
 
     return [(name, load_style_judge(bundled(folder))) for name, folder in (("style judge", KIND),
                                                                            ("second judge", SECOND_JUDGE))

@@ -13,8 +13,8 @@ Conv1d layers with GELU, and mean and max pooling over time concatenated before 
 
 ``architecture="recurrent"`` (``rsmt train judge --architecture recurrent``) is the benchmark's second judge: the same
 inputs, classes and training, another network: a one-layer GRU of ``channels`` units over the frames, its last state
-and its mean state over the frames into the linear head. Where the two judges' readings of the style controls differ,
-the difference is a judge's, not the motion's (docs/design.md §5.6).
+and its mean state over the frames into the linear head. Where the two judges' readings of the style controls agree,
+the verdict does not hang on one network (docs/design.md §5.6).
 """
 
 from __future__ import annotations
