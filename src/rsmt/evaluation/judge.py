@@ -35,6 +35,11 @@ class StyleJudgeScorer(StyleScorer):
     def _features(self, p: np.ndarray, q: np.ndarray) -> np.ndarray:
         return motion_features(p, q, self.spec)
 
+    def ranked(self, positions, rotations) -> dict[str, float]:
+        """One sequence (T, J, 3) / (T, J, 4): every class's probability, most likely first."""
+        prob = self.probabilities(np.asarray(positions)[None], np.asarray(rotations)[None])[0]
+        return {self.classes[k]: float(prob[k]) for k in np.argsort(-prob, kind="stable")}
+
     def session_of(self, style: str) -> int:
         """Index of the capture session holding ``style`` (-1: none recorded)."""
         return next((i for i, g in enumerate(self.sessions) if style in g), -1)
@@ -79,8 +84,6 @@ def judge_clip(path: str | Path, frames: str | None = None, judges=None, given: 
         if motion.num_frames < j.min_frames:
             raise DataError(f"{path}: frames {sl.start}:{sl.stop} give {motion.num_frames} frames at {fps:g} fps; the "
                             f"{name} needs at least {j.min_frames}")
-        prob = j.probabilities(pos[None], rot[None])[0]
-        order = np.argsort(-prob)
         out["judges"].append({"judge": name, "architecture": j.architecture, "folder": str(j.folder),
-                              "classes": {j.classes[k]: round(float(prob[k]), 4) for k in order}})
+                              "classes": {c: round(p, 4) for c, p in j.ranked(pos, rot).items()}})
     return out

@@ -55,12 +55,11 @@ def placed(motion: Motion, frame: int, pose: np.ndarray, spec) -> Motion:
 def verdict(judge, positions, rotations, asked: str | None = None) -> str:
     """The judge's class of one sequence (T, J, 3) / (T, J, 4) with its probability, e.g. ``judged elderly 83%``;
     when that is not ``asked``, the asked-for style's probability after it."""
-    prob = judge.probabilities(np.asarray(positions)[None], np.asarray(rotations)[None])[0]
-    k = int(prob.argmax())
-    text = f"judged {judge.classes[k]} {100 * prob[k]:.0f}%"
-    if asked is not None and judge.classes[k] != asked:
-        text += (f" ({asked} {100 * prob[judge.classes.index(asked)]:.0f}%)" if asked in judge.classes
-                 else f" ({asked} is not a judge class)")
+    prob = judge.ranked(positions, rotations)
+    best = next(iter(prob))
+    text = f"judged {best} {100 * prob[best]:.0f}%"
+    if asked is not None and best != asked:
+        text += f" ({asked} {100 * prob[asked]:.0f}%)" if asked in prob else f" ({asked} is not a judge class)"
     return text
 
 

@@ -378,11 +378,10 @@ class Studio:
             for name, j in self.judges:
                 if len(pos) < j.min_frames:
                     raise DataError(f"the style judges need at least {j.min_frames} generated frames, got {len(pos)}")
-                prob = j.probabilities(pos[None], rot[None])[0]
-                k = int(prob.argmax())
-                out.append({"judge": name, "architecture": j.architecture, "style": j.classes[k],
-                            "probability": round(float(prob[k]), 4),
-                            "probabilities": {c: round(float(x), 4) for c, x in zip(j.classes, prob)}})
+                ranked = {c: round(p, 4) for c, p in j.ranked(pos, rot).items()}
+                style = next(iter(ranked))
+                out.append({"judge": name, "architecture": j.architecture, "style": style,
+                            "probability": ranked[style], "probabilities": ranked})
             return {"verdicts": out}
 
     def bvh(self, req: dict) -> tuple[str, str]:
