@@ -434,3 +434,29 @@ def test_unseen_style_study_leaves_out_fitted_takes_and_calls_trivial_methods_st
     with pytest.raises(RsmtError, match="knows no style the cache does not train on"):
         us.run(argparse.Namespace(**{**vars(a), "judge": str(tmp_path / "six"), "json": str(tmp_path / "no.json")}))
     assert not (tmp_path / "no.json").exists()
+
+
+@needs_judge
+@needs_second
+def test_judges_by_content_read_a_forward_walk_and_call_a_backward_one_static(tmp_path, capsys, monkeypatch):
+    """benchmarks/judges_by_content.py on the committed dataset-1 clips (another dataset than the judges', style names
+    mapped onto theirs): the `old` forward walk is judged `elderly`, the `old` backward walk, moving, `static`."""
+    import sys
+
+    jc = _script("judges_by_content")
+    monkeypatch.setattr(sys, "argv", ["judges_by_content.py", "--root", "tests/data/bandai-ds1", "--map", "old=elderly",
+                                      "--contents", "walk", "walk-back", "walk-left",
+                                      "--json", str(tmp_path / "c.json"), "--report", str(tmp_path / "c.md")])
+    jc.main()
+    r = json.loads((tmp_path / "c.json").read_text())["contents"]
+    assert r["walk"]["clips"] == 1 and r["walk-back"]["clips"] == 1 and r["walk-left"]["clips"] == 0
+    for name in ("style judge", "second judge"):
+        fwd, back = r["walk"]["judges"][name], r["walk-back"]["judges"][name]
+        assert fwd["crops"] == (150 - 40) // 10 + 1 and back["crops"] == (120 - 40) // 10 + 1
+        assert fwd["mapped_style"] > 0.8 and fwd["static"] == 0
+        assert r["walk-back"]["root_speed"]["min"] > 1.0  # a moving crop, every one
+        assert r["walk-left"]["judges"][name]["crops"] == 0 and r["walk-left"]["judges"][name]["mapped_style"] is None
+    assert r["walk-back"]["judges"]["style judge"]["static"] == 1
+    md = (tmp_path / "c.md").read_text()
+    assert "| walk-back | 1 |" in md and "| walk-left | 0 | — |" in md and "- walk-left" not in md
+    assert md.strip() in capsys.readouterr().out

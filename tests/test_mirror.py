@@ -134,6 +134,8 @@ def test_turn_left_becomes_turn_right():
 
 @pytest.mark.parametrize("path", CLIPS, ids=lambda p: p.name)
 def test_facing_points_along_the_walk(path):
+    """The facing points where the root goes (against it on a backward walk)."""
+    back = -1.0 if "_walk-back_" in path.name else 1.0
     m, bs, mm = load(path)
     for clip in (m, mm):
         pos = clip.positions()
@@ -142,7 +144,7 @@ def test_facing_points_along_the_walk(path):
         np.testing.assert_allclose(f[:, 1], 0, atol=1e-12)
         v = np.diff(pos[:, 0], axis=0) * np.array([1, 0, 1])
         v /= np.linalg.norm(v, axis=-1, keepdims=True)
-        cos = (0.5 * (f[1:] + f[:-1]) * v).sum(-1).mean()
+        cos = back * (0.5 * (f[1:] + f[:-1]) * v).sum(-1).mean()
         assert cos > 0.8, (path.name, cos)
     # mirrored facing is the original facing reflected
     np.testing.assert_allclose(bs.facing(mm.positions()), bs.facing(m.positions()) * REFLECT, atol=0.02)

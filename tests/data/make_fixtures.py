@@ -24,6 +24,7 @@ CLIPS = [  # (source, destination, first frame, frame count or None for the whol
     ("bandai-namco-ds2-locomotion/data/dataset-2_walk-turn-left_normal_001.bvh",
      "bandai/dataset-2_walk-turn-left_normal_001.bvh", 0, None),
     ("bandai-namco-ds1/data/dataset-1_walk_old_001.bvh", "bandai-ds1/dataset-1_walk_old_001.bvh", 0, 150),
+    ("bandai-namco-ds1/data/dataset-1_walk-back_old_001.bvh", "bandai-ds1/dataset-1_walk-back_old_001.bvh", 0, 120),
     ("100style-samples/Angry_FW.bvh", "100style/Angry_FW.bvh", 600, 480),
     ("100style-samples/Elated_FW.bvh", "100style/Elated_FW.bvh", 600, 480),
     # loose files of the shared data folder (copy them into the same folder): other skeletons, for retargeting
