@@ -100,6 +100,9 @@ def rows(result: dict) -> dict:
                       "dm1_x_unmoved": cond["dt=1, d=-1"]["last_l2p"] / m["last_l2p"],
                       "dt05_skate": cond["dt=0.5, d=1"]["foot_skate"],
                       "dt05_skate_x_gt": cond["dt=0.5, d=1"]["foot_skate"] / gt_skate})
+            for k in ("90", "180"):  # turned targets (runs before session 19 have none)
+                if f"turn={k}" in cond:
+                    r[f"turn{k}_x_unmoved"] = cond[f"turn={k}"]["last_l2p"] / m["last_l2p"]
         out[name] = {k: round(float(v), 6) for k, v in r.items()}
     return out
 
@@ -111,18 +114,21 @@ def report(study: dict, meta: dict) -> str:
              "Same-style: L2P, NPSS, foot skate (× ground truth's). Style (by the style judge): S2 and S3 as share "
              "judged the asked-for style Y / the context's X; effect size = distance between outputs under different "
              "style clips ÷ under different noise seeds. Moved target: last-frame L2P at d = 2 and d = −1 ÷ the "
-             "unmoved one. dt = 0.5: foot skate ÷ ground truth's.", "",
+             "unmoved one. dt = 0.5: foot skate ÷ ground truth's. Turned target: the same, with the target's offset "
+             "and facing turned by 90° / 180° about the last context root (not an issue target).", "",
              "| method | L2P | NPSS | skate ×GT | S2 Y / X | S3 Y / X | effect | d=2 ×unmoved | d=−1 ×unmoved | "
-             "dt=0.5 skate ×GT |", "|---|---|---|---|---|---|---|---|---|---|"]
+             "dt=0.5 skate ×GT | turned 90° / 180° ×unmoved |", "|---|---|---|---|---|---|---|---|---|---|---|"]
     for name, r in study.items():
         style = (f"{pct(r['s2_asked'])} / {pct(r['s2_own'])} | {pct(r['s3_asked'])} / {pct(r['s3_own'])} | "
                  f"{r['effect']:.2f}" if "s2_asked" in r else "— | — | —")
         cond = (f"{r['d2_x_unmoved']:.2f} | {r['dm1_x_unmoved']:.2f} | {r['dt05_skate_x_gt']:.2f}"
                 if "d2_x_unmoved" in r else "— | — | —")
-        lines.append(f"| {name} | {r['l2p']:.3f} | {r['npss']:.4f} | {r['skate_x_gt']:.2f} | {style} | {cond} |")
+        turn = (f"{r['turn90_x_unmoved']:.2f} / {r['turn180_x_unmoved']:.2f}" if "turn90_x_unmoved" in r else "—")
+        lines.append(f"| {name} | {r['l2p']:.3f} | {r['npss']:.4f} | {r['skate_x_gt']:.2f} | {style} | {cond} | "
+                     f"{turn} |")
     lines.append(f"| *target* | *within 10%* | *within 10%* | *≤ {t['skate']}* | *≥ {pct(t['s2'])} Y* | "
                  f"*≥ {pct(t['s3'])} Y* | *≥ {t['effect']:g}* | *≤ {t['moved']:g}* | *≤ {t['moved']:g}* | "
-                 f"*≤ {t['dt_skate']:g}* |")
+                 f"*≤ {t['dt_skate']:g}* | — |")
     lines += ["", footer(meta)]
     return "\n".join(lines) + "\n"
 

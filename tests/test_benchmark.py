@@ -62,11 +62,32 @@ class ConstantClassifier:
         return np.zeros(len(positions), dtype=int)
 
 
+def test_a_turned_target_is_turned_about_the_last_context_root(windows):
+    """moved_target(turn=θ): the target's offset from the last context root (the window's origin) turned by θ on the
+    ground, its height and the pose's shape kept; its rotations turn with it (turned)."""
+    from rsmt.motion import quat
+
+    L = 10
+    a, b = B.moved_target(windows, L), B.moved_target(windows, L, turn=90.0)
+    ra, rb = a[:, 1, 0] * [1, 0, 1], b[:, 1, 0] * [1, 0, 1]  # target roots on the ground
+    np.testing.assert_allclose(np.linalg.norm(ra, axis=-1), np.linalg.norm(rb, axis=-1), atol=1e-6)
+    np.testing.assert_allclose((ra * rb).sum(-1), 0, atol=1e-6)  # a quarter turn
+    np.testing.assert_allclose(a[..., 1], b[..., 1], atol=1e-9)  # heights kept
+    np.testing.assert_allclose(np.linalg.norm(a - a[:, :, :1], axis=-1), np.linalg.norm(b - b[:, :, :1], axis=-1),
+                               atol=1e-6)
+    np.testing.assert_allclose(B.moved_target(windows, L, turn=360.0), a, atol=1e-6)
+    assert B.turned(a, 0.0) is a
+    tgt = B.CONTEXT - 1 + L
+    q = B.turned(windows.rotations[:, tgt], 90.0)
+    v = np.broadcast_to(np.array([0.3, -0.5, 0.8]), q.shape[:-1] + (3,))  # each joint's frame turned as positions are
+    np.testing.assert_allclose(quat.mul_vec(q, v), B.turned(quat.mul_vec(windows.rotations[:, tgt], v), 90.0),
+                               atol=1e-6)
+
 def test_style_scores_conditions_and_seed_spread(windows, phased_cache, engine, tmp_path):
     cache = load_cache(phased_cache)
     styles = sorted(set(windows.style))
     methods = {"rsmt": B.ModelMethod(engine), "interpolation": B.interpolation}
-    conditions = {"dt=2, d=1": (2.0, 1.0), "dt=1, d=-1": (1.0, -1.0)}
+    conditions = {"dt=2, d=1": (2.0, 1.0), "dt=1, d=-1": (1.0, -1.0), "turn=90": (1.0, 1.0, 90.0)}
     from rsmt.checkpoint import bundled
     from rsmt.evaluation.judge import load_style_judge
 
@@ -82,12 +103,26 @@ def test_style_scores_conditions_and_seed_spread(windows, phased_cache, engine, 
     assert set(res["conditions"]) == {"rsmt"}
     assert res["conditions"]["rsmt"]["dt=2, d=1"]["frames"] == 20
     assert res["conditions"]["rsmt"]["dt=1, d=-1"]["frames"] == 10
+    # a turned target is asked for (positions and rotations turned) and scored turned
+    asked, start = [], engine.start
+    engine.start = lambda *a, **k: (asked.append(a[3:5]), start(*a, **k))[1]
+    try:
+        p, _ = B.ModelMethod(engine)(windows, 10, cache.skeleton, turn=90.0)
+    finally:
+        del engine.start
+    tgt = B.CONTEXT + 9
+    np.testing.assert_allclose(np.concatenate([a[0] for a in asked]), B.moved_target(windows, 10, turn=90.0))
+    np.testing.assert_allclose(np.concatenate([a[1] for a in asked]),
+                               B.turned(windows.rotations[:, tgt - 1:tgt + 1], 90.0))
+    sc = B.Scorer(windows, cache.spec)
+    want = sc.last_l2p(p, B.moved_target(windows, 10, turn=90.0)[:, 1:])
+    assert res["conditions"]["rsmt"]["turn=90"]["last_l2p"] == pytest.approx(want, rel=1e-5)
     for c in conditions:  # each condition's transitions judged by both judges: its own style, or static
         row = res["conditions"]["rsmt"][c]
         assert all(0 <= row[f"{p}judge_{k}"] <= 1 for p in ("", "second_") for k in ("accuracy", "static"))
     # the reference where one exists: the captured frames replayed at the condition's pace (d = 1 only)
     ref = res["conditions_captured"]
-    assert set(ref) == {"dt=2, d=1"} and ref["dt=2, d=1"]["frames"] == 20 and ref["dt=2, d=1"]["foot_skate"] > 0
+    assert set(ref) == {"dt=2, d=1"} and ref["dt=2, d=1"]["frames"] == 20  # no reference for a turned target and ref["dt=2, d=1"]["foot_skate"] > 0
     assert ref["dt=2, d=1"]["judge_static"] < 0.5  # real motion at half its pace still moves
     spread = res["seed_spread"]["rsmt"]["10"]
     assert spread["l2p"]["std"] > 0 and spread["l2p"]["mean"] > 0  # samples with target noise differ

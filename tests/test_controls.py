@@ -14,7 +14,7 @@ from rsmt.checkpoint import bundled
 from rsmt.cli import main
 from rsmt.data.cache import load_cache
 from rsmt.models.constants import CONTEXT_FRAMES as CONTEXT
-from rsmt.training.controls import load_style_model, move_targets, style_distance
+from rsmt.training.controls import load_style_model, move_targets, style_distance, turn_targets
 from rsmt.training.sampler import SamplerData, SamplerTrainConfig, sampler_session
 
 MANIFOLD = bundled("manifold")
@@ -57,6 +57,50 @@ def test_a_moved_target_moves_the_root_path_smoothly_and_not_the_context(phased_
     assert torch.allclose(vel - b.vel, torch.diff(shift, dim=1, prepend=shift[:, :1]), atol=1e-3)  # consistent
     assert torch.allclose(positions - b.positions, shift[:, :, :1].expand_as(positions - b.positions), atol=1e-3)
 
+
+
+def test_a_turned_target_turns_the_frames_after_the_context_about_its_last_root(phased_cache):
+    """turn_targets: the context untouched, the target frame turned by θ about the last context root (positions and
+    rotations together, so the skeleton's FK of the turned rotations gives the turned positions), the turn ramped."""
+    from rsmt.motion import quat
+    from rsmt.training.manifold import skeleton_ops
+
+    cache = load_cache(phased_cache)
+    data = SamplerData(cache, "train", SamplerTrainConfig())
+    b = data.train_batch(2, 4, 0, 0)
+    L = 30
+    turned = torch.tensor([True, False, True, True])
+    theta = torch.tensor([np.pi / 2, 1.0, -np.pi, 0.3])
+    t = turn_targets(b, L, turned, theta)
+    tgt = CONTEXT + L - 1
+    for k in ("pos", "vel", "rot6d", "positions"):
+        x, y = getattr(t, k), getattr(b, k)
+        assert torch.equal(x[:, :CONTEXT], y[:, :CONTEXT]) and torch.equal(x[1], y[1]), k
+    pivot = b.pos[:, CONTEXT - 1, 0] * torch.tensor([1.0, 0.0, 1.0])
+    for i in (0, 2, 3):
+        q = quat.from_axis_angle(np.array([0.0, 1.0, 0.0]), np.array(float(theta[i])))
+        want = quat.mul_vec(np.broadcast_to(q, (b.positions.shape[2], 4)),
+                            (b.positions[i, tgt] - pivot[i]).double().numpy()) + pivot[i].double().numpy()
+        np.testing.assert_allclose(t.positions[i, tgt].double().numpy(), want, atol=1e-3)
+        # facing turned by θ at the target, half-way (smoothstep) at the middle of the transition
+        f0, f1 = (cache.spec.facing(x.double().numpy()) for x in (b.positions[i, tgt], t.positions[i, tgt]))
+        turn = np.arctan2(np.cross(f0, f1)[1], (f0 * f1).sum())
+        assert abs(np.angle(np.exp(1j * (turn - float(theta[i]))))) < 1e-3
+    ops = skeleton_ops(cache)
+    np.testing.assert_allclose(ops.full_positions(t.pos, t.rot6d).numpy(), t.positions.numpy(), atol=1e-2)
+    step = lambda p: torch.diff(p, dim=1, prepend=p[:, :1])  # noqa: E731
+    assert torch.allclose(t.vel - b.vel, step(t.pos) - step(b.pos), atol=1e-4)
+
+
+def test_the_sampler_trains_with_turned_targets(phased_cache, tmp_path):
+    """--turn-fraction / --turn-max reach the config and a few updates run; bad values are one-line errors."""
+    out = tmp_path / "turned"
+    assert _train(phased_cache, out, "--steps", "2", "--move-fraction", "0.9", "--turn-fraction", "0.9",
+                  "--turn-max", "120", "--config", "small") == 0
+    train = json.loads((out / "config.json").read_text())["train"]
+    assert (train["turn_fraction"], train["turn_max"]) == (0.9, 120.0)
+    for bad, msg in ((["--turn-fraction", "1.5"], "--turn-fraction is a share"), (["--turn-max", "200"], "at most 180")):
+        assert _train(phased_cache, tmp_path / "bad", "--steps", "1", *bad) != 0
 
 def test_the_style_term_tells_styles_apart(phased_cache):
     cache = load_cache(phased_cache)

@@ -168,6 +168,11 @@ def _parser() -> argparse.ArgumentParser:
     c.add_argument("--move-fraction", type=float, default=None, metavar="SHARE",
                    help="share of the other windows whose target's offset from the context is scaled by d in [-1, 2] "
                         "(d = 1: unmoved)")
+    c.add_argument("--turn-fraction", type=float, default=None, metavar="SHARE",
+                   help="share of the moved windows also turned: the frames after the context turned about the "
+                        "last context root by up to --turn-max degrees (the target lies and faces further round)")
+    c.add_argument("--turn-max", type=float, default=None, metavar="DEG",
+                   help="the largest turn of a turned window, degrees (default 180)")
     c.add_argument("--warp-fraction", type=float, default=None, metavar="SHARE",
                    help="share of the other windows replayed faster or slower (speed 0.5 to 2), for durations")
     c.add_argument("--move-range", type=float, nargs=2, default=None, metavar=("LO", "HI"),
@@ -423,19 +428,22 @@ def _train_overrides(args) -> dict:
     keys = ("steps", "batch_size", "lr", "seed", "checkpoint_every", "style_clips", "bf16", "style_swap",
             "switch_fraction", "move_fraction", "warp_fraction", "style_weight",
             "style_model", "move_target_weight", "decay_start", "skate_weight", "warp_top", "ema",
-            "short_fraction", "warp_ease", "pace_switch", "unseen_takes")
+            "short_fraction", "warp_ease", "pace_switch", "unseen_takes", "turn_fraction", "turn_max")
     for k, least in (("batch_size", 1), ("style_clips", 0), ("lr", 1e-12), ("style_swap", 0), ("move_fraction", 0),
                      ("warp_fraction", 0), ("switch_fraction", 0), ("style_weight", 0),
                      ("move_target_weight", 0), ("decay_start", 0), ("skate_weight", 0), ("warp_top", 0), ("ema", 0),
-                     ("short_fraction", 0), ("pace_switch", 0), ("unseen_takes", 0)):
+                     ("short_fraction", 0), ("pace_switch", 0), ("unseen_takes", 0), ("turn_fraction", 0),
+                     ("turn_max", 0)):
         v = getattr(args, k, None)
         if v is not None and not v >= least:
             raise RsmtError(f"--{k.replace('_', '-')} must be {'positive' if least else 'non-negative'}, got {v}")
     for k in ("style_swap", "move_fraction", "warp_fraction", "switch_fraction", "decay_start", "warp_top",
-              "short_fraction", "unseen_takes"):
+              "short_fraction", "unseen_takes", "turn_fraction"):
         v = getattr(args, k, None)
         if v is not None and v > 1:
             raise RsmtError(f"--{k.replace('_', '-')} is a share, between 0 and 1, got {v}")
+    if getattr(args, "turn_max", None) is not None and args.turn_max > 180:
+        raise RsmtError(f"--turn-max is at most 180 degrees, got {args.turn_max}")
     if getattr(args, "ema", None) is not None and args.ema >= 1:
         raise RsmtError(f"--ema is a decay per update, at least 0 and below 1, got {args.ema}")
     out = {k: getattr(args, k) for k in keys if getattr(args, k, None) is not None}

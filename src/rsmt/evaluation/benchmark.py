@@ -153,15 +153,26 @@ def replayed(p: np.ndarray, frames: int, q: np.ndarray | None = None):
     return pos, quat.slerp(q[:, i], q[:, i + 1], np.broadcast_to(a[None], q[:, i].shape[:-1] + (1,)))
 
 
-def moved_target(w: Windows, L: int, distance: float = 1.0) -> np.ndarray:
+def moved_target(w: Windows, L: int, distance: float = 1.0, turn: float = 0.0) -> np.ndarray:
     """The target frame 9 + L and the frame before it (N, 2, J, 3), the target's root offset from the last context
     root scaled by ``distance`` (Table 3's d): the whole pose moved in XZ (the window's origin is under the last
-    context root, so that offset is the root's XZ)."""
+    context root, so that offset is the root's XZ); then turned by ``turn`` degrees about the vertical through the
+    last context root (:func:`turned`): the target lies and faces that much further round."""
     tgt = CONTEXT - 1 + L
     target = w.positions[:, tgt - 1:tgt + 1]
-    if distance == 1.0:
-        return target
-    return target + (distance - 1.0) * (w.root[:, tgt] * [1.0, 0.0, 1.0])[:, None, None]
+    if distance != 1.0:
+        target = target + (distance - 1.0) * (w.root[:, tgt] * [1.0, 0.0, 1.0])[:, None, None]
+    return turned(target, turn)
+
+
+def turned(x: np.ndarray, turn: float) -> np.ndarray:
+    """Positions (..., 3) or rotations (..., 4) of the window frame turned by ``turn`` degrees about its vertical
+    axis (through the last context root)."""
+    if turn == 0.0:
+        return x
+    q = np.broadcast_to(quat.from_axis_angle(np.array([0.0, 1.0, 0.0]), np.array(np.deg2rad(turn))),
+                        x.shape[:-1] + (4,))
+    return quat.mul_vec(q, x) if x.shape[-1] == 3 else quat.mul(q, x)
 
 
 class ModelMethod:
@@ -171,18 +182,19 @@ class ModelMethod:
         self.engine, self.batch = engine, batch
 
     def __call__(self, w: Windows, L: int, skeleton, noise_seed: int | None = None, frames: int | None = None,
-                 distance: float = 1.0):
+                 distance: float = 1.0, turn: float = 0.0):
         """Transitions to the target at frame 9 + L. ``frames`` (default L) changes the duration (Table 3's dt·L);
         ``distance`` scales the target's root offset from the last context frame (Table 3's d), moving the whole
-        target pose (and the frame before it) in XZ."""
+        target pose (and the frame before it) in XZ; ``turn`` turns it (degrees) about the last context root."""
         e = self.engine
         tgt = CONTEXT - 1 + L
-        target = moved_target(w, L, distance)
+        target = moved_target(w, L, distance, turn)
+        target_rot = turned(w.rotations[:, tgt - 1:tgt + 1], turn)
         pos_out, rot_out = [], []
         for s in range(0, len(w.positions), self.batch):
             sl = slice(s, s + self.batch)
             e.start(w.positions[sl, :CONTEXT], w.rotations[sl, :CONTEXT], w.phase[sl, :CONTEXT], target[sl],
-                    w.rotations[sl, tgt - 1:tgt + 1], frames or L, w.style_clip[sl], noise_seed=noise_seed)
+                    target_rot[sl], frames or L, w.style_clip[sl], noise_seed=noise_seed)
             while not e.done:
                 e.step()
             g = e.generated()  # world == this window's frame (the context was given in it)
@@ -191,8 +203,10 @@ class ModelMethod:
         return np.concatenate(pos_out).astype(np.float64), np.concatenate(rot_out).astype(np.float64)
 
 
-# Supplemental Table 3: 40-frame transitions with the duration scaled by dt and the target's offset by d.
-CONDITIONS = {"dt=2, d=1": (2.0, 1.0), "dt=0.5, d=1": (0.5, 1.0), "dt=1, d=2": (1.0, 2.0), "dt=1, d=-1": (1.0, -1.0)}
+# Supplemental Table 3: 40-frame transitions with the duration scaled by dt and the target's offset by d; beyond the
+# paper's, targets turned (offset and facing) about the last context root by 90 and 180 degrees: (dt, d[, turn]).
+CONDITIONS = {"dt=2, d=1": (2.0, 1.0), "dt=0.5, d=1": (0.5, 1.0), "dt=1, d=2": (1.0, 2.0), "dt=1, d=-1": (1.0, -1.0),
+              "turn=90": (1.0, 1.0, 90.0), "turn=180": (1.0, 1.0, 180.0)}
 SPREAD_KEYS = ("l2p", "l2q", "npss", "foot_skate", "last_l2p")
 
 
@@ -273,10 +287,10 @@ def evaluate(methods: dict, w: Windows, skeleton, spec, lengths=(10, 20, 40), se
         bar.set_postfix_str(f"{name} {'L=' if isinstance(L, int) else ''}{L}")
         fn = methods[name]
         if not isinstance(L, int):  # a Table 3 condition
-            dt, d = conditions[L]
+            dt, d, turn = (*conditions[L], 0.0)[:3]
             base = max(lengths)
-            pred_p, pred_q = fn(w, base, skeleton, frames=int(round(dt * base)), distance=d)
-            target = moved_target(w, base, d)[:, 1:]
+            pred_p, pred_q = fn(w, base, skeleton, frames=int(round(dt * base)), distance=d, turn=turn)
+            target = moved_target(w, base, d, turn)[:, 1:]
             row = {"frames": int(round(dt * base)), "last_l2p": sc.last_l2p(pred_p, target),
                    "foot_skate": sc.skate(pred_p), **kept_style(pred_p, pred_q, w.style, judge, second_judge)}
             result.setdefault("conditions", {}).setdefault(name, {})[L] = rnd(row)
@@ -337,8 +351,8 @@ def captured_conditions(w: Windows, conditions: dict, L: int, sc, judge=None, se
     foot skate and the judges' share judged the window's own style (and static): what the measures and the judges
     make of real motion played at that pace."""
     out = {}
-    for name, (dt, d) in conditions.items():
-        if d != 1.0:
+    for name, (dt, d, *turn) in conditions.items():
+        if d != 1.0 or any(turn):
             continue
         sl = slice(CONTEXT - 1, CONTEXT + L)
         p, q = replayed(w.positions[:, sl], int(round(dt * L)), w.rotations[:, sl])
@@ -727,7 +741,8 @@ def report(result: dict, title: str) -> str:
         names = _names(cond)
         keys = list(cond[names[0]])
         out += ["", f"### Duration and location (supplemental Table 3; L = {max(result['lengths'])}, duration ×dt, "
-                "target offset ×d)", "", "| metric | method | " + " | ".join(keys) + " |", "|---|---|" + "---|" * len(keys)]
+                "target offset ×d; turn: the target's offset and facing turned by that many degrees about the last "
+                "context root)", "", "| metric | method | " + " | ".join(keys) + " |", "|---|---|" + "---|" * len(keys)]
         for title_, key in [("Last-frame L2P", "last_l2p"), ("Foot skate (cm/frame)", "foot_skate"),
                             ("Judged its own style (judge)", "judge_accuracy"),
                             ("Judged static (judge)", "judge_static"),

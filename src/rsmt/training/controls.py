@@ -23,6 +23,9 @@ Three changes to some rows of each batch reward the controls instead:
   and the captured root path is moved by the same offset times a smooth ramp over the generated frames. Per-frame positions are scored relative to the root (the warped path alone would slide the
   feet), the target frame in absolute positions, plus contact; the phase losses, whose timing the move changes, are
   left out.
+- **Turned targets** (``turn_fraction`` of the moved rows): before the move, the frames after the context are turned
+  about the last context root by θ ~ U(−``turn_max``, ``turn_max``) times the same ramp (:func:`turn_targets`): the
+  target lies and faces θ further round, the captured walk bent onto it; scored as the moved rows are.
 - **Time warps** (``warp_fraction`` of the rows that are neither swapped nor moved): the captured frames after the
   context are resampled in time by a speed s ~ U(0.5, min(2, frames available / L)), so L generated frames do the
   motion of s·L captured ones (positions and phases interpolated, 6D rotations interpolated and re-orthonormalised,
@@ -127,6 +130,39 @@ def move_targets(b, length: int, moved: torch.Tensor, d: torch.Tensor):
     shift = ramp[None, :, None, None] * delta[:, None, None, :]  # (B, T, 1, 3)
     dshift = torch.diff(shift, dim=1, prepend=shift[:, :1])
     return b.pos + shift, b.vel + dshift, b.positions + shift
+
+
+def turn_targets(b, length: int, turned: torch.Tensor, theta: torch.Tensor):
+    """A copy of the batch with the frames after the context of rows ``turned`` (B,) bool turned about the vertical
+    through the last context root by θ (B,; radians) times the same smoothstep ramp as :func:`move_targets`: 0 at the
+    context, θ at the target and after it. Positions, per-frame displacements and (6D) rotations turn together: the
+    captured walk bent onto a target turned by θ about where the context ends, facing θ more."""
+    from dataclasses import replace
+
+    tgt = CONTEXT + length - 1
+    T = b.pos.shape[1]
+    t = torch.arange(T, dtype=b.pos.dtype, device=b.pos.device)
+    s = ((t - (CONTEXT - 1)) / length).clamp(0.0, 1.0)
+    s[tgt:] = 1.0
+    angle = (s * s * (3 - 2 * s))[None, :] * (theta * turned.to(theta.dtype))[:, None]  # (B, T)
+    c, n = torch.cos(angle)[:, :, None], torch.sin(angle)[:, :, None]
+    pivot = b.pos[:, CONTEXT - 1, :1] * b.pos.new_tensor([1.0, 0.0, 1.0])  # (B, 1, 3)
+
+    still = (angle == 0)[:, :, None, None]  # frames left exactly as they are (the context, unturned rows)
+
+    def yaw(v):  # (B, T, K, 3) rotated by each frame's angle about +Y
+        x, y, z = v.unbind(-1)
+        return torch.where(still, v, torch.stack([c * x + n * z, y, -n * x + c * z], -1))
+
+    def about(p):
+        return torch.where(still, p, yaw(p - pivot[:, None]) + pivot[:, None])
+
+    pos, positions = about(b.pos), about(b.positions)
+    step = lambda p: torch.diff(p, dim=1, prepend=p[:, :1])  # noqa: E731
+    vel = b.vel + (step(pos) - step(b.pos))
+    rot = b.rot6d.reshape(*b.rot6d.shape[:-1], 2, 3)
+    rot6d = torch.stack([yaw(rot[..., 0, :]), yaw(rot[..., 1, :])], -2).reshape(b.rot6d.shape)
+    return replace(b, pos=pos, vel=vel, rot6d=rot6d, positions=positions)
 
 
 def _lerp(x: torch.Tensor, y: torch.Tensor, w: torch.Tensor) -> torch.Tensor:

@@ -26,7 +26,7 @@ from rsmt.models.constants import CONTEXT_FRAMES as CONTEXT, STYLE_FRAMES
 from rsmt.models.sampler import SamplerConfig, StyleSampler
 from rsmt.training.controls import (foot_skate, generated_style_features, height_contacts, load_style_model,
                                     move_targets, pace_switches, style_distance, swap_style_clips, time_warp,
-                                    window_paces)
+                                    turn_targets, window_paces)
 from rsmt.training.distributed import cleanup, init_distributed, wrap_model
 from rsmt.training.loop import (RolloutTrainConfig, Trainer, bf16_on, init_record, rollout_lr, run, step_seed,
                                 validation_means, warm_start_files)
@@ -56,6 +56,8 @@ class SamplerTrainConfig(RolloutTrainConfig):
     move_min: float = -1.0  # the target's offset from the last context root is scaled by d ~ U(move_min, move_max)
     move_max: float = 2.0  # (d = 1: unmoved; the benchmark's Table 3 asks d = 2 and d = -1)
     move_target_weight: float = 1.0  # the target-frame loss of a moved row, times this
+    turn_fraction: float = 0.0  # share of the moved rows also turned about the last context root (turned targets)
+    turn_max: float = 180.0  # degrees: their turn θ ~ U(-turn_max, turn_max)
     warp_fraction: float = 0.0  # share of the other rows resampled in time (speed 0.5 to 2: durations)
     warp_top: float = 0.0  # share of the sped-up rows at the top speed: the whole crop's motion in L frames
     warp_ease: bool = False  # eased warps: the speed goes from 1 at the context to above s and back to 1 at the
@@ -123,6 +125,10 @@ class SamplerObjective:
         if t.move_fraction > 0:
             moved = (torch.rand(B, device=dev) < t.move_fraction) & ~swap & ~warped
             d = t.move_min + (t.move_max - t.move_min) * torch.rand(B, device=dev)
+            if t.turn_fraction > 0:  # turned before the move, so that the move scales the turned offset
+                turned = moved & (torch.rand(B, device=dev) < t.turn_fraction)
+                theta = torch.deg2rad(t.turn_max * (2 * torch.rand(B, device=dev) - 1))
+                b = turn_targets(b, length, turned, theta)
             pos, vel, positions = move_targets(b, length, moved, d)
         return b, pos, vel, positions, swap, moved
 
