@@ -26,6 +26,7 @@ from tqdm import tqdm
 
 from rsmt.checkpoint import bundled
 from rsmt.data.sources import scan_bandai
+from rsmt.errors import RsmtError
 from rsmt.evaluation.judge import KIND, SECOND_JUDGE, load_style_judge
 from rsmt.inference.foreign import load_clip_for
 from rsmt.io import atomic_write_json, atomic_write_text
@@ -120,11 +121,23 @@ def main() -> None:
     ap.add_argument("--report")
     a = ap.parse_args()
     given = a.judge or ["style judge=bundled", "second judge=bundled-second"]
+    pairs = [x.split("=", 1) for x in given] + [x.split("=", 1) for x in a.map.split(",")]
+    if any(len(x) != 2 or not all(x) for x in pairs):
+        ap.error("--judge takes NAME=FOLDER, --map STYLE=JUDGE_STYLE[,...]")
     folders = dict(x.split("=", 1) for x in given)
-    judges = {n: load_style_judge(bundled(FOLDERS[f]) if f in FOLDERS else f) for n, f in folders.items()}
     mapping = dict(x.split("=", 1) for x in a.map.split(","))
+    try:
+        judges = {n: load_style_judge(bundled(FOLDERS[f]) if f in FOLDERS else f) for n, f in folders.items()}
+    except RsmtError as e:
+        ap.error(str(e))
+    first = next(iter(judges.values()))
+    if any(j.skeleton_names != first.skeleton_names for j in judges.values()):
+        ap.error("the judges read different skeletons")
     t0 = time.time()
-    result = study(a.root, mapping, judges, a.contents, a.length, a.stride)
+    try:
+        result = study(a.root, mapping, judges, a.contents, a.length, a.stride)
+    except RsmtError as e:
+        ap.error(str(e))
     meta = {"root": a.root, "judges": folders, "map": mapping, "length": a.length, "stride": a.stride,
             "wall_s": round(time.time() - t0, 1)}
     atomic_write_json(a.json, {"meta": meta, "contents": result})
