@@ -62,8 +62,12 @@ def chain(run: Path, config: dict, meta: dict) -> dict:
                 prior = json.loads(s.read_text()) if s.exists() else {}
                 if prior.get("source_weights_sha256") != init.get("source_digest"):
                     prior = {}  # the folder now holds another model (re-bundled since)
-                runs.append({"run": init["run"], "windows": init["windows"],
-                             **{k: prior[k] for k in ("command", "steps", "wall_time_s") if k in prior}})
+                if prior.get("runs"):  # its own chain, run by run (its first entry is its last run)
+                    runs += [{**r, **({"bundled_as": init["run"]} if i == 0 else {})}
+                             for i, r in enumerate(prior["runs"])]
+                else:
+                    runs.append({"run": init["run"], "windows": init["windows"],
+                                 **{k: prior[k] for k in ("command", "steps", "wall_time_s") if k in prior}})
             break
         folder = Path(init["run"])
         cfg = json.loads((folder / "config.json").read_text())
