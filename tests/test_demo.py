@@ -10,7 +10,7 @@ import pytest
 from rsmt.checkpoint import bundled
 from rsmt.errors import RsmtError
 from rsmt.inference.demo import (CONTEXT_CLIP, CONTEXT_FRAME, DISTANCES, FRAMES, STYLES, SWITCH_STYLE, TARGET_FRAME,
-                                 compact_gif, samples_dir)
+                                 TURN, compact_gif, samples_dir)
 from rsmt.models.constants import CONTEXT_FRAMES
 from rsmt.motion.bvh import read_bvh
 
@@ -70,6 +70,14 @@ def _check_files_and_lines(out, lines):
         goal = target + (d - 1.0) * (target - context) * [1.0, 0.0, 1.0]
         assert abs(np.linalg.norm(read(file).positions()[-1, 0] - goal) - printed) < 0.1
     assert any(x.startswith("moved target:") for x in lines)
+    # the turned target: its root turned TURN degrees about the last context root's, as far from it
+    file = f"turned_{TURN:g}.bvh"
+    printed = float(re.search(r"last root\s+([\d.]+) cm from the turned target", line_of(file)).group(1))
+    a = np.deg2rad(TURN)
+    off = (target - context) * [1.0, 0.0, 1.0]
+    goal = context * [1.0, 0.0, 1.0] + [np.cos(a) * off[0] + np.sin(a) * off[2], target[1],
+                                         -np.sin(a) * off[0] + np.cos(a) * off[2]]
+    assert abs(np.linalg.norm(read(file).positions()[-1, 0] - goal) - printed) < 0.1
 
 
 def test_demo_judges_styles_and_writes_switch_and_moved_targets(tmp_path, capsys):

@@ -54,7 +54,8 @@ def test_onnx_graphs_match_the_folded_step_in_pytorch_over_40_frames(engine, tmp
 def test_the_folded_step_is_the_samplers_step_and_world_pose(which, request):
     """Over 40 frames the folded step follows sampler.step + WorldPose to float rounding: its state is about as far
     from the float64 model as the float32 model's own (within 1.5× + 5e-4; measured 1e-4 to 2e-3 for both, in cm and
-    the state's units), and its world pose within 1e-3 of the float32 model's. For the test's untrained sampler, the
+    the state's units; 0.04 for the bundled w/o ATN), and from its own state each step's world pose (and attention)
+    within 1e-3 of the float32 model's from that state. For the test's untrained sampler, the
     bundled one and both bundled ablations (no phase; no attention)."""
     from rsmt.checkpoint import bundled
     from rsmt.inference.transition import Transition
@@ -81,12 +82,20 @@ def test_the_folded_step_is_the_samplers_step_and_world_pose(which, request):
         scale = torch.tensor(step.phase_scale)
         sf = [pose_vector(*state[:3]), state[3] / scale, *recurrent]
         n = len(sf)
+        P, J = state[0].shape[1], state[2].shape[1]
+
+        def unfolded(sf):  # the folded state as the sampler's step takes it
+            v = sf[0]
+            return (v[:, :3 * P].reshape(-1, P, 3), v[:, 3 * P + 6 * J:].reshape(-1, P, 3),
+                    v[:, 3 * P:3 * P + 6 * J].reshape(-1, J, 6), sf[1] * scale, type(recurrent)(*sf[2:]))
+
         err32 = errf = diff = 0.0
         for i in range(40):
             tta = torch.full((3,), 39 - i, dtype=torch.long)
             o32, o64 = m.step(p32, *s32, tta), ref64.step(p64, *s64, tta)
             s32 = [o32.pos, o32.vel, o32.rot6d, o32.phase, o32.state]
             s64 = [o64.pos, o64.vel, o64.rot6d, o64.phase, o64.state]
+            same = m.step(p32, *unfolded(sf), tta)  # the sampler's step from the folded step's own state
             out = step(*sf, tta, *frame, *consts)
             sf = list(out[:n])
             ref = [pose_vector(o64.pos, o64.vel, o64.rot6d), o64.phase, *o64.state]
@@ -94,12 +103,12 @@ def test_the_folded_step_is_the_samplers_step_and_world_pose(which, request):
             err32 = max(err32, max(float((a.double() - b).abs().max()) for a, b in zip(mine, ref)))
             mine = [sf[0], sf[1] * scale, *sf[2:]]
             errf = max(errf, max(float((a.double() - b).abs().max()) for a, b in zip(mine, ref)))
-            wp, wq = world(o32.pos, o32.rot6d, *yaw)
+            wp, wq = world(same.pos, same.rot6d, *yaw)
             diff = max(diff, float((out[n] - wp).abs().max()), float((out[n + 1] - wq).abs().max()))
-            if o32.attention is not None:
-                diff = max(diff, float((out[n + 2][:, 0] - o32.attention).abs().max()))
+            if same.attention is not None:
+                diff = max(diff, float((out[n + 2][:, 0] - same.attention).abs().max()))
     assert errf < 1.5 * err32 + 5e-4, (errf, err32)
-    assert diff < 1e-3, diff
+    assert diff < 1e-3, (diff, errf, err32)
 
 
 def _transitions(engine, batch):

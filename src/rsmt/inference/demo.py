@@ -1,7 +1,8 @@
 """``rsmt demo``: stylized transitions between the same context and target in several styles, from the bundled
 sample clips and checkpoints (no data download), each with the style judge's verdict (:mod:`rsmt.evaluation.judge`);
 then a style switch (the target pose from a clip of another style, with that style's clip) and a moved target (the
-target's root moved as in the benchmark's Table 3, d = 2 and d = −1). Writes a BVH per transition, an animated
+target's root moved as in the benchmark's Table 3, d = 2 and d = −1, and the target turned 90° about the last context
+root, as its `turn=90`). Writes a BVH per transition, an animated
 preview of each and side-by-side comparisons whose panel titles carry the verdicts and the distances."""
 
 from __future__ import annotations
@@ -24,6 +25,7 @@ CONTEXT_FRAME, TARGET_FRAME, FRAMES = 60, 100, 40
 STYLES = ["active", "elderly", "exhausted", "feminine", "masculine", "youthful"]
 SWITCH_STYLE = "elderly"  # the style switch: the target pose from this style's sample clip, with its style clip
 DISTANCES = (1.0, 2.0, -1.0)  # the moved target: d as in the benchmark's Table 3 (rsmt.evaluation.benchmark.CONDITIONS)
+TURN = 90.0  # and the target turned (offset and facing) by this many degrees about the last context root (turn=90)
 
 
 def samples_dir() -> Path:
@@ -159,7 +161,8 @@ def run_demo(out: str | Path, checkpoint: str | Path | None = None, preview: boo
     # a moved target: the target's root moved by (d - 1)·(target root - last context root) on the ground (Table 3)
     reach = (target_root - context_root) * [1.0, 0.0, 1.0]
     lines.append(f"moved target: the target's root at d times its {np.linalg.norm(reach):.0f} cm from the last "
-                 f"context root (d = 1: unmoved), style clip {own_style.meta.get('name', name)}")
+                 f"context root (d = 1: unmoved), then the target turned {TURN:g}° about it, style clip "
+                 f"{own_style.meta.get('name', name)}")
     moved, moved_titles, moved_marks = [], [], []
     for d in DISTANCES:
         shift = (d - 1.0) * reach
@@ -170,6 +173,17 @@ def run_demo(out: str | Path, checkpoint: str | Path | None = None, preview: boo
         moved.append(motion)
         moved_titles.append(f"d = {d:g}: last root {err:.0f} cm off")
         moved_marks.append(target_root + shift)
+    # a turned target: the target pose turned by TURN degrees about the vertical through the last context root
+    ground = context_root * [1.0, 0.0, 1.0]
+    q = features.yaw_quat(np.array(np.deg2rad(TURN)))
+    turned_pose = quat.mul_vec(np.broadcast_to(q, pos[target_frame].shape[:-1] + (4,)), pos[target_frame] - ground) + ground
+    turned_target = placed(target, target_frame, turned_pose, engine.spec)
+    file = f"turned_{TURN:g}.bvh"
+    motion, err, _ = transition(file, turned_target, own_style)
+    lines.append(f"  turn {TURN:g}°  {out / file}  last root {err:5.1f} cm from the turned target")
+    moved.append(motion)
+    moved_titles.append(f"turned {TURN:g}°: last root {err:.0f} cm off")
+    moved_marks.append(turned_target.positions()[-1, 0])
     if preview:
         render_motions(moved, out / "moved_target.gif", titles=moved_titles, specs=specs(len(moved)),
                        progress=False, marks=moved_marks)
