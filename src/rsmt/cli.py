@@ -171,9 +171,6 @@ def _parser() -> argparse.ArgumentParser:
     c.add_argument("--turn-fraction", type=float, default=None, metavar="SHARE",
                    help="share of the moved windows also turned: the frames after the context turned about the "
                         "last context root by up to --turn-max degrees (the target lies and faces further round)")
-    c.add_argument("--turn-switch", type=float, default=None, metavar="SHARE",
-                   help="share of the other windows switched, after the context, into a captured walk of their style "
-                        "that turns at least 45 degrees (cross-faded truth): a turned target with a real turn")
     c.add_argument("--turn-max", type=float, default=None, metavar="DEG",
                    help="the largest turn of a turned window, degrees (default 180)")
     c.add_argument("--warp-fraction", type=float, default=None, metavar="SHARE",
@@ -431,17 +428,17 @@ def _train_overrides(args) -> dict:
     keys = ("steps", "batch_size", "lr", "seed", "checkpoint_every", "style_clips", "bf16", "style_swap",
             "switch_fraction", "move_fraction", "warp_fraction", "style_weight",
             "style_model", "move_target_weight", "decay_start", "skate_weight", "warp_top", "ema",
-            "short_fraction", "warp_ease", "pace_switch", "unseen_takes", "turn_fraction", "turn_max", "turn_switch")
+            "short_fraction", "warp_ease", "pace_switch", "unseen_takes", "turn_fraction", "turn_max")
     for k, least in (("batch_size", 1), ("style_clips", 0), ("lr", 1e-12), ("style_swap", 0), ("move_fraction", 0),
                      ("warp_fraction", 0), ("switch_fraction", 0), ("style_weight", 0),
                      ("move_target_weight", 0), ("decay_start", 0), ("skate_weight", 0), ("warp_top", 0), ("ema", 0),
                      ("short_fraction", 0), ("pace_switch", 0), ("unseen_takes", 0), ("turn_fraction", 0),
-                     ("turn_max", 0), ("turn_switch", 0)):
+                     ("turn_max", 0)):
         v = getattr(args, k, None)
         if v is not None and not v >= least:
             raise RsmtError(f"--{k.replace('_', '-')} must be {'positive' if least else 'non-negative'}, got {v}")
     for k in ("style_swap", "move_fraction", "warp_fraction", "switch_fraction", "decay_start", "warp_top",
-              "short_fraction", "unseen_takes", "turn_fraction", "turn_switch"):
+              "short_fraction", "unseen_takes", "turn_fraction"):
         v = getattr(args, k, None)
         if v is not None and v > 1:
             raise RsmtError(f"--{k.replace('_', '-')} is a share, between 0 and 1, got {v}")

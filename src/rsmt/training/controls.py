@@ -18,8 +18,6 @@ Three changes to some rows of each batch reward the controls instead:
   whose root walks 1.8–2.6× the context's ground speed (:func:`pace_switches`): a faster gait of the same style,
   captured, as the truth of a row whose target is farther than its own gait would reach, where a time warp only
   replays the same gait faster (and its feet slide as much faster).
-- **Turn switches** (``turn_switch`` of the rows not swapped): a style switch into a window of the row's own style
-  whose walk turns at least 45° (:func:`turn_switches`): a captured turn as the truth of a turned target.
 - **Moved targets** (``move_fraction`` of the other rows): the target's offset from the last context root is scaled
   by d ~ U(``move_min``, ``move_max``) on the ground (d = 1: unmoved; the benchmark's Table 3 asks d = 2 and d = −1),
   and the captured root path is moved by the same offset times a smooth ramp over the generated frames. Per-frame positions are scored relative to the root (the warped path alone would slide the
@@ -290,39 +288,6 @@ def pace_switches(data, b, rng: np.random.Generator, fraction: float) -> None:
         lo, hi = PACE_RANGE[0] * pace[r], PACE_RANGE[1] * pace[r]
         pool = own[(data.paces[own] >= lo) & (data.paces[own] <= hi)]
         if len(pool) and pace[r] > 0.5:
-            pools.append(pool), keep.append(r)
-    if keep:
-        switch_into(data, b, np.array(keep), pools, rng)
-
-
-TURN_MIN = 45.0  # degrees: a turn switch's donor turns at least this much over the frames after its context
-
-
-def window_turns(data) -> np.ndarray:
-    """Each window's heading change (degrees, signed) from the last context frame of its first crop to the crop's
-    end: how far a captured walk turns over the generated frames."""
-    spec, pos = data.spec, data.cache.arrays["positions"]
-    out = np.empty(len(data.window_start))
-    for k, (g, lo) in enumerate(zip(data.window_start, data.crop_lo)):
-        a, b = g + lo + CONTEXT - 1, g + lo + data.crop - 1
-        h = heading_angle(spec.facing(pos[[a, b]].astype(np.float64)))
-        out[k] = np.rad2deg(np.angle(np.exp(1j * (h[1] - h[0]))))
-    return out
-
-
-def turn_switches(data, b, rng: np.random.Generator, fraction: float) -> None:
-    """Make a ``fraction`` of the rows that are not swapped into turn switches, in place: style switches
-    (:func:`switch_into`) into a window of the row's own style whose walk turns at least :data:`TURN_MIN` degrees
-    over the generated frames, so that a turned target comes with a captured turn as its truth (steps, planted
-    feet) rather than a walk bent onto it (:func:`turn_targets`)."""
-    B = len(b.style)
-    free = ~b.swap.numpy() if b.swap is not None else np.ones(B, dtype=bool)
-    rows = np.flatnonzero(free & (rng.random(B) < fraction))
-    pools, keep = [], []
-    for r in rows:
-        own = data.by_style[b.style[r]]
-        pool = own[np.abs(data.turns[own]) >= TURN_MIN]
-        if len(pool):
             pools.append(pool), keep.append(r)
     if keep:
         switch_into(data, b, np.array(keep), pools, rng)

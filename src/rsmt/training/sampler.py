@@ -26,7 +26,7 @@ from rsmt.models.constants import CONTEXT_FRAMES as CONTEXT, STYLE_FRAMES
 from rsmt.models.sampler import SamplerConfig, StyleSampler
 from rsmt.training.controls import (foot_skate, generated_style_features, height_contacts, load_style_model,
                                     move_targets, pace_switches, style_distance, swap_style_clips, time_warp,
-                                    turn_switches, turn_targets, window_paces, window_turns)
+                                    turn_targets, window_paces)
 from rsmt.training.distributed import cleanup, init_distributed, wrap_model
 from rsmt.training.loop import (RolloutTrainConfig, Trainer, bf16_on, init_record, rollout_lr, run, step_seed,
                                 validation_means, warm_start_files)
@@ -58,8 +58,6 @@ class SamplerTrainConfig(RolloutTrainConfig):
     move_target_weight: float = 1.0  # the target-frame loss of a moved row, times this
     turn_fraction: float = 0.0  # share of the moved rows also turned about the last context root (turned targets)
     turn_max: float = 180.0  # degrees: their turn θ ~ U(-turn_max, turn_max)
-    turn_switch: float = 0.0  # share of the other rows switched into a captured turn of their style
-    # (rsmt.training.controls.turn_switches): a turned target with a real turn as its truth
     warp_fraction: float = 0.0  # share of the other rows resampled in time (speed 0.5 to 2: durations)
     warp_top: float = 0.0  # share of the sped-up rows at the top speed: the whole crop's motion in L frames
     warp_ease: bool = False  # eased warps: the speed goes from 1 at the context to above s and back to 1 at the
@@ -213,7 +211,6 @@ class SamplerData(WindowData):
         fallback = self.style_windows("train")
         self.style_starts = {s: styles.get(s, fallback.get(s)) for s in self.style_names}
         self.paces = None  # each window's root ground speed, for pace switches (computed when first asked)
-        self.turns = None  # each window's heading change over its generated frames, for turn switches
         missing = [s for s, v in self.style_starts.items() if v is None or len(v) == 0]
         if missing:
             raise DataError(f"{cache.root}: no {STYLE_FRAMES}-frame style clip for style {missing[0]!r}")
@@ -234,7 +231,7 @@ class SamplerData(WindowData):
         return b
 
     def train_batch(self, step, batch_size, seed, rank=0, style_clips: int = 0, style_swap: float = 0.0,
-                    style_switch: float = 0.0, pace_switch: float = 0.0, turn_switch: float = 0.0):
+                    style_switch: float = 0.0, pace_switch: float = 0.0):
         b = super().train_batch(step, batch_size, seed, rank)
         if style_clips and batch_size % style_clips:
             raise DataError(f"batch size {batch_size} is not a multiple of style_clips={style_clips}")
@@ -246,10 +243,6 @@ class SamplerData(WindowData):
             if self.paces is None:
                 self.paces = window_paces(self)
             pace_switches(self, b, np.random.default_rng([seed, step, rank, 7]), pace_switch)
-        if turn_switch > 0:
-            if self.turns is None:
-                self.turns = window_turns(self)
-            turn_switches(self, b, np.random.default_rng([seed, step, rank, 9]), turn_switch)
         return b
 
     def fixed_batches(self, batch_size, limit=None):
@@ -353,7 +346,7 @@ def sampler_session(data: str, manifold_run: str, out: str, size: str = "small",
     def batch_at(step):
         torch.manual_seed(step_seed(t.seed, step, ctx.rank))  # dropout and sampling noise resume exactly
         return train.train_batch(step, t.batch_size, t.seed, ctx.rank, t.style_clips, t.style_swap,
-                                 t.switch_fraction, t.pace_switch, t.turn_switch).to(ctx.device)
+                                 t.switch_fraction, t.pace_switch).to(ctx.device)
 
     def evaluate(module):
         return validation_means(val.fixed_batches(32, t.val_windows), ctx.device,
