@@ -92,15 +92,20 @@ def test_a_turned_target_turns_the_frames_after_the_context_about_its_last_root(
     assert torch.allclose(t.vel - b.vel, step(t.pos) - step(b.pos), atol=1e-4)
 
 
-def test_the_sampler_trains_with_turned_targets(phased_cache, tmp_path):
+def test_the_sampler_trains_with_turned_targets(phased_cache, tmp_path, capsys):
     """--turn-fraction / --turn-max reach the config and a few updates run; bad values are one-line errors."""
     out = tmp_path / "turned"
     assert _train(phased_cache, out, "--steps", "2", "--move-fraction", "0.9", "--turn-fraction", "0.9",
                   "--turn-max", "120", "--config", "small") == 0
     train = json.loads((out / "config.json").read_text())["train"]
     assert (train["turn_fraction"], train["turn_max"]) == (0.9, 120.0)
-    for bad, msg in ((["--turn-fraction", "1.5"], "--turn-fraction is a share"), (["--turn-max", "200"], "at most 180")):
+    for bad, msg in ((["--turn-fraction", "1.5"], "--turn-fraction is a share"), (["--turn-max", "200"], "at most 180"),
+                     (["--turn-max", "-1"], "non-negative")):
+        capsys.readouterr()
         assert _train(phased_cache, tmp_path / "bad", "--steps", "1", *bad) != 0
+        err = capsys.readouterr().err.strip()
+        assert msg in err and "Traceback" not in err, err
+
 
 def test_the_style_term_tells_styles_apart(phased_cache):
     cache = load_cache(phased_cache)
