@@ -176,7 +176,8 @@ def run_demo(out: str | Path, checkpoint: str | Path | None = None, preview: boo
     # a turned target: the target pose turned by TURN degrees about the vertical through the last context root
     ground = context_root * [1.0, 0.0, 1.0]
     q = features.yaw_quat(np.array(np.deg2rad(TURN)))
-    turned_pose = quat.mul_vec(np.broadcast_to(q, pos[target_frame].shape[:-1] + (4,)), pos[target_frame] - ground) + ground
+    turned_pose = quat.mul_vec(np.broadcast_to(q, pos[target_frame].shape[:-1] + (4,)),
+                               pos[target_frame] - ground) + ground
     turned_target = placed(target, target_frame, turned_pose, engine.spec)
     file = f"turned_{TURN:g}.bvh"
     motion, err, _ = transition(file, turned_target, own_style)

@@ -42,6 +42,8 @@ Three changes to some rows of each batch reward the controls instead:
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import torch
 
@@ -137,8 +139,6 @@ def turn_targets(b, length: int, turned: torch.Tensor, theta: torch.Tensor):
     through the last context root by θ (B,; radians) times the same smoothstep ramp as :func:`move_targets`: 0 at the
     context, θ at the target and after it. Positions, per-frame displacements and (6D) rotations turn together: the
     captured walk bent onto a target turned by θ about where the context ends, facing θ more."""
-    from dataclasses import replace
-
     tgt = CONTEXT + length - 1
     T = b.pos.shape[1]
     t = torch.arange(T, dtype=b.pos.dtype, device=b.pos.device)
@@ -213,8 +213,6 @@ def time_warp(b, speed: torch.Tensor, length: int | None = None):
     (eased): the same captured time 9 + s·L at the target frame 9 + L, but the speed goes from 1 at the context to
     1 + (s − 1) / (1 − EASE) and back to 1 at the target (then 1), so the motion leaves the context and reaches the
     target at their captured velocities, as a transition of another duration between the same frames must."""
-    from dataclasses import replace
-
     B, T = b.pos.shape[:2]
     k = torch.arange(T, device=b.pos.device)
     tau, rate = warp_time(speed, T, length)
