@@ -210,6 +210,11 @@ CONDITIONS = {"dt=2, d=1": (2.0, 1.0), "dt=0.5, d=1": (0.5, 1.0), "dt=1, d=2": (
 SPREAD_KEYS = ("l2p", "l2q", "npss", "foot_skate", "last_l2p")
 
 
+def condition(spec: tuple) -> tuple[float, float, float]:
+    """A Table 3 condition's (dt, d, turn): ``CONDITIONS``' values, the turn 0 where not given."""
+    return (*spec, 0.0)[:3]
+
+
 class Scorer:
     """The metrics of one benchmark run, with z-score statistics and foot contact heights from its ground truth."""
 
@@ -287,7 +292,7 @@ def evaluate(methods: dict, w: Windows, skeleton, spec, lengths=(10, 20, 40), se
         bar.set_postfix_str(f"{name} {'L=' if isinstance(L, int) else ''}{L}")
         fn = methods[name]
         if not isinstance(L, int):  # a Table 3 condition
-            dt, d, turn = (*conditions[L], 0.0)[:3]
+            dt, d, turn = condition(conditions[L])
             base = max(lengths)
             pred_p, pred_q = fn(w, base, skeleton, frames=int(round(dt * base)), distance=d, turn=turn)
             target = moved_target(w, base, d, turn)[:, 1:]
@@ -351,8 +356,9 @@ def captured_conditions(w: Windows, conditions: dict, L: int, sc, judge=None, se
     foot skate and the judges' share judged the window's own style (and static): what the measures and the judges
     make of real motion played at that pace."""
     out = {}
-    for name, (dt, d, *turn) in conditions.items():
-        if d != 1.0 or any(turn):
+    for name, spec in conditions.items():
+        dt, d, turn = condition(spec)
+        if d != 1.0 or turn:
             continue
         sl = slice(CONTEXT - 1, CONTEXT + L)
         p, q = replayed(w.positions[:, sl], int(round(dt * L)), w.rotations[:, sl])

@@ -117,19 +117,23 @@ def foot_skate(feet: torch.Tensor, gt_feet: torch.Tensor, gt_contacts: torch.Ten
     return (v * w).sum() / (w > 0).sum().clamp_min(1)
 
 
+def _move_ramp(b, length: int) -> torch.Tensor:
+    """(T,) the smoothstep over the ``length`` generated frames of a moved or turned row: 0 up to the last context
+    frame, 1 at the target and after it."""
+    t = torch.arange(b.pos.shape[1], dtype=b.pos.dtype, device=b.pos.device)
+    s = ((t - (CONTEXT - 1)) / length).clamp(0.0, 1.0)
+    s[CONTEXT + length - 1:] = 1.0
+    return s * s * (3 - 2 * s)
+
+
 def move_targets(b, length: int, moved: torch.Tensor, d: torch.Tensor):
     """A copy of the batch's pos / vel / positions with the root path of rows ``moved`` (B,) bool shifted on the
     ground by (d − 1)·(target root − last context root) (d (B,); the target's offset scaled by d) times a smoothstep
     ramp over the ``length`` generated frames: 0 at the context, 1 at the target."""
     tgt = CONTEXT + length - 1
-    T = b.pos.shape[1]
-    t = torch.arange(T, dtype=b.pos.dtype, device=b.pos.device)
-    s = ((t - (CONTEXT - 1)) / length).clamp(0.0, 1.0)
-    s[tgt:] = 1.0
-    ramp = s * s * (3 - 2 * s)  # (T,)
     delta = (b.pos[:, tgt, 0] - b.pos[:, CONTEXT - 1, 0]) * ((d - 1) * moved.to(d.dtype))[:, None]
     delta = delta * delta.new_tensor([1.0, 0.0, 1.0])  # on the ground
-    shift = ramp[None, :, None, None] * delta[:, None, None, :]  # (B, T, 1, 3)
+    shift = _move_ramp(b, length)[None, :, None, None] * delta[:, None, None, :]  # (B, T, 1, 3)
     dshift = torch.diff(shift, dim=1, prepend=shift[:, :1])
     return b.pos + shift, b.vel + dshift, b.positions + shift
 
@@ -139,29 +143,16 @@ def turn_targets(b, length: int, turned: torch.Tensor, theta: torch.Tensor):
     through the last context root by θ (B,; radians) times the same smoothstep ramp as :func:`move_targets`: 0 at the
     context, θ at the target and after it. Positions, per-frame displacements and (6D) rotations turn together: the
     captured walk bent onto a target turned by θ about where the context ends, facing θ more."""
-    tgt = CONTEXT + length - 1
-    T = b.pos.shape[1]
-    t = torch.arange(T, dtype=b.pos.dtype, device=b.pos.device)
-    s = ((t - (CONTEXT - 1)) / length).clamp(0.0, 1.0)
-    s[tgt:] = 1.0
-    angle = (s * s * (3 - 2 * s))[None, :] * (theta * turned.to(theta.dtype))[:, None]  # (B, T)
-    c, n = torch.cos(angle)[:, :, None], torch.sin(angle)[:, :, None]
-    pivot = b.pos[:, CONTEXT - 1, :1] * b.pos.new_tensor([1.0, 0.0, 1.0])  # (B, 1, 3)
-
+    angle = _move_ramp(b, length)[None, :] * (theta * turned.to(theta.dtype))[:, None]  # (B, T)
+    q = yaw_quat(angle)[:, :, None, :]
     still = (angle == 0)[:, :, None, None]  # frames left exactly as they are (the context, unturned rows)
-
-    def yaw(v):  # (B, T, K, 3) rotated by each frame's angle about +Y
-        x, y, z = v.unbind(-1)
-        return torch.where(still, v, torch.stack([c * x + n * z, y, -n * x + c * z], -1))
-
-    def about(p):
-        return torch.where(still, p, yaw(p - pivot[:, None]) + pivot[:, None])
-
+    pivot = (b.pos[:, CONTEXT - 1, :1] * b.pos.new_tensor([1.0, 0.0, 1.0]))[:, None]  # (B, 1, 1, 3)
+    about = lambda p: torch.where(still, p, quat.mul_vec(q, p - pivot) + pivot)  # noqa: E731
     pos, positions = about(b.pos), about(b.positions)
     step = lambda p: torch.diff(p, dim=1, prepend=p[:, :1])  # noqa: E731
     vel = b.vel + (step(pos) - step(b.pos))
-    rot = b.rot6d.reshape(*b.rot6d.shape[:-1], 2, 3)
-    rot6d = torch.stack([yaw(rot[..., 0, :]), yaw(rot[..., 1, :])], -2).reshape(b.rot6d.shape)
+    rot6d = torch.where(still, b.rot6d, torch.cat([quat.mul_vec(q, b.rot6d[..., :3]),
+                                                   quat.mul_vec(q, b.rot6d[..., 3:])], -1))
     return replace(b, pos=pos, vel=vel, rot6d=rot6d, positions=positions)
 
 
