@@ -12,7 +12,8 @@ stretches that follow 10 frames at under half their pace (a gait that doubles it
     .venv/bin/python benchmarks/duration_profile.py --data cache/bandai [--checkpoint RUN] [--every 4] [--json OUT]
 
 The windows, the contact heights and the skate measure are the benchmark's (:mod:`rsmt.evaluation.benchmark`); the
-phase rate is the amplitude-weighted mean of each phase channel's angle step (radians per frame).
+phase rate is the amplitude-weighted mean of each phase channel's angle step (radians per frame). Each skate is also
+split by the foot's height: planted (at or under its contact height) and the 2.5 cm band above.
 """
 
 from __future__ import annotations
@@ -36,16 +37,28 @@ from controls import probe_arguments, probe_windows  # noqa: E402
 L = 40
 
 
+def weighted(p: np.ndarray, sc: Scorer):
+    """The benchmark's skate terms of ``p`` (N, T, J, 3): foot speeds v, heights above the contact heights h and
+    weights w (N, T − 1, feet)."""
+    f = p[..., sc.feet, :]
+    h = f[:, 1:, :, 1] - sc.floor
+    return (np.linalg.norm(f[:, 1:] - f[:, :-1], axis=-1), h,
+            np.clip(2.0 - np.power(2.0, h / SKATE_HEIGHT), 0.0, 1.0))
+
+
 def profile(p: np.ndarray, sc: Scorer) -> dict:
     """Per frame of ``p`` (N, T, J, 3; frame 0 the last context frame): skate contributions (v·w summed over windows and
     feet, over all weighted frames: they sum to the benchmark's skate), lowest foot height above its contact height,
-    root speed; and the benchmark's skate over the whole (:meth:`Scorer.skate`)."""
-    f = p[..., sc.feet, :]
-    v = np.linalg.norm(f[:, 1:] - f[:, :-1], axis=-1)
-    h = f[:, 1:, :, 1] - sc.floor
-    w = np.clip(2.0 - np.power(2.0, h / SKATE_HEIGHT), 0.0, 1.0)
+    root speed; and the benchmark's skate over the whole (:meth:`Scorer.skate`), split by the foot's height: at or
+    under its contact height (weight 1: a planted foot that slides) and in the 2.5 cm above (lifting off or touching
+    down), with each band's mean foot speed."""
+    v, h, w = weighted(p, sc)
     n = max(int((w > 0).sum()), 1)
-    return {"skate": sc.skate(p), "skate_share": ((v * w).sum((0, 2)) / n).round(3).tolist(),
+    planted, near = h <= 0, (h > 0) & (w > 0)
+    bands = {band: {"skate": round(float((v * w)[m].sum() / n), 3), "foot_speed_cm": round(float(v[m].mean()), 3),
+                    "share_of_weighted": round(float(m.sum() / n), 3)}
+             for band, m in (("planted", planted), ("near_floor", near))}
+    return {"skate": sc.skate(p), "skate_by_height": bands, "skate_share": ((v * w).sum((0, 2)) / n).round(3).tolist(),
             "lowest_foot_cm": h.min(-1).mean(0).round(2).tolist(),
             "root_speed_cm": np.linalg.norm(np.diff(p[:, :, 0, [0, 2]], axis=1), axis=-1).mean(0).round(2).tolist()}
 
@@ -66,12 +79,13 @@ def pace(p: np.ndarray) -> np.ndarray:
     return np.linalg.norm(p[:, -1, 0, [0, 2]] - p[:, 0, 0, [0, 2]], axis=-1) / (p.shape[1] - 1)
 
 
-def captured_paces(cache, w, sc: Scorer, frames: int = L // 2, step: int = 2) -> dict:
+def captured_paces(cache, wins, sc: Scorer, frames: int = L // 2, step: int = 2) -> dict:
     """Foot skate of captured motion at the pace a halved duration asks for. Stretches of ``frames`` frames (plus the
     frame before) every ``step`` frames of every original take in ``cache``, with the 10 frames before each, scored
-    with the benchmark's contact heights (``sc``): mean skate per pace bin; for each held-out window of ``w``, the
-    stretches within 10% of twice its pace over its L frames (their mean skate over the windows that have 5 or more,
-    against the windows' own captured skate); and the stretches at 1.9× or more the pace of the 10 frames before."""
+    with the benchmark's contact heights (``sc``): mean skate per pace bin (and its planted feet's part); for each
+    held-out window of ``wins``, the stretches within 10% of twice its pace over its L frames (their mean skate over
+    the windows that have 5 or more, against the windows' own captured skate); and the stretches at 1.9× or more the
+    pace of the 10 frames before."""
     pos = cache.arrays["positions"]
     stretch, before = [], []
     for i in cache.clip_indices(augmented=False):
@@ -80,17 +94,23 @@ def captured_paces(cache, w, sc: Scorer, frames: int = L // 2, step: int = 2) ->
             stretch.append(p[a:a + frames + 1])
             before.append(p[a - CONTEXT:a + 1, :1])
     stretch, before = np.stack(stretch), np.stack(before)
-    paces, skates = pace(stretch), np.array([sc.skate(s[None]) for s in stretch])
-    gt = sc.skate(w.positions[:, CONTEXT - 1:CONTEXT + L])
-    bins = {f"{lo}-{hi}": {"stretches": int(m.sum()), "skate": round(float(skates[m].mean()), 3)}
+    v, h, w = weighted(stretch, sc)
+    n = np.maximum((w > 0).sum((1, 2)), 1)
+    paces, skates = pace(stretch), (v * w).sum((1, 2)) / n  # each stretch's skate, as Scorer.skate scores it alone
+    planted = (v * w * (h <= 0)).sum((1, 2)) / n  # the planted feet's part of it
+    gt = sc.skate(wins.positions[:, CONTEXT - 1:CONTEXT + L])
+    bins = {f"{lo}-{hi}": {"stretches": int(m.sum()), "skate": round(float(skates[m].mean()), 3),
+                           "planted_skate": round(float(planted[m].mean()), 3)}
             for lo, hi in zip(PACE_BINS[:-1], PACE_BINS[1:]) if (m := (paces >= lo) & (paces < hi)).sum()}
-    matched = [skates[m].mean() for p2 in 2 * pace(w.positions[:, CONTEXT - 1:CONTEXT + L])
-               if (m := np.abs(paces - p2) <= 0.1 * p2).sum() >= 5]
+    twice = [m for p2 in 2 * pace(wins.positions[:, CONTEXT - 1:CONTEXT + L])
+             if (m := np.abs(paces - p2) <= 0.1 * p2).sum() >= 5]
+    matched = [skates[m].mean() for m in twice]
     faster = paces >= 1.9 * pace(before)
     top = round(float(pace(before)[faster].max()), 2) if faster.any() else None
     return {"frames": frames, "stretches": int(len(stretch)), "ground_truth_skate": round(float(gt), 3),
-            "held_out_pace": round(float(pace(w.positions[:, CONTEXT - 1:CONTEXT + L]).mean()), 2), "by_pace": bins,
+            "held_out_pace": round(float(pace(wins.positions[:, CONTEXT - 1:CONTEXT + L]).mean()), 2), "by_pace": bins,
             "twice_the_pace": {"windows": len(matched), "skate": round(float(np.mean(matched)), 3),
+                               "planted_skate": round(float(np.mean([planted[m].mean() for m in twice])), 3),
                                "x_ground_truth": round(float(np.mean(matched) / gt), 2)},
             "doubling_within": {"stretches": int(faster.sum()), "pace_before_max": top,
                                 "skate": round(float(skates[faster].mean()), 3) if faster.any() else None}}
@@ -138,15 +158,18 @@ def main() -> None:
     out["captured_paces"] = cp = captured_paces(cache, w, sc)
     for k, r in out.items():
         if isinstance(r, dict) and "skate" in r:
-            print(f"{k}: skate {r['skate']:.2f} cm/frame")
+            b = r["skate_by_height"]
+            print(f"{k}: skate {r['skate']:.2f} cm/frame: planted feet {b['planted']['skate']:.2f} (sliding "
+                  f"{b['planted']['foot_speed_cm']:.2f} cm/frame), within 2.5 cm above {b['near_floor']['skate']:.2f} "
+                  f"({b['near_floor']['foot_speed_cm']:.2f})")
             for q in ("root_speed_cm", "lowest_foot_cm", "phase_rate"):
                 if q in r:
                     print(f"  {q:15s} first 10 frames {np.mean(r[q][:10]):6.3f}, the rest {np.mean(r[q][10:]):6.3f}")
     print(f"captured {cp['frames']}-frame stretches ({cp['stretches']}), skate by root pace (cm/frame): " +
-          ", ".join(f"{k}: {b['skate']:.2f}" for k, b in cp["by_pace"].items()))
+          ", ".join(f"{k}: {b['skate']:.2f} (planted {b['planted_skate']:.2f})" for k, b in cp["by_pace"].items()))
     t, d = cp["twice_the_pace"], cp["doubling_within"]
     print(f"  at twice each window's pace ({t['windows']} windows): skate {t['skate']:.2f} cm/frame, "
-          f"{t['x_ground_truth']:.2f}x the windows' own {cp['ground_truth_skate']:.2f}")
+          f"{t['x_ground_truth']:.2f}x the windows' own {cp['ground_truth_skate']:.2f} (planted feet {t['planted_skate']:.2f})")
     print(f"  doubling the pace of the 10 frames before: {d['stretches']} stretches" +
           (f", from paces up to {d['pace_before_max']:.2f} cm/frame (held-out windows: {cp['held_out_pace']:.2f}), "
            f"skate {d['skate']:.2f}" if d["stretches"] else ""))

@@ -122,7 +122,8 @@ def test_style_scores_conditions_and_seed_spread(windows, phased_cache, engine, 
         assert all(0 <= row[f"{p}judge_{k}"] <= 1 for p in ("", "second_") for k in ("accuracy", "static"))
     # the reference where one exists: the captured frames replayed at the condition's pace (d = 1 only)
     ref = res["conditions_captured"]
-    assert set(ref) == {"dt=2, d=1"} and ref["dt=2, d=1"]["frames"] == 20  # no reference for a turned target and ref["dt=2, d=1"]["foot_skate"] > 0
+    assert set(ref) == {"dt=2, d=1"} and ref["dt=2, d=1"]["frames"] == 20  # no reference for a turned target
+    assert ref["dt=2, d=1"]["foot_skate"] > 0
     assert ref["dt=2, d=1"]["judge_static"] < 0.5  # real motion at half its pace still moves
     spread = res["seed_spread"]["rsmt"]["10"]
     assert spread["l2p"]["std"] > 0 and spread["l2p"]["mean"] > 0  # samples with target noise differ
@@ -187,9 +188,13 @@ def test_captured_paces_bin_every_stretch_and_score_them_as_the_benchmark(window
     assert out["stretches"] > 50 and sum(b["stretches"] for b in out["by_pace"].values()) <= out["stretches"]
     gt = sc.skate(windows.positions[:, B.CONTEXT - 1:B.CONTEXT + 40])
     assert out["ground_truth_skate"] == round(gt, 3) and 0 < out["held_out_pace"] < 20
+    v, h, w = dp.weighted(windows.positions[:, B.CONTEXT - 1:B.CONTEXT + 40], sc)  # the terms the bins score by
+    assert (v * w).sum() / (w > 0).sum() == pytest.approx(gt, rel=1e-5) and (h <= 0).any() and (w[h <= 0] == 1).all()
+    assert all(0 <= b["planted_skate"] <= b["skate"] for b in out["by_pace"].values())
     t = out["twice_the_pace"]
     if t["windows"]:
         assert t["x_ground_truth"] == pytest.approx(t["skate"] / gt, abs=0.01)
+        assert 0 <= t["planted_skate"] <= t["skate"]
     held = np.zeros((1, 21, *cache.arrays["positions"].shape[1:]))  # a held pose: no pace
     assert dp.pace(held) == 0
 
