@@ -88,6 +88,8 @@ def rows(result: dict) -> dict:
         m = by_len[str(L)]
         r = {"l2p": m["l2p"], "npss": m["npss"], "foot_skate": m["foot_skate"], "skate_x_gt": m["foot_skate"] / gt_skate,
              "last_l2p": m["last_l2p"]}
+        if "lowest_foot" in m:  # skate's guard (runs before session 20 have none)
+            r.update({"lowest_foot": m["lowest_foot"], "lowest_foot_gt": result["ground_truth"][str(L)]["lowest_foot"]})
         st = result.get("style_controls", {}).get("methods", {}).get(name)
         if st:
             r.update({"s2_asked": st["transfer"]["asked"], "s2_own": st["transfer"]["own"],
@@ -100,6 +102,8 @@ def rows(result: dict) -> dict:
                       "dm1_x_unmoved": cond["dt=1, d=-1"]["last_l2p"] / m["last_l2p"],
                       "dt05_skate": cond["dt=0.5, d=1"]["foot_skate"],
                       "dt05_skate_x_gt": cond["dt=0.5, d=1"]["foot_skate"] / gt_skate})
+            if "lowest_foot" in cond["dt=0.5, d=1"]:
+                r["dt05_lowest_foot"] = cond["dt=0.5, d=1"]["lowest_foot"]
             for k in ("90", "180"):  # turned targets (runs before session 19 have none)
                 if f"turn={k}" in cond:
                     r[f"turn{k}_x_unmoved"] = cond[f"turn={k}"]["last_l2p"] / m["last_l2p"]
@@ -115,20 +119,26 @@ def report(study: dict, meta: dict) -> str:
              "judged the asked-for style Y / the context's X; effect size = distance between outputs under different "
              "style clips ÷ under different noise seeds. Moved target: last-frame L2P at d = 2 and d = −1 ÷ the "
              "unmoved one. dt = 0.5: foot skate ÷ ground truth's. Turned target: the same, with the target's offset "
-             "and facing turned by 90° / 180° about the last context root (not an issue target).", "",
+             "and facing turned by 90° / 180° about the last context root (not an issue target). Lowest foot: the "
+             "lowest foot joint's height above its contact height, cm, at L = 40 and at dt = 0.5 (skate's guard: feet "
+             "held off the floor slide without counting).", "",
              "| method | L2P | NPSS | skate ×GT | S2 Y / X | S3 Y / X | effect | d=2 ×unmoved | d=−1 ×unmoved | "
-             "dt=0.5 skate ×GT | turned 90° / 180° ×unmoved |", "|---|---|---|---|---|---|---|---|---|---|---|"]
+             "dt=0.5 skate ×GT | turned 90° / 180° ×unmoved | lowest foot L=40 / dt=0.5 (cm) |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for name, r in study.items():
         style = (f"{pct(r['s2_asked'])} / {pct(r['s2_own'])} | {pct(r['s3_asked'])} / {pct(r['s3_own'])} | "
                  f"{r['effect']:.2f}" if "s2_asked" in r else "— | — | —")
         cond = (f"{r['d2_x_unmoved']:.2f} | {r['dm1_x_unmoved']:.2f} | {r['dt05_skate_x_gt']:.2f}"
                 if "d2_x_unmoved" in r else "— | — | —")
         turn = (f"{r['turn90_x_unmoved']:.2f} / {r['turn180_x_unmoved']:.2f}" if "turn90_x_unmoved" in r else "—")
+        low = (f"{r['lowest_foot']:.2f} / {r['dt05_lowest_foot']:.2f}" if "dt05_lowest_foot" in r else
+               f"{r['lowest_foot']:.2f} / —" if "lowest_foot" in r else "—")
         lines.append(f"| {name} | {r['l2p']:.3f} | {r['npss']:.4f} | {r['skate_x_gt']:.2f} | {style} | {cond} | "
-                     f"{turn} |")
+                     f"{turn} | {low} |")
+    gt = next((r["lowest_foot_gt"] for r in study.values() if "lowest_foot_gt" in r), None)
     lines.append(f"| *target* | *within 10%* | *within 10%* | *≤ {t['skate']}* | *≥ {pct(t['s2'])} Y* | "
                  f"*≥ {pct(t['s3'])} Y* | *≥ {t['effect']:g}* | *≤ {t['moved']:g}* | *≤ {t['moved']:g}* | "
-                 f"*≤ {t['dt_skate']:g}* | — |")
+                 f"*≤ {t['dt_skate']:g}* | — | {'—' if gt is None else f'*captured: {gt:.2f}*'} |")
     lines += ["", footer(meta)]
     return "\n".join(lines) + "\n"
 

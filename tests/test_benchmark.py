@@ -42,12 +42,18 @@ def test_evaluate_layout_and_report(windows, phased_cache, engine, tmp_path):
         for L in ("10", "20"):
             assert {"l2p", "l2q", "npss", "foot_skate", "diversity"} <= set(res["methods"][name][L])
     assert res["methods"]["interpolation"]["20"]["last_l2p"] < 1e-3
+    gt10 = windows.positions[:, B.CONTEXT:B.CONTEXT + 10]
+    assert res["ground_truth"]["10"]["lowest_foot"] == pytest.approx(B.Scorer(windows, cache.spec).lowest_foot(gt10),
+                                                                     abs=1e-5)
+    assert abs(res["ground_truth"]["10"]["lowest_foot"]) < 1.0  # captured feet come down to their contact height
+    assert res["methods"]["zero_velocity"]["10"]["lowest_foot"] == pytest.approx(  # the last context pose, held
+        B.Scorer(windows, cache.spec).lowest_foot(windows.positions[:, B.CONTEXT - 1:B.CONTEXT]), abs=1e-5)
     assert res["methods"]["rsmt"]["10"]["diversity"] > 0  # target noise changes the samples
     assert res["methods"]["zero_velocity"]["10"]["diversity"] == 0
     assert set(res["ground_truth"]) == {"10", "20"} and res["windows"] == len(windows.positions)
     json.dumps(res)
     md = B.report(res, "test")
-    assert "| L2P | interpolation |" in md and "ground truth" in md
+    assert "| L2P | interpolation |" in md and "ground truth" in md and "| Lowest foot (cm above its contact" in md
     B.plot(res, tmp_path / "bench.png")
     assert (tmp_path / "bench.png").stat().st_size > 1000
 
@@ -103,6 +109,7 @@ def test_style_scores_conditions_and_seed_spread(windows, phased_cache, engine, 
     assert set(res["conditions"]) == {"rsmt"}
     assert res["conditions"]["rsmt"]["dt=2, d=1"]["frames"] == 20
     assert res["conditions"]["rsmt"]["dt=1, d=-1"]["frames"] == 10
+    assert all("lowest_foot" in r for r in res["conditions"]["rsmt"].values())
     # a turned target is asked for (positions and rotations turned) and scored turned
     asked, start = [], engine.start
     engine.start = lambda *a, **k: (asked.append(a[3:5]), start(*a, **k))[1]
@@ -164,24 +171,42 @@ def test_attention_figure(windows, engine, tmp_path):
         B.attention_figure(engine, windows, "no-such-style", out)
 
 
-def _duration_profile():
-    """benchmarks/duration_profile.py as a module."""
+def _benchmark_script(name: str = "duration_profile"):
+    """benchmarks/NAME.py as a module."""
     import importlib.util
     import sys
     from pathlib import Path
 
     root = Path(__file__).resolve().parents[1] / "benchmarks"
     sys.path.insert(0, str(root))
-    spec = importlib.util.spec_from_file_location("duration_profile", root / "duration_profile.py")
-    dp = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(dp)
-    return dp
+    spec = importlib.util.spec_from_file_location(name, root / f"{name}.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def test_the_controls_study_reports_the_lowest_foot_and_earlier_rows_without_it():
+    """benchmarks/controls.py: a row's lowest foot at L = 40 and dt = 0.5 (and the captured one's in the target row);
+    a row of an earlier run, which has none, reads —."""
+    c = _benchmark_script("controls")
+    m = {"l2p": 2.0, "npss": 0.18, "foot_skate": 1.1, "last_l2p": 1.0, "lowest_foot": 0.7}
+    cond = {"dt=1, d=2": {"last_l2p": 1.5}, "dt=1, d=-1": {"last_l2p": 1.8},
+            "dt=0.5, d=1": {"foot_skate": 4.4, "lowest_foot": 1.3}}
+    result = {"ground_truth": {"40": {"foot_skate": 1.1, "lowest_foot": 0.05}}, "methods": {"new": {"40": m}},
+              "conditions": {"new": cond}}
+    rows = c.rows(result)
+    assert rows["new"]["lowest_foot"] == 0.7 and rows["new"]["dt05_lowest_foot"] == 1.3
+    assert rows["new"]["dt05_skate_x_gt"] == pytest.approx(4.0)
+    old = {k: v for k, v in rows["new"].items() if "lowest_foot" not in k}
+    md = c.report({"old": old, "new": rows["new"]}, {"windows": 1, "data": "d", "checkpoints": {}, "wall_s": 1.0})
+    assert "| 0.70 / 1.30 |" in md and "*captured: 0.05*" in md
+    assert next(line for line in md.splitlines() if line.startswith("| old |")).endswith("| — |")
 
 
 def test_captured_paces_bin_every_stretch_and_score_them_as_the_benchmark(windows, phased_cache):
     """benchmarks/duration_profile.py's captured_paces: every 20-frame stretch of the original takes is in one pace
     bin, the skate of each is the benchmark's, and the ratio at twice the pace is over the windows' own skate."""
-    dp = _duration_profile()
+    dp = _benchmark_script()
     cache = load_cache(phased_cache)
     sc = B.Scorer(windows, cache.spec)
     out = dp.captured_paces(cache, windows, sc, step=5)

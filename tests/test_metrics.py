@@ -43,6 +43,15 @@ def test_npss_of_time_shift_and_frequency_change():
         pytest.approx(M.npss(faster, base) / 2)
 
 
+def test_lowest_foot_is_the_lower_foot_above_its_own_contact_height():
+    pos = np.zeros((2, 5, 3, 3))
+    pos[..., 1, 1], pos[..., 2, 1] = 4.0, 7.0  # two feet, 4 and 7 cm up
+    assert M.lowest_foot(pos, [1, 2]) == pytest.approx(4.0)
+    assert M.lowest_foot(pos, [1, 2], floor=np.array([3.0, 5.0])) == pytest.approx(1.0)  # each above its own
+    pos[0, :, 2, 1] = -1.0  # a foot through the floor in one window
+    assert M.lowest_foot(pos, [1, 2]) == pytest.approx((-1.0 + 4.0) / 2)
+
+
 def test_foot_skate_of_a_sliding_foot():
     T, J = 11, 3
     pos = np.zeros((1, T, J, 3))

@@ -71,6 +71,13 @@ def foot_skate(positions: np.ndarray, feet: list[int], floor: np.ndarray | float
     return float((v * w).sum() / n) if n else 0.0
 
 
+def lowest_foot(positions: np.ndarray, feet: list[int], floor: np.ndarray | float = 0.0) -> float:
+    """The lowest foot joint's height above ``floor`` (per foot joint: its contact height), averaged over windows and
+    frames (cm). Foot skate's guard: feet held off the floor slide without counting, so a skate that falls while this
+    rises is hovering, not stepping (captured walks: about 0)."""
+    return float((positions[..., feet, 1] - np.asarray(floor)).min(-1).mean())
+
+
 def diversity(samples: np.ndarray) -> dict[str, float]:
     """samples (S, N, T, J, 3): S generations of the same windows. ``rsmt``: mean pairwise MSE of global positions
     (RSMT's definition); ``apd``: mean pairwise Euclidean distance of the whole sequences (the usual APD)."""
