@@ -131,8 +131,8 @@ def report(study: dict, meta: dict) -> str:
         cond = (f"{r['d2_x_unmoved']:.2f} | {r['dm1_x_unmoved']:.2f} | {r['dt05_skate_x_gt']:.2f}"
                 if "d2_x_unmoved" in r else "— | — | —")
         turn = (f"{r['turn90_x_unmoved']:.2f} / {r['turn180_x_unmoved']:.2f}" if "turn90_x_unmoved" in r else "—")
-        low = (f"{r['lowest_foot']:.2f} / {r['dt05_lowest_foot']:.2f}" if "dt05_lowest_foot" in r else
-               f"{r['lowest_foot']:.2f} / —" if "lowest_foot" in r else "—")
+        cm = lambda k: f"{r[k]:.2f}".replace("-0.00", "0.00") if k in r else "—"  # noqa: E731
+        low = f"{cm('lowest_foot')} / {cm('dt05_lowest_foot')}" if "lowest_foot" in r else "—"
         lines.append(f"| {name} | {r['l2p']:.3f} | {r['npss']:.4f} | {r['skate_x_gt']:.2f} | {style} | {cond} | "
                      f"{turn} | {low} |")
     gt = next((r["lowest_foot_gt"] for r in study.values() if "lowest_foot_gt" in r), None)
