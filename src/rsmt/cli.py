@@ -194,6 +194,11 @@ def _parser() -> argparse.ArgumentParser:
     c.add_argument("--style-weight", type=float, default=None, help="weight of the style term")
     c.add_argument("--skate-weight", type=float, default=None,
                    help="weight of the foot-skate term (generated feet's speed where their own height says contact)")
+    c.add_argument("--skate-lift", type=float, default=None, metavar="W",
+                   help="the skate term also lifts a foot that moves near the floor (a gradient to its height, times "
+                        "W), so that it steps rather than slides")
+    c.add_argument("--skate-lift-band", action="store_true", default=None,
+                   help="lift only a foot in the band above its contact height, not one at or under it")
     c.add_argument("--style-dropout", type=float, default=0.0, metavar="SHARE",
                    help="share of style clips replaced by a learned null style, so that --style-strength can "
                         "strengthen a style at inference")
@@ -428,7 +433,8 @@ def _train_overrides(args) -> dict:
     keys = ("steps", "batch_size", "lr", "seed", "checkpoint_every", "style_clips", "bf16", "style_swap",
             "switch_fraction", "move_fraction", "warp_fraction", "style_weight",
             "style_model", "move_target_weight", "decay_start", "skate_weight", "warp_top", "ema",
-            "short_fraction", "warp_ease", "pace_switch", "unseen_takes", "turn_fraction", "turn_max")
+            "short_fraction", "warp_ease", "pace_switch", "unseen_takes", "turn_fraction", "turn_max", "skate_lift",
+            "skate_lift_band")
     for k, least in (("batch_size", 1), ("style_clips", 0), ("lr", 1e-12), ("style_swap", 0), ("move_fraction", 0),
                      ("warp_fraction", 0), ("switch_fraction", 0), ("style_weight", 0),
                      ("move_target_weight", 0), ("decay_start", 0), ("skate_weight", 0), ("warp_top", 0), ("ema", 0),

@@ -95,25 +95,36 @@ def generated_style_features(positions: torch.Tensor, rot6d: torch.Tensor, befor
     return style_features(p, q, spec)[:, 1:]
 
 
+def _contact_height(gt_feet: torch.Tensor, gt_contacts: torch.Tensor) -> torch.Tensor:
+    """(4,) each foot joint's contact height: the contact-weighted mean height of the ground-truth joint in the batch."""
+    return (gt_feet[..., 1] * gt_contacts).sum(dim=(0, 1)) / gt_contacts.sum(dim=(0, 1)).clamp_min(1e-6)
+
+
 def height_contacts(feet: torch.Tensor, gt_feet: torch.Tensor, gt_contacts: torch.Tensor) -> torch.Tensor:
     """Contact weights (B, L, 4) of generated foot joints (B, L, 4, 3) from their heights: 1 at the joint's contact
     height (the contact-weighted mean height of the ground-truth joint in the batch), 0 from 2.5 cm above it."""
-    w = gt_contacts.sum(dim=(0, 1)).clamp_min(1e-6)
-    ground = (gt_feet[..., 1] * gt_contacts).sum(dim=(0, 1)) / w  # (4,)
-    h = (feet[..., 1] - ground).clamp_min(0.0)
+    h = (feet[..., 1] - _contact_height(gt_feet, gt_contacts)).clamp_min(0.0)
     return (2.0 - torch.pow(2.0, h / CONTACT_BAND)).clamp(0.0, 1.0)
 
 
-def foot_skate(feet: torch.Tensor, gt_feet: torch.Tensor, gt_contacts: torch.Tensor, length: int) -> torch.Tensor:
+def foot_skate(feet: torch.Tensor, gt_feet: torch.Tensor, gt_contacts: torch.Tensor, length: int,
+               lift: float = 0.0, band: bool = False) -> torch.Tensor:
     """The benchmark's foot skate (:func:`rsmt.evaluation.metrics.foot_skate`) of generated foot joints ``feet``
     (B, L, 4, 3), differentiable: their speed from frame to frame (the first from the last context frame of
     ``gt_feet`` (B, T, 4, 3)) weighted by :func:`height_contacts` of their own heights (no gradient), averaged over
     the weighted frames. Unlike the contact term it needs no captured contacts, so it scores every row alike: moved,
-    time-warped and swapped rows, whose captured feet are not where the generated ones should be planted."""
+    time-warped and swapped rows, whose captured feet are not where the generated ones should be planted. With
+    ``lift`` the weights also pass a gradient to the heights (``lift`` times that of 2 − 2^{h/2.5}, unclamped below
+    the contact height unless ``band``): a foot that moves near the floor is pushed up as well as slowed; the value is
+    unchanged."""
     sl = slice(CONTEXT, CONTEXT + length)
     p = torch.cat([gt_feet[:, CONTEXT - 1:CONTEXT], feet], dim=1)
     v = ((p[:, 1:] - p[:, :-1]).pow(2).sum(-1) + 1e-8).sqrt()  # (B, L, 4) cm/frame, smooth at rest
     w = height_contacts(feet, gt_feet[:, sl], gt_contacts[:, sl]).detach()
+    if lift:
+        h = feet[..., 1] - _contact_height(gt_feet[:, sl], gt_contacts[:, sl]).detach()
+        s = -lift * torch.pow(2.0, (h.clamp_min(0.0) if band else h) / CONTACT_BAND)
+        w = w + (s - s.detach()) * (w > 0)
     return (v * w).sum() / (w > 0).sum().clamp_min(1)
 
 

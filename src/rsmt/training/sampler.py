@@ -68,6 +68,8 @@ class SamplerTrainConfig(RolloutTrainConfig):
     # in 20: the benchmark's dt = 0.5); the others' lengths are uniform up to the ramped maximum
     style_weight: float = 0.0  # weight of the style term (a frozen style classifier's statistics)
     skate_weight: float = 0.0  # weight of the foot-skate term: generated feet's speed where their height says contact
+    skate_lift: float = 0.0  # the skate term also lifts a foot that moves near the floor (gradient to its height, ×)
+    skate_lift_band: bool = False  # only in the band above the contact height, not a foot at or under it
     style_model: str = ""  # that classifier's folder ("": the bundled style classifier)
     unseen_takes: float = 0.0  # > 0: also train on every other take of the unseen split's styles (the config's
     # fitted_takes; the benchmark leaves their windows out), their batches drawn this share of the updates
@@ -177,7 +179,7 @@ class SamplerObjective:
             })
         if self.t.skate_weight > 0:
             parts["skate"] = foot_skate(r["positions"][:, :, self.feet_all], positions[:, :, self.feet_all],
-                                        b.contacts, length) / L
+                                        b.contacts, length, self.t.skate_lift, self.t.skate_lift_band) / L
         if self.style_model is not None and self.t.style_weight > 0:
             gen = generated_style_features(r["positions"], r["rot6d"], positions[:, CONTEXT - 1],
                                            b.rot6d[:, CONTEXT - 1], self.spec)
