@@ -139,6 +139,26 @@ def test_the_skate_term_is_the_benchmarks_foot_skate(phased_cache):
     assert got == pytest.approx(want, rel=1e-4)
     drag = gen + torch.linspace(0, 40, L)[None, :, None, None] * torch.tensor([1.0, 0.0, 0.0])
     assert float(foot_skate(drag, gt, b.contacts, L)) > got + 1.0
+    # --skate-lift: the same value; the gradient also lifts the dragged feet (and only pushes them up)
+    drag.requires_grad_(True)
+    plain, lifted = foot_skate(drag, gt, b.contacts, L), foot_skate(drag, gt, b.contacts, L, lift=1.0)
+    assert lifted.item() == pytest.approx(plain.item(), rel=1e-6)
+    g0, g1 = (torch.autograd.grad(x, drag)[0][..., 1] for x in (plain, lifted))
+    assert float((g1 - g0).max()) <= 0 and float((g1 - g0).min()) < -1e-4
+
+
+def test_the_ground_term_is_the_lowest_foots_distance_from_its_contact_height(phased_cache):
+    """Captured feet come down to their contact height (the ground term near 0); lifted 3 cm, all of them, it is 3."""
+    from rsmt.training.controls import ground
+
+    cache = load_cache(phased_cache)
+    b = SamplerData(cache, "train", SamplerTrainConfig()).train_batch(3, 8, 0, 0)
+    feet, L = list(cache.spec.feet), 20
+    gt = b.positions[:, :, feet]
+    gen = gt[:, CONTEXT:CONTEXT + L]
+    assert float(ground(gen, gt, b.contacts, L)) < 1.0
+    up = gen + torch.tensor([0.0, 3.0, 0.0])
+    assert float(ground(up, gt, b.contacts, L)) == pytest.approx(3.0, abs=float(ground(gen, gt, b.contacts, L)) + 1e-4)
 
 
 def test_controls_options_train_and_are_recorded(phased_cache, tmp_path, capsys):
@@ -146,17 +166,18 @@ def test_controls_options_train_and_are_recorded(phased_cache, tmp_path, capsys)
     assert _train(phased_cache, out, "--max-steps", "2", "--checkpoint-every", "2", "--style-swap", "0.5",
                   "--move-fraction", "0.5", "--style-weight", "0.2", "--skate-weight", "0.3", "--move-range", "-1.5",
                   "2.5", "--warp-fraction", "0.5", "--warp-top", "0.5", "--warp-ease", "--short-fraction", "0.5",
-                  "--pace-switch", "0.25") == 0
+                  "--pace-switch", "0.25", "--skate-lift", "0.5", "--ground-weight", "2") == 0
     train = json.loads((out / "config.json").read_text())["train"]
     assert (train["style_swap"], train["move_fraction"], train["style_weight"], train["skate_weight"]) == \
         (0.5, 0.5, 0.2, 0.3)
     assert (train["move_min"], train["move_max"], train["warp_fraction"], train["warp_top"]) == (-1.5, 2.5, 0.5, 0.5)
     assert (train["warp_ease"], train["short_fraction"], train["pace_switch"]) == (True, 0.5, 0.25)
+    assert (train["skate_lift"], train["skate_lift_band"], train["ground_weight"]) == (0.5, False, 2.0)
     trainer, batch_at, objective, _ = sampler_session(str(phased_cache), str(MANIFOLD), str(tmp_path / "s"),
                                                       device="cpu", overrides=train, validate=False)
     b = batch_at(0)
     parts = objective.losses(trainer.model, b, 20)
-    assert b.swap.sum() == 2 and {"style", "style_swapped", "skate"} <= set(parts)
+    assert b.swap.sum() == 2 and {"style", "style_swapped", "skate", "ground"} <= set(parts)
     assert all(torch.isfinite(v) for v in parts.values())
     assert parts["style_swapped"] > 0
 
@@ -166,6 +187,7 @@ def test_controls_options_train_and_are_recorded(phased_cache, tmp_path, capsys)
     (["--decay-start", "2"], "--decay-start is a share, between 0 and 1"),
     (["--move-fraction", "-0.1"], "--move-fraction must be non-negative"),
     (["--pace-switch", "-0.5"], "--pace-switch must be non-negative"),
+    (["--ground-weight", "-1"], "--ground-weight must be non-negative"),
     (["--move-range", "2", "-1"], "--move-range needs LO < HI"),
     (["--warp-top", "1.5"], "--warp-top is a share"),
     (["--init", "MANIFOLD"], "not a sampler"),

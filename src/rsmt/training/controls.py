@@ -128,6 +128,15 @@ def foot_skate(feet: torch.Tensor, gt_feet: torch.Tensor, gt_contacts: torch.Ten
     return (v * w).sum() / (w > 0).sum().clamp_min(1)
 
 
+def ground(feet: torch.Tensor, gt_feet: torch.Tensor, gt_contacts: torch.Tensor, length: int) -> torch.Tensor:
+    """The lowest of the generated foot joints ``feet`` (B, L, 4, 3) above or under its contact height (the batch's,
+    as :func:`height_contacts`), |cm| averaged over rows and frames: a walk keeps a foot on the floor, so a foot
+    lifted to step leaves the other planted (the benchmark's lowest foot, as a loss)."""
+    sl = slice(CONTEXT, CONTEXT + length)
+    h = feet[..., 1] - _contact_height(gt_feet[:, sl], gt_contacts[:, sl]).detach()
+    return h.min(dim=-1).values.abs().mean()
+
+
 def _move_ramp(b, length: int) -> torch.Tensor:
     """(T,) the smoothstep over the ``length`` generated frames of a moved or turned row: 0 up to the last context
     frame, 1 at the target and after it."""

@@ -24,9 +24,9 @@ from rsmt.errors import DataError
 from rsmt.models.manifold import PhaseManifold
 from rsmt.models.constants import CONTEXT_FRAMES as CONTEXT, STYLE_FRAMES
 from rsmt.models.sampler import SamplerConfig, StyleSampler
-from rsmt.training.controls import (foot_skate, generated_style_features, height_contacts, load_style_model,
-                                    move_targets, pace_switches, style_distance, swap_style_clips, time_warp,
-                                    turn_targets, window_paces)
+from rsmt.training.controls import (foot_skate, generated_style_features, ground, height_contacts,
+                                    load_style_model, move_targets, pace_switches, style_distance, swap_style_clips,
+                                    time_warp, turn_targets, window_paces)
 from rsmt.training.distributed import cleanup, init_distributed, wrap_model
 from rsmt.training.loop import (RolloutTrainConfig, Trainer, bf16_on, init_record, rollout_lr, run, step_seed,
                                 validation_means, warm_start_files)
@@ -70,6 +70,7 @@ class SamplerTrainConfig(RolloutTrainConfig):
     skate_weight: float = 0.0  # weight of the foot-skate term: generated feet's speed where their height says contact
     skate_lift: float = 0.0  # the skate term also lifts a foot that moves near the floor (gradient to its height, ×)
     skate_lift_band: bool = False  # only in the band above the contact height, not a foot at or under it
+    ground_weight: float = 0.0  # weight of the ground term: the lowest generated foot's |height| above its contact height
     style_model: str = ""  # that classifier's folder ("": the bundled style classifier)
     unseen_takes: float = 0.0  # > 0: also train on every other take of the unseen split's styles (the config's
     # fitted_takes; the benchmark leaves their windows out), their batches drawn this share of the updates
@@ -180,6 +181,9 @@ class SamplerObjective:
         if self.t.skate_weight > 0:
             parts["skate"] = foot_skate(r["positions"][:, :, self.feet_all], positions[:, :, self.feet_all],
                                         b.contacts, length, self.t.skate_lift, self.t.skate_lift_band) / L
+        if self.t.ground_weight > 0:
+            parts["ground"] = ground(r["positions"][:, :, self.feet_all], positions[:, :, self.feet_all],
+                                     b.contacts, length) / L
         if self.style_model is not None and self.t.style_weight > 0:
             gen = generated_style_features(r["positions"], r["rot6d"], positions[:, CONTEXT - 1],
                                            b.rot6d[:, CONTEXT - 1], self.spec)
@@ -195,6 +199,7 @@ class SamplerObjective:
         phase = sum(parts[k] for k in PHASE_TERMS if k in parts)
         style = t.style_weight * parts["style"] if "style" in parts else 0.0
         skate = t.skate_weight * parts["skate"] if "skate" in parts else 0.0
+        skate = skate + (t.ground_weight * parts["ground"] if "ground" in parts else 0.0)
         return parts["pos"] + parts["rot"] + t.target_weight * parts["target"] + t.phase_weight * phase + \
             t.contact_weight * parts["contact"] + style + skate
 
