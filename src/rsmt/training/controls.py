@@ -33,7 +33,9 @@ Three changes to some rows of each batch reward the controls instead:
   slower, which is what a changed duration asks (the benchmark's dt = 0.5 is s = 2).
 - **The skate term** (``skate_weight``, every row): the benchmark's foot-skate measure on the generated feet, with
   contacts from their own heights (:func:`foot_skate`): the planted-feet signal for the rows whose captured feet no
-  longer fit (moved, warped and swapped rows), where the contact term's captured contacts say nothing.
+  longer fit (moved, warped and swapped rows), where the contact term's captured contacts say nothing. With
+  ``skate_lift`` its weights also lift a moving foot; the **ground term** (``ground_weight``, :func:`ground`) keeps
+  the lowest foot on the floor (probes, not in the bundled recipe).
 - **The style term** (``style_weight``, every row): the mean and standard deviation over time of a frozen style
   classifier's last two layers on the generated frames against the same statistics on a crop of the style clip of the
   generated length (the style guidance of SMooDi). The classifier is the benchmark's style classifier, never the

@@ -199,9 +199,9 @@ class SamplerObjective:
         phase = sum(parts[k] for k in PHASE_TERMS if k in parts)
         style = t.style_weight * parts["style"] if "style" in parts else 0.0
         skate = t.skate_weight * parts["skate"] if "skate" in parts else 0.0
-        skate = skate + (t.ground_weight * parts["ground"] if "ground" in parts else 0.0)
+        ground_ = t.ground_weight * parts["ground"] if "ground" in parts else 0.0
         return parts["pos"] + parts["rot"] + t.target_weight * parts["target"] + t.phase_weight * phase + \
-            t.contact_weight * parts["contact"] + style + skate
+            t.contact_weight * parts["contact"] + style + skate + ground_
 
     def __call__(self, model, b: Batch) -> torch.Tensor:
         return self.total(self.losses(model, b, self.length_at(b.step)))
