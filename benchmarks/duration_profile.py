@@ -26,7 +26,7 @@ import numpy as np
 import torch
 
 from rsmt.evaluation.benchmark import CONTEXT, ModelMethod, Scorer, replayed
-from rsmt.evaluation.metrics import SKATE_HEIGHT
+from rsmt.evaluation.metrics import skate_terms
 from rsmt.io import atomic_write_json
 from rsmt.phase.label import from_phase_vector
 from rsmt.training.controls import resample, warp_time
@@ -37,22 +37,13 @@ from controls import probe_arguments, probe_windows  # noqa: E402
 L = 40
 
 
-def weighted(p: np.ndarray, sc: Scorer):
-    """The benchmark's skate terms of ``p`` (N, T, J, 3): foot speeds v, heights above the contact heights h and
-    weights w (N, T − 1, feet)."""
-    f = p[..., sc.feet, :]
-    h = f[:, 1:, :, 1] - sc.floor
-    return (np.linalg.norm(f[:, 1:] - f[:, :-1], axis=-1), h,
-            np.clip(2.0 - np.power(2.0, h / SKATE_HEIGHT), 0.0, 1.0))
-
-
 def profile(p: np.ndarray, sc: Scorer) -> dict:
     """Per frame of ``p`` (N, T, J, 3; frame 0 the last context frame): skate contributions (v·w summed over windows and
     feet, over all weighted frames: they sum to the benchmark's skate), lowest foot height above its contact height,
     root speed; and the benchmark's skate over the whole (:meth:`Scorer.skate`), split by the foot's height: at or
     under its contact height (weight 1: a planted foot that slides) and in the 2.5 cm above (lifting off or touching
     down), with each band's mean foot speed."""
-    v, h, w = weighted(p, sc)
+    v, h, w = skate_terms(p, sc.feet, sc.floor)
     n = max(int((w > 0).sum()), 1)
     planted, near = h <= 0, (h > 0) & (w > 0)
     bands = {band: {"skate": round(float((v * w)[m].sum() / n), 3), "foot_speed_cm": round(float(v[m].mean()), 3),
@@ -94,7 +85,7 @@ def captured_paces(cache, wins, sc: Scorer, frames: int = L // 2, step: int = 2)
             stretch.append(p[a:a + frames + 1])
             before.append(p[a - CONTEXT:a + 1, :1])
     stretch, before = np.stack(stretch), np.stack(before)
-    v, h, w = weighted(stretch, sc)
+    v, h, w = skate_terms(stretch, sc.feet, sc.floor)
     n = np.maximum((w > 0).sum((1, 2)), 1)
     paces, skates = pace(stretch), (v * w).sum((1, 2)) / n  # each stretch's skate, as Scorer.skate scores it alone
     planted = (v * w * (h <= 0)).sum((1, 2)) / n  # the planted feet's part of it

@@ -7,6 +7,7 @@ import pytest
 
 from rsmt.data.cache import load_cache
 from rsmt.evaluation import benchmark as B
+from rsmt.evaluation import metrics as M
 from rsmt.motion import quat
 
 
@@ -213,7 +214,7 @@ def test_captured_paces_bin_every_stretch_and_score_them_as_the_benchmark(window
     assert out["stretches"] > 50 and sum(b["stretches"] for b in out["by_pace"].values()) <= out["stretches"]
     gt = sc.skate(windows.positions[:, B.CONTEXT - 1:B.CONTEXT + 40])
     assert out["ground_truth_skate"] == round(gt, 3) and 0 < out["held_out_pace"] < 20
-    v, h, w = dp.weighted(windows.positions[:, B.CONTEXT - 1:B.CONTEXT + 40], sc)  # the terms the bins score by
+    v, h, w = M.skate_terms(windows.positions[:, B.CONTEXT - 1:B.CONTEXT + 40], sc.feet, sc.floor)  # the bins' terms
     assert (v * w).sum() / (w > 0).sum() == pytest.approx(gt, rel=1e-5) and (h <= 0).any() and (w[h <= 0] == 1).all()
     assert all(0 <= b["planted_skate"] <= b["skate"] for b in out["by_pace"].values())
     t = out["twice_the_pace"]

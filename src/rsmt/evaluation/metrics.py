@@ -60,13 +60,18 @@ def npss_batch_mean(pred: np.ndarray, gt: np.ndarray, batch: int = 32) -> float:
     return float(np.mean(vals))
 
 
-def foot_skate(positions: np.ndarray, feet: list[int], floor: np.ndarray | float = 0.0) -> float:
-    """Σ v·w / #(w > 0) over feet and frames: v = ‖p_{t+1} − p_t‖ (cm/frame), w = clamp(2 − 2^{h/2.5}, 0, 1) with
-    h the foot joint's height at t+1 above ``floor`` (per foot joint: its contact height)."""
+def skate_terms(positions: np.ndarray, feet: list[int], floor: np.ndarray | float = 0.0):
+    """Foot skate's terms (N, T − 1, feet): speeds v = ‖p_{t+1} − p_t‖ (cm/frame), heights h of the foot joints at
+    t+1 above ``floor`` (per foot joint: its contact height) and weights w = clamp(2 − 2^{h/2.5}, 0, 1)."""
     p = positions[..., feet, :]
-    v = np.linalg.norm(p[:, 1:] - p[:, :-1], axis=-1)
     h = p[:, 1:, :, 1] - np.asarray(floor)
-    w = np.clip(2.0 - np.power(2.0, h / SKATE_HEIGHT), 0.0, 1.0)
+    return (np.linalg.norm(p[:, 1:] - p[:, :-1], axis=-1), h,
+            np.clip(2.0 - np.power(2.0, h / SKATE_HEIGHT), 0.0, 1.0))
+
+
+def foot_skate(positions: np.ndarray, feet: list[int], floor: np.ndarray | float = 0.0) -> float:
+    """Σ v·w / #(w > 0) over feet and frames (:func:`skate_terms`)."""
+    v, _, w = skate_terms(positions, feet, floor)
     n = (w > 0).sum()
     return float((v * w).sum() / n) if n else 0.0
 

@@ -174,10 +174,10 @@ def run_demo(out: str | Path, checkpoint: str | Path | None = None, preview: boo
         moved_titles.append(f"d = {d:g}: last root {err:.0f} cm off")
         moved_marks.append(target_root + shift)
     # a turned target: the target pose turned by TURN degrees about the vertical through the last context root
+    from rsmt.evaluation.benchmark import turned  # as the benchmark turns its targets (imports torch, as the engine)
+
     ground = context_root * [1.0, 0.0, 1.0]
-    q = features.yaw_quat(np.array(np.deg2rad(TURN)))
-    turned_pose = quat.mul_vec(np.broadcast_to(q, pos[target_frame].shape[:-1] + (4,)),
-                               pos[target_frame] - ground) + ground
+    turned_pose = turned(pos[target_frame] - ground, TURN) + ground
     turned_target = placed(target, target_frame, turned_pose, engine.spec)
     file = f"turned_{TURN:g}.bvh"
     motion, err, _ = transition(file, turned_target, own_style)
