@@ -90,6 +90,9 @@ def rows(result: dict) -> dict:
              "last_l2p": m["last_l2p"]}
         if "lowest_foot" in m:  # skate's guard (runs before session 20 have none)
             r.update({"lowest_foot": m["lowest_foot"], "lowest_foot_gt": result["ground_truth"][str(L)]["lowest_foot"]})
+        gt_matched = result["ground_truth"][str(L)].get("foot_skate_matched")
+        if "foot_skate_matched" in m:  # the floor-matched skate (runs before session 21 have none)
+            r["skate_matched_x_gt"] = m["foot_skate_matched"] / gt_matched
         st = result.get("style_controls", {}).get("methods", {}).get(name)
         if st:
             r.update({"s2_asked": st["transfer"]["asked"], "s2_own": st["transfer"]["own"],
@@ -104,6 +107,8 @@ def rows(result: dict) -> dict:
                       "dt05_skate_x_gt": cond["dt=0.5, d=1"]["foot_skate"] / gt_skate})
             if "lowest_foot" in cond["dt=0.5, d=1"]:
                 r["dt05_lowest_foot"] = cond["dt=0.5, d=1"]["lowest_foot"]
+            if "foot_skate_matched" in cond["dt=0.5, d=1"]:
+                r["dt05_skate_matched_x_gt"] = cond["dt=0.5, d=1"]["foot_skate_matched"] / gt_matched
             for k in ("90", "180"):  # turned targets (runs before session 19 have none)
                 if f"turn={k}" in cond:
                     r[f"turn{k}_x_unmoved"] = cond[f"turn={k}"]["last_l2p"] / m["last_l2p"]
@@ -121,19 +126,22 @@ def report(study: dict, meta: dict) -> str:
              "unmoved one. dt = 0.5: foot skate ÷ ground truth's. Turned target: the same, with the target's offset "
              "and facing turned by 90° / 180° about the last context root (not an issue target). Lowest foot: the "
              "lowest foot joint's height above its contact height, cm, at L = 40 and at dt = 0.5 (skate's guard: feet "
-             "held off the floor slide without counting).", "",
-             "| method | L2P | NPSS | skate ×GT | S2 Y / X | S3 Y / X | effect | d=2 ×unmoved | d=−1 ×unmoved | "
-             "dt=0.5 skate ×GT | turned 90° / 180° ×unmoved | lowest foot L=40 / dt=0.5 (cm) |",
+             "held off the floor slide without counting). In brackets: the skate with each window's floor at its own "
+             "median lowest foot, ÷ ground truth's scored so (the guard inside the measure; — for earlier rows).",
+             "", "| method | L2P | NPSS | skate ×GT (floor-matched) | S2 Y / X | S3 Y / X | effect | d=2 ×unmoved | "
+             "d=−1 ×unmoved | dt=0.5 skate ×GT (floor-matched) | turned 90° / 180° ×unmoved | lowest foot L=40 / dt=0.5 (cm) |",
              "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for name, r in study.items():
         style = (f"{pct(r['s2_asked'])} / {pct(r['s2_own'])} | {pct(r['s3_asked'])} / {pct(r['s3_own'])} | "
                  f"{r['effect']:.2f}" if "s2_asked" in r else "— | — | —")
+        matched = lambda k: f" ({r[k]:.2f})" if k in r else ""  # noqa: E731
         cond = (f"{r['d2_x_unmoved']:.2f} | {r['dm1_x_unmoved']:.2f} | {r['dt05_skate_x_gt']:.2f}"
-                if "d2_x_unmoved" in r else "— | — | —")
+                f"{matched('dt05_skate_matched_x_gt')}" if "d2_x_unmoved" in r else "— | — | —")
         turn = (f"{r['turn90_x_unmoved']:.2f} / {r['turn180_x_unmoved']:.2f}" if "turn90_x_unmoved" in r else "—")
         cm = lambda k: f"{r[k]:.2f}".replace("-0.00", "0.00") if k in r else "—"  # noqa: E731
         low = f"{cm('lowest_foot')} / {cm('dt05_lowest_foot')}" if "lowest_foot" in r else "—"
-        lines.append(f"| {name} | {r['l2p']:.3f} | {r['npss']:.4f} | {r['skate_x_gt']:.2f} | {style} | {cond} | "
+        lines.append(f"| {name} | {r['l2p']:.3f} | {r['npss']:.4f} | {r['skate_x_gt']:.2f}"
+                     f"{matched('skate_matched_x_gt')} | {style} | {cond} | "
                      f"{turn} | {low} |")
     gt = next((r["lowest_foot_gt"] for r in study.values() if "lowest_foot_gt" in r), None)
     lines.append(f"| *target* | *within 10%* | *within 10%* | *≤ {t['skate']}* | *≥ {pct(t['s2'])} Y* | "

@@ -24,6 +24,17 @@ def test_windows_are_in_their_window_frame(windows, phased_cache):
     assert windows.style_clip.shape[1:] == (120, 12 * spec.skeleton.num_joints)
 
 
+def test_captured_feet_held_up_skate_less_but_not_on_the_matched_floor(windows, phased_cache):
+    """The floor-matched skate is the guard inside the measure: the captured frames lifted 1 cm slide the same but
+    skate far less on the contact heights, while on each window's own floor they skate as before."""
+    sc = B.Scorer(windows, load_cache(phased_cache).spec)
+    gt = windows.positions[:, B.CONTEXT - 1:B.CONTEXT + 40]
+    up = gt + np.array([0.0, 1.0, 0.0])
+    assert sc.skate(up) < 0.8 * sc.skate(gt)
+    assert sc.lowest_foot(up) == pytest.approx(sc.lowest_foot(gt) + 1.0)
+    assert M.matched_skate(up, sc.feet, sc.floor) == pytest.approx(M.matched_skate(gt, sc.feet, sc.floor))
+
+
 def test_baselines(windows, phased_cache):
     sk = load_cache(phased_cache).skeleton
     p, q = B.interpolation(windows, 20, sk)
@@ -110,7 +121,7 @@ def test_style_scores_conditions_and_seed_spread(windows, phased_cache, engine, 
     assert set(res["conditions"]) == {"rsmt"}
     assert res["conditions"]["rsmt"]["dt=2, d=1"]["frames"] == 20
     assert res["conditions"]["rsmt"]["dt=1, d=-1"]["frames"] == 10
-    assert all("lowest_foot" in r for r in res["conditions"]["rsmt"].values())
+    assert all({"lowest_foot", "foot_skate_matched"} <= set(r) for r in res["conditions"]["rsmt"].values())
     # a turned target is asked for (positions and rotations turned) and scored turned
     asked, start = [], engine.start
     engine.start = lambda *a, **k: (asked.append(a[3:5]), start(*a, **k))[1]
@@ -202,6 +213,15 @@ def test_the_controls_study_reports_the_lowest_foot_and_earlier_rows_without_it(
     md = c.report({"old": old, "new": rows["new"]}, {"windows": 1, "data": "d", "checkpoints": {}, "wall_s": 1.0})
     assert "| 0.70 / 1.30 |" in md and "*captured: 0.05*" in md
     assert next(line for line in md.splitlines() if line.startswith("| old |")).endswith("| — |")
+    m["foot_skate_matched"], cond["dt=0.5, d=1"]["foot_skate_matched"] = 1.32, 5.5  # the floor-matched skate
+    result["ground_truth"]["40"]["foot_skate_matched"] = 1.1
+    rows = c.rows(result)
+    assert rows["new"]["skate_matched_x_gt"] == pytest.approx(1.2)
+    assert rows["new"]["dt05_skate_matched_x_gt"] == pytest.approx(5.0)
+    md = c.report({"old": old, "new": rows["new"]}, {"windows": 1, "data": "d", "checkpoints": {}, "wall_s": 1.0})
+    new = next(line for line in md.splitlines() if line.startswith("| new |"))
+    assert "| 1.00 (1.20) |" in new and "| 4.00 (5.00) |" in new
+    assert "(" not in next(line for line in md.splitlines() if line.startswith("| old |"))
 
 
 def test_captured_paces_bin_every_stretch_and_score_them_as_the_benchmark(windows, phased_cache):

@@ -52,6 +52,25 @@ def test_lowest_foot_is_the_lower_foot_above_its_own_contact_height():
     assert M.lowest_foot(pos, [1, 2]) == pytest.approx((-1.0 + 4.0) / 2)
 
 
+def test_the_floor_matched_skate_ignores_how_high_a_window_is_held():
+    T = 11
+    pos = np.zeros((2, T, 2, 3))
+    pos[:, :, 0, 0] = np.arange(T)  # one foot slides 1 cm/frame; the other stays put, higher
+    pos[:, :, 0, 1], pos[:, :, 1, 1] = 2.0, 6.0
+    pos[1, :, 0, 1] = -0.5  # in the second window the sliding foot is under its contact height
+    w = 2.0 - 2.0 ** (2.0 / M.SKATE_HEIGHT)
+    assert M.foot_skate(pos, [0, 1]) == pytest.approx((10 * w + 10) / 20)  # 2 cm up, the slide barely counts
+    floor = M.matched_floor(pos, [0, 1])
+    assert floor.shape == (2, 1, 2) and floor[0].tolist() == [[2.0, 2.0]] and floor[1].tolist() == [[-0.5, -0.5]]
+    assert M.matched_skate(pos, [0, 1]) == pytest.approx(1.0)  # on its own floor: a planted foot that slides
+    for lift in (-3.0, 0.7, 5.0):  # a window lifted or sunk as a whole skates the same
+        assert M.matched_skate(pos + [0.0, lift, 0.0], [0, 1]) == pytest.approx(1.0)
+    f = np.array([0.5, 1.0])  # moved from each joint's own contact height
+    assert M.matched_floor(pos, [0, 1], f)[0].tolist() == [[2.0, 2.5]]
+    pos[0, :4, 0, 1] = 20.0  # a few frames with both feet up (a run's flight) do not move the median
+    assert M.matched_floor(pos, [0, 1])[0].tolist() == [[2.0, 2.0]]
+
+
 def test_foot_skate_of_a_sliding_foot():
     T, J = 11, 3
     pos = np.zeros((1, T, J, 3))

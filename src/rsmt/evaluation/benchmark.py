@@ -237,14 +237,18 @@ class Scorer:
         flat = lambda q: q.reshape(*q.shape[:2], -1)  # noqa: E731
         return {"l2p": M.l2p(pred_p, gt_p, *self.p_stats), "l2q": M.l2q(pred_q, gt_q, *self.q_stats),
                 "npss": M.npss(flat(pred_q), flat(gt_q)), "npss_batch_mean": M.npss_batch_mean(flat(pred_q), flat(gt_q)),
-                "foot_skate": self.skate(pred_p), "lowest_foot": self.lowest_foot(pred_p),
-                "last_l2p": self.last_l2p(pred_p, gt_p)}
+                **self.feet_on_floor(pred_p), "last_l2p": self.last_l2p(pred_p, gt_p)}
 
     def skate(self, pred_p) -> float:
         return M.foot_skate(pred_p, self.feet, self.floor)
 
     def lowest_foot(self, pred_p) -> float:
         return M.lowest_foot(pred_p, self.feet, self.floor)
+
+    def feet_on_floor(self, pred_p) -> dict:
+        """Foot skate, its floor-matched reading and the lowest foot (design §5.2)."""
+        return {"foot_skate": self.skate(pred_p), "foot_skate_matched": M.matched_skate(pred_p, self.feet, self.floor),
+                "lowest_foot": self.lowest_foot(pred_p)}
 
     def last_l2p(self, pred_p, gt_p) -> float:
         return M.l2p(pred_p[:, -1:], gt_p[:, -1:], *self.p_stats)
@@ -301,8 +305,7 @@ def evaluate(methods: dict, w: Windows, skeleton, spec, lengths=(10, 20, 40), se
             pred_p, pred_q = fn(w, base, skeleton, frames=int(round(dt * base)), distance=d, turn=turn)
             target = moved_target(w, base, d, turn)[:, 1:]
             row = {"frames": int(round(dt * base)), "last_l2p": sc.last_l2p(pred_p, target),
-                   "foot_skate": sc.skate(pred_p), "lowest_foot": sc.lowest_foot(pred_p),
-                   **kept_style(pred_p, pred_q, w.style, judge, second_judge)}
+                   **sc.feet_on_floor(pred_p), **kept_style(pred_p, pred_q, w.style, judge, second_judge)}
             result.setdefault("conditions", {}).setdefault(name, {})[L] = rnd(row)
             continue
         pred_p, pred_q = fn(w, L, skeleton)
@@ -339,12 +342,10 @@ def evaluate(methods: dict, w: Windows, skeleton, spec, lengths=(10, 20, 40), se
                 key: {"mean": round(float(np.mean([x[key] for x in scores])), 6),
                       "std": round(float(np.std([x[key] for x in scores])), 6)} for key in SPREAD_KEYS}
         result["methods"].setdefault(name, {})[str(L)] = rnd(row)
-        result["ground_truth"].setdefault(str(L), {}).update(
-            {"foot_skate": round(sc.skate(gt_p), 6), "lowest_foot": round(sc.lowest_foot(gt_p), 6)})
+        result["ground_truth"].setdefault(str(L), {}).update(rnd(sc.feet_on_floor(gt_p)))
         for k, m in subsets.items():
             result["subsets"][k]["methods"].setdefault(name, {})[str(L)] = rnd(sub_rows[k])
-            result["subsets"][k]["ground_truth"][str(L)] = {"foot_skate": round(sc.skate(gt_p[m]), 6),
-                                                            "lowest_foot": round(sc.lowest_foot(gt_p[m]), 6)}
+            result["subsets"][k]["ground_truth"][str(L)] = rnd(sc.feet_on_floor(gt_p[m]))
     if result.get("conditions") and (judge is not None or second_judge is not None):
         result["conditions_captured"] = captured_conditions(w, conditions, max(lengths), sc, judge, second_judge)
     if "seed_spread" in result:
@@ -370,8 +371,7 @@ def captured_conditions(w: Windows, conditions: dict, L: int, sc, judge=None, se
         sl = slice(CONTEXT - 1, CONTEXT + L)
         p, q = replayed(w.positions[:, sl], int(round(dt * L)), w.rotations[:, sl])
         p, q = p[:, 1:], q[:, 1:]
-        row = {"frames": int(round(dt * L)), "foot_skate": sc.skate(p), "lowest_foot": sc.lowest_foot(p),
-               **kept_style(p, q, w.style, judge, second_judge)}
+        row = {"frames": int(round(dt * L)), **sc.feet_on_floor(p), **kept_style(p, q, w.style, judge, second_judge)}
         out[name] = {k: round(float(v), 6) if k != "frames" else v for k, v in row.items()}
     return out
 
@@ -687,7 +687,8 @@ ORDER = ["rsmt", "rsmt_no_phase", "rsmt_no_atn", "interpolation", "zero_velocity
 
 BLOCKS = [("L2P", "l2p"), ("L2Q", "l2q"), ("NPSS (power-weighted)", "npss"),
           ("NPSS (authors' mean of batch values, 32 windows)", "npss_batch_mean"),
-          ("Foot skate (cm/frame)", "foot_skate"), ("Lowest foot (cm above its contact height)", "lowest_foot"),
+          ("Foot skate (cm/frame)", "foot_skate"),
+          ("Foot skate, floor matched (cm/frame)", "foot_skate_matched"), ("Lowest foot (cm above its contact height)", "lowest_foot"),
           ("Diversity (RSMT: mean pairwise MSE, cm²)", "diversity"),
           ("APD (mean pairwise distance, cm)", "apd"), ("Last-frame L2P", "last_l2p"),
           ("Style accuracy (classifier; windows of a style it knows)", "style_accuracy"),
@@ -758,6 +759,7 @@ def report(result: dict, title: str) -> str:
                 "target offset ×d; turn: the target's offset and facing turned by that many degrees about the last "
                 "context root)", "", "| metric | method | " + " | ".join(keys) + " |", "|---|---|" + "---|" * len(keys)]
         for title_, key in [("Last-frame L2P", "last_l2p"), ("Foot skate (cm/frame)", "foot_skate"),
+                            ("Foot skate, floor matched (cm/frame)", "foot_skate_matched"),
                             ("Lowest foot (cm above its contact height)", "lowest_foot"),
                             ("Judged its own style (judge)", "judge_accuracy"),
                             ("Judged static (judge)", "judge_static"),

@@ -83,6 +83,21 @@ def lowest_foot(positions: np.ndarray, feet: list[int], floor: np.ndarray | floa
     return float((positions[..., feet, 1] - np.asarray(floor)).min(-1).mean())
 
 
+def matched_floor(positions: np.ndarray, feet: list[int], floor: np.ndarray | float = 0.0) -> np.ndarray:
+    """Each window's floor (N, 1, feet): ``floor`` (per foot joint: its contact height) moved by the window's own
+    median lowest foot, up or down. Foot skate scored on it (:func:`matched_skate`) is the same for a window lifted
+    or lowered as a whole, so it cannot fall by hovering; the median, not the mean, so that the flight frames of a run
+    (both feet up) do not raise it. The offset itself is the lowest foot's to report (:func:`lowest_foot`)."""
+    floor = np.broadcast_to(np.asarray(floor, dtype=float), (len(feet),))
+    offset = np.median((positions[..., feet, 1] - floor).min(-1), axis=-1)  # (N,)
+    return floor + offset[:, None, None]
+
+
+def matched_skate(positions: np.ndarray, feet: list[int], floor: np.ndarray | float = 0.0) -> float:
+    """:func:`foot_skate` with each window's floor at its own median lowest foot (:func:`matched_floor`)."""
+    return foot_skate(positions, feet, matched_floor(positions, feet, floor))
+
+
 def diversity(samples: np.ndarray) -> dict[str, float]:
     """samples (S, N, T, J, 3): S generations of the same windows. ``rsmt``: mean pairwise MSE of global positions
     (RSMT's definition); ``apd``: mean pairwise Euclidean distance of the whole sequences (the usual APD)."""
