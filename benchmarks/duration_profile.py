@@ -13,7 +13,8 @@ stretches that follow 10 frames at under half their pace (a gait that doubles it
 
 The windows, the contact heights and the skate measure are the benchmark's (:mod:`rsmt.evaluation.benchmark`); the
 phase rate is the amplitude-weighted mean of each phase channel's angle step (radians per frame). Each skate is also
-split by the foot's height: planted (at or under its contact height) and the 2.5 cm band above.
+split by the foot's height: planted (at or under its contact height) and the 2.5 cm band above, and read on each
+window's (each stretch's) own floor too (the benchmark's floor-matched skate).
 """
 
 from __future__ import annotations
@@ -26,7 +27,7 @@ import numpy as np
 import torch
 
 from rsmt.evaluation.benchmark import CONTEXT, ModelMethod, Scorer, replayed
-from rsmt.evaluation.metrics import skate_terms
+from rsmt.evaluation.metrics import matched_floor, matched_skate, skate_terms
 from rsmt.io import atomic_write_json
 from rsmt.phase.label import from_phase_vector
 from rsmt.training.controls import resample, warp_time
@@ -40,7 +41,7 @@ L = 40
 def profile(p: np.ndarray, sc: Scorer) -> dict:
     """Per frame of ``p`` (N, T, J, 3; frame 0 the last context frame): skate contributions (v·w summed over windows and
     feet, over all weighted frames: they sum to the benchmark's skate), lowest foot height above its contact height,
-    root speed; and the benchmark's skate over the whole (:meth:`Scorer.skate`), split by the foot's height: at or
+    root speed; and the benchmark's skate over the whole (:meth:`Scorer.skate`; and floor-matched), split by the foot's height: at or
     under its contact height (weight 1: a planted foot that slides) and in the 2.5 cm above (lifting off or touching
     down), with each band's mean foot speed."""
     v, h, w = skate_terms(p, sc.feet, sc.floor)
@@ -49,7 +50,8 @@ def profile(p: np.ndarray, sc: Scorer) -> dict:
     bands = {band: {"skate": round(float((v * w)[m].sum() / n), 3), "foot_speed_cm": round(float(v[m].mean()), 3),
                     "share_of_weighted": round(float(m.sum() / n), 3)}
              for band, m in (("planted", planted), ("near_floor", near))}
-    return {"skate": sc.skate(p), "skate_by_height": bands, "skate_share": ((v * w).sum((0, 2)) / n).round(3).tolist(),
+    return {"skate": sc.skate(p), "skate_matched": round(matched_skate(p, sc.feet, sc.floor), 3),
+            "skate_by_height": bands, "skate_share": ((v * w).sum((0, 2)) / n).round(3).tolist(),
             "lowest_foot_cm": h.min(-1).mean(0).round(2).tolist(),
             "root_speed_cm": np.linalg.norm(np.diff(p[:, :, 0, [0, 2]], axis=1), axis=-1).mean(0).round(2).tolist()}
 
@@ -89,7 +91,10 @@ def captured_paces(cache, wins, sc: Scorer, frames: int = L // 2, step: int = 2)
     n = np.maximum((w > 0).sum((1, 2)), 1)
     paces, skates = pace(stretch), (v * w).sum((1, 2)) / n  # each stretch's skate, as Scorer.skate scores it alone
     planted = (v * w * (h <= 0)).sum((1, 2)) / n  # the planted feet's part of it
-    gt = sc.skate(wins.positions[:, CONTEXT - 1:CONTEXT + L])
+    vm, _, wm = skate_terms(stretch, sc.feet, matched_floor(stretch, sc.feet, sc.floor))  # on each one's own floor
+    on_own = (vm * wm).sum((1, 2)) / np.maximum((wm > 0).sum((1, 2)), 1)
+    own = wins.positions[:, CONTEXT - 1:CONTEXT + L]
+    gt, gt_matched = sc.skate(own), matched_skate(own, sc.feet, sc.floor)
     bins = {f"{lo}-{hi}": {"stretches": int(m.sum()), "skate": round(float(skates[m].mean()), 3),
                            "planted_skate": round(float(planted[m].mean()), 3)}
             for lo, hi in zip(PACE_BINS[:-1], PACE_BINS[1:]) if (m := (paces >= lo) & (paces < hi)).sum()}
@@ -99,10 +104,14 @@ def captured_paces(cache, wins, sc: Scorer, frames: int = L // 2, step: int = 2)
     faster = paces >= 1.9 * pace(before)
     top = round(float(pace(before)[faster].max()), 2) if faster.any() else None
     return {"frames": frames, "stretches": int(len(stretch)), "ground_truth_skate": round(float(gt), 3),
+            "ground_truth_skate_matched": round(float(gt_matched), 3),
             "held_out_pace": round(float(pace(wins.positions[:, CONTEXT - 1:CONTEXT + L]).mean()), 2), "by_pace": bins,
             "twice_the_pace": {"windows": len(matched), "skate": round(float(np.mean(matched)), 3),
                                "planted_skate": round(float(np.mean([planted[m].mean() for m in twice])), 3),
-                               "x_ground_truth": round(float(np.mean(matched) / gt), 2)},
+                               "x_ground_truth": round(float(np.mean(matched) / gt), 2),
+                               "skate_matched": round(float(np.mean([on_own[m].mean() for m in twice])), 3),
+                               "matched_x_ground_truth": round(float(np.mean([on_own[m].mean() for m in twice])
+                                                                     / gt_matched), 2)},
             "doubling_within": {"stretches": int(faster.sum()), "pace_before_max": top,
                                 "skate": round(float(skates[faster].mean()), 3) if faster.any() else None}}
 
@@ -150,7 +159,7 @@ def main() -> None:
     for k, r in out.items():
         if isinstance(r, dict) and "skate" in r:
             b = r["skate_by_height"]
-            print(f"{k}: skate {r['skate']:.2f} cm/frame: planted feet {b['planted']['skate']:.2f} (sliding "
+            print(f"{k}: skate {r['skate']:.2f} cm/frame (floor-matched {r['skate_matched']:.2f}): planted feet {b['planted']['skate']:.2f} (sliding "
                   f"{b['planted']['foot_speed_cm']:.2f} cm/frame), within 2.5 cm above {b['near_floor']['skate']:.2f} "
                   f"({b['near_floor']['foot_speed_cm']:.2f})")
             for q in ("root_speed_cm", "lowest_foot_cm", "phase_rate"):
@@ -160,7 +169,9 @@ def main() -> None:
           ", ".join(f"{k}: {b['skate']:.2f} (planted {b['planted_skate']:.2f})" for k, b in cp["by_pace"].items()))
     t, d = cp["twice_the_pace"], cp["doubling_within"]
     print(f"  at twice each window's pace ({t['windows']} windows): skate {t['skate']:.2f} cm/frame, "
-          f"{t['x_ground_truth']:.2f}x the windows' own {cp['ground_truth_skate']:.2f} (planted feet {t['planted_skate']:.2f})")
+          f"{t['x_ground_truth']:.2f}x the windows' own {cp['ground_truth_skate']:.2f} (planted feet {t['planted_skate']:.2f}); "
+          f"floor-matched {t['skate_matched']:.2f}, {t['matched_x_ground_truth']:.2f}x the windows' "
+          f"{cp['ground_truth_skate_matched']:.2f}")
     print(f"  doubling the pace of the 10 frames before: {d['stretches']} stretches" +
           (f", from paces up to {d['pace_before_max']:.2f} cm/frame (held-out windows: {cp['held_out_pace']:.2f}), "
            f"skate {d['skate']:.2f}" if d["stretches"] else ""))

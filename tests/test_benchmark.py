@@ -234,6 +234,8 @@ def test_captured_paces_bin_every_stretch_and_score_them_as_the_benchmark(window
     assert out["stretches"] > 50 and sum(b["stretches"] for b in out["by_pace"].values()) <= out["stretches"]
     gt = sc.skate(windows.positions[:, B.CONTEXT - 1:B.CONTEXT + 40])
     assert out["ground_truth_skate"] == round(gt, 3) and 0 < out["held_out_pace"] < 20
+    own = windows.positions[:, B.CONTEXT - 1:B.CONTEXT + 40]
+    assert out["ground_truth_skate_matched"] == round(M.matched_skate(own, sc.feet, sc.floor), 3)
     v, h, w = M.skate_terms(windows.positions[:, B.CONTEXT - 1:B.CONTEXT + 40], sc.feet, sc.floor)  # the bins' terms
     assert (v * w).sum() / (w > 0).sum() == pytest.approx(gt, rel=1e-5) and (h <= 0).any() and (w[h <= 0] == 1).all()
     assert all(0 <= b["planted_skate"] <= b["skate"] for b in out["by_pace"].values())
@@ -241,6 +243,8 @@ def test_captured_paces_bin_every_stretch_and_score_them_as_the_benchmark(window
     if t["windows"]:
         assert t["x_ground_truth"] == pytest.approx(t["skate"] / gt, abs=0.01)
         assert 0 <= t["planted_skate"] <= t["skate"]
+        assert t["matched_x_ground_truth"] == pytest.approx(t["skate_matched"] / out["ground_truth_skate_matched"],
+                                                            abs=0.01)
     held = np.zeros((1, 21, *cache.arrays["positions"].shape[1:]))  # a held pose: no pace
     assert dp.pace(held) == 0
 
