@@ -129,7 +129,8 @@ def report(study: dict, meta: dict) -> str:
              "held off the floor slide without counting). In brackets: the skate with each window's floor at its own "
              "median lowest foot, ÷ ground truth's scored so (the guard inside the measure; — for earlier rows).",
              "", "| method | L2P | NPSS | skate ×GT (floor-matched) | S2 Y / X | S3 Y / X | effect | d=2 ×unmoved | "
-             "d=−1 ×unmoved | dt=0.5 skate ×GT (floor-matched) | turned 90° / 180° ×unmoved | lowest foot L=40 / dt=0.5 (cm) |",
+             "d=−1 ×unmoved | dt=0.5 skate ×GT (floor-matched) | turned 90° / 180° ×unmoved | "
+             "lowest foot L=40 / dt=0.5 (cm) |",
              "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for name, r in study.items():
         style = (f"{pct(r['s2_asked'])} / {pct(r['s2_own'])} | {pct(r['s3_asked'])} / {pct(r['s3_own'])} | "

@@ -41,9 +41,9 @@ L = 40
 def profile(p: np.ndarray, sc: Scorer) -> dict:
     """Per frame of ``p`` (N, T, J, 3; frame 0 the last context frame): skate contributions (v·w summed over windows and
     feet, over all weighted frames: they sum to the benchmark's skate), lowest foot height above its contact height,
-    root speed; and the benchmark's skate over the whole (:meth:`Scorer.skate`; and floor-matched), split by the foot's height: at or
-    under its contact height (weight 1: a planted foot that slides) and in the 2.5 cm above (lifting off or touching
-    down), with each band's mean foot speed."""
+    root speed; and the benchmark's skate over the whole (:meth:`Scorer.skate`, and floor-matched), split by the foot's
+    height: at or under its contact height (weight 1: a planted foot that slides) and in the 2.5 cm above (lifting off
+    or touching down), with each band's mean foot speed."""
     v, h, w = skate_terms(p, sc.feet, sc.floor)
     n = max(int((w > 0).sum()), 1)
     planted, near = h <= 0, (h > 0) & (w > 0)
@@ -159,9 +159,9 @@ def main() -> None:
     for k, r in out.items():
         if isinstance(r, dict) and "skate" in r:
             b = r["skate_by_height"]
-            print(f"{k}: skate {r['skate']:.2f} cm/frame (floor-matched {r['skate_matched']:.2f}): planted feet {b['planted']['skate']:.2f} (sliding "
-                  f"{b['planted']['foot_speed_cm']:.2f} cm/frame), within 2.5 cm above {b['near_floor']['skate']:.2f} "
-                  f"({b['near_floor']['foot_speed_cm']:.2f})")
+            print(f"{k}: skate {r['skate']:.2f} cm/frame (floor-matched {r['skate_matched']:.2f}): planted feet "
+                  f"{b['planted']['skate']:.2f} (sliding {b['planted']['foot_speed_cm']:.2f} cm/frame), within 2.5 cm "
+                  f"above {b['near_floor']['skate']:.2f} ({b['near_floor']['foot_speed_cm']:.2f})")
             for q in ("root_speed_cm", "lowest_foot_cm", "phase_rate"):
                 if q in r:
                     print(f"  {q:15s} first 10 frames {np.mean(r[q][:10]):6.3f}, the rest {np.mean(r[q][10:]):6.3f}")
@@ -169,7 +169,8 @@ def main() -> None:
           ", ".join(f"{k}: {b['skate']:.2f} (planted {b['planted_skate']:.2f})" for k, b in cp["by_pace"].items()))
     t, d = cp["twice_the_pace"], cp["doubling_within"]
     print(f"  at twice each window's pace ({t['windows']} windows): skate {t['skate']:.2f} cm/frame, "
-          f"{t['x_ground_truth']:.2f}x the windows' own {cp['ground_truth_skate']:.2f} (planted feet {t['planted_skate']:.2f}); "
+          f"{t['x_ground_truth']:.2f}x the windows' own {cp['ground_truth_skate']:.2f} "
+          f"(planted feet {t['planted_skate']:.2f}); "
           f"floor-matched {t['skate_matched']:.2f}, {t['matched_x_ground_truth']:.2f}x the windows' "
           f"{cp['ground_truth_skate_matched']:.2f}")
     print(f"  doubling the pace of the 10 frames before: {d['stretches']} stretches" +

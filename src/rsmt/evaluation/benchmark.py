@@ -687,8 +687,8 @@ ORDER = ["rsmt", "rsmt_no_phase", "rsmt_no_atn", "interpolation", "zero_velocity
 
 BLOCKS = [("L2P", "l2p"), ("L2Q", "l2q"), ("NPSS (power-weighted)", "npss"),
           ("NPSS (authors' mean of batch values, 32 windows)", "npss_batch_mean"),
-          ("Foot skate (cm/frame)", "foot_skate"),
-          ("Foot skate, floor matched (cm/frame)", "foot_skate_matched"), ("Lowest foot (cm above its contact height)", "lowest_foot"),
+          ("Foot skate (cm/frame)", "foot_skate"), ("Foot skate, floor matched (cm/frame)", "foot_skate_matched"),
+          ("Lowest foot (cm above its contact height)", "lowest_foot"),
           ("Diversity (RSMT: mean pairwise MSE, cm²)", "diversity"),
           ("APD (mean pairwise distance, cm)", "apd"), ("Last-frame L2P", "last_l2p"),
           ("Style accuracy (classifier; windows of a style it knows)", "style_accuracy"),
