@@ -159,13 +159,6 @@ def test_the_ground_term_is_the_lowest_foots_distance_from_its_contact_height(ph
     assert float(ground(gen, gt, b.contacts, L)) < 1.0
     up = gen + torch.tensor([0.0, 3.0, 0.0])
     assert float(ground(up, gt, b.contacts, L)) == pytest.approx(3.0, abs=float(ground(gen, gt, b.contacts, L)) + 1e-4)
-    rows = torch.zeros(len(gen))
-    rows[::2] = 1.0  # counted on half the rows, over the whole batch (--ground-moved-only: the moved rows)
-    half = float(ground(up, gt, b.contacts, L, rows))
-    assert half == pytest.approx(3.0 * float(rows.mean()), abs=float(ground(gen, gt, b.contacts, L)) + 1e-4)
-    lifted = up.clone()
-    lifted[1::2] += torch.tensor([0.0, 10.0, 0.0])  # rows not counted change nothing
-    assert float(ground(lifted, gt, b.contacts, L, rows)) == pytest.approx(half)
 
 
 def test_controls_options_train_and_are_recorded(phased_cache, tmp_path, capsys):
@@ -173,14 +166,13 @@ def test_controls_options_train_and_are_recorded(phased_cache, tmp_path, capsys)
     assert _train(phased_cache, out, "--max-steps", "2", "--checkpoint-every", "2", "--style-swap", "0.5",
                   "--move-fraction", "0.5", "--style-weight", "0.2", "--skate-weight", "0.3", "--move-range", "-1.5",
                   "2.5", "--warp-fraction", "0.5", "--warp-top", "0.5", "--warp-ease", "--short-fraction", "0.5",
-                  "--pace-switch", "0.25", "--skate-lift", "0.5", "--ground-weight", "2", "--ground-moved-only") == 0
+                  "--pace-switch", "0.25", "--skate-lift", "0.5", "--ground-weight", "2") == 0
     train = json.loads((out / "config.json").read_text())["train"]
     assert (train["style_swap"], train["move_fraction"], train["style_weight"], train["skate_weight"]) == \
         (0.5, 0.5, 0.2, 0.3)
     assert (train["move_min"], train["move_max"], train["warp_fraction"], train["warp_top"]) == (-1.5, 2.5, 0.5, 0.5)
     assert (train["warp_ease"], train["short_fraction"], train["pace_switch"]) == (True, 0.5, 0.25)
     assert (train["skate_lift"], train["skate_lift_band"], train["ground_weight"]) == (0.5, False, 2.0)
-    assert train["ground_moved_only"] is True
     trainer, batch_at, objective, _ = sampler_session(str(phased_cache), str(MANIFOLD), str(tmp_path / "s"),
                                                       device="cpu", overrides=train, validate=False)
     b = batch_at(0)

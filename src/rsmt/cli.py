@@ -199,8 +199,6 @@ def _parser() -> argparse.ArgumentParser:
                         "W), so that it steps rather than slides")
     c.add_argument("--ground-weight", type=float, default=None,
                    help="weight of the ground term (the lowest generated foot's distance from its contact height)")
-    c.add_argument("--ground-moved-only", action="store_true", default=None,
-                   help="the ground term on the moved (and turned) rows alone")
     c.add_argument("--skate-lift-band", action="store_true", default=None,
                    help="lift only a foot in the band above its contact height, not one at or under it")
     c.add_argument("--style-dropout", type=float, default=0.0, metavar="SHARE",
@@ -438,7 +436,7 @@ def _train_overrides(args) -> dict:
             "switch_fraction", "move_fraction", "warp_fraction", "style_weight",
             "style_model", "move_target_weight", "decay_start", "skate_weight", "warp_top", "ema",
             "short_fraction", "warp_ease", "pace_switch", "unseen_takes", "turn_fraction", "turn_max", "skate_lift",
-            "skate_lift_band", "ground_weight", "ground_moved_only")
+            "skate_lift_band", "ground_weight")
     for k, least in (("batch_size", 1), ("style_clips", 0), ("lr", 1e-12), ("style_swap", 0), ("move_fraction", 0),
                      ("warp_fraction", 0), ("switch_fraction", 0), ("style_weight", 0),
                      ("move_target_weight", 0), ("decay_start", 0), ("skate_weight", 0), ("warp_top", 0), ("ema", 0),

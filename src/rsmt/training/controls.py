@@ -35,8 +35,7 @@ Three changes to some rows of each batch reward the controls instead:
   contacts from their own heights (:func:`foot_skate`): the planted-feet signal for the rows whose captured feet no
   longer fit (moved, warped and swapped rows), where the contact term's captured contacts say nothing. With
   ``skate_lift`` its weights also lift a moving foot; the **ground term** (``ground_weight``, :func:`ground`) keeps
-  the lowest foot on the floor, on every row or (``ground_moved_only``) on the moved rows alone (probes, not in the
-  bundled recipe).
+  the lowest foot on the floor (probes, not in the bundled recipe).
 - **The style term** (``style_weight``, every row): the mean and standard deviation over time of a frozen style
   classifier's last two layers on the generated frames against the same statistics on a crop of the style clip of the
   generated length (the style guidance of SMooDi). The classifier is the benchmark's style classifier, never the
@@ -131,16 +130,13 @@ def foot_skate(feet: torch.Tensor, gt_feet: torch.Tensor, gt_contacts: torch.Ten
     return (v * w).sum() / (w > 0).sum().clamp_min(1)
 
 
-def ground(feet: torch.Tensor, gt_feet: torch.Tensor, gt_contacts: torch.Tensor, length: int,
-           rows: torch.Tensor | None = None) -> torch.Tensor:
+def ground(feet: torch.Tensor, gt_feet: torch.Tensor, gt_contacts: torch.Tensor, length: int) -> torch.Tensor:
     """The lowest of the generated foot joints ``feet`` (B, L, 4, 3) above or under its contact height (the batch's,
     as :func:`height_contacts`), |cm| averaged over rows and frames: a walk keeps a foot on the floor, so a foot
-    lifted to step leaves the other planted (the benchmark's lowest foot, as a loss). ``rows`` (B,) 0/1: counted on
-    those rows only, over the whole batch (as the sampler's other row terms)."""
+    lifted to step leaves the other planted (the benchmark's lowest foot, as a loss)."""
     sl = slice(CONTEXT, CONTEXT + length)
     h = feet[..., 1] - _contact_height(gt_feet[:, sl], gt_contacts[:, sl]).detach()
-    per_row = h.min(dim=-1).values.abs().mean(1)
-    return per_row.mean() if rows is None else (per_row * rows).sum() / len(per_row)
+    return h.min(dim=-1).values.abs().mean()
 
 
 def _move_ramp(b, length: int) -> torch.Tensor:

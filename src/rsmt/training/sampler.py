@@ -71,7 +71,6 @@ class SamplerTrainConfig(RolloutTrainConfig):
     skate_lift: float = 0.0  # the skate term also lifts a foot that moves near the floor (gradient to its height, ×)
     skate_lift_band: bool = False  # only in the band above the contact height, not a foot at or under it
     ground_weight: float = 0.0  # weight of the ground term: the lowest generated foot's |height| above its contact height
-    ground_moved_only: bool = False  # the ground term on the moved (and turned) rows alone
     style_model: str = ""  # that classifier's folder ("": the bundled style classifier)
     unseen_takes: float = 0.0  # > 0: also train on every other take of the unseen split's styles (the config's
     # fitted_takes; the benchmark leaves their windows out), their batches drawn this share of the updates
@@ -184,7 +183,7 @@ class SamplerObjective:
                                         b.contacts, length, self.t.skate_lift, self.t.skate_lift_band) / L
         if self.t.ground_weight > 0:
             parts["ground"] = ground(r["positions"][:, :, self.feet_all], positions[:, :, self.feet_all],
-                                     b.contacts, length, moved_f if self.t.ground_moved_only else None) / L
+                                     b.contacts, length) / L
         if self.style_model is not None and self.t.style_weight > 0:
             gen = generated_style_features(r["positions"], r["rot6d"], positions[:, CONTEXT - 1],
                                            b.rot6d[:, CONTEXT - 1], self.spec)
