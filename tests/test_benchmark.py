@@ -232,11 +232,11 @@ def test_captured_paces_bin_every_stretch_and_score_them_as_the_benchmark(window
     sc = B.Scorer(windows, cache.spec)
     out = dp.captured_paces(cache, windows, sc, step=5)
     assert out["stretches"] > 50 and sum(b["stretches"] for b in out["by_pace"].values()) <= out["stretches"]
-    gt = sc.skate(windows.positions[:, B.CONTEXT - 1:B.CONTEXT + 40])
-    assert out["ground_truth_skate"] == round(gt, 3) and 0 < out["held_out_pace"] < 20
     own = windows.positions[:, B.CONTEXT - 1:B.CONTEXT + 40]
+    gt = sc.skate(own)
+    assert out["ground_truth_skate"] == round(gt, 3) and 0 < out["held_out_pace"] < 20
     assert out["ground_truth_skate_matched"] == round(M.matched_skate(own, sc.feet, sc.floor), 3)
-    v, h, w = M.skate_terms(windows.positions[:, B.CONTEXT - 1:B.CONTEXT + 40], sc.feet, sc.floor)  # the bins' terms
+    v, h, w = M.skate_terms(own, sc.feet, sc.floor)  # the bins' terms
     assert (v * w).sum() / (w > 0).sum() == pytest.approx(gt, rel=1e-5) and (h <= 0).any() and (w[h <= 0] == 1).all()
     assert all(0 <= b["planted_skate"] <= b["skate"] for b in out["by_pace"].values())
     t = out["twice_the_pace"]
