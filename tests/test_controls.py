@@ -92,41 +92,13 @@ def test_a_turned_target_turns_the_frames_after_the_context_about_its_last_root(
     assert torch.allclose(t.vel - b.vel, step(t.pos) - step(b.pos), atol=1e-4)
 
 
-def test_a_turn_on_the_planted_feet_keeps_them_planted(phased_cache):
-    """turn_targets(feet=...): the context untouched, the rows turned by θ in facing at the target, FK still giving
-    the positions, and the truth's feet sliding no more than the captured walk's (the turn about the last context root
-    drags them round: on the committed clips 1.08 against 0.80 and 3.62 cm/frame)."""
-    from rsmt.evaluation import metrics as M
-    from rsmt.training.manifold import skeleton_ops
-
-    cache = load_cache(phased_cache)
-    b = SamplerData(cache, "train", SamplerTrainConfig()).train_batch(2, 8, 0, 0)
-    L, feet = 30, list(cache.spec.feet)
-    turned, theta = torch.ones(8, dtype=torch.bool), torch.full((8,), np.pi / 2)
-    t = turn_targets(b, L, turned, theta, feet)
-    for k in ("pos", "vel", "rot6d", "positions"):
-        assert torch.equal(getattr(t, k)[:, :CONTEXT], getattr(b, k)[:, :CONTEXT]), k
-    tgt = CONTEXT + L - 1
-    for i in range(8):
-        f0, f1 = (cache.spec.facing(x.double().numpy()) for x in (b.positions[i, tgt], t.positions[i, tgt]))
-        assert abs(np.arctan2(np.cross(f0, f1)[1], (f0 * f1).sum()) - np.pi / 2) < 1e-3
-    np.testing.assert_allclose(skeleton_ops(cache).full_positions(t.pos, t.rot6d).numpy(), t.positions.numpy(),
-                               atol=1e-2)
-    sl = slice(CONTEXT - 1, CONTEXT + L)
-    h, c = b.positions[..., feet, 1].reshape(-1, 4).numpy(), b.contacts.reshape(-1, 4).numpy() > 0.5
-    floor = np.array([np.median(h[c[:, k], k]) for k in range(4)])  # the feet's contact heights, as the benchmark's
-    skate = lambda x: M.foot_skate(x.positions[:, sl].double().numpy(), feet, floor)  # noqa: E731
-    on_root = turn_targets(b, L, turned, theta)
-    assert skate(t) < 1.5 * skate(b) and 2 * skate(t) < skate(on_root)
-
-
 def test_the_sampler_trains_with_turned_targets(phased_cache, tmp_path, capsys):
     """--turn-fraction / --turn-max reach the config and a few updates run; bad values are one-line errors."""
     out = tmp_path / "turned"
     assert _train(phased_cache, out, "--steps", "2", "--move-fraction", "0.9", "--turn-fraction", "0.9",
-                  "--turn-max", "120", "--turn-about-feet", "--config", "small") == 0
+                  "--turn-max", "120", "--config", "small") == 0
     train = json.loads((out / "config.json").read_text())["train"]
-    assert (train["turn_fraction"], train["turn_max"], train["turn_about_feet"]) == (0.9, 120.0, True)
+    assert (train["turn_fraction"], train["turn_max"]) == (0.9, 120.0)
     for bad, msg in ((["--turn-fraction", "1.5"], "--turn-fraction is a share"), (["--turn-max", "200"], "at most 180"),
                      (["--turn-max", "-1"], "non-negative")):
         capsys.readouterr()

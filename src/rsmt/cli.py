@@ -173,9 +173,6 @@ def _parser() -> argparse.ArgumentParser:
                         "last context root by up to --turn-max degrees (the target lies and faces further round)")
     c.add_argument("--turn-max", type=float, default=None, metavar="DEG",
                    help="the largest turn of a turned window, degrees (default 180)")
-    c.add_argument("--turn-about-feet", action="store_true", default=None,
-                   help="turn those rows on their planted feet over the first 30%% of the frames (their feet do not "
-                        "slide by the bend), not about the last context root")
     c.add_argument("--warp-fraction", type=float, default=None, metavar="SHARE",
                    help="share of the other windows replayed faster or slower (speed 0.5 to 2), for durations")
     c.add_argument("--move-range", type=float, nargs=2, default=None, metavar=("LO", "HI"),
@@ -439,7 +436,7 @@ def _train_overrides(args) -> dict:
             "switch_fraction", "move_fraction", "warp_fraction", "style_weight",
             "style_model", "move_target_weight", "decay_start", "skate_weight", "warp_top", "ema",
             "short_fraction", "warp_ease", "pace_switch", "unseen_takes", "turn_fraction", "turn_max", "skate_lift",
-            "skate_lift_band", "ground_weight", "turn_about_feet")
+            "skate_lift_band", "ground_weight")
     for k, least in (("batch_size", 1), ("style_clips", 0), ("lr", 1e-12), ("style_swap", 0), ("move_fraction", 0),
                      ("warp_fraction", 0), ("switch_fraction", 0), ("style_weight", 0),
                      ("move_target_weight", 0), ("decay_start", 0), ("skate_weight", 0), ("warp_top", 0), ("ema", 0),

@@ -160,34 +160,16 @@ def move_targets(b, length: int, moved: torch.Tensor, d: torch.Tensor):
     return b.pos + shift, b.vel + dshift, b.positions + shift
 
 
-STANCE_TURN = 0.3  # a turn about the planted feet is made over this share of the generated frames
-
-
-def turn_targets(b, length: int, turned: torch.Tensor, theta: torch.Tensor, feet: list[int] | None = None):
+def turn_targets(b, length: int, turned: torch.Tensor, theta: torch.Tensor):
     """A copy of the batch with the frames after the context of rows ``turned`` (B,) bool turned about the vertical
     through the last context root by θ (B,; radians) times the same smoothstep ramp as :func:`move_targets`: 0 at the
     context, θ at the target and after it. Positions, per-frame displacements and (6D) rotations turn together: the
-    captured walk bent onto a target turned by θ about where the context ends, facing θ more.
-
-    With ``feet`` (the foot joints of ``b.positions``, in the order of ``b.contacts``) each frame's increment of the
-    turn is made about the planted feet instead (their contact-weighted mean; the root when none is planted), over
-    the first :data:`STANCE_TURN` of the generated frames: the walk turns on its stance foot, so its planted feet do
-    not slide by the bend, and goes on straight in the new heading (its target's offset turns by less than θ)."""
-    angle = _move_ramp(b, length if feet is None else max(1, round(STANCE_TURN * length)))[None, :] * \
-        (theta * turned.to(theta.dtype))[:, None]  # (B, T)
+    captured walk bent onto a target turned by θ about where the context ends, facing θ more."""
+    angle = _move_ramp(b, length)[None, :] * (theta * turned.to(theta.dtype))[:, None]  # (B, T)
     q = yaw_quat(angle)[:, :, None, :]
     still = (angle == 0)[:, :, None, None]  # frames left exactly as they are (the context, unturned rows)
-    ground = b.pos.new_tensor([1.0, 0.0, 1.0])
-    if feet is None:
-        pivot = (b.pos[:, CONTEXT - 1, :1] * ground)[:, None]  # (B, 1, 1, 3)
-        about = lambda p: torch.where(still, p, quat.mul_vec(q, p - pivot) + pivot)  # noqa: E731
-    else:  # x' = R(Θ_t) x + τ_t, with τ_t − τ_{t−1} = (R(Θ_{t−1}) − R(Θ_t)) p_t keeping the pivot p_t in place
-        w = b.contacts[..., None]  # (B, T, 4, 1)
-        planted = (b.positions[:, :, feet] * w).sum(2) / w.sum(2).clamp_min(1e-6)
-        pivot = (torch.where(w.sum(2) > 1e-3, planted, b.positions[:, :, 0]) * ground)[:, :, None]  # (B, T, 1, 3)
-        q_before = torch.cat([q[:, :1], q[:, :-1]], 1)
-        tau = torch.cumsum(quat.mul_vec(q_before, pivot) - quat.mul_vec(q, pivot), dim=1)
-        about = lambda p: torch.where(still, p, quat.mul_vec(q, p) + tau)  # noqa: E731
+    pivot = (b.pos[:, CONTEXT - 1, :1] * b.pos.new_tensor([1.0, 0.0, 1.0]))[:, None]  # (B, 1, 1, 3)
+    about = lambda p: torch.where(still, p, quat.mul_vec(q, p - pivot) + pivot)  # noqa: E731
     pos, positions = about(b.pos), about(b.positions)
     step = lambda p: torch.diff(p, dim=1, prepend=p[:, :1])  # noqa: E731
     vel = b.vel + (step(pos) - step(b.pos))

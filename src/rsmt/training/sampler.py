@@ -58,7 +58,6 @@ class SamplerTrainConfig(RolloutTrainConfig):
     move_target_weight: float = 1.0  # the target-frame loss of a moved row, times this
     turn_fraction: float = 0.0  # share of the moved rows also turned about the last context root (turned targets)
     turn_max: float = 180.0  # degrees: their turn θ ~ U(-turn_max, turn_max)
-    turn_about_feet: bool = False  # turned on the planted feet (controls.turn_targets' feet), not about the last root
     warp_fraction: float = 0.0  # share of the other rows resampled in time (speed 0.5 to 2: durations)
     warp_top: float = 0.0  # share of the sped-up rows at the top speed: the whole crop's motion in L frames
     warp_ease: bool = False  # eased warps: the speed goes from 1 at the context to above s and back to 1 at the
@@ -132,7 +131,7 @@ class SamplerObjective:
             if t.turn_fraction > 0:  # turned before the move, so that the move scales the turned offset
                 turned = moved & (torch.rand(B, device=dev) < t.turn_fraction)
                 theta = torch.deg2rad(t.turn_max * (2 * torch.rand(B, device=dev) - 1))
-                b = turn_targets(b, length, turned, theta, self.feet_all if t.turn_about_feet else None)
+                b = turn_targets(b, length, turned, theta)
             pos, vel, positions = move_targets(b, length, moved, d)
         return b, pos, vel, positions, swap, moved
 
