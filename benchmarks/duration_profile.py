@@ -87,12 +87,11 @@ def captured_paces(cache, wins, sc: Scorer, frames: int = L // 2, step: int = 2)
             stretch.append(p[a:a + frames + 1])
             before.append(p[a - CONTEXT:a + 1, :1])
     stretch, before = np.stack(stretch), np.stack(before)
+    each = lambda v, w, m=1: (v * w * m).sum((1, 2)) / np.maximum((w > 0).sum((1, 2)), 1)  # noqa: E731
     v, h, w = skate_terms(stretch, sc.feet, sc.floor)
-    n = np.maximum((w > 0).sum((1, 2)), 1)
-    paces, skates = pace(stretch), (v * w).sum((1, 2)) / n  # each stretch's skate, as Scorer.skate scores it alone
-    planted = (v * w * (h <= 0)).sum((1, 2)) / n  # the planted feet's part of it
-    vm, _, wm = skate_terms(stretch, sc.feet, matched_floor(stretch, sc.feet, sc.floor))  # on each one's own floor
-    on_own = (vm * wm).sum((1, 2)) / np.maximum((wm > 0).sum((1, 2)), 1)
+    paces, skates = pace(stretch), each(v, w)  # each stretch's skate, as Scorer.skate scores it alone
+    planted = each(v, w, h <= 0)  # the planted feet's part of it
+    on_own = each(*skate_terms(stretch, sc.feet, matched_floor(stretch, sc.feet, sc.floor))[::2])  # its own floor
     own = wins.positions[:, CONTEXT - 1:CONTEXT + L]
     gt, gt_matched = sc.skate(own), matched_skate(own, sc.feet, sc.floor)
     bins = {f"{lo}-{hi}": {"stretches": int(m.sum()), "skate": round(float(skates[m].mean()), 3),
