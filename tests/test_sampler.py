@@ -187,3 +187,40 @@ def test_compiled_step_equals_eager(engine, backend):
     compiled = copy.copy(engine).compile(**({} if backend == "inductor" else {"backend": backend, "options": {}}))
     compiled.start(*args[:5], 12, args[5])
     assert torch.allclose(torch.stack([compiled.step().positions for _ in range(12)]), eager, atol=1e-3)
+
+
+def test_feet_carry_takes_the_planted_feet_slide_off_the_pose(phased_cache):
+    """--feet-carry (docs/design.md §4.6): the next pose moves on the ground by minus the contact-weighted mean slide
+    of its foot joints, so planted feet (weights summing to 1 or more) have no weighted slide left, lifted ones keep
+    theirs, heights and the pose about its root are unchanged; the contact heights come from the data."""
+    from rsmt.data.cache import load_cache
+    from rsmt.models.sampler import contact_weight
+    from rsmt.training.manifold import build_model
+    from rsmt.training.sampler import build_sampler
+
+    torch.manual_seed(0)
+    cache = load_cache(phased_cache)
+    sampler = build_sampler(cache, build_model(cache, "small", True), "small", True, feet_carry=1.0)
+    cfg = sampler.cfg
+    assert cfg.carry_feet == [cache.spec.position_joints.index(j) for j in cache.spec.feet]
+    assert all(0 < h < 20 for h in cfg.carry_heights)  # cm above the floor: ankles and toes
+    heights = torch.tensor(cfg.carry_heights)
+    B, P = 64, cfg.num_position_joints
+    npos, nvel = torch.randn(B, P, 3) * 30, torch.randn(B, P, 3) * 3
+    lift = torch.rand(B, len(heights)) * 4 - 1  # from 1 cm under to 3 cm above the contact height
+    lift[B // 2:] = 0.9 * cfg.carry_band + torch.rand(B // 2, len(heights)) * 0.05  # every foot lifting: weights
+    # under 1 in all
+    npos[:, cfg.carry_feet, 1] = heights + lift
+    pos, vel = sampler._carry(npos, nvel)
+    w = contact_weight(npos[:, cfg.carry_feet, 1] - heights, cfg.carry_band)
+    left = (w[..., None] * vel[:, cfg.carry_feet]).sum(1)[:, [0, 2]]
+    before = (w[..., None] * nvel[:, cfg.carry_feet]).sum(1)[:, [0, 2]]
+    planted = w.sum(1) >= 1
+    assert planted.any() and (~planted).any()
+    assert torch.allclose(left[planted], torch.zeros_like(left[planted]), atol=1e-4)
+    assert torch.allclose(left[~planted], before[~planted] * (1 - w.sum(1)[~planted, None]), atol=1e-4)
+    assert torch.equal(pos[..., 1], npos[..., 1]) and torch.allclose(vel - nvel, pos - npos, atol=1e-5)
+    assert torch.allclose(pos - pos[:, :1], npos - npos[:, :1], atol=1e-4)
+    sampler.cfg.feet_carry = 0.5  # half the slide
+    half, _ = sampler._carry(npos, nvel)
+    assert torch.allclose(half - npos, (pos - npos) / 2, atol=1e-5)
