@@ -204,12 +204,6 @@ def _parser() -> argparse.ArgumentParser:
     c.add_argument("--style-dropout", type=float, default=0.0, metavar="SHARE",
                    help="share of style clips replaced by a learned null style, so that --style-strength can "
                         "strengthen a style at inference")
-    c.add_argument("--feet-carry", type=float, default=0.0, metavar="SHARE",
-                   help="take this share of the planted feet's slide off the whole pose each frame, in training and "
-                        "inference, so that the feet carry the root (a probe)")
-    c.add_argument("--carry-band", type=float, default=1.0, metavar="CM",
-                   help="--feet-carry's feet: those under this height above their contact height (weights from 1 "
-                        "at it to 0 here)")
     c.add_argument("--unseen-takes", type=float, default=None, metavar="SHARE",
                    help="also train on every other take of the unseen split's styles (recorded as fitted_takes; the "
                         "benchmark leaves their windows out), drawing this share of the batches from them")
@@ -436,12 +430,6 @@ def _share(flag: str, v: float) -> float:
     return v
 
 
-def _fraction(flag: str, v: float) -> float:
-    if not 0 <= v <= 1:
-        raise RsmtError(f"{flag} is a share, from 0 to 1, got {v}")
-    return v
-
-
 def _train_overrides(args) -> dict:
     """The training-config fields given on the command line (the rest keep their defaults)."""
     keys = ("steps", "batch_size", "lr", "seed", "checkpoint_every", "style_clips", "bf16", "style_swap",
@@ -497,8 +485,7 @@ def cmd_train_sampler(args) -> int:
 
     return _train(args, train_sampler, args.data, args.manifold, args.out, size=args.config,
                   use_attention=not args.no_attention, overrides=_train_overrides(args), init=args.init,
-                  style_dropout=_share("--style-dropout", args.style_dropout),
-                  feet_carry=_fraction("--feet-carry", args.feet_carry), carry_band=args.carry_band)
+                  style_dropout=_share("--style-dropout", args.style_dropout))
 
 
 def cmd_train_classifier(args) -> int:

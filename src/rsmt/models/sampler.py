@@ -39,11 +39,6 @@ class SamplerConfig:
     tta_max: int = 45  # time-to-arrival embedding clamps here
     style_dropout: float = 0.0  # training: share of style clips replaced by a learned null style (> 0: the model has
     # one, and ``style_strength`` can extrapolate the style conditioning away from it; docs/design.md §4.6)
-    feet_carry: float = 0.0  # share of the planted feet's slide taken off the whole pose each frame, so that the
-    # root is carried by the feet it stands on (docs/design.md §4.6); 0: off. Needs carry_feet and carry_heights
-    carry_feet: list[int] = field(default_factory=list)  # position-joint indices of the foot joints (from the data)
-    carry_heights: list[float] = field(default_factory=list)  # their contact heights, cm (from the data)
-    carry_band: float = 1.0  # cm: a foot joint's carry weight falls from 1 at its contact height to 0 this far above
     noise_std: float = 0.5  # target noise (training only)
     offset_scale: float = 0.02  # offset positions (cm) are multiplied by this before the encoder
     phase_channels: int = 10
@@ -65,15 +60,6 @@ class SamplerConfig:
 
     def to_json(self) -> dict:
         return asdict(self)
-
-
-CONTACT_BAND = 2.5  # cm: a foot joint's contact weight falls from 1 at its contact height to 0 this far above it
-
-
-def contact_weight(h: torch.Tensor, band: float = CONTACT_BAND) -> torch.Tensor:
-    """Contact weights clamp(2 − 2^{h/band}, 0, 1) of heights h above the contact height: 1 at or under it, 0 from
-    ``band`` above (at :data:`CONTACT_BAND`, the benchmark's foot-skate weights)."""
-    return (2.0 - torch.pow(2.0, h.clamp_min(0.0) / band)).clamp(0.0, 1.0)
 
 
 def plu(x: torch.Tensor, alpha: float = 0.1, c: float = 1.0) -> torch.Tensor:
@@ -257,11 +243,6 @@ class StyleSampler(nn.Module):
         self.out_sizes = ([2 * M, M, M] if cfg.use_phase else []) + [3, 6, cfg.latent]
         self.out = nn.Linear(d3, sum(self.out_sizes))
         self.register_buffer("tta_embedding", tta_table(cfg.tta_max, K))
-        if cfg.feet_carry > 0:
-            if not cfg.carry_feet or len(cfg.carry_heights) != len(cfg.carry_feet):
-                raise ValueError("SamplerConfig feet_carry needs carry_feet and their carry_heights from the data")
-            self.register_buffer("carry_heights", torch.tensor(cfg.carry_heights, dtype=torch.float32),
-                                 persistent=False)
         if cfg.style_dropout > 0:  # the learned null style token (every position of a null style clip's tokens)
             self.null_style = nn.Parameter(torch.zeros(1, 1, C))
         s = style_stats or {}
@@ -365,20 +346,7 @@ class StyleSampler(nn.Module):
         root_vel = root_vel * mf.velocity_std[0] + mf.velocity_mean[0]
         root_rot = quat.orthonormalize_6d(rot6d[:, 0] + root_d6)
         npos, nvel, nrot = mf.step(pos, vel, rot6d, z, new_phase, root_vel, root_rot, pose_in=pose_in)
-        if cfg.feet_carry > 0:
-            npos, nvel = self._carry(npos, nvel)
         return StepOut(npos, nvel, nrot, new_phase, state, phase_hat, amp, freq, attention)
-
-    def _carry(self, npos: torch.Tensor, nvel: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        """The next pose shifted on the ground by minus ``feet_carry`` times its planted feet's slide: each foot
-        joint's ground displacement this frame, weighted by its contact weight from its height above its contact
-        height (:func:`contact_weight` over ``carry_band``: planted feet, not those lifting off or touching down; no
-        gradient), summed and divided by the weights' sum (at least 1)."""
-        feet = self.cfg.carry_feet
-        w = contact_weight(npos[:, feet, 1] - self.carry_heights, self.cfg.carry_band).detach()  # (B, F)
-        slide = (w[..., None] * nvel[:, feet]).sum(1) / w.sum(1, keepdim=True).clamp_min(1.0)  # (B, 3)
-        shift = (self.cfg.feet_carry * slide * slide.new_tensor([1.0, 0.0, 1.0]))[:, None]
-        return npos - shift, nvel - shift
 
     def forward(self, style_clip, pos, vel, rot6d, phase, length: int, noise: bool = True,
                 keep_attention: bool = False) -> dict[str, torch.Tensor]:

@@ -53,9 +53,9 @@ from rsmt import checkpoint as ckpt
 from rsmt.data.features import heading_angle, style_features, yaw_quat
 from rsmt.errors import DataError
 from rsmt.models.constants import CONTEXT_FRAMES as CONTEXT
-from rsmt.models.sampler import CONTACT_BAND, contact_weight
 from rsmt.motion import quat
 
+CONTACT_BAND = 2.5  # cm: contact weight clamp(2 − 2^{h/2.5}, 0, 1) at h above the foot joint's contact height
 STYLE_LAYERS = 2  # the classifier's last layers whose statistics the style term compares
 CROSSFADE = 15  # frames over which a style switch's ground truth blends into the other style's motion
 
@@ -102,10 +102,15 @@ def _contact_height(gt_feet: torch.Tensor, gt_contacts: torch.Tensor) -> torch.T
     return (gt_feet[..., 1] * gt_contacts).sum(dim=(0, 1)) / gt_contacts.sum(dim=(0, 1)).clamp_min(1e-6)
 
 
+def _weights(h: torch.Tensor) -> torch.Tensor:
+    """Contact weights of heights h above the contact height: 1 at or under it, 0 from 2.5 cm above."""
+    return (2.0 - torch.pow(2.0, h.clamp_min(0.0) / CONTACT_BAND)).clamp(0.0, 1.0)
+
+
 def height_contacts(feet: torch.Tensor, gt_feet: torch.Tensor, gt_contacts: torch.Tensor) -> torch.Tensor:
     """Contact weights (B, L, 4) of generated foot joints (B, L, 4, 3) from their heights: 1 at the joint's contact
     height (the contact-weighted mean height of the ground-truth joint in the batch), 0 from 2.5 cm above it."""
-    return contact_weight(feet[..., 1] - _contact_height(gt_feet, gt_contacts))
+    return _weights(feet[..., 1] - _contact_height(gt_feet, gt_contacts))
 
 
 def foot_skate(feet: torch.Tensor, gt_feet: torch.Tensor, gt_contacts: torch.Tensor, length: int,
@@ -122,7 +127,7 @@ def foot_skate(feet: torch.Tensor, gt_feet: torch.Tensor, gt_contacts: torch.Ten
     p = torch.cat([gt_feet[:, CONTEXT - 1:CONTEXT], feet], dim=1)
     v = ((p[:, 1:] - p[:, :-1]).pow(2).sum(-1) + 1e-8).sqrt()  # (B, L, 4) cm/frame, smooth at rest
     h = feet[..., 1] - _contact_height(gt_feet[:, sl], gt_contacts[:, sl]).detach()
-    w = contact_weight(h).detach()  # height_contacts' weights, from the heights the lift also needs
+    w = _weights(h).detach()  # height_contacts' weights, from the heights the lift also needs
     if lift:
         s = -lift * torch.pow(2.0, (h.clamp_min(0.0) if band else h) / CONTACT_BAND)
         w = w + (s - s.detach()) * (w > 0)

@@ -271,22 +271,11 @@ def _phase_source(cache) -> str | None:
     return None if source in (None, "bundled") else str(source)
 
 
-def contact_heights(cache) -> list[float]:
-    """Each foot joint's contact height (cm): its contact-weighted mean height over the train split's frames."""
-    frames = np.concatenate([np.arange(cache.clip_frames(i).start, cache.clip_frames(i).stop)
-                             for i in cache.clip_indices("train")])
-    h = cache.arrays["positions"][frames][:, cache.spec.feet, 1]
-    w = cache.arrays["contacts"][frames]
-    return [round(float(x), 4) for x in (h * w).sum(0) / np.maximum(w.sum(0), 1e-6)]
-
-
 def build_sampler(cache, manifold: PhaseManifold, size: str, use_attention: bool,
-                  style_dropout: float = 0.0, feet_carry: float = 0.0, carry_band: float = 1.0) -> StyleSampler:
+                  style_dropout: float = 0.0) -> StyleSampler:
     spec = cache.spec
-    carry = dict(feet_carry=feet_carry, carry_feet=[spec.position_joints.index(j) for j in spec.feet],
-                 carry_heights=contact_heights(cache), carry_band=carry_band) if feet_carry > 0 else {}
     cfg = SamplerConfig.preset(size, use_attention=use_attention, use_phase=manifold.cfg.use_phase,
-                               style_dropout=style_dropout, **carry,
+                               style_dropout=style_dropout,
                                num_joints=spec.skeleton.num_joints,
                                num_position_joints=len(spec.position_joints),
                                style_features=int(cache.stats["style_mean"].shape[0]), latent=manifold.cfg.latent,
@@ -299,8 +288,7 @@ def warm_start(model: StyleSampler, init: str | Path, config: dict, manifold_cha
     (:func:`~rsmt.training.loop.warm_start_files`). Its manifold must be this run's or one this run's manifold was
     continued from (``manifold_chain``: the digests of the manifold's ``--init`` chain), so a sampler can follow its
     manifold's longer training. Returns the record for ``config["init"]``."""
-    # a run may add style dropout to a sampler trained without (its null style starts at 0), or the feet's carry
-    free = ("style_dropout", "feet_carry", "carry_feet", "carry_heights", "carry_band")
+    free = ("style_dropout",)  # a run may add style dropout to a sampler trained without: its null style starts at 0
     icfg, state, record = warm_start_files(init, config, free, SamplerConfig)
     if icfg["manifold"]["digest"] not in [config["manifold"]["digest"], *manifold_chain]:
         raise ckpt.CheckpointError(f"{init}: trained on another manifold than --manifold (nor one it was continued "
@@ -325,8 +313,7 @@ def init_chain(config: dict) -> list[str]:
 
 def sampler_session(data: str, manifold_run: str, out: str, size: str = "small", use_attention: bool = True,
                     device: str | None = None, overrides: dict | None = None, ctx=None, validate: bool = True,
-                    init: str | dict | None = None, style_dropout: float = 0.0, feet_carry: float = 0.0,
-                    carry_band: float = 1.0):
+                    init: str | dict | None = None, style_dropout: float = 0.0):
     """Everything one sampler training run needs: (trainer, batch_at, objective, config). ``overrides``: fields of
     :class:`SamplerTrainConfig` (steps, batch_size, lr, seed, checkpoint_every, style_clips, ...); ``init``: a trained
     sampler to start from (:func:`warm_start`)."""
@@ -347,7 +334,7 @@ def sampler_session(data: str, manifold_run: str, out: str, size: str = "small",
             val = SamplerData(cache, "test", t)
         except DataError:
             pass
-    model = build_sampler(cache, manifold, size, use_attention, style_dropout, feet_carry, carry_band)
+    model = build_sampler(cache, manifold, size, use_attention, style_dropout)
     config = run_config(cache, model, t, mcfg, manifold_run)
     if extra:
         config["fitted_takes"] = cache.take_names(extra)
@@ -383,14 +370,13 @@ def sampler_session(data: str, manifold_run: str, out: str, size: str = "small",
 def train_sampler(data: str, manifold_run: str, out: str, size: str = "small", use_attention: bool = True,
                   resume: bool = False, max_steps: int | None = None, device: str | None = None,
                   overrides: dict | None = None, init: str | None = None,
-                  style_dropout: float = 0.0, feet_carry: float = 0.0, carry_band: float = 1.0) -> dict | None:
+                  style_dropout: float = 0.0) -> dict | None:
     ctx = init_distributed(device)
     init = init_record(out, init, resume)
     try:
         trainer, batch_at, objective, t = sampler_session(data, manifold_run, out, size, use_attention, device,
                                                           overrides, ctx, init=init,
-                                                          style_dropout=style_dropout, feet_carry=feet_carry,
-                                                          carry_band=carry_band)
+                                                          style_dropout=style_dropout)
         return run(trainer, batch_at, objective, resume, t.steps if max_steps is None else max_steps, out)
     finally:
         cleanup()
