@@ -114,3 +114,46 @@ def test_torchrun_two_gloo_processes(phased_cache, tmp_path, steps):
     from rsmt.training.loop import read_loss_log
 
     assert [r["step"] for r in read_loss_log(run / "loss.jsonl") if "loss" in r] == list(range(1, steps + 1))
+
+
+def test_projection_keeps_each_ankle_where_the_leg_reaches(phased_cache):
+    """SkeletonOps.project_bones (docs/design.md §4.4): every bone at the skeleton's length; each leg's ankle stays
+    where it was predicted if the leg reaches it (else it lies on the line from the hip towards it, the leg straight),
+    its knee bends in the plane of hip, ankle and predicted knee, on the predicted knee's side; captured poses come
+    back as they are. The legs come from the spec's feet, none named here."""
+    from rsmt.models.manifold import SkeletonOps, leg_chains
+
+    cache = load_cache(phased_cache)
+    sk = cache.skeleton
+    ops = SkeletonOps(sk.parents, sk.offsets, cache.spec.position_joints, cache.spec.feet)
+    assert [a for _, _, a in ops.legs] == [f for f in cache.spec.feet if sk.parents[f] not in cache.spec.feet]
+    assert leg_chains(list(sk.parents), []) == []
+    b = WindowData(cache, "train", 25).train_batch(3, 8, seed=1)
+    assert (ops.project_bones(b.positions) - b.positions).abs().max() < 1e-3
+    assert torch.equal(ops.project_bones(b.positions, keep_ankles=False), skeleton_ops(cache).project_bones(b.positions))
+    torch.manual_seed(0)
+    noisy = b.positions + 3.0 * torch.randn_like(b.positions)
+    lengths = torch.as_tensor(sk.bone_lengths(), dtype=torch.float32)
+    far = noisy.clone()
+    h0, _, a0 = ops.legs[0]
+    far[..., a0, :] = far[..., h0, :] + (far[..., a0, :] - far[..., h0, :]) * 3.0  # out of the leg's reach
+    for x in (noisy, far):
+        out = ops.project_bones(x)
+        for j in range(1, sk.num_joints):
+            d = (out[..., j, :] - out[..., sk.parents[j], :]).norm(dim=-1)
+            assert torch.allclose(d, lengths[j].expand_as(d), atol=2e-3)
+        for h, k, a in ops.legs:
+            reach = (x[..., a, :] - out[..., h, :]).norm(dim=-1)
+            ok = (reach < lengths[k] + lengths[a] - 0.01) & (reach > (lengths[k] - lengths[a]).abs() + 0.01)
+            assert ((out[..., a, :] - x[..., a, :]).norm(dim=-1)[ok] < 1e-3).all()  # the ankle kept
+            assert x is far or ok.float().mean() > 0.5
+            line = torch.nn.functional.normalize(x[..., a, :] - out[..., h, :], dim=-1)
+            along = torch.nn.functional.normalize(out[..., a, :] - out[..., h, :], dim=-1)
+            assert ((line * along).sum(-1)[~ok] > 1 - 1e-4).all()  # out of reach: towards it, straight
+            normal = torch.nn.functional.normalize(
+                torch.linalg.cross(out[..., a, :] - out[..., h, :], x[..., k, :] - out[..., h, :]), dim=-1)
+            assert ((out[..., k, :] - out[..., h, :]) * normal).sum(-1).abs().max() < 1e-2  # in the plane
+            side = lambda p: ((p - out[..., h, :]) * torch.linalg.cross(normal, line)).sum(-1)  # noqa: E731
+            assert (side(out[..., k, :]) * side(x[..., k, :]) >= -1e-3).all()  # on the predicted knee's side
+            if x is far and k == ops.legs[0][1]:
+                assert not ok.any()

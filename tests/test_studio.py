@@ -244,14 +244,21 @@ def test_download_bvh(url, studio):
     # the page's poses with the bones set to the skeleton's lengths (as the engine does before its IK), then IK
     projected = studio.engine.ops.project_bones(torch.from_numpy(pos[:, 0]).to(studio.engine.ops.lengths)).numpy()
     assert np.abs(out[10:] - projected).max() < 1e-3
-    # so each joint moved from the page's pose by at most its chain's bone-length errors, a centimetre on average
+    # so each ankle stays where the page has it where the leg reaches (elsewhere it is as near as the leg allows), and
+    # each other joint but the knees moved from the page's pose by at most its chain's bone-length errors, a
+    # centimetre on average
     ops, page = studio.engine.ops, pos[:, 0]
+    knees = {k for _, k, _ in ops.legs}
+    kept = {a: np.linalg.norm(page[:, a] - out[10:, h], axis=-1) < float(ops.lengths[k] + ops.lengths[a]) - 0.01
+            for h, k, a in ops.legs}
+    assert kept and all(r.mean() > 0.5 for r in kept.values())
     chain = np.zeros(page.shape[:2])
     for j, p in enumerate(ops.parents[1:], start=1):
         bone = np.linalg.norm(page[:, j] - page[:, p], axis=-1)
-        chain[:, j] = chain[:, p] + np.abs(bone - float(ops.lengths[j]))
+        chain[:, j] = np.where(kept[j], 0.0, np.inf) if j in kept else chain[:, p] + np.abs(bone - float(ops.lengths[j]))
     moved = np.linalg.norm(out[10:] - page, axis=-1)
-    assert np.all(moved <= chain + 2e-3) and moved.mean() < 1.5
+    rest = [j for j in range(page.shape[1]) if j not in knees]
+    assert np.all(moved[:, rest] <= chain[:, rest] + 2e-3) and moved.mean() < 1.5
     status, _, err = call(url, "/api/bvh", {**REQUEST, "positions": [1.0, 2.0], "rotations": []})
     assert status == 400 and "generated positions" in err["error"]
 

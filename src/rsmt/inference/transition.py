@@ -58,7 +58,8 @@ class Transition(Runner):
         self.config, self.folder = config, folder
         self.skeleton = Skeleton.from_json(config["skeleton"])
         self.spec = SkeletonSpec.from_json(config["spec"]).bind(self.skeleton)
-        self.ops = SkeletonOps(self.skeleton.parents, self.skeleton.offsets, self.spec.position_joints).to(self.device)
+        self.ops = SkeletonOps(self.skeleton.parents, self.skeleton.offsets, self.spec.position_joints,
+                               self.spec.feet).to(self.device)
         self.world = WorldPose(self.skeleton.parents, self.skeleton.offsets, self.spec.position_joints).to(self.device)
         recorded = config.get("phase_model")  # the phase model its cache was labelled with, when not the bundled one
         self._phase_dir = phase if phase is not None else (recorded if recorded and Path(recorded).is_dir() else None)
@@ -221,11 +222,12 @@ class Transition(Runner):
         self._compiled = torch.compile(self._frame_step, **kw)
         return self
 
-    def generated(self) -> Pose:
-        """All frames generated so far, (B, i, J, ·) world, with bones projected to the skeleton's lengths."""
+    def generated(self, keep_ankles: bool = True) -> Pose:
+        """All frames generated so far, (B, i, J, ·) world, with bones projected to the skeleton's lengths, each leg
+        onto its predicted ankle (:meth:`SkeletonOps.project_bones`; ``keep_ankles=False``: parents first)."""
         self._require_started()
         pos = self.ops.full_positions(self.out_pos[:, :self.i], self.out_rot6d[:, :self.i])
-        pos = self.ops.project_bones(pos)
+        pos = self.ops.project_bones(pos, keep_ankles)
         rot = quat.from_6d(self.out_rot6d[:, :self.i])
         wp, wr = features.from_window(pos, rot, self.theta, self.origin)
         return Pose(wp, wr)
@@ -287,7 +289,9 @@ class Transition(Runner):
                            style[None])
                 while not self.done:
                     self.step()
-                g = self.generated()
+                # on retargeted clips the predicted ankles are less sure (in the tests' eight transitions of a 100STYLE
+                # clip they float up to 3 cm above where their legs' bones put them): parents first there (design §4.4)
+                g = self.generated(keep_ankles=not foreign)
                 g_pos = g.positions[0].cpu().numpy().astype(np.float64)
                 if foreign:
                     self.landing.append(float(np.linalg.norm((t_pos[-1, 0] - g_pos[-1, 0])[[0, 2]])))

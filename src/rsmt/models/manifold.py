@@ -215,12 +215,28 @@ def from_config(config: dict) -> PhaseManifold:
 
 # --- skeleton-side post-processing shared by training and inference ------------------------------------------------
 
-class SkeletonOps(nn.Module):
-    """FK for rotation-represented joints and bone-length projection, on (..., J, ·) window-frame tensors."""
+def leg_chains(parents: list[int], feet: list[int]) -> list[tuple[int, int, int]]:
+    """(hip, knee, ankle) joint indices of each leg: the foot joints whose parent is not a foot joint are ankles, their
+    parent the knee, its parent the hip (a leg whose knee would be the root is left out)."""
+    out = []
+    for a in feet:
+        k = parents[a]
+        if k in feet or k <= 0:
+            continue
+        out.append((parents[k], k, a))
+    return out
 
-    def __init__(self, parents: np.ndarray, offsets: np.ndarray, position_joints: list[int]):
+
+class SkeletonOps(nn.Module):
+    """FK for rotation-represented joints and bone-length projection, on (..., J, ·) window-frame tensors. ``feet``
+    (the spec's foot joints): the projection keeps each leg's ankle where it was predicted (:meth:`project_bones`)."""
+
+    def __init__(self, parents: np.ndarray, offsets: np.ndarray, position_joints: list[int], feet=()):
         super().__init__()
         self.parents = [int(p) for p in parents]
+        self.legs = leg_chains(self.parents, list(feet))
+        self._knee_of = {k: (h, a) for h, k, a in self.legs}
+        self._ankles = {a for _, _, a in self.legs}
         self.position_joints = list(position_joints)
         self.rotation_joints = [j for j in range(len(self.parents)) if j not in set(position_joints)]
         self.register_buffer("offsets", torch.as_tensor(np.asarray(offsets, dtype=np.float32)))
@@ -240,12 +256,42 @@ class SkeletonOps(nn.Module):
 
         return fk_positions(pos_p, bone, self.parents, self.position_joints, self.levels)
 
-    def project_bones(self, positions: torch.Tensor) -> torch.Tensor:
-        """Move every joint (parents first) along its bone so that the bone has the skeleton's length."""
-        out = [positions[..., 0, :]]
+    def project_bones(self, positions: torch.Tensor, keep_ankles: bool = True) -> torch.Tensor:
+        """Give every bone the skeleton's length (docs/design.md §4.4). Parents first, each joint is moved along its
+        predicted bone, except, with ``keep_ankles``, the legs of :attr:`legs`: their knee and ankle come from
+        two-bone IK, so that the ankle stays where it was predicted (a planted foot stays planted) as far as the leg
+        reaches, and the knee bends in the plane of the hip, the ankle and the predicted knee. The ankle's own
+        children then follow it as the other joints follow theirs."""
+        out: list[torch.Tensor | None] = [positions[..., 0, :]] + [None] * (len(self.parents) - 1)
         for j in range(1, len(self.parents)):
+            if out[j] is not None:  # an ankle, placed with its knee
+                continue
             p = self.parents[j]
+            if keep_ankles and j in self._knee_of:
+                h, a = self._knee_of[j]
+                out[j], out[a] = self._leg(out[h], positions[..., j, :], positions[..., a, :], j, a)
+                continue
             d = positions[..., j, :] - positions[..., p, :]
             d = d / d.norm(dim=-1, keepdim=True).clamp_min(1e-8) * self.lengths[j]
-            out.append(out[p] + d)
+            out[j] = out[p] + d
         return torch.stack(out, dim=-2)
+
+    def _leg(self, hip, knee, ankle, k: int, a: int) -> tuple[torch.Tensor, torch.Tensor]:
+        """Two-bone IK: (knee, ankle) with the thigh's and shin's lengths, the ankle at ``ankle`` where the leg reaches
+        (else on the line from the hip towards it, as near as the lengths allow), the knee on the side of ``knee``."""
+        l1, l2 = self.lengths[k], self.lengths[a]
+        v = ankle - hip
+        d = v.norm(dim=-1, keepdim=True).clamp_min(1e-6)
+        u = v / d
+        d = d.clamp(min=(l1 - l2).abs() + 1e-3, max=l1 + l2 - 1e-3)
+        x = (l1 * l1 - l2 * l2 + d * d) / (2 * d)  # the knee's distance along u, then its distance off the line
+        y = (l1 * l1 - x * x).clamp_min(1e-8).sqrt()
+        side = knee - hip
+        side = side - (side * u).sum(-1, keepdim=True) * u
+        n = side.norm(dim=-1, keepdim=True)
+        # a predicted knee on the hip-ankle line: bend towards +z of the window frame (forward), or +x if u is along z
+        fallback = torch.where(u[..., 2:3].abs() < 0.9, u.new_tensor([0.0, 0.0, 1.0]), u.new_tensor([1.0, 0.0, 0.0]))
+        fallback = fallback - (fallback * u).sum(-1, keepdim=True) * u
+        side = torch.where(n > 1e-4, side, fallback)
+        side = side / side.norm(dim=-1, keepdim=True).clamp_min(1e-8)
+        return hip + u * x + side * y, hip + u * d
