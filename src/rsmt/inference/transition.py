@@ -290,7 +290,7 @@ class Transition(Runner):
                 while not self.done:
                     self.step()
                 # on retargeted clips the predicted ankles are less sure (in the tests' eight transitions of a 100STYLE
-                # clip they float up to 3 cm above where their legs' bones put them): parents first there (design §4.4)
+                # clip they float up to 3 cm above where their legs' bones put them): parents first there (design §3.3)
                 g = self.generated(keep_ankles=not foreign)
                 g_pos = g.positions[0].cpu().numpy().astype(np.float64)
                 if foreign:

@@ -257,7 +257,7 @@ class SkeletonOps(nn.Module):
         return fk_positions(pos_p, bone, self.parents, self.position_joints, self.levels)
 
     def project_bones(self, positions: torch.Tensor, keep_ankles: bool = True) -> torch.Tensor:
-        """Give every bone the skeleton's length (docs/design.md §4.4). Parents first, each joint is moved along its
+        """Give every bone the skeleton's length (docs/design.md §3.3). Parents first, each joint is moved along its
         predicted bone, except, with ``keep_ankles``, the legs of :attr:`legs`: their knee and ankle come from
         two-bone IK, so that the ankle stays where it was predicted (a planted foot stays planted) as far as the leg
         reaches, and the knee bends in the plane of the hip, the ankle and the predicted knee. The ankle's own
