@@ -115,3 +115,27 @@ def test_transition_on_a_clip_no_model_saw(tmp_path):
     ctx_steps = np.linalg.norm(np.diff(src.positions()[51:61, 0], axis=0), axis=-1)
     assert steps.max() < 3 * ctx_steps.max() + 1.0  # no root jump, at the join or later
     assert np.linalg.norm(p[-1, 0] - src.positions()[90, 0]) < 25
+
+
+def test_halved_duration_feet_slide_less_onto_the_predicted_ankles():
+    """The output's bone projection (docs/design.md §3.3): on held-out takes, a target 40 frames ahead asked in 20, the
+    generated feet skate less with each leg solved onto its predicted ankle than with the bones set parents first
+    (which lengthens short shins downwards and pushes moving feet into the floor), and both keep the bone lengths."""
+    from rsmt.evaluation.metrics import foot_skate
+
+    engine = Transition()
+    feet, sk = list(engine.spec.feet), engine.skeleton
+    lengths = np.linalg.norm(sk.offsets, axis=-1)
+    ours, first = [], []
+    for name, style in [("normal_023", "elderly_017"), ("active_031", "exhausted_023"), ("feminine_027", "active_031")]:
+        clip = _sample(name)
+        floor = np.percentile(clip.positions()[:, feet, 1], 20, axis=0)  # each foot joint's height when down
+        for c in (70, 100, 130):
+            engine.generate(clip.slice(0, c + 1), clip.slice(0, c + 41), 20, _sample(style))
+            for keep, out in ((True, ours), (False, first)):
+                p = engine.generated(keep_ankles=keep).positions.cpu().numpy()[0]
+                bones = np.linalg.norm(p[:, 1:] - p[:, sk.parents[1:]], axis=-1)
+                assert np.allclose(bones, lengths[1:], atol=1e-3)
+                out.append(foot_skate(p[None], feet, floor))
+    ours, first = np.array(ours), np.array(first)
+    assert np.all(ours <= first * 1.02 + 0.01) and ours.mean() < 0.85 * first.mean(), (ours, first)
