@@ -117,7 +117,7 @@ def test_torchrun_two_gloo_processes(phased_cache, tmp_path, steps):
 
 
 def test_projection_keeps_each_ankle_where_the_leg_reaches(phased_cache):
-    """SkeletonOps.project_bones (docs/design.md §4.4): every bone at the skeleton's length; each leg's ankle stays
+    """SkeletonOps.project_bones (docs/design.md §3.3): every bone at the skeleton's length; each leg's ankle stays
     where it was predicted if the leg reaches it (else it lies on the line from the hip towards it, the leg straight),
     its knee bends in the plane of hip, ankle and predicted knee, on the predicted knee's side; captured poses come
     back as they are. The legs come from the spec's feet, none named here."""

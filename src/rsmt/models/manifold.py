@@ -236,7 +236,6 @@ class SkeletonOps(nn.Module):
         self.parents = [int(p) for p in parents]
         self.legs = leg_chains(self.parents, list(feet))
         self._knee_of = {k: (h, a) for h, k, a in self.legs}
-        self._ankles = {a for _, _, a in self.legs}
         self.position_joints = list(position_joints)
         self.rotation_joints = [j for j in range(len(self.parents)) if j not in set(position_joints)]
         self.register_buffer("offsets", torch.as_tensor(np.asarray(offsets, dtype=np.float32)))
