@@ -118,10 +118,11 @@ def test_torchrun_two_gloo_processes(phased_cache, tmp_path, steps):
 
 def test_projection_keeps_each_ankle_where_the_leg_reaches(phased_cache):
     """SkeletonOps.project_bones (docs/design.md §3.3): every bone at the skeleton's length; each leg's ankle stays
-    where it was predicted if the leg reaches it (else it lies on the line from the hip towards it, the leg straight),
+    where it was predicted if the leg reaches it short of its soft zone (else it lies on the line from the hip towards
+    it, the leg eased short of straight),
     its knee bends in the plane of hip, ankle and predicted knee, on the predicted knee's side; captured poses come
     back as they are. The legs come from the spec's feet, none named here."""
-    from rsmt.models.manifold import SkeletonOps, leg_chains
+    from rsmt.models.manifold import SOFT_ZONE, SkeletonOps, leg_chains
 
     cache = load_cache(phased_cache)
     sk = cache.skeleton
@@ -129,7 +130,12 @@ def test_projection_keeps_each_ankle_where_the_leg_reaches(phased_cache):
     assert [a for _, _, a in ops.legs] == [f for f in cache.spec.feet if sk.parents[f] not in cache.spec.feet]
     assert leg_chains(list(sk.parents), []) == []
     b = WindowData(cache, "train", 25).train_batch(3, 8, seed=1)
-    assert (ops.project_bones(b.positions) - b.positions).abs().max() < 1e-3
+    moved = (ops.project_bones(b.positions) - b.positions).norm(dim=-1)  # captured poses: only extended legs move,
+    leg = sorted({j for h, k, a in ops.legs for j in (k, a)} | {c for c in range(sk.num_joints) if sk.parents[c] in
+                                                                  {a for _, _, a in ops.legs}})
+    rest = [j for j in range(sk.num_joints) if j not in leg]
+    longest = max(float(sk.bone_lengths()[k] + sk.bone_lengths()[a]) for _, k, a in ops.legs)
+    assert moved[..., rest].max() < 1e-3 and moved[..., leg].max() < SOFT_ZONE * longest  # within their soft zone
     assert torch.equal(ops.project_bones(b.positions, keep_ankles=False), skeleton_ops(cache).project_bones(b.positions))
     torch.manual_seed(0)
     noisy = b.positions + 3.0 * torch.randn_like(b.positions)
@@ -144,12 +150,15 @@ def test_projection_keeps_each_ankle_where_the_leg_reaches(phased_cache):
             assert torch.allclose(d, lengths[j].expand_as(d), atol=2e-3)
         for h, k, a in ops.legs:
             reach = (x[..., a, :] - out[..., h, :]).norm(dim=-1)
-            ok = (reach < lengths[k] + lengths[a] - 0.01) & (reach > (lengths[k] - lengths[a]).abs() + 0.01)
+            full = lengths[k] + lengths[a]
+            ok = (reach < (1 - SOFT_ZONE) * full - 0.01) & (reach > (lengths[k] - lengths[a]).abs() + 0.01)
             assert ((out[..., a, :] - x[..., a, :]).norm(dim=-1)[ok] < 1e-3).all()  # the ankle kept
             assert x is far or ok.float().mean() > 0.5
             line = torch.nn.functional.normalize(x[..., a, :] - out[..., h, :], dim=-1)
             along = torch.nn.functional.normalize(out[..., a, :] - out[..., h, :], dim=-1)
-            assert ((line * along).sum(-1)[~ok] > 1 - 1e-4).all()  # out of reach: towards it, straight
+            assert ((line * along).sum(-1)[~ok] > 1 - 1e-4).all()  # out of reach: towards it
+            extended = (out[..., a, :] - out[..., h, :]).norm(dim=-1) / full
+            assert (extended < 1 + 1e-5).all() and (extended[~ok] > 1 - SOFT_ZONE - 1e-3).all()  # eased, not past
             normal = torch.nn.functional.normalize(
                 torch.linalg.cross(out[..., a, :] - out[..., h, :], x[..., k, :] - out[..., h, :]), dim=-1)
             assert ((out[..., k, :] - out[..., h, :]) * normal).sum(-1).abs().max() < 1e-2  # in the plane

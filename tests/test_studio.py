@@ -249,8 +249,10 @@ def test_download_bvh(url, studio):
     # centimetre on average
     ops, page = studio.engine.ops, pos[:, 0]
     knees = {k for _, k, _ in ops.legs}
-    kept = {a: np.linalg.norm(page[:, a] - out[10:, h], axis=-1) < float(ops.lengths[k] + ops.lengths[a]) - 0.01
-            for h, k, a in ops.legs}
+    from rsmt.models.manifold import SOFT_ZONE
+
+    kept = {a: np.linalg.norm(page[:, a] - out[10:, h], axis=-1)
+            < (1 - SOFT_ZONE) * float(ops.lengths[k] + ops.lengths[a]) - 0.01 for h, k, a in ops.legs}
     assert kept and all(r.mean() > 0.5 for r in kept.values())
     chain = np.zeros(page.shape[:2])
     for j, p in enumerate(ops.parents[1:], start=1):

@@ -215,6 +215,9 @@ def from_config(config: dict) -> PhaseManifold:
 
 # --- skeleton-side post-processing shared by training and inference ------------------------------------------------
 
+SOFT_ZONE = 0.01  # the share of a leg's length over which its IK eases into full extension (soft IK)
+
+
 def leg_chains(parents: list[int], feet: list[int]) -> list[tuple[int, int, int]]:
     """(hip, knee, ankle) joint indices of each leg: the foot joints whose parent is not a foot joint are ankles, their
     parent the knee, its parent the hip (a leg whose knee would be the root is left out)."""
@@ -259,8 +262,8 @@ class SkeletonOps(nn.Module):
         """Give every bone the skeleton's length (docs/design.md §3.3). Parents first, each joint is moved along its
         predicted bone, except, with ``keep_ankles``, the legs of :attr:`legs`: their knee and ankle come from
         two-bone IK, so that the ankle stays where it was predicted (a planted foot stays planted) as far as the leg
-        reaches, and the knee bends in the plane of the hip, the ankle and the predicted knee. The ankle's own
-        children then follow it as the other joints follow theirs."""
+        reaches short of its last :data:`SOFT_ZONE` (soft IK), and the knee bends in the plane of the hip, the ankle
+        and the predicted knee. The ankle's own children then follow it as the other joints follow theirs."""
         out: list[torch.Tensor | None] = [positions[..., 0, :]] + [None] * (len(self.parents) - 1)
         for j in range(1, len(self.parents)):
             if out[j] is not None:  # an ankle, placed with its knee
@@ -277,12 +280,19 @@ class SkeletonOps(nn.Module):
 
     def _leg(self, hip, knee, ankle, k: int, a: int) -> tuple[torch.Tensor, torch.Tensor]:
         """Two-bone IK: (knee, ankle) with the thigh's and shin's lengths, the ankle at ``ankle`` where the leg reaches
-        (else on the line from the hip towards it, as near as the lengths allow), the knee on the side of ``knee``."""
+        it short of its last :data:`SOFT_ZONE` (else on the line from the hip towards it, eased short of full
+        extension), the knee on the side of ``knee``."""
         l1, l2 = self.lengths[k], self.lengths[a]
         v = ankle - hip
         d = v.norm(dim=-1, keepdim=True).clamp_min(1e-6)
         u = v / d
-        d = d.clamp(min=(l1 - l2).abs() + 1e-3, max=l1 + l2 - 1e-3)
+        # soft IK: within SOFT_ZONE of full extension the reach eases towards the leg's length instead of meeting it,
+        # so that the knee does not snap straight (its offset from the hip-ankle line goes as the square root of the
+        # slack); the ankle falls short by at most the zone
+        soft = SOFT_ZONE * (l1 + l2)
+        start = l1 + l2 - soft
+        d = d.clamp(min=(l1 - l2).abs() + 1e-3)
+        d = torch.where(d > start, start + soft * (1 - torch.exp(-(d - start) / soft)), d)
         x = (l1 * l1 - l2 * l2 + d * d) / (2 * d)  # the knee's distance along u, then its distance off the line
         y = (l1 * l1 - x * x).clamp_min(1e-8).sqrt()
         side = knee - hip
