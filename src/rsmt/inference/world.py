@@ -53,8 +53,8 @@ def _shepperd_map() -> tuple[np.ndarray, np.ndarray]:
 def _aim(q: torch.Tensor, offset: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
     """The rotation q (..., 4) turned by the shortest arc that takes its bone ``q · offset`` onto the direction of
     ``target`` (..., 3) (branch-free: antiparallel bones keep q)."""
-    a = F.normalize(quat.mul_vec(q, offset.to(q.dtype).expand_as(target)), dim=-1, eps=1e-8)
-    b = F.normalize(target.to(a.dtype), dim=-1, eps=1e-8)
+    a = F.normalize(quat.mul_vec(q, offset.expand_as(target)), dim=-1, eps=1e-8)
+    b = F.normalize(target, dim=-1, eps=1e-8)
     w = 1.0 + (a * b).sum(-1, keepdim=True)
     arc = F.normalize(torch.cat([w, torch.linalg.cross(a, b)], -1), dim=-1, eps=1e-8)
     arc = torch.where(w < 1e-6, torch.zeros_like(arc) + arc.new_tensor([1.0, 0.0, 0.0, 0.0]), arc)
@@ -94,10 +94,10 @@ class LegSolve(nn.Module):
             t = self.toe[a]
             if t is not None:
                 q[a] = _aim(q[a], self.offsets[t], p[t] - p[a])
-            p[k], p[a] = knee.to(p[k].dtype), ankle.to(p[a].dtype)
+            p[k], p[a] = knee, ankle
         for j in self.below:
             par = self.parents[j]
-            p[j] = p[par] + quat.mul_vec(q[par], self.offsets[j].to(q[par].dtype).expand_as(p[par])).to(p[par].dtype)
+            p[j] = p[par] + quat.mul_vec(q[par], self.offsets[j].expand_as(p[par]))
         return torch.stack(p, 1), torch.stack(q, 1)
 
 
