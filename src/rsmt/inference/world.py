@@ -24,7 +24,6 @@ import torch
 from torch import nn
 from torch.nn import functional as F
 
-from rsmt.models.manifold import leg_chains, two_bone
 from rsmt.motion import quat
 from rsmt.motion.skeleton import fk_positions
 
@@ -50,62 +49,9 @@ def _shepperd_map() -> tuple[np.ndarray, np.ndarray]:
     return L, const
 
 
-def _aim(q: torch.Tensor, offset: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
-    """The rotation q (..., 4) turned by the shortest arc that takes its bone ``q · offset`` onto the direction of
-    ``target`` (..., 3) (branch-free: antiparallel bones keep q)."""
-    a = F.normalize(quat.mul_vec(q, offset.expand_as(target)), dim=-1, eps=1e-8)
-    b = F.normalize(target, dim=-1, eps=1e-8)
-    w = 1.0 + (a * b).sum(-1, keepdim=True)
-    arc = F.normalize(torch.cat([w, torch.linalg.cross(a, b)], -1), dim=-1, eps=1e-8)
-    arc = torch.where(w < 1e-6, torch.zeros_like(arc) + arc.new_tensor([1.0, 0.0, 0.0, 0.0]), arc)
-    return F.normalize(quat.mul(arc, q), dim=-1, eps=1e-8)
-
-
-class LegSolve(nn.Module):
-    """The per-frame world pose with each leg solved onto its predicted ankle, as the engine's transitions are
-    (docs/design.md §3.3): knee and ankle by two-bone IK (:func:`rsmt.models.manifold.two_bone`), the hip's and
-    knee's rotations turned onto the new bones, the ankle's turned onto its predicted longest child bone, whose joint
-    and its descendants follow by the skeleton's offsets. Positions (B, J, 3) and rotations (B, J, 4), window frame."""
-
-    def __init__(self, parents, offsets, feet):
-        super().__init__()
-        self.parents = [int(p) for p in parents]
-        self.legs = leg_chains(self.parents, list(feet))
-        offsets = np.asarray(offsets, dtype=np.float32)
-        self.register_buffer("offsets", torch.from_numpy(offsets.copy()))
-        self.register_buffer("lengths", torch.from_numpy(np.linalg.norm(offsets, axis=-1).astype(np.float32)))
-        kids = {a: [c for c in range(len(self.parents)) if self.parents[c] == a] for _, _, a in self.legs}
-        self.toe = {a: max(c, key=lambda j: float(self.lengths[j])) if c else None for a, c in kids.items()}
-        below = set()  # joints under an ankle, placed again by the offsets after the leg moves
-        for _, _, a in self.legs:
-            stack = list(kids[a])
-            while stack:
-                j = stack.pop()
-                below.add(j)
-                stack += [c for c in range(len(self.parents)) if self.parents[c] == j]
-        self.below = sorted(below)  # parents come before children in the skeleton's order
-
-    def forward(self, positions: torch.Tensor, rotations: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        p, q = list(positions.unbind(1)), list(rotations.unbind(1))
-        for h, k, a in self.legs:
-            knee, ankle = two_bone(p[h], p[k], p[a], self.lengths[k], self.lengths[a])
-            q[h] = _aim(q[h], self.offsets[k], knee - p[h])
-            q[k] = _aim(q[k], self.offsets[a], ankle - knee)
-            t = self.toe[a]
-            if t is not None:
-                q[a] = _aim(q[a], self.offsets[t], p[t] - p[a])
-            p[k], p[a] = knee, ankle
-        for j in self.below:
-            par = self.parents[j]
-            p[j] = p[par] + quat.mul_vec(q[par], self.offsets[j].expand_as(p[par]))
-        return torch.stack(p, 1), torch.stack(q, 1)
-
-
 class WorldPose(nn.Module):
-    def __init__(self, parents, offsets, position_joints, feet=()):
+    def __init__(self, parents, offsets, position_joints):
         super().__init__()
-        # with the spec's feet: the legs solved onto their predicted ankles (LegSolve), as the transitions are
-        self.legs = LegSolve(parents, offsets, feet) if len(feet) else None
         parents = [int(p) for p in parents]
         J = len(parents)
         pos_joints = [int(j) for j in position_joints]
@@ -153,7 +99,6 @@ class WorldPose(nn.Module):
         """pos (B, P, 3), rot6d (B, J, 6) window frame; the frame from :meth:`frame` -> world positions (B, J, 3) and
         rotations (B, J, 4) (w, x, y, z)."""
         mats = quat.matrix_from_6d(rot6d)  # (B, J, 3, 3)
-        local, q = self.local_positions(pos, mats), self.quaternions(mats)
-        if self.legs is not None:  # in the window frame, where the coordinates are small
-            local, q = self.legs(local, q)
-        return torch.baddbmm(origin[:, None], local, yaw.transpose(1, 2)), q @ yaw_quat.transpose(1, 2)
+        positions = torch.baddbmm(origin[:, None], self.local_positions(pos, mats), yaw.transpose(1, 2))
+        rotations = self.quaternions(mats) @ yaw_quat.transpose(1, 2)
+        return positions, rotations
