@@ -340,7 +340,8 @@ class Studio:
     def _generated(self, req: dict, what: str):
         """The request's context (10, J, ·) and the page's generated world poses (frames, J, ·) of its first
         character, the bones set to the skeleton's lengths and the quaternions normalised, as the engine's
-        ``generated()`` gives them; call with the lock held."""
+        ``generated()`` gives them (parents first where the context or the target clip is retargeted, as
+        ``Transition.sequence`` does); call with the lock held."""
         import torch
 
         from rsmt.motion import quat
@@ -355,8 +356,10 @@ class Studio:
                             f"({frames}×{J}×4): {e}") from None
         if not (np.isfinite(pos).all() and np.isfinite(rot).all()):
             raise DataError("the generated poses hold non-finite numbers")
+        foreign = any(self.clip(str(req[k]["clip"])).foreign is not None for k in ("context", "target"))
         with torch.no_grad():
-            pos = self.engine.ops.project_bones(torch.from_numpy(pos).to(self.engine.ops.lengths)).double().numpy()
+            pos = self.engine.ops.project_bones(torch.from_numpy(pos).to(self.engine.ops.lengths),
+                                                keep_ankles=not foreign).double().numpy()
         return cp[0], cr[0], pos, quat.normalize(rot)
 
     @property
