@@ -63,7 +63,7 @@ def engine_for(config: str, checkpoint: str | None) -> Transition:
                                                   if k not in ("size", "expert_hidden")})
         s_cfg = SamplerConfig.preset("paper", **{k: v for k, v in e.model.cfg.to_json().items()
                                                  if k in ("num_joints", "num_position_joints", "style_features", "latent",
-                                                          "fps", "phase_channels")})
+                                                          "fps", "phase_channels", "style_dropout")})
         torch.manual_seed(0)
         e.model = StyleSampler(s_cfg, PhaseManifold(m_cfg)).eval()
     return e

@@ -34,7 +34,7 @@ def test_onnx_graphs_match_the_folded_step_in_pytorch_over_40_frames(engine, tmp
     frame = window_inputs(*_frame(3))
     ts = [pose_vector(pos, vel, rot6d), phase / torch.tensor(step.phase_scale), *recurrent]
     xs = [t.numpy() for t in ts]
-    worst = 0.0
+    worst = pose = 0.0
     for i in range(40):
         tta = torch.full((3,), 39 - i, dtype=torch.long)
         with torch.no_grad():
@@ -44,8 +44,11 @@ def test_onnx_graphs_match_the_folded_step_in_pytorch_over_40_frames(engine, tmp
                  **dict(zip(["window_to_world", "window_quat", "window_origin"], frame))}
         res = step_sess.run(None, feeds)
         xs = res[:len(STATE)]
-        worst = max(worst, max(float(np.abs(t.numpy() - x).max()) for t, x in zip(out, res)))
-    assert worst < 1e-4
+        worst = max(worst, max(float(np.abs(t.numpy() - x).max()) for t, x in zip(out[:len(STATE)], res)))
+        pose = max(pose, max(float(np.abs(t.numpy() - x).max()) for t, x in zip(out[len(STATE):], res[len(STATE):])))
+    # the state to float rounding; the world pose through the legs' two-bone IK (design §3.3), which near full
+    # extension turns the rounding of an ankle into up to several times that of its knee
+    assert worst < 1e-4 and pose < 1e-3, (worst, pose)
     assert sidecar["feedback"]["next_h"] == "h" and (tmp_path / "m.json").exists()
     assert [n for n in sidecar["step_outputs"] if n.startswith("next_")] == [f"next_{n}" for n in STATE]
 

@@ -165,8 +165,52 @@ def test_world_pose_equals_fk_then_window_frame(engine):
     theta, origin = torch.rand(B) * 6 - 3, torch.randn(B, 3) * 100
     ref_p, ref_q = features.from_window(engine.ops.full_positions(pos, r6)[:, None], quat.from_6d(r6)[:, None],
                                         theta, origin)
-    p, q = engine.world(pos, r6, *WorldPose.frame(theta, origin))
+    plain = WorldPose(engine.skeleton.parents, engine.skeleton.offsets, engine.spec.position_joints)
+    p, q = plain(pos, r6, *WorldPose.frame(theta, origin))
     assert torch.allclose(p, ref_p[:, 0], atol=1e-4) and torch.allclose(q, ref_q[:, 0], atol=1e-5)
+    # the engine's has the legs solved onto their predicted ankles (test_leg_solve_...), in the window frame
+    yaw, yaw_q, _ = WorldPose.frame(theta, origin)
+    lp, lq = engine.world.legs(*plain(pos, r6, *WorldPose.frame(torch.zeros(B), torch.zeros(B, 3))))
+    solved = engine.world(pos, r6, *WorldPose.frame(theta, origin))
+    assert torch.allclose(solved[0], lp @ yaw.transpose(1, 2) + origin[:, None], atol=1e-3)
+    assert torch.allclose(solved[1], lq @ yaw_q.transpose(1, 2), atol=1e-5)
+
+
+def test_leg_solve_keeps_the_ankles_and_drives_them_by_rotations(engine):
+    """The per-frame pose's legs (rsmt.inference.world.LegSolve, docs/design.md §3.3): the leg joints are where the
+    transitions' bone projection puts them (each ankle kept where its leg reaches it), and the solved rotations put
+    them there by forward kinematics from the hip, so that an engine driving its skeleton by the rotations gets those
+    feet; the other joints are as before."""
+    from rsmt.inference.world import WorldPose
+    from rsmt.motion import quat
+
+    torch.manual_seed(1)
+    sk, spec = engine.skeleton, engine.spec
+    B, P, J = 64, len(spec.position_joints), sk.num_joints
+    pos, r6 = torch.randn(B, P, 3) * 15, torch.randn(B, J, 6)
+    plain = WorldPose(sk.parents, sk.offsets, spec.position_joints)
+    frame = WorldPose.frame(torch.zeros(B), torch.zeros(B, 3))  # the window frame, where the legs are solved
+    p0, q0 = plain(pos, r6, *frame)
+    p, q = engine.world.legs(p0, q0)
+    solve = engine.world.legs
+    legs = [j for i in (solve.hips, solve.knees, solve.ankles) for j in i.tolist()]
+    below = [j for j in solve.joints() if j not in legs]  # the joints under the ankles
+    rest = [j for j in range(J) if j not in solve.joints()]
+    assert torch.equal(p[:, rest], p0[:, rest]) and torch.equal(q[:, rest], q0[:, rest])
+    projected = engine.ops.project_bones(p0)
+    off = torch.as_tensor(sk.offsets, dtype=torch.float32)
+    assert len(solve.hips) and below
+    for h, k, a in zip(solve.hips.tolist(), solve.knees.tolist(), solve.ankles.tolist()):
+        for j in (k, a, *below):
+            assert torch.allclose(p[:, j], projected[:, j], atol=1e-3)
+        for j in (k, a, *below):  # forward kinematics by the solved rotations
+            par = sk.parents[j]
+            assert torch.allclose(p[:, par] + quat.mul_vec(q[:, par], off[j].expand(B, 3)), p[:, j], atol=1e-3)
+        l1, l2 = float(engine.ops.lengths[k]), float(engine.ops.lengths[a])
+        d = (p0[:, a] - p0[:, h]).norm(dim=-1)
+        reach = (d < l1 + l2 - 0.01) & (d > abs(l1 - l2) + 0.01)
+        assert reach.any() and torch.allclose(p[reach][:, a], p0[reach][:, a], atol=1e-3)
+    assert torch.allclose(q.norm(dim=-1), torch.ones(B, J), atol=1e-5)
 
 
 @pytest.mark.parametrize("backend", ["eager", pytest.param("inductor", marks=pytest.mark.slow)])

@@ -263,6 +263,7 @@ class FusedStep(nn.Module):
             self.register_buffer("tta_table", torch.cat([e_state, e_lstm, e_dec1], 1).float())
             self.tta_sizes = [C, e_lstm.shape[1], e_dec1.shape[1]]
             self._world_maps(world)
+        self.legs = copy.deepcopy(world.legs)  # the legs onto their predicted ankles, as in the engine (world.LegSolve)
 
     def _world_maps(self, world: WorldPose) -> None:
         """Constant maps of the world pose from feat = [a, b, vec(a bᵀ)] (B, J, 1, 15) per joint and the world
@@ -304,9 +305,11 @@ class FusedStep(nn.Module):
         best = lin[..., 16:].argmax(-1, keepdim=True)  # the largest pivot's candidate is the safest
         q = (best == self.arange4).to(lin.dtype) @ lin[..., :16].reshape(-1, J, 4, 4)  # (B, J, 1, 4)
         q = _normalize(q, 1e-8)
-        q = torch.where(q[..., :1] < 0, -q, q).reshape(-1, J, 4) @ window_quat
-        local = torch.cat([pos, feat.reshape(-1, 15 * J)], 1) @ self.fk_map
-        return local.reshape(-1, J, 3) @ window_to_world + window_origin, q
+        q = torch.where(q[..., :1] < 0, -q, q).reshape(-1, J, 4)
+        local = (torch.cat([pos, feat.reshape(-1, 15 * J)], 1) @ self.fk_map).reshape(-1, J, 3)
+        if self.legs is not None:  # the legs onto their predicted ankles, in the window frame (world.LegSolve)
+            local, q = self.legs(local, q)
+        return local @ window_to_world + window_origin, q @ window_quat
 
     def forward(self, pose, phase, *inputs):
         n = len(self.state_names) - len(STEP_STATE)
@@ -436,7 +439,7 @@ def world_pose(config: dict) -> WorldPose:
 
     skeleton = Skeleton.from_json(config["skeleton"])
     spec = SkeletonSpec.from_json(config["spec"]).bind(skeleton)
-    return WorldPose(skeleton.parents, skeleton.offsets, spec.position_joints)
+    return WorldPose(skeleton.parents, skeleton.offsets, spec.position_joints, spec.feet)
 
 
 def fused(sampler: StyleSampler, config: dict) -> tuple[FusedPrepare, FusedStep]:

@@ -221,10 +221,10 @@ def quantize_step(src: str | Path, dst: str | Path) -> None:
     model = _gemm_to_matmul(onnx.load(str(src)))
     # the layers: MatMuls of a module's constant weight, named by its path ("/decoder_style/proj/Gemm_matmul",
     # "/lstm/MatMul"). The graph's other MatMuls (attention, expert mixing, the constant phase and world-pose maps at
-    # the top level: "/MatMul_4") stay float.
+    # the top level: "/MatMul_4", the legs' solve's quaternion maps: "/legs/MatMul") stay float.
     inits = {i.name for i in model.graph.initializer}
     layers = [n.name for n in model.graph.node if n.op_type == "MatMul" and n.input[1] in inits
-              and n.name.count("/") >= 2]
+              and n.name.count("/") >= 2 and not n.name.startswith("/legs/")]
     keep = [n for n in layers if any(f"/{m}/" in n or f"/{m.replace('.', '/')}/" in n for m in INT8_KEEP_FLOAT)]
     if len(keep) != len(INT8_KEEP_FLOAT):
         raise RsmtError(f"int8 export: expected one layer each for {', '.join(INT8_KEEP_FLOAT)}, found {keep}")

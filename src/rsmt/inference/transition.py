@@ -60,7 +60,8 @@ class Transition(Runner):
         self.spec = SkeletonSpec.from_json(config["spec"]).bind(self.skeleton)
         self.ops = SkeletonOps(self.skeleton.parents, self.skeleton.offsets, self.spec.position_joints,
                                self.spec.feet).to(self.device)
-        self.world = WorldPose(self.skeleton.parents, self.skeleton.offsets, self.spec.position_joints).to(self.device)
+        self.world = WorldPose(self.skeleton.parents, self.skeleton.offsets, self.spec.position_joints,
+                               self.spec.feet).to(self.device)
         recorded = config.get("phase_model")  # the phase model its cache was labelled with, when not the bundled one
         self._phase_dir = phase if phase is not None else (recorded if recorded and Path(recorded).is_dir() else None)
         # see step(): close the root-height error over the frames left. Off for a transition from captured motion (the

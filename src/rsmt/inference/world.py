@@ -24,6 +24,7 @@ import torch
 from torch import nn
 from torch.nn import functional as F
 
+from rsmt.models.manifold import leg_chains, two_bone
 from rsmt.motion import quat
 from rsmt.motion.skeleton import fk_positions
 
@@ -49,9 +50,114 @@ def _shepperd_map() -> tuple[np.ndarray, np.ndarray]:
     return L, const
 
 
-class WorldPose(nn.Module):
-    def __init__(self, parents, offsets, position_joints):
+def _bilinear(f, n: int, m: int) -> np.ndarray:
+    """The (n·m, k) map M of a bilinear f: f(a, b) = vec(a bᵀ) @ M for a (n,), b (m,)."""
+    ea, eb = np.eye(n), np.eye(m)
+    return np.stack([np.asarray(f(ea[i], eb[j]), dtype=np.float64) for i in range(n) for j in range(m)])
+
+
+def _outer(a: torch.Tensor, b: torch.Tensor) -> torch.Tensor:
+    """vec(a bᵀ) (..., n·m) of a (..., n) and b (..., m): with :func:`_bilinear`'s maps, products as one matmul."""
+    return (a[..., :, None] * b[..., None, :]).flatten(-2)
+
+
+def _rotation_maps(vectors: np.ndarray) -> np.ndarray:
+    """(n, 16, 3): ``vec(q qᵀ) @ M[i]`` is the unit quaternion q's rotation of the constant vectors[i] (q v q*)."""
+    turn = lambda v: lambda a, b: quat.mul(quat.mul(a, np.r_[0.0, v]), b * [1, -1, -1, -1])[1:]  # noqa: E731
+    return np.stack([_bilinear(turn(v), 4, 4) for v in np.asarray(vectors, dtype=np.float64).reshape(-1, 3)])
+
+
+def _rotate(q: torch.Tensor, maps: torch.Tensor) -> torch.Tensor:
+    """q (B, n, 4) rotating the constant vectors of ``maps`` (n, 16, 3) (:func:`_rotation_maps`) -> (B, n, 3)."""
+    return (_outer(q, q)[..., None, :] @ maps.to(q.dtype)).squeeze(-2)
+
+
+class LegSolve(nn.Module):
+    """The per-frame world pose with each leg solved onto its predicted ankle, as the engine's transitions are
+    (docs/design.md §3.3): knee and ankle by two-bone IK (:func:`rsmt.models.manifold.two_bone`), the hip's and
+    knee's rotations turned onto the new bones, the ankle's along its predicted longest child bone, whose joint and
+    its descendants follow by the skeleton's offsets. Positions (B, J, 3) and rotations (B, J, 4), window frame.
+    All legs at once, the rotations as constant bilinear maps and the writes as one gather per generation, so that
+    the step graph gets a few dozen nodes however many legs the skeleton has."""
+
+    def __init__(self, parents, offsets, feet):
         super().__init__()
+        parents = [int(p) for p in parents]
+        J = len(parents)
+        legs = leg_chains(parents, list(feet))
+        offsets = np.asarray(offsets, dtype=np.float64)
+        lengths = np.linalg.norm(offsets, axis=-1)
+        kids = [[c for c in range(J) if parents[c] == j] for j in range(J)]
+        hips, knees, ankles = ([leg[i] for leg in legs] for i in range(3))
+        toed = [a for a in ankles if kids[a]]  # the ankles with children, each along its longest child (the toe)
+        toes = [max(kids[a], key=lambda c: float(lengths[c])) for a in toed]
+        below, level = [], [c for a in ankles for c in kids[a]]  # under the ankles, a generation at a time
+        while level:
+            below.append(level)
+            level = [c for j in level for c in kids[j]]
+        self._joints = sorted({*hips, *knees, *ankles, *(j for g in below for j in g)})
+        self.levels = len(below)
+
+        def order(replaced):  # gather index of cat([x, new], 1): the k-th replaced joint from J + k
+            out = list(range(J))
+            for k, j in enumerate(replaced):
+                out[j] = J + k
+            return torch.tensor(out, dtype=torch.long)
+
+        idx = lambda x: torch.tensor(x, dtype=torch.long)  # noqa: E731
+        f32 = lambda x: torch.from_numpy(np.ascontiguousarray(x, dtype=np.float32))  # noqa: E731
+        self.aimed = hips + knees + toed
+        buffers = {"hips": idx(hips), "knees": idx(knees), "ankles": idx(ankles), "toes": idx(toes),
+                   "toed": idx(toed), "aimed_idx": idx(self.aimed), "solved_order": order(knees + ankles),
+                   "aimed_order": order(self.aimed),
+                   "aim_maps": f32(_rotation_maps(offsets[knees + ankles + toes])),
+                   "thigh": f32(lengths[knees])[:, None], "shin": f32(lengths[ankles])[:, None],
+                   "cross_map": f32(_bilinear(np.cross, 3, 3)), "mul_map": f32(_bilinear(quat.mul, 4, 4)),
+                   "identity": f32([1.0, 0.0, 0.0, 0.0])}
+        for g, level in enumerate(below):
+            buffers.update({f"below_parents_{g}": idx([parents[j] for j in level]), f"below_order_{g}": order(level),
+                            f"below_maps_{g}": f32(_rotation_maps(offsets[level]))})
+        for name, value in buffers.items():
+            self.register_buffer(name, value)
+
+    def joints(self) -> list[int]:
+        """The joints whose position or rotation the solve changes."""
+        return list(self._joints)
+
+    def _aim(self, q: torch.Tensor, maps: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
+        """The rotations q (B, n, 4) turned by the shortest arcs that take their bones (the constant vectors of
+        ``maps``, rotated by q) onto the directions of ``target`` (B, n, 3); branch-free, antiparallel bones keep q."""
+        a = F.normalize(_rotate(q, maps), dim=-1, eps=1e-8)
+        b = F.normalize(target.to(a.dtype), dim=-1, eps=1e-8)
+        w = 1.0 + (a * b).sum(-1, keepdim=True)
+        arc = F.normalize(torch.cat([w, _outer(a, b) @ self.cross_map.to(a.dtype)], -1), dim=-1, eps=1e-8)
+        arc = torch.where(w < 1e-6, self.identity.to(a.dtype), arc)
+        return F.normalize(_outer(arc, q) @ self.mul_map.to(a.dtype), dim=-1, eps=1e-8)
+
+    def forward(self, positions: torch.Tensor, rotations: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        p, q = positions, rotations
+        pick = lambda x, i: x.index_select(1, i)  # noqa: E731
+        put = lambda x, new, order: torch.cat([x, new.to(x.dtype)], 1).index_select(1, order)  # noqa: E731
+        hip = pick(p, self.hips)
+        knee, ankle = two_bone(hip, pick(p, self.knees), pick(p, self.ankles), self.thigh, self.shin)
+        # the hips onto the new thighs, the knees onto the new shins, the ankles along the predicted toe bones (as
+        # the bone projection sets them)
+        bones = torch.cat([knee - hip, ankle - knee, pick(p, self.toes) - pick(p, self.toed)], 1)
+        q = put(q, self._aim(pick(q, self.aimed_idx), self.aim_maps, bones), self.aimed_order)
+        p = put(p, torch.cat([knee, ankle], 1), self.solved_order)
+        for g in range(self.levels):
+            up = getattr(self, f"below_parents_{g}")
+            new = pick(p, up) + _rotate(pick(q, up), getattr(self, f"below_maps_{g}")).to(p.dtype)
+            p = put(p, new, getattr(self, f"below_order_{g}"))
+        return p, q
+
+
+class WorldPose(nn.Module):
+    def __init__(self, parents, offsets, position_joints, feet=()):
+        super().__init__()
+        # with the spec's feet: the legs solved onto their predicted ankles (LegSolve), as the transitions are
+        chains = leg_chains([int(p) for p in parents], [int(f) for f in feet])
+        self.legs = LegSolve(parents, offsets, feet) if chains else None
         parents = [int(p) for p in parents]
         J = len(parents)
         pos_joints = [int(j) for j in position_joints]
@@ -99,6 +205,7 @@ class WorldPose(nn.Module):
         """pos (B, P, 3), rot6d (B, J, 6) window frame; the frame from :meth:`frame` -> world positions (B, J, 3) and
         rotations (B, J, 4) (w, x, y, z)."""
         mats = quat.matrix_from_6d(rot6d)  # (B, J, 3, 3)
-        positions = torch.baddbmm(origin[:, None], self.local_positions(pos, mats), yaw.transpose(1, 2))
-        rotations = self.quaternions(mats) @ yaw_quat.transpose(1, 2)
-        return positions, rotations
+        local, q = self.local_positions(pos, mats), self.quaternions(mats)
+        if self.legs is not None:  # in the window frame, where the coordinates are small
+            local, q = self.legs(local, q)
+        return torch.baddbmm(origin[:, None], local, yaw.transpose(1, 2)), q @ yaw_quat.transpose(1, 2)

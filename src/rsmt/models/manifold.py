@@ -230,6 +230,34 @@ def leg_chains(parents: list[int], feet: list[int]) -> list[tuple[int, int, int]
     return out
 
 
+def two_bone(hip, knee, ankle, l1, l2) -> tuple[torch.Tensor, torch.Tensor]:
+    """Two-bone IK (..., 3): the (knee, ankle) of a leg with thigh l1 and shin l2 from ``hip``, the ankle at ``ankle``
+    where the leg reaches it short of its last :data:`SOFT_ZONE` (else on the line from the hip towards it, eased short
+    of full extension), the knee in the plane of hip, ankle and ``knee``, on its side. Branch-free, so that it traces
+    into the exported step graph."""
+    v = ankle - hip
+    d = v.norm(dim=-1, keepdim=True).clamp_min(1e-6)
+    u = v / d
+    # soft IK: within SOFT_ZONE of full extension the reach eases towards the leg's length instead of meeting it, so
+    # that the knee does not snap straight (its offset from the hip-ankle line goes as the square root of the slack);
+    # the ankle falls short by at most the zone
+    soft = SOFT_ZONE * (l1 + l2)
+    start = l1 + l2 - soft
+    d = d.clamp(min=(l1 - l2).abs() + 1e-3)
+    d = torch.where(d > start, start + soft * (1 - torch.exp(-(d - start) / soft)), d)
+    x = (l1 * l1 - l2 * l2 + d * d) / (2 * d)  # the knee's distance along u, then its distance off the line
+    y = (l1 * l1 - x * x).clamp_min(1e-8).sqrt()
+    side = knee - hip
+    side = side - (side * u).sum(-1, keepdim=True) * u
+    n = side.norm(dim=-1, keepdim=True)
+    # a predicted knee on the hip-ankle line: bend towards +z (the window frame's forward), or +x if u is along z
+    fallback = torch.where(u[..., 2:3].abs() < 0.9, u.new_tensor([0.0, 0.0, 1.0]), u.new_tensor([1.0, 0.0, 0.0]))
+    fallback = fallback - (fallback * u).sum(-1, keepdim=True) * u
+    side = torch.where(n > 1e-4, side, fallback)
+    side = side / side.norm(dim=-1, keepdim=True).clamp_min(1e-8)
+    return hip + u * x + side * y, hip + u * d
+
+
 class SkeletonOps(nn.Module):
     """FK for rotation-represented joints and bone-length projection, on (..., J, ·) window-frame tensors. ``feet``
     (the spec's foot joints): the projection keeps each leg's ankle where it was predicted (:meth:`project_bones`)."""
@@ -271,36 +299,10 @@ class SkeletonOps(nn.Module):
             p = self.parents[j]
             if keep_ankles and j in self._knee_of:
                 h, a = self._knee_of[j]
-                out[j], out[a] = self._leg(out[h], positions[..., j, :], positions[..., a, :], j, a)
+                out[j], out[a] = two_bone(out[h], positions[..., j, :], positions[..., a, :], self.lengths[j],
+                                          self.lengths[a])
                 continue
             d = positions[..., j, :] - positions[..., p, :]
             d = d / d.norm(dim=-1, keepdim=True).clamp_min(1e-8) * self.lengths[j]
             out[j] = out[p] + d
         return torch.stack(out, dim=-2)
-
-    def _leg(self, hip, knee, ankle, k: int, a: int) -> tuple[torch.Tensor, torch.Tensor]:
-        """Two-bone IK: (knee, ankle) with the thigh's and shin's lengths, the ankle at ``ankle`` where the leg reaches
-        it short of its last :data:`SOFT_ZONE` (else on the line from the hip towards it, eased short of full
-        extension), the knee on the side of ``knee``."""
-        l1, l2 = self.lengths[k], self.lengths[a]
-        v = ankle - hip
-        d = v.norm(dim=-1, keepdim=True).clamp_min(1e-6)
-        u = v / d
-        # soft IK: within SOFT_ZONE of full extension the reach eases towards the leg's length instead of meeting it,
-        # so that the knee does not snap straight (its offset from the hip-ankle line goes as the square root of the
-        # slack); the ankle falls short by at most the zone
-        soft = SOFT_ZONE * (l1 + l2)
-        start = l1 + l2 - soft
-        d = d.clamp(min=(l1 - l2).abs() + 1e-3)
-        d = torch.where(d > start, start + soft * (1 - torch.exp(-(d - start) / soft)), d)
-        x = (l1 * l1 - l2 * l2 + d * d) / (2 * d)  # the knee's distance along u, then its distance off the line
-        y = (l1 * l1 - x * x).clamp_min(1e-8).sqrt()
-        side = knee - hip
-        side = side - (side * u).sum(-1, keepdim=True) * u
-        n = side.norm(dim=-1, keepdim=True)
-        # a predicted knee on the hip-ankle line: bend towards +z of the window frame (forward), or +x if u is along z
-        fallback = torch.where(u[..., 2:3].abs() < 0.9, u.new_tensor([0.0, 0.0, 1.0]), u.new_tensor([1.0, 0.0, 0.0]))
-        fallback = fallback - (fallback * u).sum(-1, keepdim=True) * u
-        side = torch.where(n > 1e-4, side, fallback)
-        side = side / side.norm(dim=-1, keepdim=True).clamp_min(1e-8)
-        return hip + u * x + side * y, hip + u * d

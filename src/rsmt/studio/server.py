@@ -118,7 +118,8 @@ class Studio:
         # keyed by the weights and by the code that builds the graphs (an edited export must not serve a stale graph)
         code = hashlib.sha256()
         pkg = Path(rsmt.__file__).parent
-        for f in sorted([*(pkg / "export").glob("*.py"), pkg / "inference" / "world.py"]):
+        for f in sorted([*(pkg / "export").glob("*.py"), *(pkg / "models").glob("*.py"),
+                         pkg / "inference" / "world.py"]):
             code.update(f.read_bytes())
         d = root / f"{rsmt.__version__}-{self.engine.digest[:16]}-{code.hexdigest()[:12]}"
         if not (d / "rsmt.json").exists():
