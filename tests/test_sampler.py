@@ -213,6 +213,56 @@ def test_leg_solve_keeps_the_ankles_and_drives_them_by_rotations(engine):
     assert torch.allclose(q.norm(dim=-1), torch.ones(B, J), atol=1e-5)
 
 
+@pytest.mark.parametrize("toe_ends", [False, True])
+def test_leg_solve_on_another_skeleton(toe_ends):
+    """The per-frame legs' solve on the Mixamo test clip's skeleton (55 joints, fingers, prefixed names): the legs come
+    from the feet given, not from one dataset's joints; with the toes' end sites as joints two generations hang under
+    each ankle. Each solved leg keeps its reachable ankle, its rotations put its joints where they are by forward
+    kinematics, the other joints are untouched, and the positions are the bone projection's."""
+    from rsmt.inference.world import LegSolve
+    from rsmt.models.manifold import SkeletonOps
+    from rsmt.motion import quat
+
+    bvh = read_bvh(DATA / "mixamo" / "idle.bvh")
+    names, parents, offsets = list(bvh.names), [int(p) for p in bvh.parents], np.asarray(bvh.offsets)
+    feet = [names.index(f"mixamorig:{side}{j}") for side in ("Left", "Right") for j in ("Foot", "ToeBase")]
+    if toe_ends:
+        toes = [f for f in feet if names[f].endswith("ToeBase")]
+        parents += toes
+        offsets = np.concatenate([offsets, [bvh.end_sites[t] for t in toes]])
+        names += [names[t] + "_End" for t in toes]
+    bvh_offsets, offsets = offsets, torch.as_tensor(offsets, dtype=torch.float32)
+    solve = LegSolve(parents, bvh_offsets, feet)
+    J, B = len(names), 128
+    torch.manual_seed(2)
+    # a pose by forward kinematics, the joints from the knees down then moved by up to ±10 cm, as predicted ones are
+    q0 = torch.nn.functional.normalize(torch.randn(B, J, 4), dim=-1)
+    p0 = torch.zeros(B, J, 3)
+    for j in range(1, J):
+        p0[:, j] = p0[:, parents[j]] + quat.mul_vec(q0[:, parents[j]], offsets[j].expand(B, 3))
+    changed = solve.joints()
+    lower = [j for j in changed if j not in solve.hips.tolist()]
+    p0[:, lower] += (torch.rand(B, len(lower), 3) - 0.5) * 20
+    p, q = solve(p0, q0)
+    assert len(solve.hips) == 2 and len(changed) == 2 * (4 + toe_ends)
+    rest = [j for j in range(J) if j not in changed]
+    assert torch.equal(p[:, rest], p0[:, rest]) and torch.equal(q[:, rest], q0[:, rest])
+    projected = SkeletonOps(parents, bvh_offsets, list(range(J)), feet).project_bones(p0, keep_ankles=True)
+    assert torch.allclose(p[:, changed], projected[:, changed], atol=1e-3)
+    for j in changed:
+        if j not in solve.hips.tolist():
+            par = parents[j]
+            assert torch.allclose(p[:, par] + quat.mul_vec(q[:, par], offsets[j].expand(B, 3)), p[:, j], atol=1e-3)
+    for h, k, a in zip(solve.hips.tolist(), solve.knees.tolist(), solve.ankles.tolist()):
+        l1, l2 = float(offsets[k].norm()), float(offsets[a].norm())
+        d = (p0[:, a] - p0[:, h]).norm(dim=-1)
+        reach = (d < 0.98 * (l1 + l2)) & (d > abs(l1 - l2) + 0.01)
+        assert reach.sum() > B // 4 and torch.allclose(p[reach][:, a], p0[reach][:, a], atol=1e-3)
+    # feet read one joint higher put both legs' hips on the root, which cannot turn onto two thighs: no leg solved
+    higher = [names.index(f"mixamorig:{side}{j}") for side in ("Left", "Right") for j in ("Leg", "Foot", "ToeBase")]
+    assert len(LegSolve(parents, bvh_offsets, higher).hips) == 0
+
+
 @pytest.mark.parametrize("backend", ["eager", pytest.param("inductor", marks=pytest.mark.slow)])
 def test_compiled_step_equals_eager(engine, backend):
     """Transition.compile()'s step gives the eager positions over 12 frames: with inductor (its default, generated C++,

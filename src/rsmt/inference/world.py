@@ -64,7 +64,8 @@ def _outer(a: torch.Tensor, b: torch.Tensor) -> torch.Tensor:
 def _rotation_maps(vectors: np.ndarray) -> np.ndarray:
     """(n, 16, 3): ``vec(q qᵀ) @ M[i]`` is the unit quaternion q's rotation of the constant vectors[i] (q v q*)."""
     turn = lambda v: lambda a, b: quat.mul(quat.mul(a, np.r_[0.0, v]), b * [1, -1, -1, -1])[1:]  # noqa: E731
-    return np.stack([_bilinear(turn(v), 4, 4) for v in np.asarray(vectors, dtype=np.float64).reshape(-1, 3)])
+    maps = [_bilinear(turn(v), 4, 4) for v in np.asarray(vectors, dtype=np.float64).reshape(-1, 3)]
+    return np.stack(maps) if maps else np.zeros((0, 16, 3))
 
 
 def _rotate(q: torch.Tensor, maps: torch.Tensor) -> torch.Tensor:
@@ -75,8 +76,8 @@ def _rotate(q: torch.Tensor, maps: torch.Tensor) -> torch.Tensor:
 class LegSolve(nn.Module):
     """The per-frame world pose with each leg solved onto its predicted ankle, as the engine's transitions are
     (docs/design.md §3.3): knee and ankle by two-bone IK (:func:`rsmt.models.manifold.two_bone`), the hip's and
-    knee's rotations turned onto the new bones, the ankle's along its predicted longest child bone, whose joint and
-    its descendants follow by the skeleton's offsets. Positions (B, J, 3) and rotations (B, J, 4), window frame.
+    knee's rotations turned onto the new bones, the ankle's and those of the joints under it along their predicted
+    longest child bones, and the joints under the ankle placed by the skeleton's offsets. Positions (B, J, 3) and rotations (B, J, 4), window frame.
     All legs at once, the rotations as constant bilinear maps and the writes as one gather per generation, so that
     the step graph gets a few dozen nodes however many legs the skeleton has."""
 
@@ -85,16 +86,19 @@ class LegSolve(nn.Module):
         parents = [int(p) for p in parents]
         J = len(parents)
         legs = leg_chains(parents, list(feet))
+        # a hip joint that two legs share cannot turn onto both thighs: such legs keep their predicted rotations
+        legs = [leg for leg in legs if sum(other[0] == leg[0] for other in legs) == 1]
         offsets = np.asarray(offsets, dtype=np.float64)
         lengths = np.linalg.norm(offsets, axis=-1)
         kids = [[c for c in range(J) if parents[c] == j] for j in range(J)]
         hips, knees, ankles = ([leg[i] for leg in legs] for i in range(3))
-        toed = [a for a in ankles if kids[a]]  # the ankles with children, each along its longest child (the toe)
-        toes = [max(kids[a], key=lambda c: float(lengths[c])) for a in toed]
         below, level = [], [c for a in ankles for c in kids[a]]  # under the ankles, a generation at a time
         while level:
             below.append(level)
             level = [c for j in level for c in kids[j]]
+        # the ankles and the joints under them with children, each along its longest child (the ankle's: the toe)
+        toed = [j for j in ankles + [j for g in below for j in g] if kids[j]]
+        toes = [max(kids[j], key=lambda c: float(lengths[c])) for j in toed]
         self._joints = sorted({*hips, *knees, *ankles, *(j for g in below for j in g)})
         self.levels = len(below)
 
@@ -140,8 +144,8 @@ class LegSolve(nn.Module):
         put = lambda x, new, order: torch.cat([x, new.to(x.dtype)], 1).index_select(1, order)  # noqa: E731
         hip = pick(p, self.hips)
         knee, ankle = two_bone(hip, pick(p, self.knees), pick(p, self.ankles), self.thigh, self.shin)
-        # the hips onto the new thighs, the knees onto the new shins, the ankles along the predicted toe bones (as
-        # the bone projection sets them)
+        # the hips onto the new thighs, the knees onto the new shins, the ankles and the joints under them along
+        # their predicted longest child bones (as the bone projection sets them)
         bones = torch.cat([knee - hip, ankle - knee, pick(p, self.toes) - pick(p, self.toed)], 1)
         q = put(q, self._aim(pick(q, self.aimed_idx), self.aim_maps, bones), self.aimed_order)
         p = put(p, torch.cat([knee, ankle], 1), self.solved_order)
@@ -156,8 +160,8 @@ class WorldPose(nn.Module):
     def __init__(self, parents, offsets, position_joints, feet=()):
         super().__init__()
         # with the spec's feet: the legs solved onto their predicted ankles (LegSolve), as the transitions are
-        chains = leg_chains([int(p) for p in parents], [int(f) for f in feet])
-        self.legs = LegSolve(parents, offsets, feet) if chains else None
+        legs = LegSolve(parents, offsets, feet) if len(feet) else None
+        self.legs = legs if legs is not None and len(legs.hips) else None
         parents = [int(p) for p in parents]
         J = len(parents)
         pos_joints = [int(j) for j in position_joints]
