@@ -77,9 +77,9 @@ class LegSolve(nn.Module):
     """The per-frame world pose with each leg solved onto its predicted ankle, as the engine's transitions are
     (docs/design.md §3.3): knee and ankle by two-bone IK (:func:`rsmt.models.manifold.two_bone`), the hip's and
     knee's rotations turned onto the new bones, the ankle's and those of the joints under it along their predicted
-    longest child bones, and the joints under the ankle placed by the skeleton's offsets. Positions (B, J, 3) and rotations (B, J, 4), window frame.
-    All legs at once, the rotations as constant bilinear maps and the writes as one gather per generation, so that
-    the step graph gets a few dozen nodes however many legs the skeleton has."""
+    longest child bones, and the joints under the ankle placed by the skeleton's offsets. Positions (B, J, 3) and
+    rotations (B, J, 4), window frame. All legs at once, the quaternion products as constant bilinear maps and the
+    writes as one gather per generation, so that the step graph gets the same operations however many legs."""
 
     def __init__(self, parents, offsets, feet):
         super().__init__()
