@@ -241,9 +241,13 @@ def test_download_bvh(url, studio):
     motion = bvh.to_motion(root=studio.engine.spec.spec.root)
     out = motion.positions()
     assert np.abs(out[:10] - studio.arrays(REQUEST)[0][0]).max() < 1e-3  # the context as it was
-    # the page's poses with the bones set to the skeleton's lengths (as the engine does before its IK), then IK
-    projected = studio.engine.ops.project_bones(torch.from_numpy(pos[:, 0]).to(studio.engine.ops.lengths)).numpy()
+    # the page's poses with the bones set to the skeleton's lengths (as the engine does before its IK), then IK: the
+    # step graph solved the legs, so parents first, which keeps them (the feet exactly where the page has them)
+    projected = studio.engine.ops.project_bones(torch.from_numpy(pos[:, 0]).to(studio.engine.ops.lengths),
+                                                keep_ankles=False).numpy()
     assert np.abs(out[10:] - projected).max() < 1e-3
+    feet = studio.engine.spec.feet
+    assert np.abs(out[10:, feet] - pos[:, 0, feet]).max() < 1e-3
     # so each ankle stays where the page has it where the leg reaches (elsewhere it is as near as the leg allows), and
     # each other joint but the knees moved from the page's pose by at most its chain's bone-length errors, a
     # centimetre on average

@@ -110,10 +110,10 @@ class LegSolve(nn.Module):
 
         idx = lambda x: torch.tensor(x, dtype=torch.long)  # noqa: E731
         f32 = lambda x: torch.from_numpy(np.ascontiguousarray(x, dtype=np.float32))  # noqa: E731
-        self.aimed = hips + knees + toed
+        aimed = hips + knees + toed
         buffers = {"hips": idx(hips), "knees": idx(knees), "ankles": idx(ankles), "toes": idx(toes),
-                   "toed": idx(toed), "aimed_idx": idx(self.aimed), "solved_order": order(knees + ankles),
-                   "aimed_order": order(self.aimed),
+                   "toed": idx(toed), "aimed": idx(aimed), "solved_order": order(knees + ankles),
+                   "aimed_order": order(aimed),
                    "aim_maps": f32(_rotation_maps(offsets[knees + ankles + toes])),
                    "thigh": f32(lengths[knees])[:, None], "shin": f32(lengths[ankles])[:, None],
                    "cross_map": f32(_bilinear(np.cross, 3, 3)), "mul_map": f32(_bilinear(quat.mul, 4, 4)),
@@ -147,7 +147,7 @@ class LegSolve(nn.Module):
         # the hips onto the new thighs, the knees onto the new shins, the ankles and the joints under them along
         # their predicted longest child bones (as the bone projection sets them)
         bones = torch.cat([knee - hip, ankle - knee, pick(p, self.toes) - pick(p, self.toed)], 1)
-        q = put(q, self._aim(pick(q, self.aimed_idx), self.aim_maps, bones), self.aimed_order)
+        q = put(q, self._aim(pick(q, self.aimed), self.aim_maps, bones), self.aimed_order)
         p = put(p, torch.cat([knee, ankle], 1), self.solved_order)
         for g in range(self.levels):
             up = getattr(self, f"below_parents_{g}")

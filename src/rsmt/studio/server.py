@@ -341,8 +341,9 @@ class Studio:
     def _generated(self, req: dict, what: str):
         """The request's context (10, J, ·) and the page's generated world poses (frames, J, ·) of its first
         character, the bones set to the skeleton's lengths and the quaternions normalised, as the engine's
-        ``generated()`` gives them (parents first where the context or the target clip is retargeted, as
-        ``Transition.sequence`` does); call with the lock held."""
+        ``generated()`` gives them: the step graph has solved the legs (docs/design.md §3.3), so the bones are set
+        parents first, which leaves those legs as they are (solving them again would move the knees near full
+        extension); call with the lock held."""
         import torch
 
         from rsmt.motion import quat
@@ -357,10 +358,9 @@ class Studio:
                             f"({frames}×{J}×4): {e}") from None
         if not (np.isfinite(pos).all() and np.isfinite(rot).all()):
             raise DataError("the generated poses hold non-finite numbers")
-        foreign = any(self.clip(str(req[k]["clip"])).foreign is not None for k in ("context", "target"))
         with torch.no_grad():
             pos = self.engine.ops.project_bones(torch.from_numpy(pos).to(self.engine.ops.lengths),
-                                                keep_ankles=not foreign).double().numpy()
+                                                keep_ankles=False).double().numpy()
         return cp[0], cr[0], pos, quat.normalize(rot)
 
     @property
