@@ -5,7 +5,9 @@ by the training's eased time warp (from the context's speed up and back down to 
 at dt = 0.5 again with the target arriving twice as fast (the frame before it moved back), as a warp at one speed
 has it. Then the sampler re-timed rather than asked for speed: its L = 40 transition, and the same target reached
 over 36 frames, each replayed at a uniform speed in 20 frames (whether its own gait, played faster, would meet the
-2×). Last, what captured motion does at the pace dt = 0.5 asks for: every 20-frame stretch of the cache's original
+2×). The halved duration's skate, the sampler's and the captured frames' played twice as fast, over the walking
+windows and over the runs apart (by the captured root's pace over the L frames, under or over ``RUN_PACE``). Last,
+what captured motion does at the pace dt = 0.5 asks for: every 20-frame stretch of the cache's original
 takes (all splits) binned by the root's pace, the stretches at twice each window's own pace (±10%), and the
 stretches that follow 10 frames at under half their pace (a gait that doubles its speed within a transition).
 
@@ -54,6 +56,35 @@ def profile(p: np.ndarray, sc: Scorer) -> dict:
             "skate_by_height": bands, "skate_share": ((v * w).sum((0, 2)) / n).round(3).tolist(),
             "lowest_foot_cm": h.min(-1).mean(0).round(2).tolist(),
             "root_speed_cm": np.linalg.norm(np.diff(p[:, :, 0, [0, 2]], axis=1), axis=-1).mean(0).round(2).tolist()}
+
+
+RUN_PACE = 6.0  # cm/frame: windows whose captured root goes this fast or faster over the L frames are runs (8-12)
+
+
+def by_window_pace(seqs: dict[str, np.ndarray], wins, sc: Scorer) -> dict:
+    """The skate of each sequence in ``seqs`` (name -> (N, T, J, 3), the windows of ``wins`` in order), plain and
+    floor-matched, over the windows whose captured root went under ``RUN_PACE`` cm/frame over their L frames (walks
+    and turns) and over the rest (runs), each also over the same windows' captured skate at their own pace."""
+    own = wins.positions[:, CONTEXT - 1:CONTEXT + L]
+    fast = pace(own) >= RUN_PACE
+    out = {}
+    for part, m in ((f"under {RUN_PACE:g} cm/frame", ~fast), (f"{RUN_PACE:g} cm/frame and over", fast)):
+        if not m.any():
+            continue
+        gt, gt_m = sc_skates(own[m], sc)
+        row = {"windows": int(m.sum()), "pace": round(float(pace(own[m]).mean()), 2),
+               "captured": {"skate": round(gt, 3), "skate_matched": round(gt_m, 3)}}
+        for name, p in seqs.items():
+            s, s_m = sc_skates(p[m], sc)
+            row[name] = {"skate": round(s, 3), "skate_matched": round(s_m, 3), "x_captured": round(s / gt, 2),
+                         "matched_x_captured": round(s_m / gt_m, 2)}
+        out[part] = row
+    return out
+
+
+def sc_skates(p: np.ndarray, sc: Scorer) -> tuple[float, float]:
+    """The benchmark's foot skate of ``p`` and its floor-matched one."""
+    return sc.skate(p), matched_skate(p, sc.feet, sc.floor)
 
 
 def phase_rate(phase: np.ndarray) -> list[float]:
@@ -154,6 +185,9 @@ def main() -> None:
     # the sampler re-timed: its own gait at the captured pace (L frames) and over RETIMED, replayed in L / 2
     for frames, p in ((L, seqs[f"model_{L}_frames"]), (RETIMED, generated(w, RETIMED))):
         out[f"model_{frames}_frames_replayed_in_{L // 2}"] = profile(replayed(p, L // 2), sc)
+    out["by_window_pace"] = bw = by_window_pace(
+        {"captured_twice_as_fast": w.positions[:, CONTEXT - 1:CONTEXT + L:2],
+         f"model_{L // 2}_frames": seqs[f"model_{L // 2}_frames"]}, w, sc)
     out["captured_paces"] = cp = captured_paces(cache, w, sc)
     for k, r in out.items():
         if isinstance(r, dict) and "skate" in r:
@@ -164,6 +198,11 @@ def main() -> None:
             for q in ("root_speed_cm", "lowest_foot_cm", "phase_rate"):
                 if q in r:
                     print(f"  {q:15s} first 10 frames {np.mean(r[q][:10]):6.3f}, the rest {np.mean(r[q][10:]):6.3f}")
+    for part, r in bw.items():
+        print(f"windows whose captured root went {part} ({r['windows']}, {r['pace']:.2f} cm/frame): captured skate "
+              f"{r['captured']['skate']:.2f} (floor-matched {r['captured']['skate_matched']:.2f}); at dt = 0.5 " +
+              ", ".join(f"{k} {x['skate']:.2f}, {x['x_captured']:.2f}x ({x['skate_matched']:.2f}, "
+                        f"{x['matched_x_captured']:.2f}x)" for k, x in r.items() if isinstance(x, dict) and "x_captured" in x))
     print(f"captured {cp['frames']}-frame stretches ({cp['stretches']}), skate by root pace (cm/frame): " +
           ", ".join(f"{k}: {b['skate']:.2f} (planted {b['planted_skate']:.2f})" for k, b in cp["by_pace"].items()))
     t, d = cp["twice_the_pace"], cp["doubling_within"]

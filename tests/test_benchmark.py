@@ -249,6 +249,24 @@ def test_captured_paces_bin_every_stretch_and_score_them_as_the_benchmark(window
     assert dp.pace(held) == 0
 
 
+def test_the_halved_duration_split_by_window_pace_covers_every_window_once(windows, phased_cache):
+    """benchmarks/duration_profile.py's by_window_pace: walks and runs (by the captured root's pace) partition the
+    windows, each part's skates are the benchmark's over its windows, and the captured frames score 1x themselves."""
+    dp = _benchmark_script()
+    sc = B.Scorer(windows, load_cache(phased_cache).spec)
+    own = windows.positions[:, B.CONTEXT - 1:B.CONTEXT + 40]
+    fast = windows.positions[:, B.CONTEXT - 1:B.CONTEXT + 40:2]
+    out = dp.by_window_pace({"own": own, "fast": fast}, windows, sc)
+    assert sum(r["windows"] for r in out.values()) == len(own)
+    runs = dp.pace(own) >= dp.RUN_PACE
+    for part, r in out.items():
+        m = runs if part.endswith("and over") else ~runs
+        assert r["windows"] == m.sum() and r["captured"]["skate"] == round(sc.skate(own[m]), 3)
+        assert r["own"]["x_captured"] == 1 and r["own"]["matched_x_captured"] == 1
+        assert r["fast"]["skate"] == round(sc.skate(fast[m]), 3)
+        assert r["fast"]["skate_matched"] == round(M.matched_skate(fast[m], sc.feet, sc.floor), 3)
+
+
 def test_a_replay_in_half_the_frames_is_every_other_frame_and_keeps_both_ends(windows):
     """benchmark.replayed: 41 frames replayed in 20 are frames 0, 2, …, 40 (rotations too); 37 frames in 20 start on
     the first frame, end on the last and step 1.8 frames between (linearly interpolated); in 80, every other frame
