@@ -71,20 +71,14 @@ def by_window_pace(seqs: dict[str, np.ndarray], wins, sc: Scorer) -> dict:
     for part, m in ((f"under {RUN_PACE:g} cm/frame", ~fast), (f"{RUN_PACE:g} cm/frame and over", fast)):
         if not m.any():
             continue
-        gt, gt_m = sc_skates(own[m], sc)
-        row = {"windows": int(m.sum()), "pace": round(float(pace(own[m]).mean()), 2),
-               "captured": {"skate": round(gt, 3), "skate_matched": round(gt_m, 3)}}
+        gt, gt_m = sc.skate(own[m]), matched_skate(own[m], sc.feet, sc.floor)
+        out[part] = {"windows": int(m.sum()), "pace": round(float(pace(own[m]).mean()), 2),
+                     "captured": {"skate": round(gt, 3), "skate_matched": round(gt_m, 3)}, "at_dt_0.5": {}}
         for name, p in seqs.items():
-            s, s_m = sc_skates(p[m], sc)
-            row[name] = {"skate": round(s, 3), "skate_matched": round(s_m, 3), "x_captured": round(s / gt, 2),
-                         "matched_x_captured": round(s_m / gt_m, 2)}
-        out[part] = row
+            s, s_m = sc.skate(p[m]), matched_skate(p[m], sc.feet, sc.floor)
+            out[part]["at_dt_0.5"][name] = {"skate": round(s, 3), "skate_matched": round(s_m, 3),
+                                            "x_captured": round(s / gt, 2), "matched_x_captured": round(s_m / gt_m, 2)}
     return out
-
-
-def sc_skates(p: np.ndarray, sc: Scorer) -> tuple[float, float]:
-    """The benchmark's foot skate of ``p`` and its floor-matched one."""
-    return sc.skate(p), matched_skate(p, sc.feet, sc.floor)
 
 
 def phase_rate(phase: np.ndarray) -> list[float]:
@@ -202,7 +196,7 @@ def main() -> None:
         print(f"windows whose captured root went {part} ({r['windows']}, {r['pace']:.2f} cm/frame): captured skate "
               f"{r['captured']['skate']:.2f} (floor-matched {r['captured']['skate_matched']:.2f}); at dt = 0.5 " +
               ", ".join(f"{k} {x['skate']:.2f}, {x['x_captured']:.2f}x ({x['skate_matched']:.2f}, "
-                        f"{x['matched_x_captured']:.2f}x)" for k, x in r.items() if isinstance(x, dict) and "x_captured" in x))
+                        f"{x['matched_x_captured']:.2f}x)" for k, x in r["at_dt_0.5"].items()))
     print(f"captured {cp['frames']}-frame stretches ({cp['stretches']}), skate by root pace (cm/frame): " +
           ", ".join(f"{k}: {b['skate']:.2f} (planted {b['planted_skate']:.2f})" for k, b in cp["by_pace"].items()))
     t, d = cp["twice_the_pace"], cp["doubling_within"]

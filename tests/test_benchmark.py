@@ -262,9 +262,10 @@ def test_the_halved_duration_split_by_window_pace_covers_every_window_once(windo
     for part, r in out.items():
         m = runs if part.endswith("and over") else ~runs
         assert r["windows"] == m.sum() and r["captured"]["skate"] == round(sc.skate(own[m]), 3)
-        assert r["own"]["x_captured"] == 1 and r["own"]["matched_x_captured"] == 1
-        assert r["fast"]["skate"] == round(sc.skate(fast[m]), 3)
-        assert r["fast"]["skate_matched"] == round(M.matched_skate(fast[m], sc.feet, sc.floor), 3)
+        own_x, fast_x = r["at_dt_0.5"]["own"], r["at_dt_0.5"]["fast"]
+        assert own_x["x_captured"] == 1 and own_x["matched_x_captured"] == 1
+        assert fast_x["skate"] == round(sc.skate(fast[m]), 3)
+        assert fast_x["skate_matched"] == round(M.matched_skate(fast[m], sc.feet, sc.floor), 3)
 
 
 def test_a_replay_in_half_the_frames_is_every_other_frame_and_keeps_both_ends(windows):
