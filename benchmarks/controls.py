@@ -62,10 +62,13 @@ def load_engines(checkpoints: dict[str, str]) -> dict[str, Transition]:
 
 
 def probe_arguments(doc: str, every: int) -> argparse.Namespace:
-    """The command line of a one-sampler probe script (``--data``, ``--checkpoint``, ``--every``, ``--json``)."""
+    """The command line of a one-sampler probe script (``--data``, ``--checkpoint``, ``--style-strength``, ``--every``,
+    ``--json``)."""
     ap = argparse.ArgumentParser(description=doc.splitlines()[0])
     ap.add_argument("--data", required=True, help="cache from `rsmt prepare` (held-out windows)")
     ap.add_argument("--checkpoint", default=None, help="sampler run or model folder (default: the bundled one)")
+    ap.add_argument("--style-strength", type=float, default=None,
+                    help="the sampler's style strength (default: its checkpoint's, 1 for a training run)")
     ap.add_argument("--every", type=int, default=every, help="keep every K-th window")
     ap.add_argument("--json", default=None)
     return ap.parse_args()
@@ -74,7 +77,7 @@ def probe_arguments(doc: str, every: int) -> argparse.Namespace:
 def probe_windows(a: argparse.Namespace):
     """(engine, cache, every ``a.every``-th benchmark window) for a probe script, on one thread, seeded as the study."""
     torch.set_num_threads(1)
-    engine = Transition(a.checkpoint)
+    engine = Transition(a.checkpoint, style_strength=a.style_strength)
     cache = load_cache(a.data)
     torch.manual_seed(0)
     return engine, cache, subset(build_windows(cache, engine), a.every)

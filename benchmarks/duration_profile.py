@@ -11,7 +11,7 @@ what captured motion does at the pace dt = 0.5 asks for: every 20-frame stretch 
 takes (all splits) binned by the root's pace, the stretches at twice each window's own pace (±10%), and the
 stretches that follow 10 frames at under half their pace (a gait that doubles its speed within a transition).
 
-    .venv/bin/python benchmarks/duration_profile.py --data cache/bandai [--checkpoint RUN] [--every 4] [--json OUT]
+    .venv/bin/python benchmarks/duration_profile.py --data cache/bandai [--checkpoint RUN] [--style-strength W] [--every 4] [--json OUT]
 
 The windows, the contact heights and the skate measure are the benchmark's (:mod:`rsmt.evaluation.benchmark`); the
 phase rate is the amplitude-weighted mean of each phase channel's angle step (radians per frame). Each skate is also
