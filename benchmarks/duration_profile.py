@@ -66,13 +66,14 @@ def by_window_pace(seqs: dict[str, np.ndarray], wins, sc: Scorer) -> dict:
     floor-matched, over the windows whose captured root went under ``RUN_PACE`` cm/frame over their L frames (walks
     and turns) and over the rest (runs), each also over the same windows' captured skate at their own pace."""
     own = wins.positions[:, CONTEXT - 1:CONTEXT + L]
-    fast = pace(own) >= RUN_PACE
+    paces = pace(own)
+    fast = paces >= RUN_PACE
     out = {}
     for part, m in ((f"under {RUN_PACE:g} cm/frame", ~fast), (f"{RUN_PACE:g} cm/frame and over", fast)):
         if not m.any():
             continue
         gt, gt_m = sc.skate(own[m]), matched_skate(own[m], sc.feet, sc.floor)
-        out[part] = {"windows": int(m.sum()), "pace": round(float(pace(own[m]).mean()), 2),
+        out[part] = {"windows": int(m.sum()), "pace": round(float(paces[m].mean()), 2),
                      "captured": {"skate": round(gt, 3), "skate_matched": round(gt_m, 3)}, "at_dt_0.5": {}}
         for name, p in seqs.items():
             s, s_m = sc.skate(p[m]), matched_skate(p[m], sc.feet, sc.floor)
