@@ -57,9 +57,12 @@ def test_onnx_graphs_match_the_folded_step_in_pytorch_over_40_frames(engine, tmp
 def test_the_folded_step_is_the_samplers_step_and_world_pose(which, request):
     """Over 40 frames the folded step follows sampler.step + WorldPose to float rounding: its state is about as far
     from the float64 model as the float32 model's own (within 1.5× + 5e-4; measured 1e-4 to 2e-3 for both, in cm and
-    the state's units; 0.04 for the bundled w/o ATN), and from its own state each step's world pose (and attention)
-    within 1e-3 of the float32 model's from that state. For the test's untrained sampler, the
-    bundled one and both bundled ablations (no phase; no attention)."""
+    the state's units; up to 0.03 for the bundled w/o ATN), and from its own state each step's world pose (and
+    attention) within 1e-3 of the float32 model's from that state, or within twice the float32 world pose's own
+    distance from the float64 one, since the legs' two-bone IK near full extension magnifies rounding (design §3.3;
+    measured for the bundled models: the folded step 8e-5 to 1.5e-3 cm from float32, float32 9e-3 to 1.6e-2 cm from
+    float64). For the test's untrained sampler, the bundled one and both bundled ablations (no phase; no
+    attention)."""
     from rsmt.checkpoint import bundled
     from rsmt.inference.transition import Transition
 
@@ -74,6 +77,7 @@ def test_the_folded_step_is_the_samplers_step_and_world_pose(which, request):
     prepare, step = fused(m, engine.config)
     ref64 = copy.deepcopy(m).double()
     world = engine.world
+    world64 = copy.deepcopy(world).double()
     prep_in, state, recurrent = example_inputs(m, 3)
     theta, origin = _frame(3)
     frame = [torch.from_numpy(x) for x in window_inputs(theta, origin)]
@@ -92,7 +96,8 @@ def test_the_folded_step_is_the_samplers_step_and_world_pose(which, request):
             return (v[:, :3 * P].reshape(-1, P, 3), v[:, 3 * P + 6 * J:].reshape(-1, P, 3),
                     v[:, 3 * P:3 * P + 6 * J].reshape(-1, J, 6), sf[1] * scale, type(recurrent)(*sf[2:]))
 
-        err32 = errf = diff = 0.0
+        yaw64 = [y.double() for y in yaw]
+        err32 = errf = diff = own = 0.0
         for i in range(40):
             tta = torch.full((3,), 39 - i, dtype=torch.long)
             o32, o64 = m.step(p32, *s32, tta), ref64.step(p64, *s64, tta)
@@ -107,11 +112,13 @@ def test_the_folded_step_is_the_samplers_step_and_world_pose(which, request):
             mine = [sf[0], sf[1] * scale, *sf[2:]]
             errf = max(errf, max(float((a.double() - b).abs().max()) for a, b in zip(mine, ref)))
             wp, wq = world(same.pos, same.rot6d, *yaw)
+            wp64, wq64 = world64(same.pos.double(), same.rot6d.double(), *yaw64)  # the same state, in float64
             diff = max(diff, float((out[n] - wp).abs().max()), float((out[n + 1] - wq).abs().max()))
+            own = max(own, float((wp.double() - wp64).abs().max()), float((wq.double() - wq64).abs().max()))
             if same.attention is not None:
                 diff = max(diff, float((out[n + 2][:, 0] - same.attention).abs().max()))
     assert errf < 1.5 * err32 + 5e-4, (errf, err32)
-    assert diff < 1e-3, (diff, errf, err32)
+    assert diff < max(1e-3, 2 * own), (diff, own, errf, err32)
 
 
 def _transitions(engine, batch):
