@@ -6,6 +6,7 @@ import copy
 import numpy as np
 import pytest
 import torch
+import torch.nn.functional as F
 
 from rsmt.export.fused import fused, pose_vector, window_inputs
 from rsmt.export.onnx import STATE, example_inputs, export
@@ -53,16 +54,30 @@ def test_onnx_graphs_match_the_folded_step_in_pytorch_over_40_frames(engine, tmp
     assert [n for n in sidecar["step_outputs"] if n.startswith("next_")] == [f"next_{n}" for n in STATE]
 
 
+def degrees_between(a: torch.Tensor, b: torch.Tensor) -> float:
+    """The largest rotation angle (degrees) between the unit quaternions ``a`` and ``b``, from their chord (exact near
+    zero, where acos of the dot product is float rounding)."""
+    a = F.normalize(a.double(), dim=-1)
+    b = F.normalize(b.double(), dim=-1)
+    chord = torch.minimum((a - b).norm(dim=-1), (a + b).norm(dim=-1)).clamp(max=2)
+    return float(torch.rad2deg(4 * torch.asin(chord / 2)).max())
+
+
+# What a user could see, over a whole 40-frame transition against the float64 model: world positions in cm, joint
+# rotations in degrees. Measured on AMD EPYC with AVX2 and no AVX-512 (2 cores), for the folded step and the eager
+# float32 step alike, under ATEN_CPU_CAPABILITY=avx2 and =default (PyTorch's vectorised and scalar kernels): at most
+# 0.0155 cm and 0.065 degrees (the bundled models and both ablations; the untrained one 4e-4 cm, 1e-3 degrees).
+# On AMD EPYC with AVX-512 (VNNI, BF16) the state drifted about 3x the AVX2 kernels' (0.0032 against 0.0012), so the
+# bounds leave 6-8x: still far under the millimetre and the degree where a user starts to see a difference.
+WORLD_CM, WORLD_DEG = 0.1, 0.5
+
+
 @pytest.mark.parametrize("which", ["untrained", "bundled", "no-phase", "no-atn"])
 def test_the_folded_step_is_the_samplers_step_and_world_pose(which, request):
-    """Over 40 frames the folded step follows sampler.step + WorldPose to float rounding: its state is about as far
-    from the float64 model as the float32 model's own (within 1.5× + 5e-4; measured 1e-4 to 2e-3 for both, in cm and
-    the state's units; up to 0.03 for the bundled w/o ATN), and from its own state each step's world pose (and
-    attention) within 1e-3 of the float32 model's from that state, or within twice the float32 world pose's own
-    distance from the float64 one, since the legs' two-bone IK near full extension magnifies rounding (design §3.3;
-    measured for the bundled models: the folded step 8e-5 to 1.5e-3 cm from float32, float32 9e-3 to 1.6e-2 cm from
-    float64). For the test's untrained sampler, the bundled one and both bundled ablations (no phase; no
-    attention)."""
+    """Over 40 frames, the folded step (each frame from its own state, as an engine runs it) puts every joint within
+    WORLD_CM centimetres and WORLD_DEG degrees of the float64 sampler's step + WorldPose (from the float64 state), as
+    the eager float32 step does; and from its own state its attention weights are the float64 step's within 1e-3.
+    For the test's untrained sampler, the bundled one and both bundled ablations (no phase; no attention)."""
     from rsmt.checkpoint import bundled
     from rsmt.inference.transition import Transition
 
@@ -82,6 +97,7 @@ def test_the_folded_step_is_the_samplers_step_and_world_pose(which, request):
     theta, origin = _frame(3)
     frame = [torch.from_numpy(x) for x in window_inputs(theta, origin)]
     yaw = world.frame(torch.tensor(theta, dtype=torch.float32), torch.tensor(origin, dtype=torch.float32))
+    yaw64 = [y.double() for y in yaw]
     with torch.no_grad():
         p32, p64, consts = m.prepare(*prep_in), ref64.prepare(*[x.double() for x in prep_in]), prepare(*prep_in)
         s32 = [*state, recurrent]
@@ -91,34 +107,33 @@ def test_the_folded_step_is_the_samplers_step_and_world_pose(which, request):
         n = len(sf)
         P, J = state[0].shape[1], state[2].shape[1]
 
-        def unfolded(sf):  # the folded state as the sampler's step takes it
-            v = sf[0]
+        def unfolded(sf):  # the folded state as the sampler's step takes it, in float64
+            v = sf[0].double()
             return (v[:, :3 * P].reshape(-1, P, 3), v[:, 3 * P + 6 * J:].reshape(-1, P, 3),
-                    v[:, 3 * P:3 * P + 6 * J].reshape(-1, J, 6), sf[1] * scale, type(recurrent)(*sf[2:]))
+                    v[:, 3 * P:3 * P + 6 * J].reshape(-1, J, 6), sf[1].double() * scale,
+                    type(recurrent)(*(x.double() for x in sf[2:])))
 
-        yaw64 = [y.double() for y in yaw]
-        err32 = errf = diff = own = 0.0
+        cm = deg = cm32 = deg32 = attention = 0.0
         for i in range(40):
             tta = torch.full((3,), 39 - i, dtype=torch.long)
             o32, o64 = m.step(p32, *s32, tta), ref64.step(p64, *s64, tta)
             s32 = [o32.pos, o32.vel, o32.rot6d, o32.phase, o32.state]
             s64 = [o64.pos, o64.vel, o64.rot6d, o64.phase, o64.state]
-            same = m.step(p32, *unfolded(sf), tta)  # the sampler's step from the folded step's own state
+            same = ref64.step(p64, *unfolded(sf), tta)  # the float64 step from the folded step's own state
             out = step(*sf, tta, *frame, *consts)
             sf = list(out[:n])
-            ref = [pose_vector(o64.pos, o64.vel, o64.rot6d), o64.phase, *o64.state]
-            mine = [pose_vector(o32.pos, o32.vel, o32.rot6d), o32.phase, *o32.state]
-            err32 = max(err32, max(float((a.double() - b).abs().max()) for a, b in zip(mine, ref)))
-            mine = [sf[0], sf[1] * scale, *sf[2:]]
-            errf = max(errf, max(float((a.double() - b).abs().max()) for a, b in zip(mine, ref)))
-            wp, wq = world(same.pos, same.rot6d, *yaw)
-            wp64, wq64 = world64(same.pos.double(), same.rot6d.double(), *yaw64)  # the same state, in float64
-            diff = max(diff, float((out[n] - wp).abs().max()), float((out[n + 1] - wq).abs().max()))
-            own = max(own, float((wp.double() - wp64).abs().max()), float((wq.double() - wq64).abs().max()))
+            wp64, wq64 = world64(o64.pos, o64.rot6d, *yaw64)
+            wp32, wq32 = world(o32.pos, o32.rot6d, *yaw)
+            cm = max(cm, float((out[n].double() - wp64).abs().max()))
+            deg = max(deg, degrees_between(out[n + 1], wq64))
+            cm32 = max(cm32, float((wp32.double() - wp64).abs().max()))
+            deg32 = max(deg32, degrees_between(wq32, wq64))
             if same.attention is not None:
-                diff = max(diff, float((out[n + 2][:, 0] - same.attention).abs().max()))
-    assert errf < 1.5 * err32 + 5e-4, (errf, err32)
-    assert diff < max(1e-3, 2 * own), (diff, own, errf, err32)
+                attention = max(attention, float((out[n + 2][:, 0].double() - same.attention).abs().max()))
+    measured = dict(folded_cm=cm, folded_deg=deg, eager32_cm=cm32, eager32_deg=deg32, attention=attention)
+    assert cm < WORLD_CM and deg < WORLD_DEG, measured
+    assert cm32 < WORLD_CM and deg32 < WORLD_DEG, measured
+    assert attention < 1e-3, measured
 
 
 def _transitions(engine, batch):
