@@ -10,7 +10,7 @@ from pathlib import Path
 import pytest
 
 from rsmt.cli import main
-from rsmt.data import sources
+from rsmt.data import registry
 from rsmt.data.folder import scan_folder, spec_from_clip
 from rsmt.motion.bvh import format_bvh, read_bvh
 from rsmt.motion.spec import SkeletonSpec
@@ -60,7 +60,7 @@ def test_styles_from_subfolders_and_labels(style_folder, tmp_path):
     clips = scan_folder(style_folder)
     assert sorted({c.style for c in clips}) == ["angry", "elated"]
     assert [c.split for c in clips if c.style == "angry"] == ["train", "test"]
-    assert sources.detect(style_folder).name == "folder"
+    assert registry.detect(style_folder).name == "folder"
     # labels.csv: a CMU clip (31 joints, 120 fps), its own styles, contents and splits
     root = tmp_path / "cmu"
     for k in range(3):  # the whole 4 s clip each time (120 frames at 30 fps)

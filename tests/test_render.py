@@ -9,6 +9,7 @@ from PIL import Image
 
 from rsmt.cli import main
 from rsmt.motion import read_bvh
+from rsmt.data.registry import skeletons
 from rsmt.motion.spec import guess_spec
 from rsmt.viz import render
 
@@ -107,8 +108,8 @@ def test_failed_render_leaves_no_file(tmp_path, monkeypatch):
 
 
 def test_guess_spec():
-    assert guess_spec(read_bvh(RUN)).name == "bandai"
-    assert guess_spec(read_bvh(ANGRY)).name == "100style"
+    assert guess_spec(read_bvh(RUN), skeletons()).name == "bandai"
+    assert guess_spec(read_bvh(ANGRY), skeletons()).name == "100style"
     motion, spec = render.load_clip(RUN)
     assert motion.skeleton.names[0] == "Hips" and motion.skeleton.num_joints == 21  # joint_Root dropped
     assert spec.spec.name == "bandai"

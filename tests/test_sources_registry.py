@@ -8,7 +8,8 @@ from pathlib import Path
 import pytest
 
 from rsmt.cli import _parser, main
-from rsmt.data import sources
+from rsmt.data import registry
+from rsmt.data.sources import ClipSource
 from rsmt.data.clips import load_clip
 from rsmt.data.prepare import prepare
 from rsmt.errors import DataError, SkeletonError
@@ -28,7 +29,7 @@ def _renamed(text: str) -> str:
 @pytest.fixture
 def toy(tmp_path, monkeypatch):
     """A toy source: folders with a TOY marker file and *.bvh clips on a renamed 100STYLE skeleton."""
-    monkeypatch.setattr(sources, "_REGISTRY", dict(sources._REGISTRY))  # registered for this test only
+    monkeypatch.setattr(registry, "_REGISTRY", dict(registry._REGISTRY))  # registered for this test only
     desc = json.loads(resources.files("rsmt.data").joinpath("skeletons", "100style.json").read_text())
     desc = json.loads(_renamed(json.dumps(desc)))
     desc["name"] = "toy"
@@ -44,18 +45,18 @@ def toy(tmp_path, monkeypatch):
         root = Path(root)
         if not (root / "TOY").exists():
             raise DataError(f"{root}: not a toy folder")
-        return [sources.ClipSource(p, p.stem, "angry", "walk") for p in sorted(root.glob("*.bvh"))]
+        return [ClipSource(p, p.stem, "angry", "walk") for p in sorted(root.glob("*.bvh"))]
 
-    source = sources.register(sources.Source("toy", scan, lambda r: (r / "TOY").exists(), described="a toy folder",
+    source = registry.register(registry.Source("toy", scan, lambda r: (r / "TOY").exists(), described="a toy folder",
                                              skeleton=str(tmp_path / "toy.json"), default_contents="every clip"))
     return source, root
 
 
 def test_a_registered_source_is_known_everywhere(toy, tmp_path, capsys):
     source, root = toy
-    assert sources.names() == ["bandai", "100style", "folder", "toy"]
+    assert registry.names() == ["bandai", "100style", "folder", "toy"]
     with pytest.raises(ValueError, match="already registered"):
-        sources.register(source)
+        registry.register(source)
     # the CLI: --dataset choices of prepare and benchmark, the skeleton and content help
     for command in (["prepare", "--root", str(root), "--out", str(tmp_path / "c")], ["benchmark", "--data", str(root),
                                                                                    "--json", str(tmp_path / "b.json")]):
@@ -74,16 +75,16 @@ def test_a_registered_source_is_known_everywhere(toy, tmp_path, capsys):
                                         "with style subfolders or a labels.csv nor a toy folder"):
         _guess_layout(empty)
     # scanning by name; an unknown name lists the registered ones
-    assert [c.name for c in sources.scan("toy", root)] == ["walk"]
+    assert [c.name for c in registry.scan("toy", root)] == ["walk"]
     with pytest.raises(DataError, match=r"known: bandai, 100style, folder, toy\)"):
-        sources.scan("nope", root)
+        registry.scan("nope", root)
 
 
 def test_a_registered_skeleton_is_guessed_and_loaded(toy, tmp_path, capsys):
     _, root = toy
     clip = root / "walk.bvh"
-    assert guess_spec(read_bvh(clip)).name == "toy"
-    assert guess_spec(read_bvh(ANGRY)).name == "100style"  # the bundled ones still fit their own clips
+    assert guess_spec(read_bvh(clip), registry.skeletons()).name == "toy"
+    assert guess_spec(read_bvh(ANGRY), registry.skeletons()).name == "100style"  # the bundled ones still fit their own clips
     motion, spec = load_clip(clip, fps=30)
     assert spec.spec.name == "toy" and motion.fps == 30 and motion.meta["name"] == "walk"
     assert load_clip(clip, "toy")[1].spec.name == "toy"

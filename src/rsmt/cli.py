@@ -55,13 +55,13 @@ class _Parser(argparse.ArgumentParser):
 
 def _parser() -> argparse.ArgumentParser:
     from rsmt import __version__
-    from rsmt.data import sources
+    from rsmt.data import registry
     from rsmt.models.constants import CONTEXT_FRAMES
 
-    datasets = sources.names()  # the registered dataset sources
-    skeletons = f"skeleton description ({', '.join(sources.skeleton_names())}); default: guessed"
+    datasets = registry.names()  # the registered dataset sources
+    skeletons = f"skeleton description ({', '.join(registry.skeleton_names())}); default: guessed"
     contents = "; ".join(f"{s.name}{' default' if i == 0 else ''}: {s.default_contents}"
-                         for i, s in enumerate(sources.sources()))
+                         for i, s in enumerate(registry.sources()))
 
     p = _Parser(prog="rsmt", description="Real-time stylized motion transitions (RSMT).")
     p.add_argument("--version", action="version", version=f"rsmt {__version__}")

@@ -13,7 +13,8 @@ import dataclasses
 from pathlib import Path
 from typing import Callable
 
-from rsmt.data import sources
+from rsmt.data import registry
+from rsmt.data.sources import ClipSource
 from rsmt.errors import DataError, SkeletonError
 from rsmt.motion.bvh import BvhFile, read_bvh
 from rsmt.motion.motion import Motion
@@ -22,23 +23,23 @@ from rsmt.motion.spec import BoundSpec, SkeletonSpec, generic_spec, guess_spec
 
 def dataset_spec(dataset: str) -> SkeletonSpec:
     """The skeleton description of a registered dataset source, or the bundled description of that name."""
-    if dataset in sources.names():
-        return sources.get(dataset).spec()
+    if dataset in registry.names():
+        return registry.get(dataset).spec()
     return SkeletonSpec.load(dataset)
 
 
-def load_clip(clip: str | Path | BvhFile | sources.ClipSource, dataset: str | None = None, *, fps: float | None = None,
+def load_clip(clip: str | Path | BvhFile | ClipSource, dataset: str | None = None, *, fps: float | None = None,
               spec: SkeletonSpec | None = None, generic: bool = False,
               check: Callable[[Motion], None] | None = None) -> tuple[Motion, BoundSpec | None]:
     """A BVH clip on its skeleton description's root, and that description bound to the clip's skeleton.
 
-    ``clip``: a path, a BVH file already read, or a dataset's :class:`~rsmt.data.sources.ClipSource` (its frame range
+    ``clip``: a path, a BVH file already read, or a dataset's :class:`~rsmt.data.ClipSource` (its frame range
     is cut from the file, its labels go into ``meta`` with ``augmentation="none"``); otherwise ``meta["name"]`` is the
     file's stem. ``dataset`` / ``spec`` / ``generic``: which description (see the module). ``fps``: resample to it
     (default: the file's own rate). ``check``: called with the motion before the description is bound (a caller's own
     skeleton check, e.g. against a checkpoint, with its own message).
     """
-    src = clip if isinstance(clip, sources.ClipSource) else None
+    src = clip if isinstance(clip, ClipSource) else None
     if isinstance(clip, BvhFile):
         bvh, path = clip, clip.path
     else:
@@ -50,11 +51,11 @@ def load_clip(clip: str | Path | BvhFile | sources.ClipSource, dataset: str | No
             raise DataError(f"{src.path}: frame cut {a}:{b} is outside the clip's {bvh.num_frames} frames")
         bvh = dataclasses.replace(bvh, motion=bvh.motion[a:b])
     if spec is None:
-        spec = dataset_spec(dataset) if dataset else guess_spec(bvh)
+        spec = dataset_spec(dataset) if dataset else guess_spec(bvh, registry.skeletons())
     if spec is None:
         if not generic:
             raise SkeletonError(f"{path}: skeleton matches none of the bundled descriptions "
-                                f"({', '.join(sources.skeleton_names())})")
+                                f"({', '.join(registry.skeleton_names())})")
         motion = bvh.to_motion()
         spec = generic_spec(motion.skeleton.names)
     else:

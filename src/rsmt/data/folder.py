@@ -21,6 +21,9 @@ from pathlib import Path
 
 from rsmt.data.sources import ClipSource
 from rsmt.errors import DataError
+from rsmt.motion.bvh import read_bvh
+from rsmt.motion.retarget import SIDES, _side, _tokens, humanoid_of
+from rsmt.motion.spec import SkeletonSpec
 
 LABELS = "labels.csv"
 SPEC = "skeleton.json"
@@ -100,8 +103,6 @@ def label_files(root: Path, clips: list[ClipSource]) -> list[Path]:
 
 def folder_spec(clips: list[ClipSource]):
     """The skeleton description of a folder's clips: ``skeleton.json`` beside them, else from the first clip."""
-    from rsmt.motion.spec import SkeletonSpec
-
     root = Path(clips[0].extra.get("root", clips[0].path.parent))
     if (root / SPEC).exists():
         try:
@@ -113,9 +114,6 @@ def folder_spec(clips: list[ClipSource]):
 
 def spec_from_clip(path: str | Path, name: str = "folder"):
     """A :class:`~rsmt.motion.spec.SkeletonSpec` found from a clip's hierarchy (humanoid joint roles)."""
-    from rsmt.motion.bvh import read_bvh
-    from rsmt.motion.retarget import SIDES, humanoid_of
-    from rsmt.motion.spec import SkeletonSpec
 
     roles, motion = humanoid_of(read_bvh(path))
     sk, j = roles.skeleton, roles.joints
@@ -131,8 +129,6 @@ def spec_from_clip(path: str | Path, name: str = "folder"):
 def side_pairs(names: list[str]) -> list[tuple[str, str]]:
     """(left, right) joint pairs whose names differ only in their side token, in any of the usual conventions
     (``LeftHand``/``RightHand``, ``Hand_L``/``Hand_R``, ``LHipJoint``/``RHipJoint``, ``mixamorig:LeftHandIndex1``)."""
-    from rsmt.motion.retarget import _side, _tokens
-
     def key(n):
         return (n.rsplit(":", 1)[0] if ":" in n else "",
                 tuple(t for t in _tokens(n) if t not in ("left", "right", "l", "r")))

@@ -16,7 +16,7 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
-from rsmt.data import features, sources as registry
+from rsmt.data import features, registry
 from rsmt.data.cache import CACHE_VERSION, SPLITS, WINDOWS, file_digest, files_intact, read_meta, record, save_npz
 from rsmt.data.clips import load_clip
 from rsmt.data.sources import ClipSource

@@ -19,7 +19,7 @@ import numpy as np
 import torch
 from tqdm import tqdm
 
-from rsmt.data import features, sources
+from rsmt.data import features, registry
 from rsmt.data.cache import WINDOWS, Cache, load_cache
 from rsmt.errors import DataError, SkeletonError
 from rsmt.evaluation import metrics as M
@@ -920,8 +920,8 @@ def _classifier(folder: str | None, engine, judge: bool = False, default: str | 
 
 def _guess_layout(path: Path) -> str:
     """The registered dataset source whose layout the folder has."""
-    source = sources.detect(path)
+    source = registry.detect(path)
     if source is None:
-        kinds = ["a cache"] + [s.described for s in sources.sources()]
+        kinds = ["a cache"] + [s.described for s in registry.sources()]
         raise DataError(f"{path}: unknown dataset layout (neither {', '.join(kinds[:-1])} nor {kinds[-1]})")
     return source.name

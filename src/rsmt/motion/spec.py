@@ -53,7 +53,7 @@ class SkeletonSpec:
     @classmethod
     def load(cls, dataset: str) -> "SkeletonSpec":
         """The bundled description ``rsmt/data/skeletons/<dataset>.json`` (the registered sources' descriptions are
-        listed by :func:`rsmt.data.sources.skeleton_names`), or the description in a ``.json`` file."""
+        listed by :func:`rsmt.data.registry.skeleton_names`), or the description in a ``.json`` file."""
         try:
             if str(dataset).endswith(".json"):
                 text = Path(dataset).read_text()
@@ -195,17 +195,14 @@ def mirror(motion, spec: BoundSpec, frames: np.ndarray | None = None):
 
 # --- guessing a clip's description -----------------------------------------------------------------------------------
 
-def guess_spec(bvh, datasets=None) -> SkeletonSpec | None:
-    """The first description (of ``datasets``; default: the registered sources' bundled ones, in registration order)
-    that fits ``bvh``'s skeleton once re-rooted at the description's root, or None.
+def guess_spec(bvh, datasets) -> SkeletonSpec | None:
+    """The first description of ``datasets`` (bundled description names or ``.json`` paths, in order; the registered
+    sources' are :func:`rsmt.data.registry.skeletons`) that fits ``bvh``'s skeleton once re-rooted at the
+    description's root, or None.
 
     ``bvh`` is a :class:`~rsmt.motion.BvhFile` or a :class:`Skeleton`. Load the clip with
     ``bvh.to_motion(root=spec.root)`` (Bandai-Namco files have a static ``joint_Root`` above ``Hips``), or use
     :func:`rsmt.data.clips.load_clip`, which does both."""
-    if datasets is None:
-        from rsmt.data.sources import skeletons
-
-        datasets = skeletons()
     sk = bvh if isinstance(bvh, Skeleton) else bvh.skeleton()
     for dataset in datasets:
         spec = SkeletonSpec.load(dataset)
