@@ -29,7 +29,7 @@ demo: $(STAMP)
 
 # the README's demo previews (docs/demo_*.gif): the demo's comparisons at 15 fps in the renderer's palette
 demo-docs: demo
-	$(BIN)/python -c "from rsmt.inference.demo import compact_gif as c; \
+	$(BIN)/python -c "from rsmt.commands.demo import compact_gif as c; \
 	c('demo-output/styles_side_by_side.gif', 'docs/demo_styles.gif'); \
 	c('demo-output/switch_elderly.gif', 'docs/demo_switch.gif'); c('demo-output/moved_target.gif', 'docs/demo_moved.gif')"
 

@@ -24,7 +24,7 @@ from collections import Counter
 import numpy as np
 from tqdm import tqdm
 
-from rsmt.checkpoint import bundled
+from rsmt.assets import bundled
 from rsmt.data.sources import scan_bandai
 from rsmt.errors import RsmtError
 from rsmt.evaluation.judge import KIND, SECOND_JUDGE, load_style_judge
@@ -40,7 +40,7 @@ FOLDERS = {"bundled": KIND, "bundled-second": SECOND_JUDGE}
 def crops(path, judge, length: int, stride: int):
     """(N, length, J, 3) positions and (N, length, J, 4) rotations of a clip's crops at the judge's frame rate (None
     for a clip shorter than ``length``)."""
-    _, motion, _ = load_clip_for(judge.skeleton, judge.spec.spec.root, path, "clip", None)
+    _, motion, _ = load_clip_for(judge.skeleton, judge.spec.spec, path, "clip", None)
     rot, pos = motion.resample(float(judge.config.get("fps", 30.0))).fk()
     starts = range(0, len(pos) - length + 1, stride)
     if not starts:

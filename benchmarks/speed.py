@@ -40,11 +40,11 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from rsmt.checkpoint import bundled
+from rsmt.assets import bundled
 from rsmt.export.fused import FusedRunner
 from rsmt.export.onnx import OnnxRunner, cpu_flags, export
 from rsmt.inference.transition import Transition
-from rsmt.models.constants import CONTEXT_FRAMES
+from rsmt.data.constants import CONTEXT_FRAMES
 from rsmt.models.manifold import ManifoldConfig, MixtureLinear, PhaseManifold
 from rsmt.models.sampler import SamplerConfig, StyleSampler
 
@@ -74,7 +74,7 @@ class Clip:
 
     def __init__(self, e: Transition):
         from rsmt.data.clips import load_clip
-        from rsmt.inference.demo import samples_dir
+        from rsmt.assets import samples_dir
 
         clip, _ = load_clip(samples_dir() / "dataset-2_walk_normal_023.bvh", spec=e.spec.spec)
         self.rot, self.pos = clip.fk()
@@ -395,7 +395,7 @@ def moe_blend(e: Transition, cores: int) -> dict:
 # --- the whole command -----------------------------------------------------------------------------------------------
 
 def transition_timing(e: Transition, checkpoint: str | None, cli: bool) -> dict:
-    from rsmt.inference.cli import frame_at, load_for
+    from rsmt.commands.transition import frame_at
     from rsmt.motion.bvh import motion_into_template, write_bvh
 
     style = REPO / "src" / "rsmt" / "assets" / "samples" / "dataset-2_walk_elderly_017.bvh"
@@ -421,8 +421,8 @@ def transition_timing(e: Transition, checkpoint: str | None, cli: bool) -> dict:
         engine = Transition(checkpoint) if cli else e
         parts["load_checkpoint_s"] = time.perf_counter() - t0
         t0 = time.perf_counter()
-        bvh, ctx, _ = load_for(engine, CLI_CLIP, "context clip")
-        _, st, _ = load_for(engine, style, "style clip")
+        bvh, ctx, _ = engine.load_clip(CLI_CLIP, "context clip")
+        _, st, _ = engine.load_clip(style, "style clip")
         fps = engine.model.cfg.fps
         ci, ti = frame_at(ctx, 60, fps, "--context"), frame_at(ctx, 100, fps, "--target")
         ctx = ctx.resample(fps)

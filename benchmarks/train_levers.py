@@ -22,7 +22,7 @@ from pathlib import Path
 
 import torch
 
-from rsmt.checkpoint import bundled
+from rsmt.assets import bundled
 from rsmt.cpu import has_bf16_units
 from rsmt.training.distributed import DistContext
 from rsmt.training.sampler import sampler_session

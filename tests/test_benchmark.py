@@ -9,6 +9,7 @@ from rsmt.data.cache import load_cache
 from rsmt.evaluation import benchmark as B
 from rsmt.evaluation import metrics as M
 from rsmt.motion import quat
+from rsmt.motion.turn import turned
 
 
 @pytest.fixture(scope="module")
@@ -94,11 +95,11 @@ def test_a_turned_target_is_turned_about_the_last_context_root(windows):
     np.testing.assert_allclose(np.linalg.norm(a - a[:, :, :1], axis=-1), np.linalg.norm(b - b[:, :, :1], axis=-1),
                                atol=1e-6)
     np.testing.assert_allclose(B.moved_target(windows, L, turn=360.0), a, atol=1e-6)
-    assert B.turned(a, 0.0) is a
+    assert turned(a, 0.0) is a
     tgt = B.CONTEXT - 1 + L
-    q = B.turned(windows.rotations[:, tgt], 90.0)
+    q = turned(windows.rotations[:, tgt], 90.0)
     v = np.broadcast_to(np.array([0.3, -0.5, 0.8]), q.shape[:-1] + (3,))  # each joint's frame turned as positions are
-    np.testing.assert_allclose(quat.mul_vec(q, v), B.turned(quat.mul_vec(windows.rotations[:, tgt], v), 90.0),
+    np.testing.assert_allclose(quat.mul_vec(q, v), turned(quat.mul_vec(windows.rotations[:, tgt], v), 90.0),
                                atol=1e-6)
 
 def test_style_scores_conditions_and_seed_spread(windows, phased_cache, engine, tmp_path):
@@ -106,7 +107,7 @@ def test_style_scores_conditions_and_seed_spread(windows, phased_cache, engine, 
     styles = sorted(set(windows.style))
     methods = {"rsmt": B.ModelMethod(engine), "interpolation": B.interpolation}
     conditions = {"dt=2, d=1": (2.0, 1.0), "dt=1, d=-1": (1.0, -1.0), "turn=90": (1.0, 1.0, 90.0)}
-    from rsmt.checkpoint import bundled
+    from rsmt.assets import bundled
     from rsmt.evaluation.judge import load_style_judge
 
     judges = {"judge": load_style_judge(), "second_judge": load_style_judge(bundled(B.SECOND_JUDGE))}
@@ -132,7 +133,7 @@ def test_style_scores_conditions_and_seed_spread(windows, phased_cache, engine, 
     tgt = B.CONTEXT + 9
     np.testing.assert_allclose(np.concatenate([a[0] for a in asked]), B.moved_target(windows, 10, turn=90.0))
     np.testing.assert_allclose(np.concatenate([a[1] for a in asked]),
-                               B.turned(windows.rotations[:, tgt - 1:tgt + 1], 90.0))
+                               turned(windows.rotations[:, tgt - 1:tgt + 1], 90.0))
     sc = B.Scorer(windows, cache.spec)
     want = sc.last_l2p(p, B.moved_target(windows, 10, turn=90.0)[:, 1:])
     assert res["conditions"]["rsmt"]["turn=90"]["last_l2p"] == pytest.approx(want, rel=1e-5)

@@ -4,8 +4,8 @@ finite, on the ground and on the skeleton; the same inputs give the same motion.
 import numpy as np
 import pytest
 
-from rsmt.checkpoint import bundled
-from rsmt.inference.demo import samples_dir
+from rsmt.assets import bundled
+from rsmt.assets import samples_dir
 from rsmt.inference.transition import Transition
 from rsmt.motion import quat
 from rsmt.motion.bvh import read_bvh

@@ -9,6 +9,7 @@ import pytest
 import torch
 
 from rsmt import checkpoint as ckpt
+from rsmt.assets import bundled
 from rsmt.models.classifier import StyleClassifier
 from rsmt.models.judge import StyleJudge
 from rsmt.models.manifold import PhaseManifold
@@ -37,7 +38,7 @@ def test_every_kind_has_an_importable_builder():
 
 @pytest.mark.parametrize("name", sorted(BUNDLED))
 def test_bundled_models_load_by_their_kind(name):
-    folder = ckpt.bundled(name)
+    folder = bundled(name)
     if not (folder / ckpt.MODEL_FILE).exists():
         pytest.skip(f"no bundled {name}")
     module, config = ckpt.load(folder)

@@ -10,10 +10,10 @@ import torch
 
 from conftest import PLAIN_SAMPLER
 from rsmt import checkpoint as ckpt
-from rsmt.checkpoint import bundled
+from rsmt.assets import bundled
 from rsmt.cli import main
 from rsmt.data.cache import load_cache
-from rsmt.models.constants import CONTEXT_FRAMES as CONTEXT
+from rsmt.data.constants import CONTEXT_FRAMES as CONTEXT
 from rsmt.training.controls import load_style_model, move_targets, style_distance, turn_targets
 from rsmt.training.sampler import SamplerData, SamplerTrainConfig, sampler_session
 

@@ -7,11 +7,11 @@ import re
 import numpy as np
 import pytest
 
-from rsmt.checkpoint import bundled
+from rsmt.assets import bundled
 from rsmt.errors import RsmtError
-from rsmt.inference.demo import (CONTEXT_CLIP, CONTEXT_FRAME, DISTANCES, FRAMES, STYLES, SWITCH_STYLE, TARGET_FRAME,
+from rsmt.commands.demo import (CONTEXT_CLIP, CONTEXT_FRAME, DISTANCES, FRAMES, STYLES, SWITCH_STYLE, TARGET_FRAME,
                                  TURN, compact_gif, samples_dir)
-from rsmt.models.constants import CONTEXT_FRAMES
+from rsmt.data.constants import CONTEXT_FRAMES
 from rsmt.motion.bvh import read_bvh
 
 pytestmark = pytest.mark.skipif(not (bundled("sampler") / "model.safetensors").exists(),

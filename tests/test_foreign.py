@@ -41,7 +41,7 @@ def test_transition_on_another_skeleton(engine, name):
     path, frames, lengths = CLIPS[name]
     torch.manual_seed(0)
     fps = engine.model.cfg.fps
-    bvh, motion, foreign = load_clip_for(engine.skeleton, engine.spec.spec.root, path, "context clip")
+    bvh, motion, foreign = load_clip_for(engine.skeleton, engine.spec.spec, path, "context clip")
     assert foreign is not None and motion.skeleton.names == engine.skeleton.names
     roles, clip = humanoid_of(bvh)
     height = _height(clip, roles)
@@ -79,7 +79,7 @@ def test_transition_on_another_skeleton(engine, name):
 
 
 def test_own_skeleton_passes_through(engine):
-    bvh, motion, foreign = load_clip_for(engine.skeleton, engine.spec.spec.root,
+    bvh, motion, foreign = load_clip_for(engine.skeleton, engine.spec.spec,
                                          DATA / "bandai" / "dataset-2_walk_normal_001.bvh", "context clip")
     assert foreign is None and "retargeted_from" not in motion.meta  # no height pull, no landing correction
     assert np.array_equal(motion.rotations, bvh.to_motion(root="Hips").rotations)

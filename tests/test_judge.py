@@ -9,7 +9,7 @@ import json
 import numpy as np
 import pytest
 
-from rsmt.checkpoint import bundled
+from rsmt.assets import bundled
 from rsmt.cli import main
 from rsmt.data.cache import load_cache
 from rsmt.evaluation import benchmark as B

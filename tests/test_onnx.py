@@ -78,7 +78,7 @@ def test_the_folded_step_is_the_samplers_step_and_world_pose(which, request):
     WORLD_CM centimetres and WORLD_DEG degrees of the float64 sampler's step + WorldPose (from the float64 state), as
     the eager float32 step does; and from its own state its attention weights are the float64 step's within 1e-3.
     For the test's untrained sampler, the bundled one and both bundled ablations (no phase; no attention)."""
-    from rsmt.checkpoint import bundled
+    from rsmt.assets import bundled
     from rsmt.inference.transition import Transition
 
     if which == "untrained":
@@ -193,7 +193,7 @@ def test_fused_runner_in_pytorch_gives_the_engines_world_poses(engine):
 def test_onnx_runner_runs_the_bundled_ablations(which, tmp_path):
     """The export covers the ablations' graphs (no phase input or update; no attention output)."""
     from rsmt.export.onnx import OnnxRunner
-    from rsmt.checkpoint import bundled
+    from rsmt.assets import bundled
     from rsmt.inference.transition import Transition
 
     if not (bundled(f"sampler-{which}") / "model.safetensors").exists():
@@ -213,7 +213,7 @@ def test_int8_step_graph_stays_within_a_centimetre_and_a_half(tmp_path):
     keep every u8 x s8 pair sum within int16, so CPUs without VNNI (vpmaddubsw, saturating) compute what VNNI CPUs do
     (checked on the graph's weights, whatever this CPU is)."""
     from rsmt.export.onnx import INT8_WEIGHT_MAX, INT16_MAX, OnnxRunner, cpu_flags, u8s8_pair_sum_bound
-    from rsmt.checkpoint import bundled
+    from rsmt.assets import bundled
     from rsmt.inference.transition import Transition
 
     if not (bundled("sampler") / "model.safetensors").exists():

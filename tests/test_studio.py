@@ -18,7 +18,7 @@ import numpy as np
 import pytest
 
 from conftest import DATA, PLAIN_SAMPLER
-from rsmt.checkpoint import bundled
+from rsmt.assets import bundled
 
 SAMPLE = "dataset-2_walk_active_031"
 OTHER_SAMPLE = "dataset-2_walk_normal_023"

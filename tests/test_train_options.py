@@ -7,7 +7,7 @@ import pytest
 import torch
 
 import rsmt.cpu
-from rsmt.checkpoint import bundled
+from rsmt.assets import bundled
 from rsmt.cli import main
 from rsmt.data.cache import load_cache
 from rsmt.training.sampler import SamplerData, SamplerTrainConfig, build_sampler, load_manifold

@@ -14,7 +14,7 @@ nothing is ever unpickled.
 
 Every model folder is loaded through :func:`load`, which reads the config's ``kind`` and builds the module with that
 kind's builder in :data:`KINDS` (one entry per kind; each model module provides its ``from_config``); the models
-shipped with the package live in ``rsmt/assets/<name>`` (:func:`bundled`).
+shipped with the package live in ``rsmt/assets/<name>`` (:func:`rsmt.assets.bundled`).
 """
 
 from __future__ import annotations
@@ -24,7 +24,6 @@ import importlib
 import json
 import os
 from dataclasses import dataclass
-from importlib import resources
 from pathlib import Path
 
 import torch
@@ -43,13 +42,6 @@ CHECKPOINT_FILE = "checkpoint.safetensors"
 
 class CheckpointError(RsmtError):
     """A checkpoint or model file that is missing, truncated, tampered with, or does not fit the model or config."""
-
-
-def bundled(name: str) -> Path:
-    """The folder ``rsmt/assets/<name>`` shipped with the package: a bundled model (``"sampler"``,
-    ``"sampler-no-phase"``, ``"phase"``, ``"style-classifier"``, ...; it may hold no weights in a checkout without the
-    assets) or the sample clips (``"samples"``)."""
-    return Path(str(resources.files("rsmt").joinpath("assets", name)))
 
 
 @dataclass(frozen=True)

@@ -56,7 +56,7 @@ class _Parser(argparse.ArgumentParser):
 def _parser() -> argparse.ArgumentParser:
     from rsmt import __version__
     from rsmt.data import registry
-    from rsmt.models.constants import CONTEXT_FRAMES
+    from rsmt.data.constants import CONTEXT_FRAMES
 
     datasets = registry.names()  # the registered dataset sources
     skeletons = f"skeleton description ({', '.join(registry.skeleton_names())}); default: guessed"
@@ -356,7 +356,7 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def cmd_demo(args) -> int:
-    from rsmt.inference.demo import run_demo
+    from rsmt.commands.demo import run_demo
 
     print(run_demo(args.out, args.checkpoint, preview=not args.no_preview, context=args.context))
     return 0
@@ -396,7 +396,7 @@ def cmd_info(args) -> int:
 
 def cmd_judge(args) -> int:
     from rsmt.evaluation.judge import judge_clip
-    from rsmt.inference.cli import _roles
+    from rsmt.commands.transition import _roles
 
     out = judge_clip(args.clip, args.frames, given=_roles(args))
     if args.json:
@@ -505,14 +505,14 @@ def cmd_train_judge(args) -> int:
 
 
 def cmd_transition(args) -> int:
-    from rsmt.inference.cli import run_transition
+    from rsmt.commands.transition import run_transition
 
     print(run_transition(args))
     return 0
 
 
 def cmd_sequence(args) -> int:
-    from rsmt.inference.cli import run_sequence
+    from rsmt.commands.transition import run_sequence
 
     print(run_sequence(args))
     return 0
@@ -535,7 +535,7 @@ def cmd_benchmark(args) -> int:
     from pathlib import Path
 
     from rsmt.evaluation.benchmark import run_benchmark
-    from rsmt.checkpoint import bundled
+    from rsmt.assets import bundled
 
     if any(L < 1 or L > 45 for L in args.lengths):
         raise RsmtError(f"--lengths must be between 1 and 45 frames (65-frame windows), got {args.lengths}")

@@ -28,7 +28,7 @@ import numpy as np
 
 from rsmt.errors import DataError
 from rsmt.io import atomic_path, atomic_write_json
-from rsmt.models.constants import STYLE_FRAMES
+from rsmt.data.constants import STYLE_FRAMES
 from rsmt.motion.skeleton import Skeleton
 from rsmt.motion.spec import BoundSpec, SkeletonSpec
 

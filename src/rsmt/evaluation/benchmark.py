@@ -25,8 +25,9 @@ from rsmt.errors import DataError, SkeletonError
 from rsmt.evaluation import metrics as M
 from rsmt.evaluation.judge import SECOND_JUDGE
 from rsmt.io import atomic_write_json, atomic_write_text
-from rsmt.models.constants import CONTEXT_FRAMES as CONTEXT, STYLE_FRAMES
+from rsmt.data.constants import CONTEXT_FRAMES as CONTEXT, STYLE_FRAMES
 from rsmt.motion import quat
+from rsmt.motion.turn import turned
 from rsmt.motion.motion import Motion
 from rsmt.motion.skeleton import fk
 
@@ -163,16 +164,6 @@ def moved_target(w: Windows, L: int, distance: float = 1.0, turn: float = 0.0) -
     if distance != 1.0:
         target = target + (distance - 1.0) * (w.root[:, tgt] * [1.0, 0.0, 1.0])[:, None, None]
     return turned(target, turn)
-
-
-def turned(x: np.ndarray, turn: float) -> np.ndarray:
-    """Positions (..., 3) or rotations (..., 4) of the window frame turned by ``turn`` degrees about its vertical
-    axis (through the last context root)."""
-    if turn == 0.0:
-        return x
-    q = np.broadcast_to(quat.from_axis_angle(np.array([0.0, 1.0, 0.0]), np.array(np.deg2rad(turn))),
-                        x.shape[:-1] + (4,))
-    return quat.mul_vec(q, x) if x.shape[-1] == 3 else quat.mul(q, x)
 
 
 class ModelMethod:
@@ -903,7 +894,7 @@ def run_benchmark(data: str, checkpoints: dict[str, str | None], json_out: str, 
 def _classifier(folder: str | None, engine, judge: bool = False, default: str | None = None):
     """The style classifier (``judge``: the style judge; ``default``: the bundled model of that name where ``folder``
     is None), or None where there is none (not bundled) or it was trained on another skeleton."""
-    from rsmt.checkpoint import bundled
+    from rsmt.assets import bundled
     from rsmt.evaluation import judge as J, style as S
 
     kind, load, what = (J.KIND, J.load_style_judge, "style judge") if judge else \

@@ -52,7 +52,7 @@ def load_style_judge(folder: str | Path | None = None, device: str = "cpu") -> S
 
 def bundled_judges() -> list[tuple[str, StyleJudgeScorer]]:
     """The bundled judges by name: the style judge, then the benchmark's second judge (docs/design.md §5.6)."""
-    from rsmt.checkpoint import bundled
+    from rsmt.assets import bundled
 
     return [(name, load_style_judge(bundled(folder))) for name, folder in (("style judge", KIND),
                                                                            ("second judge", SECOND_JUDGE))
@@ -72,7 +72,7 @@ def judge_clip(path: str | Path, frames: str | None = None, judges=None, given: 
     if not judges:
         raise DataError("no style judge is bundled")
     first = judges[0][1]
-    _, motion, _ = load_clip_for(first.skeleton, first.spec.spec.root, path, "clip", given)
+    _, motion, _ = load_clip_for(first.skeleton, first.spec.spec, path, "clip", given)
     sl = frame_range(frames, motion.num_frames)
     fps = float(first.config.get("fps", 30.0))
     motion = motion.slice(sl.start, sl.stop).resample(fps)

@@ -14,6 +14,7 @@ import numpy as np
 import torch
 
 from rsmt import checkpoint as ckpt
+from rsmt.assets import bundled
 from rsmt.data import features
 from rsmt.errors import DataError, SkeletonError
 from rsmt.models.classifier import StyleClassifier
@@ -95,7 +96,7 @@ class StyleScorer:
 def load_scorer(cls: type[StyleScorer], kind: str, folder: str | Path | None = None, device: str = "cpu"):
     """A ``cls`` scorer over the ``kind`` model in a run or model folder (config.json + model.safetensors); default:
     the bundled one."""
-    folder = Path(folder) if folder else ckpt.bundled(kind)
+    folder = Path(folder) if folder else bundled(kind)
     model, config = ckpt.load(folder, kind)
     try:
         return cls(model, config, folder, model.weights_digest, device)

@@ -38,7 +38,7 @@ from rsmt.errors import RsmtError
 from rsmt.export.fused import STEP_STATE, FoldedRunner, TransitionInputs, fused, pose_vector, window_inputs
 from rsmt.inference.runner import Pose, recorded_style_strength
 from rsmt.io import atomic_path, atomic_write_json
-from rsmt.models.constants import STYLE_FRAMES
+from rsmt.data.constants import STYLE_FRAMES
 from rsmt.models.recurrent import RecurrentState
 from rsmt.models.sampler import StyleSampler
 

@@ -11,10 +11,12 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
+from rsmt.data.clips import load_clip
 from rsmt.motion.bvh import BvhFile, motion_into_template, read_bvh
 from rsmt.motion.motion import Motion
 from rsmt.motion.retarget import HumanoidMap, Retargeter, find_roles, humanoid_of
 from rsmt.motion.skeleton import Skeleton
+from rsmt.motion.spec import SkeletonSpec
 
 
 @dataclass
@@ -48,7 +50,7 @@ def model_reference(skeleton: Skeleton) -> Motion | None:
     retargeting its twist per joint; None when no bundled clip has this skeleton (the rest poses are used then)."""
     key = tuple(skeleton.names)
     if key not in _REFERENCES:
-        from rsmt.inference.demo import samples_dir
+        from rsmt.assets import samples_dir
 
         _REFERENCES[key] = None
         for path in sorted(samples_dir().glob("*.bvh")):
@@ -91,16 +93,19 @@ def to_model(motion: Motion, skeleton: Skeleton, given: dict[str, str] | None = 
     return foreign.into.apply(motion).with_meta(**motion.meta, retargeted_from=motion.meta.get("name", what)), foreign
 
 
-def load_clip_for(skeleton: Skeleton, root: str, path: str | Path | BvhFile, what: str,
+def load_clip_for(skeleton: Skeleton, spec: SkeletonSpec, path: str | Path | BvhFile, what: str,
                   given: dict[str, str] | None = None) -> tuple[BvhFile, Motion, Foreign | None]:
     """(file, motion on the model's skeleton at the file's rate, way back or None) of a clip of any humanoid
-    skeleton (a path, or a file already read, e.g. an upload); ``root``: the model skeleton's root joint (a file of
-    the model's own skeleton is re-rooted there)."""
+    skeleton (a path, or a file already read, e.g. an upload): the one clip loader of the commands, the studio and
+    the judges. ``skeleton`` / ``spec``: the model's skeleton and description; a file of the model's own skeleton is
+    re-rooted at the description's root and loaded by :func:`rsmt.data.clips.load_clip`, any other humanoid skeleton
+    is retargeted (``given``: joint roles by hand, ``--map``), and the way back writes a result in its own skeleton."""
     bvh = path if isinstance(path, BvhFile) else read_bvh(path)
     path = Path(bvh.path or what)
-    if root in bvh.names:
-        motion = bvh.to_motion(root=root)
+    if spec.root in bvh.names:
+        motion = bvh.to_motion(root=spec.root)
         if _fits(motion.skeleton.names, skeleton):
+            motion, _ = load_clip(bvh, spec=spec)
             return bvh, motion.with_meta(name=path.stem), None
     roles, motion = humanoid_of(bvh, given, f"{path}: {what}")
     foreign = Foreign(*between_model(roles, motion, skeleton), bvh)

@@ -18,7 +18,7 @@ import numpy as np
 
 from rsmt.data import features
 from rsmt.errors import DataError
-from rsmt.models.constants import CONTEXT_FRAMES
+from rsmt.data.constants import CONTEXT_FRAMES
 from rsmt.motion import quat
 
 MAX_FRAMES = 1000  # one transition; longer motions chain segments

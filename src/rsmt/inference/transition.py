@@ -19,11 +19,13 @@ import numpy as np
 import torch
 
 from rsmt import checkpoint as ckpt
+from rsmt.assets import bundled
 from rsmt.data import features
 from rsmt.errors import DataError, SkeletonError
+from rsmt.inference.foreign import load_clip_for
 from rsmt.inference.runner import MAX_FRAMES, Pose, Runner, Window, check_style_strength, recorded_style_strength
 from rsmt.inference.world import WorldPose
-from rsmt.models.constants import CONTEXT_FRAMES, STYLE_FRAMES
+from rsmt.data.constants import CONTEXT_FRAMES, STYLE_FRAMES
 from rsmt.models.manifold import SkeletonOps
 from rsmt.motion import quat
 from rsmt.motion.motion import Motion
@@ -50,7 +52,7 @@ class Transition(Runner):
 
     def __init__(self, checkpoint: str | Path | None = None, phase: str | Path | None = None, device: str = "cpu",
                  height_pull: bool = False, style_strength: float | None = None):
-        folder = Path(checkpoint) if checkpoint else ckpt.bundled("sampler")
+        folder = Path(checkpoint) if checkpoint else bundled("sampler")
         self.model, config = ckpt.load(folder, "sampler")
         self.digest = self.model.weights_digest
         self.device = torch.device(device)
@@ -90,6 +92,12 @@ class Transition(Runner):
             raise SkeletonError(f"{what}: its skeleton ({motion.skeleton.num_joints} joints, root "
                                 f"{motion.skeleton.names[0]!r}) does not match the checkpoint's "
                                 f"({self.config['dataset']}, {self.skeleton.num_joints} joints)")
+
+    def load_clip(self, path, what: str = "clip", given: dict | None = None):
+        """(file, motion on the model's skeleton at the file's rate, way back or None) of a BVH clip (a path or a
+        file already read) of the model's or any other humanoid skeleton: :func:`rsmt.inference.foreign.load_clip_for`
+        on this checkpoint's skeleton, what the commands and ``rsmt studio`` load every clip with."""
+        return load_clip_for(self.skeleton, self.spec.spec, path, what, given)
 
     def on_model(self, motion: Motion, what: str = "clip"):
         """(``motion`` on the model's skeleton, the way back or None): a clip of another humanoid skeleton is

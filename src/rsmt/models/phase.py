@@ -28,6 +28,7 @@ import torch
 from torch import nn
 
 from rsmt import checkpoint as ckpt
+from rsmt.assets import bundled
 
 BUNDLED = "phase"  # the default model: rsmt/assets/phase
 
@@ -130,7 +131,7 @@ def load_phase_model(folder: str | Path | None = None, device: str | torch.devic
                      ) -> tuple[PhaseAutoencoder, dict, str]:
     """(model in eval mode, full config, weights sha256) from a run or model folder; ``None`` = the bundled model."""
     if folder is None:
-        folder = ckpt.bundled(BUNDLED)
+        folder = bundled(BUNDLED)
         if not (folder / ckpt.MODEL_FILE).exists():
             raise ckpt.CheckpointError(f"the bundled phase model is missing ({folder}); pass --phase RUN")
     model, config = ckpt.load(folder, "phase")

@@ -20,7 +20,7 @@ import torch
 from torch import nn
 from torch.nn import functional as F
 
-from rsmt.models.constants import CONTEXT_FRAMES
+from rsmt.data.constants import CONTEXT_FRAMES
 from rsmt.models.manifold import ManifoldConfig, PhaseManifold
 from rsmt.models.recurrent import RecurrentCore, RecurrentState
 from rsmt.motion import quat

@@ -9,7 +9,7 @@ onnxruntime-web; this server only does what needs the Python library once per tr
 - ``GET /api/info``: skeleton, fps, limits; ``GET /api/clips``: the clip list; ``GET /api/clip/ID``: a clip's world
   joint positions per frame (model fps) for drawing;
 - ``POST /api/upload`` (body: BVH text, ``X-Name`` header): adds a clip read with the project's BVH reader; a clip of
-  another humanoid skeleton is retargeted onto the checkpoint's as the commands do (:func:`rsmt.inference.cli.load_for`,
+  another humanoid skeleton is retargeted onto the checkpoint's as the commands do (:meth:`rsmt.Transition.load_clip`,
   ``docs/retarget.md``);
 - ``POST /api/transition``: the once-per-transition inputs of :func:`rsmt.export.fused.transition_inputs` for the step
   graph (and, on request, the interpolation baseline), for one character or a crowd; with the request's
@@ -149,10 +149,9 @@ class Studio:
         return cid
 
     def _add(self, bvh, name: str, source: str) -> Clip:
-        from rsmt.inference.cli import load_for
 
         # the commands' loader: a clip of the checkpoint's skeleton as it is, one of another humanoid retargeted
-        _, motion, foreign = load_for(self.engine, bvh, "clip")
+        _, motion, foreign = self.engine.load_clip(bvh, "clip")
         motion = motion.resample(self.fps).with_meta(name=name)
         if motion.num_frames < 2:
             raise DataError(f"{name}: {motion.num_frames} frame at {self.fps:g} fps; a clip needs at least 2")
@@ -175,7 +174,7 @@ class Studio:
     # --- queries -----------------------------------------------------------------------------------------------------
     def info(self) -> dict:
         from rsmt.inference.runner import MAX_FRAMES
-        from rsmt.models.constants import CONTEXT_FRAMES, STYLE_FRAMES
+        from rsmt.data.constants import CONTEXT_FRAMES, STYLE_FRAMES
 
         sk, sc = self.engine.skeleton, self.sidecar()
         return {"fps": self.fps, "names": list(sk.names), "parents": [int(p) for p in sk.parents],
@@ -228,7 +227,7 @@ class Studio:
         style_clip)."""
         from rsmt.data.features import yaw_quat
         from rsmt.inference.runner import MAX_FRAMES
-        from rsmt.models.constants import CONTEXT_FRAMES
+        from rsmt.data.constants import CONTEXT_FRAMES
         from rsmt.motion import quat
 
         try:

@@ -50,9 +50,10 @@ import numpy as np
 import torch
 
 from rsmt import checkpoint as ckpt
+from rsmt.assets import bundled
 from rsmt.data.features import heading_angle, style_features, yaw_quat
 from rsmt.errors import DataError
-from rsmt.models.constants import CONTEXT_FRAMES as CONTEXT
+from rsmt.data.constants import CONTEXT_FRAMES as CONTEXT
 from rsmt.motion import quat
 
 CONTACT_BAND = 2.5  # cm: contact weight clamp(2 − 2^{h/2.5}, 0, 1) at h above the foot joint's contact height
@@ -62,7 +63,7 @@ CROSSFADE = 15  # frames over which a style switch's ground truth blends into th
 
 def load_style_model(folder: str, skeleton_names: list[str], device) -> torch.nn.Module:
     """The frozen style classifier of the style term ("" = the bundled one); it must read the cache's skeleton."""
-    model, config = ckpt.load(folder or ckpt.bundled("style-classifier"), "style-classifier")
+    model, config = ckpt.load(folder or bundled("style-classifier"), "style-classifier")
     if config["skeleton"]["names"] != skeleton_names:
         raise DataError(f"{folder or 'the bundled style classifier'}: trained on another skeleton than the cache")
     for p in model.parameters():

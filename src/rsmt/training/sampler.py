@@ -22,7 +22,7 @@ from rsmt import checkpoint as ckpt
 from rsmt.data.cache import load_cache
 from rsmt.errors import DataError
 from rsmt.models.manifold import PhaseManifold
-from rsmt.models.constants import CONTEXT_FRAMES as CONTEXT, STYLE_FRAMES
+from rsmt.data.constants import CONTEXT_FRAMES as CONTEXT, STYLE_FRAMES
 from rsmt.models.sampler import SamplerConfig, StyleSampler
 from rsmt.training.controls import (foot_skate, generated_style_features, ground, height_contacts,
                                     load_style_model, move_targets, pace_switches, style_distance, swap_style_clips,

@@ -24,24 +24,6 @@ def parse_clip_frame(text: str, what: str) -> tuple[Path, int]:
         raise RsmtError(f"{what} {text!r}: FRAME must be an integer") from None
 
 
-def load_for(engine, path: Path | BvhFile, what: str, given: dict | None = None):
-    """(BvhFile, Motion at the file's fps on the checkpoint's skeleton, way back or None) of a clip (a path, or a file
-    already read): a clip of another humanoid skeleton is retargeted onto the checkpoint's
-    (:mod:`rsmt.inference.foreign`; ``given``: joint roles by hand, ``--map``), and ``way back`` writes the result in
-    the clip's own skeleton. What the commands and ``rsmt studio`` load every clip with."""
-    from rsmt.inference.foreign import load_clip_for
-
-    bvh = path if isinstance(path, BvhFile) else read_bvh(path)
-    path = Path(bvh.path or what)
-    root = engine.spec.spec.root
-    if root in bvh.names:
-        motion = bvh.to_motion(root=root)
-        if motion.skeleton.names == engine.skeleton.names:
-            motion, _ = load_clip(bvh, spec=engine.spec.spec, check=lambda m: engine.check(m, f"{path}: {what}"))
-            return bvh, motion, None
-    return load_clip_for(engine.skeleton, root, bvh, what, given)
-
-
 def _roles(args) -> dict | None:
     from rsmt.motion.retarget import load_map
 
@@ -82,9 +64,9 @@ def run_transition(args) -> str:
         raise RsmtError("--attention: this checkpoint has no attention (a w/o-ATN model)")
     fps = engine.model.cfg.fps
     given = _roles(args)
-    ctx_bvh, ctx, back = load_for(engine, ctx_path, "context clip", given)
-    _, tgt, _ = load_for(engine, tgt_path, "target clip", given)
-    _, style, _ = load_for(engine, Path(args.style), "style clip", given)
+    ctx_bvh, ctx, back = engine.load_clip(ctx_path, "context clip", given)
+    _, tgt, _ = engine.load_clip(tgt_path, "target clip", given)
+    _, style, _ = engine.load_clip(Path(args.style), "style clip", given)
     ci, ti = frame_at(ctx, ctx_frame, fps, "--context"), frame_at(tgt, tgt_frame, fps, "--target")
     ctx, tgt = ctx.resample(fps), tgt.resample(fps)
     if ci + 1 < CONTEXT_FRAMES:
@@ -144,7 +126,7 @@ def run_sequence(args) -> str:
     fps = engine.model.cfg.fps
     cpath, cframe = parse_clip_frame(context, "plan context")
     given = _roles(args)
-    ctx_bvh, ctx, back = load_for(engine, here / cpath, "context clip", given)
+    ctx_bvh, ctx, back = engine.load_clip(here / cpath, "context clip", given)
     ci = frame_at(ctx, cframe, fps, "plan context")
     ctx = ctx.resample(fps)
     if ci + 1 < CONTEXT_FRAMES:
@@ -163,7 +145,7 @@ def run_sequence(args) -> str:
             raise RsmtError(f"{plan_path}: segment {k + 1}: offset must be [X, Z]")
         for p in (here / tpath, style_path):
             if p not in cache:
-                cache[p] = load_for(engine, p, "clip", given)[1]
+                cache[p] = engine.load_clip(p, "clip", given)[1]
         tgt = cache[here / tpath]
         ti = frame_at(tgt, tframe, fps, f"segment {k + 1} target")
         tgt = tgt.resample(fps)

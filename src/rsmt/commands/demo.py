@@ -12,13 +12,15 @@ from pathlib import Path
 
 import numpy as np
 
+from rsmt.assets import sample_clip, samples_dir
 from rsmt.data import features
 from rsmt.data.clips import load_clip
 from rsmt.errors import DataError
-from rsmt.models.constants import CONTEXT_FRAMES, STYLE_FRAMES
+from rsmt.data.constants import CONTEXT_FRAMES, STYLE_FRAMES
 from rsmt.motion import quat
 from rsmt.motion.bvh import motion_into_template, read_bvh, write_bvh
 from rsmt.motion.motion import Motion
+from rsmt.motion.turn import turned
 
 CONTEXT_CLIP = "dataset-2_walk_normal_023"
 CONTEXT_FRAME, TARGET_FRAME, FRAMES = 60, 100, 40
@@ -26,17 +28,6 @@ STYLES = ["active", "elderly", "exhausted", "feminine", "masculine", "youthful"]
 SWITCH_STYLE = "elderly"  # the style switch: the target pose from this style's sample clip, with its style clip
 DISTANCES = (1.0, 2.0, -1.0)  # the moved target: d as in the benchmark's Table 3 (rsmt.evaluation.benchmark.CONDITIONS)
 TURN = 90.0  # and the target turned (offset and facing) by this many degrees about the last context root (turn=90)
-
-
-def samples_dir() -> Path:
-    from rsmt.checkpoint import bundled  # imports torch: only when asked
-
-    return bundled("samples")
-
-
-def sample_clip(style: str) -> Path:
-    """The bundled sample walk of ``style``."""
-    return next(samples_dir().glob(f"dataset-2_walk_{style}_*.bvh"))
 
 
 def placed(motion: Motion, frame: int, pose: np.ndarray, spec) -> Motion:
@@ -69,7 +60,7 @@ def run_demo(out: str | Path, checkpoint: str | Path | None = None, preview: boo
              context: str | None = None) -> str:
     """``context``: ``CLIP.bvh:FRAME`` of the user's own clip (any humanoid skeleton; written back in its own
     hierarchy) instead of the bundled sample, with its frame FRAME + 40 (at 30 fps) as the target."""
-    from rsmt.checkpoint import bundled
+    from rsmt.assets import bundled
     from rsmt.evaluation.judge import load_style_judge
     from rsmt.inference.transition import Transition
     from rsmt.viz.render import render_motions
@@ -85,10 +76,10 @@ def run_demo(out: str | Path, checkpoint: str | Path | None = None, preview: boo
         src = read_bvh(samples_dir() / f"{CONTEXT_CLIP}.bvh")
         clip, _ = load_clip(src, spec=engine.spec.spec, fps=fps)
     else:
-        from rsmt.inference.cli import frame_at, load_for, parse_clip_frame
+        from rsmt.commands.transition import frame_at, parse_clip_frame
 
         path, frame = parse_clip_frame(context, "--context")
-        src, clip, back = load_for(engine, path, "context clip")
+        src, clip, back = engine.load_clip(path, "context clip")
         context_frame, name = frame_at(clip, frame, fps, "--context"), path.stem
         clip = clip.resample(fps)
         if context_frame + 1 < CONTEXT_FRAMES or context_frame + FRAMES >= clip.num_frames:
@@ -174,7 +165,6 @@ def run_demo(out: str | Path, checkpoint: str | Path | None = None, preview: boo
         moved_titles.append(f"d = {d:g}: last root {err:.0f} cm off")
         moved_marks.append(target_root + shift)
     # a turned target: the target pose turned by TURN degrees about the vertical through the last context root
-    from rsmt.evaluation.benchmark import turned  # as the benchmark turns its targets (imports torch, as the engine)
 
     ground = context_root * [1.0, 0.0, 1.0]
     turned_pose = turned(pos[target_frame] - ground, TURN) + ground

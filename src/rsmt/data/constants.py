@@ -1,4 +1,4 @@
-"""Frame counts shared by the sampler, the data cache, the engine, the benchmark and the CLI (docs/design.md §4).
+"""Frame counts of the training windows, shared by the data cache, the sampler, the engine, the benchmark and the CLI (docs/design.md §4).
 
 Defined here once, free of torch, so that the command line's help text can name them without importing a model.
 """
