@@ -58,6 +58,16 @@ STEP_OUT = [f"next_{n}" for n in STATE] + ["positions", "rotations"]
 INT8_KEEP_FLOAT = ("pose_norm", "decoder_style.proj", "dec3")
 
 
+def require_onnx():
+    """The ``onnx`` package (the ``export`` extra: the graphs are written and rewritten with it), or a one-line
+    RsmtError naming the extra where it is not installed."""
+    try:
+        import onnx
+    except ImportError:
+        raise RsmtError("ONNX export needs the onnx package: pip install 'rsmt[export]'") from None
+    return onnx
+
+
 def example_inputs(sampler: StyleSampler, batch: int = 1):
     """Random (prepare inputs, (pos, vel, rot6d, phase), initial recurrent state) of the sampler's sizes."""
     cfg = sampler.cfg
@@ -77,6 +87,7 @@ def export(sampler: StyleSampler, out: str | Path, config: dict, int8: bool = Fa
     out = Path(out)
     if out.suffix != ".onnx":
         raise RsmtError(f"{out}: the output must end in .onnx")
+    require_onnx()
     prepare, step = fused(sampler, config)
     prep_in, (pos, vel, rot6d, phase), recurrent = example_inputs(sampler, 2)
     null_style = sampler.has_null_style
@@ -131,6 +142,7 @@ def export(sampler: StyleSampler, out: str | Path, config: dict, int8: bool = Fa
 def _gemm_to_matmul(model):
     """Rewrite every Gemm with a constant weight as MatMul (+ Add of the bias): onnxruntime's dynamic quantization
     quantizes MatMul only. Returns the rewritten model (onnxruntime fuses MatMul + Add back where they stay float)."""
+    require_onnx()
     from onnx import helper, numpy_helper
 
     inits = {i.name: i for i in model.graph.initializer}
@@ -187,7 +199,7 @@ def u8s8_pair_sum_bound(path: str | Path) -> int:
     of the ONNX graph ``path`` and any uint8 activations ``u, u'``: what vpmaddubsw (AVX2 / AVX-512 without VNNI) must
     hold in int16. At most :data:`INT16_MAX`, no activation can saturate it, on any CPU. 0 if the graph has no int8
     weights."""
-    import onnx
+    onnx = require_onnx()
     from onnx import numpy_helper
 
     model = onnx.load(str(path))
@@ -215,7 +227,7 @@ def quantize_step(src: str | Path, dst: str | Path) -> None:
     import logging
     import tempfile
 
-    import onnx
+    onnx = require_onnx()
     from onnxruntime.quantization import QuantType, quantize_dynamic
 
     model = _gemm_to_matmul(onnx.load(str(src)))

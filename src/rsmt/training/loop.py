@@ -43,10 +43,13 @@ TENSORBOARD_DIR = "tensorboard"
 
 
 def _tensorboard(run_dir: Path):
-    """A SummaryWriter for the run, or None where tensorboard is not installed."""
+    """A SummaryWriter for the run, or None (and a one-line note naming the ``train`` extra) where tensorboard is not
+    installed: the loss log is written either way."""
     try:
         from torch.utils.tensorboard import SummaryWriter
     except ImportError:
+        print(f"rsmt: no TensorBoard events (tensorboard is not installed: pip install 'rsmt[train]'); "
+              f"the loss log is {run_dir / LOSS_LOG}", file=sys.stderr)
         return None
     return SummaryWriter(str(run_dir / TENSORBOARD_DIR))
 
