@@ -1,6 +1,6 @@
 """rsmt: real-time stylized motion transitions (an implementation of RSMT, Tang et al., SIGGRAPH 2023)."""
 
-__version__ = "0.1.0"
+__version__ = "0.1.0"  # the package version (pyproject.toml reads it: dynamic = ["version"]); CHANGELOG.md
 
 from rsmt.errors import BvhError, DataError, RsmtError, SkeletonError  # noqa: E402
 
