@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: test test-all demo demo-docs setup clean studio-build
+.PHONY: test test-all lint demo demo-docs setup clean studio-build
 
 setup: $(STAMP)
 
@@ -13,6 +13,17 @@ $(STAMP): pyproject.toml constraints.txt
 	$(BIN)/python -m pip install --quiet --upgrade pip
 	$(BIN)/python -m pip install --quiet -c constraints.txt -e ".[test]"
 	touch $(STAMP)
+
+# ruff (pyflakes, import order; settings in pyproject.toml) at the version pinned in constraints.txt, in .venv without
+# the rest: a fresh clone lints in seconds. CI (.ci/run) runs it before the tests
+RUFF_STAMP := $(VENV)/.ruff-installed
+$(RUFF_STAMP): constraints.txt
+	test -x $(BIN)/python || $(PY) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet -c constraints.txt ruff
+	touch $(RUFF_STAMP)
+
+lint: $(RUFF_STAMP)
+	$(BIN)/ruff check .
 
 # the fast tier (CI): every behaviour, the long versions deselected; test-all adds them (tests marked slow). Two
 # pytest workers, a test file each at a time (its module fixtures built once): every test runs torch on one thread

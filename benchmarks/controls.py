@@ -24,8 +24,17 @@ import numpy as np
 import torch
 
 from rsmt.data.cache import load_cache
-from rsmt.evaluation.benchmark import (CONDITIONS, ModelMethod, Windows, _classifier, build_windows, evaluate,
-                                       interpolation, trained_takes, zero_velocity)
+from rsmt.evaluation.benchmark import (
+    CONDITIONS,
+    ModelMethod,
+    Windows,
+    _classifier,
+    build_windows,
+    evaluate,
+    interpolation,
+    trained_takes,
+    zero_velocity,
+)
 from rsmt.inference.transition import Transition
 from rsmt.io import atomic_write_json, atomic_write_text
 

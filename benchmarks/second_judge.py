@@ -39,8 +39,18 @@ import numpy as np
 import torch
 
 from rsmt.data.cache import load_cache
-from rsmt.evaluation.benchmark import (CONTEXT, ModelMethod, build_windows, by_style_table, evaluate, interpolation,
-                                     judged_as, style_donors, trained_takes, zero_velocity)
+from rsmt.evaluation.benchmark import (
+    CONTEXT,
+    ModelMethod,
+    build_windows,
+    by_style_table,
+    evaluate,
+    interpolation,
+    judged_as,
+    style_donors,
+    trained_takes,
+    zero_velocity,
+)
 from rsmt.evaluation.judge import load_style_judge
 from rsmt.models.judge import STATIC, motion_features
 from rsmt.training.classifier import JudgeCrops, JudgeTrainConfig, fitting_clips

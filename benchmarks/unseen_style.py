@@ -33,9 +33,20 @@ import torch
 
 from rsmt.data.cache import load_cache
 from rsmt.errors import RsmtError
-from rsmt.evaluation.benchmark import (CONTEXT, ModelMethod, Scorer, build_windows, interpolation, judge_real,
-                                       judge_scores, judged_as, style_controls, trained_takes, unfitted_windows,
-                                       zero_velocity)
+from rsmt.evaluation.benchmark import (
+    CONTEXT,
+    ModelMethod,
+    Scorer,
+    build_windows,
+    interpolation,
+    judge_real,
+    judge_scores,
+    judged_as,
+    style_controls,
+    trained_takes,
+    unfitted_windows,
+    zero_velocity,
+)
 from rsmt.evaluation.judge import load_style_judge
 from rsmt.training.classifier import fitting_clips, train_styles
 

@@ -67,9 +67,9 @@ def engine(phased_cache, tmp_path_factory):
     """A Transition on an untrained small sampler (structure, not quality)."""
     import torch
 
+    from rsmt import checkpoint as ckpt
     from rsmt.data.cache import load_cache
     from rsmt.inference.transition import Transition
-    from rsmt import checkpoint as ckpt
     from rsmt.training.manifold import build_model
     from rsmt.training.sampler import SamplerTrainConfig, build_sampler, run_config
 

@@ -98,6 +98,7 @@ def test_transition_on_a_clip_no_model_saw(tmp_path):
     """Bandai dataset 1 (another capture session), frame 60 to 90 of the same clip, in the elderly style: an upright
     body, no root jump, the last root within 25 cm of the target's."""
     from rsmt.cli import main
+
     from conftest import DATA
 
     clip = DATA / "bandai-ds1" / "dataset-1_walk_old_001.bvh"

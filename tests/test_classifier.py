@@ -9,10 +9,10 @@ import pytest
 import torch
 
 import rsmt.cpu
+from rsmt.checkpoint import CheckpointError, bundled
 from rsmt.cli import main
 from rsmt.data.cache import load_cache
 from rsmt.errors import DataError, SkeletonError
-from rsmt.checkpoint import CheckpointError, bundled
 from rsmt.evaluation.style import load_style_classifier
 from rsmt.models.classifier import ClassifierConfig, StyleClassifier
 from rsmt.training.classifier import ClassifierTrainConfig, StyleCrops, train_classifier

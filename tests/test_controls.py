@@ -8,7 +8,6 @@ import numpy as np
 import pytest
 import torch
 
-from conftest import PLAIN_SAMPLER
 from rsmt import checkpoint as ckpt
 from rsmt.checkpoint import bundled
 from rsmt.cli import main
@@ -16,6 +15,8 @@ from rsmt.data.cache import load_cache
 from rsmt.models.constants import CONTEXT_FRAMES as CONTEXT
 from rsmt.training.controls import load_style_model, move_targets, style_distance, turn_targets
 from rsmt.training.sampler import SamplerData, SamplerTrainConfig, sampler_session
+
+from conftest import PLAIN_SAMPLER
 
 MANIFOLD = bundled("manifold")
 
@@ -289,8 +290,8 @@ def test_style_dropout_replaces_clips_by_the_null_style_in_training_only(phased_
 
 
 def test_a_sampler_without_null_style_refuses_another_strength(capsys):
-    from rsmt.inference.transition import Transition, check_style_strength
     from rsmt.errors import DataError
+    from rsmt.inference.transition import Transition, check_style_strength
 
     e = Transition(PLAIN_SAMPLER)  # trained before style dropout existed
     assert check_style_strength(1.0, e.model, 1) is None
@@ -321,8 +322,8 @@ def test_a_time_warp_replays_the_captured_frames_faster_and_leaves_speed_1_exact
 
 def test_warp_top_puts_the_whole_crop_into_the_generated_frames(phased_cache):
     """--warp-top 1: every sped-up row's target frame is the crop's last captured frame (at L = 20, speed 2)."""
-    from rsmt.training.sampler import SamplerObjective
     from rsmt.training.manifold import skeleton_ops
+    from rsmt.training.sampler import SamplerObjective
 
     cache = load_cache(phased_cache)
     t = SamplerTrainConfig(warp_fraction=1.0, warp_top=1.0)
@@ -362,8 +363,8 @@ def test_an_eased_warp_keeps_the_target_and_its_captured_velocity(phased_cache):
 def test_short_fraction_puts_that_share_of_the_updates_at_the_shortest_length(phased_cache):
     """--short-fraction: that share of the updates at min_length (where the top speed-up is 2); 0 leaves every
     update's length as it was."""
-    from rsmt.training.sampler import SamplerObjective
     from rsmt.training.manifold import skeleton_ops
+    from rsmt.training.sampler import SamplerObjective
 
     cache = load_cache(phased_cache)
     lengths = lambda **kw: np.array([  # noqa: E731

@@ -9,8 +9,18 @@ import pytest
 
 from rsmt.checkpoint import bundled
 from rsmt.errors import RsmtError
-from rsmt.inference.demo import (CONTEXT_CLIP, CONTEXT_FRAME, DISTANCES, FRAMES, STYLES, SWITCH_STYLE, TARGET_FRAME,
-                                 TURN, compact_gif, samples_dir)
+from rsmt.inference.demo import (
+    CONTEXT_CLIP,
+    CONTEXT_FRAME,
+    DISTANCES,
+    FRAMES,
+    STYLES,
+    SWITCH_STYLE,
+    TARGET_FRAME,
+    TURN,
+    compact_gif,
+    samples_dir,
+)
 from rsmt.models.constants import CONTEXT_FRAMES
 from rsmt.motion.bvh import read_bvh
 

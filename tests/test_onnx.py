@@ -192,8 +192,8 @@ def test_fused_runner_in_pytorch_gives_the_engines_world_poses(engine):
 @pytest.mark.parametrize("which", ["no-phase", "no-atn"])
 def test_onnx_runner_runs_the_bundled_ablations(which, tmp_path):
     """The export covers the ablations' graphs (no phase input or update; no attention output)."""
-    from rsmt.export.onnx import OnnxRunner
     from rsmt.checkpoint import bundled
+    from rsmt.export.onnx import OnnxRunner
     from rsmt.inference.transition import Transition
 
     if not (bundled(f"sampler-{which}") / "model.safetensors").exists():
@@ -212,8 +212,8 @@ def test_int8_step_graph_stays_within_a_centimetre_and_a_half(tmp_path):
     over 40-frame transitions (measured: 0.10 cm on average, at most 0.56 cm), on every x86-64 CPU: its 7-bit weights
     keep every u8 x s8 pair sum within int16, so CPUs without VNNI (vpmaddubsw, saturating) compute what VNNI CPUs do
     (checked on the graph's weights, whatever this CPU is)."""
-    from rsmt.export.onnx import INT8_WEIGHT_MAX, INT16_MAX, OnnxRunner, cpu_flags, u8s8_pair_sum_bound
     from rsmt.checkpoint import bundled
+    from rsmt.export.onnx import INT8_WEIGHT_MAX, INT16_MAX, OnnxRunner, cpu_flags, u8s8_pair_sum_bound
     from rsmt.inference.transition import Transition
 
     if not (bundled("sampler") / "model.safetensors").exists():

@@ -17,8 +17,9 @@ import urllib.request
 import numpy as np
 import pytest
 
-from conftest import DATA, PLAIN_SAMPLER
 from rsmt.checkpoint import bundled
+
+from conftest import DATA, PLAIN_SAMPLER
 
 SAMPLE = "dataset-2_walk_active_031"
 OTHER_SAMPLE = "dataset-2_walk_normal_023"
