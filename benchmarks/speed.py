@@ -41,10 +41,10 @@ import numpy as np
 import torch
 
 from rsmt.assets import bundled
+from rsmt.data.constants import CONTEXT_FRAMES
 from rsmt.export.fused import FusedRunner
 from rsmt.export.onnx import OnnxRunner, cpu_flags, export
 from rsmt.inference.transition import Transition
-from rsmt.data.constants import CONTEXT_FRAMES
 from rsmt.models.manifold import ManifoldConfig, MixtureLinear, PhaseManifold
 from rsmt.models.sampler import SamplerConfig, StyleSampler
 
@@ -73,8 +73,8 @@ class Clip:
     """The bundled sample walk with its phase labels: the source of every batch of transitions."""
 
     def __init__(self, e: Transition):
-        from rsmt.data.clips import load_clip
         from rsmt.assets import samples_dir
+        from rsmt.data.clips import load_clip
 
         clip, _ = load_clip(samples_dir() / "dataset-2_walk_normal_023.bvh", spec=e.spec.spec)
         self.rot, self.pos = clip.fk()

@@ -4,8 +4,7 @@ finite, on the ground and on the skeleton; the same inputs give the same motion.
 import numpy as np
 import pytest
 
-from rsmt.assets import bundled
-from rsmt.assets import samples_dir
+from rsmt.assets import bundled, samples_dir
 from rsmt.inference.transition import Transition
 from rsmt.motion import quat
 from rsmt.motion.bvh import read_bvh
@@ -98,6 +97,7 @@ def test_transition_on_a_clip_no_model_saw(tmp_path):
     """Bandai dataset 1 (another capture session), frame 60 to 90 of the same clip, in the elderly style: an upright
     body, no root jump, the last root within 25 cm of the target's."""
     from rsmt.cli import main
+
     from conftest import DATA
 
     clip = DATA / "bandai-ds1" / "dataset-1_walk_old_001.bvh"

@@ -9,11 +9,11 @@ import pytest
 import torch
 
 import rsmt.cpu
+from rsmt.assets import bundled
+from rsmt.checkpoint import CheckpointError
 from rsmt.cli import main
 from rsmt.data.cache import load_cache
 from rsmt.errors import DataError, SkeletonError
-from rsmt.assets import bundled
-from rsmt.checkpoint import CheckpointError
 from rsmt.evaluation.style import load_style_classifier
 from rsmt.models.classifier import ClassifierConfig, StyleClassifier
 from rsmt.training.classifier import ClassifierTrainConfig, StyleCrops, train_classifier

@@ -8,8 +8,8 @@ import pytest
 from PIL import Image
 
 from rsmt.cli import main
-from rsmt.motion import read_bvh
 from rsmt.data.registry import skeletons
+from rsmt.motion import read_bvh
 from rsmt.motion.spec import guess_spec
 from rsmt.viz import render
 

@@ -9,9 +9,9 @@ import pytest
 
 from rsmt.cli import _parser, main
 from rsmt.data import registry
-from rsmt.data.sources import ClipSource
 from rsmt.data.clips import load_clip
 from rsmt.data.prepare import prepare
+from rsmt.data.sources import ClipSource
 from rsmt.errors import DataError, SkeletonError
 from rsmt.evaluation.benchmark import _guess_layout
 from rsmt.motion.bvh import read_bvh

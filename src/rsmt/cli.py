@@ -395,8 +395,8 @@ def cmd_info(args) -> int:
 
 
 def cmd_judge(args) -> int:
-    from rsmt.evaluation.judge import judge_clip
     from rsmt.commands.transition import _roles
+    from rsmt.evaluation.judge import judge_clip
 
     out = judge_clip(args.clip, args.frames, given=_roles(args))
     if args.json:
@@ -534,8 +534,8 @@ def cmd_studio(args) -> int:
 def cmd_benchmark(args) -> int:
     from pathlib import Path
 
-    from rsmt.evaluation.benchmark import run_benchmark
     from rsmt.assets import bundled
+    from rsmt.evaluation.benchmark import run_benchmark
 
     if any(L < 1 or L > 45 for L in args.lengths):
         raise RsmtError(f"--lengths must be between 1 and 45 frames (65-frame windows), got {args.lengths}")
@@ -589,8 +589,8 @@ def cmd_train_phase(args) -> int:
 
 def cmd_label_phase(args) -> int:
     from rsmt.data.cache import load_cache
-    from rsmt.phase.label import label_cache
     from rsmt.models.phase import load_phase_model
+    from rsmt.phase.label import label_cache
 
     cache = load_cache(args.data)
     model, config, digest = load_phase_model(args.phase, device=args.device)
@@ -606,10 +606,10 @@ def cmd_label_phase(args) -> int:
 def cmd_phase(args) -> int:
     from pathlib import Path
 
-    from rsmt.io import atomic_write_text
     from rsmt.data.clips import load_clip
-    from rsmt.phase.label import describe, label_motion, phase_report
+    from rsmt.io import atomic_write_text
     from rsmt.models.phase import load_phase_model
+    from rsmt.phase.label import describe, label_motion, phase_report
 
     model, _, _ = load_phase_model(args.phase)
     motion, spec = load_clip(args.clip, args.dataset, fps=model.config.fps)

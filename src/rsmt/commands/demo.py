@@ -15,8 +15,8 @@ import numpy as np
 from rsmt.assets import sample_clip, samples_dir
 from rsmt.data import features
 from rsmt.data.clips import load_clip
-from rsmt.errors import DataError
 from rsmt.data.constants import CONTEXT_FRAMES, STYLE_FRAMES
+from rsmt.errors import DataError
 from rsmt.motion import quat
 from rsmt.motion.bvh import motion_into_template, read_bvh, write_bvh
 from rsmt.motion.motion import Motion

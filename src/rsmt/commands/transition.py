@@ -7,10 +7,9 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from rsmt.data.clips import load_clip
 from rsmt.errors import DataError, RsmtError
 from rsmt.io import check_output_path
-from rsmt.motion.bvh import BvhFile, motion_into_template, read_bvh, write_bvh
+from rsmt.motion.bvh import motion_into_template, write_bvh
 from rsmt.motion.motion import Motion
 
 

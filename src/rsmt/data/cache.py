@@ -26,9 +26,9 @@ from pathlib import Path
 
 import numpy as np
 
+from rsmt.data.constants import STYLE_FRAMES
 from rsmt.errors import DataError
 from rsmt.io import atomic_path, atomic_write_json
-from rsmt.data.constants import STYLE_FRAMES
 from rsmt.motion.skeleton import Skeleton
 from rsmt.motion.spec import BoundSpec, SkeletonSpec
 

@@ -21,15 +21,16 @@ from tqdm import tqdm
 
 from rsmt.data import features, registry
 from rsmt.data.cache import WINDOWS, Cache, load_cache
+from rsmt.data.constants import CONTEXT_FRAMES as CONTEXT
+from rsmt.data.constants import STYLE_FRAMES
 from rsmt.errors import DataError, SkeletonError
 from rsmt.evaluation import metrics as M
 from rsmt.evaluation.judge import SECOND_JUDGE
 from rsmt.io import atomic_write_json, atomic_write_text
-from rsmt.data.constants import CONTEXT_FRAMES as CONTEXT, STYLE_FRAMES
 from rsmt.motion import quat
-from rsmt.motion.turn import turned
 from rsmt.motion.motion import Motion
 from rsmt.motion.skeleton import fk
+from rsmt.motion.turn import turned
 
 WINDOW, STEP = WINDOWS["benchmark"]  # (65, 40): the windows the cache marks for the benchmark
 
@@ -895,7 +896,8 @@ def _classifier(folder: str | None, engine, judge: bool = False, default: str | 
     """The style classifier (``judge``: the style judge; ``default``: the bundled model of that name where ``folder``
     is None), or None where there is none (not bundled) or it was trained on another skeleton."""
     from rsmt.assets import bundled
-    from rsmt.evaluation import judge as J, style as S
+    from rsmt.evaluation import judge as J
+    from rsmt.evaluation import style as S
 
     kind, load, what = (J.KIND, J.load_style_judge, "style judge") if judge else \
         (S.KIND, S.load_style_classifier, "style classifier")

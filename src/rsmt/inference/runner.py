@@ -17,8 +17,8 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from rsmt.data import features
-from rsmt.errors import DataError
 from rsmt.data.constants import CONTEXT_FRAMES
+from rsmt.errors import DataError
 from rsmt.motion import quat
 
 MAX_FRAMES = 1000  # one transition; longer motions chain segments

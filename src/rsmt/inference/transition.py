@@ -21,11 +21,11 @@ import torch
 from rsmt import checkpoint as ckpt
 from rsmt.assets import bundled
 from rsmt.data import features
+from rsmt.data.constants import CONTEXT_FRAMES, STYLE_FRAMES
 from rsmt.errors import DataError, SkeletonError
 from rsmt.inference.foreign import load_clip_for
 from rsmt.inference.runner import MAX_FRAMES, Pose, Runner, Window, check_style_strength, recorded_style_strength
 from rsmt.inference.world import WorldPose
-from rsmt.data.constants import CONTEXT_FRAMES, STYLE_FRAMES
 from rsmt.models.manifold import SkeletonOps
 from rsmt.motion import quat
 from rsmt.motion.motion import Motion

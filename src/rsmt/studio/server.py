@@ -173,8 +173,8 @@ class Studio:
 
     # --- queries -----------------------------------------------------------------------------------------------------
     def info(self) -> dict:
-        from rsmt.inference.runner import MAX_FRAMES
         from rsmt.data.constants import CONTEXT_FRAMES, STYLE_FRAMES
+        from rsmt.inference.runner import MAX_FRAMES
 
         sk, sc = self.engine.skeleton, self.sidecar()
         return {"fps": self.fps, "names": list(sk.names), "parents": [int(p) for p in sk.parents],
@@ -225,9 +225,9 @@ class Studio:
         "style": clip or [clips], "frames": N, "crowd": B (optional)}``; frames are model-fps frame indices.
         Returns (context_positions, context_rotations, context_phase, target_positions, target_rotations, frames,
         style_clip)."""
+        from rsmt.data.constants import CONTEXT_FRAMES
         from rsmt.data.features import yaw_quat
         from rsmt.inference.runner import MAX_FRAMES
-        from rsmt.data.constants import CONTEXT_FRAMES
         from rsmt.motion import quat
 
         try:

@@ -51,9 +51,9 @@ import torch
 
 from rsmt import checkpoint as ckpt
 from rsmt.assets import bundled
+from rsmt.data.constants import CONTEXT_FRAMES as CONTEXT
 from rsmt.data.features import heading_angle, style_features, yaw_quat
 from rsmt.errors import DataError
-from rsmt.data.constants import CONTEXT_FRAMES as CONTEXT
 from rsmt.motion import quat
 
 CONTACT_BAND = 2.5  # cm: contact weight clamp(2 − 2^{h/2.5}, 0, 1) at h above the foot joint's contact height
