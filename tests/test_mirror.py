@@ -8,7 +8,8 @@ import pytest
 from rsmt.errors import SkeletonError
 from rsmt.motion import quat
 from rsmt.motion.bvh import read_bvh
-from rsmt.motion.spec import WORLD_MIRROR, SkeletonSpec, find_pairs, mirror, mirror_frames
+from rsmt.motion.names import side_pairs
+from rsmt.motion.spec import WORLD_MIRROR, SkeletonSpec, mirror, mirror_frames
 
 DATA = Path(__file__).parent / "data"
 # the clips of the datasets with a bundled skeleton description (the CMU and Mixamo clips are for retargeting:
@@ -110,7 +111,7 @@ def test_pairs_are_found_from_names():
     for path in (DATA / "bandai" / "dataset-2_walk_normal_001.bvh", CLIPS[0]):
         m, bs, _ = load(path)
         names = m.skeleton.names
-        pairs = find_pairs(names)
+        pairs = side_pairs(names)
         sides = {n for p in pairs for n in p}
         assert all(("L" in n or "Left" in n) for n, _ in pairs)
         assert len(pairs) == 8  # shoulder/collar, upper arm, forearm, hand, thigh, shin, foot, toe

@@ -22,7 +22,8 @@ from pathlib import Path
 from rsmt.data.sources import ClipSource
 from rsmt.errors import DataError
 from rsmt.motion.bvh import read_bvh
-from rsmt.motion.retarget import SIDES, _side, _tokens, humanoid_of
+from rsmt.motion.names import side_pairs
+from rsmt.motion.retarget import SIDES, humanoid_of
 from rsmt.motion.spec import SkeletonSpec
 
 LABELS = "labels.csv"
@@ -124,14 +125,3 @@ def spec_from_clip(path: str | Path, name: str = "folder"):
     rotation += [roles.name(f"{s}_clavicle") for s in SIDES if f"{s}_clavicle" in j]
     return SkeletonSpec(name, roles.name("hips"), (roles.name("left_hip"), roles.name("right_hip")), feet,
                         list(dict.fromkeys(rotation)), side_pairs(sk.names), sk.num_joints)
-
-
-def side_pairs(names: list[str]) -> list[tuple[str, str]]:
-    """(left, right) joint pairs whose names differ only in their side token, in any of the usual conventions
-    (``LeftHand``/``RightHand``, ``Hand_L``/``Hand_R``, ``LHipJoint``/``RHipJoint``, ``mixamorig:LeftHandIndex1``)."""
-    def key(n):
-        return (n.rsplit(":", 1)[0] if ":" in n else "",
-                tuple(t for t in _tokens(n) if t not in ("left", "right", "l", "r")))
-
-    rights = {key(n): n for n in names if _side(n) == "right"}
-    return [(n, rights[key(n)]) for n in names if _side(n) == "left" and key(n) in rights]

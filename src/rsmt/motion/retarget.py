@@ -28,13 +28,13 @@ Method (pure numpy; the library options we evaluated are listed in ``docs/retarg
 from __future__ import annotations
 
 import json
-import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
 from rsmt.errors import SkeletonError
+from rsmt.motion import names as joint_names
 from rsmt.motion import quat
 from rsmt.motion.motion import Motion
 from rsmt.motion.skeleton import Skeleton, _kabsch, fk, global_to_local
@@ -52,37 +52,11 @@ class RetargetError(SkeletonError):
     """A skeleton that is not a humanoid, or whose joints cannot all be placed in a role."""
 
 
-# --- names ------------------------------------------------------------------------------------------------------------
-
-def _tokens(name: str) -> list[str]:
-    """Lower-case word tokens of a joint name: namespace prefixes (``mixamorig:``) dropped, camelCase and
-    separators split (``LHipJoint`` → l hip joint, ``Shoulder_L`` → shoulder l)."""
-    name = name.rsplit(":", 1)[-1].rsplit("|", 1)[-1]
-    name = re.sub(r"([a-z0-9])([A-Z])", r"\1 \2", name)
-    name = re.sub(r"([A-Z]+)([A-Z][a-z])", r"\1 \2", name)
-    name = re.sub(r"(?<=[a-zA-Z])(?=\d)|(?<=\d)(?=[a-zA-Z])", " ", name)
-    return [t for t in re.split(r"[^a-zA-Z0-9]+", name.lower()) if t]
-
-
-def _side(name: str) -> str | None:
-    toks = _tokens(name)
-    if "left" in toks or "l" in toks:
-        return "left"
-    if "right" in toks or "r" in toks:
-        return "right"
-    return None
-
-
-def _word(name: str) -> str:
-    """The name without side tokens or digits, joined: ``mixamorig:LeftForeArm`` → ``forearm``."""
-    return "".join(t for t in _tokens(name) if t not in ("left", "right", "l", "r") and not t.isdigit())
-
-
 _END = ("end", "nub", "site", "top", "tip")
 
 
 def _is_end(name: str) -> bool:
-    return any(t in _END for t in _tokens(name))
+    return any(t in _END for t in joint_names.tokens(name))
 
 
 # --- roles ------------------------------------------------------------------------------------------------------------
@@ -191,13 +165,13 @@ def find_roles(skeleton: Skeleton, pose: np.ndarray | None = None, given: dict[s
         if name not in sk.names:
             raise RetargetError(f"{what}: the joint map gives {role} = {name!r}, which is not a joint of it")
     fixed = {r: sk.index(n) for r, n in given.items()}
-    words = [_word(n) for n in sk.names]
+    words = [joint_names.word(n) for n in sk.names]
 
     # pelvis: named hips/pelvis (no side), else the first joint where three or more chains branch
     hips = fixed.get("hips")
     if hips is None:
         named = [j for j, w in enumerate(words) if w in ("hips", "pelvis", "hip", "hipsjoint", "root hips")
-                 and _side(sk.names[j]) is None]
+                 and joint_names.side(sk.names[j]) is None]
         branching = [j for j in range(sk.num_joints) if sum(len(_subtree(sk, c)) >= 3 for c in sk.children(j)) >= 3]
         hips = named[0] if named else (branching[0] if branching else None)
     if hips is None:
@@ -209,7 +183,7 @@ def find_roles(skeleton: Skeleton, pose: np.ndarray | None = None, given: dict[s
     head = fixed.get("head")
     if head is None:
         named = [j for j in sorted(below)
-                 if "head" in words[j] and not _is_end(sk.names[j]) and _side(sk.names[j]) is None]
+                 if "head" in words[j] and not _is_end(sk.names[j]) and joint_names.side(sk.names[j]) is None]
         if named:
             head = named[0]
         elif pose is not None:
@@ -310,7 +284,7 @@ def _assign_sides(sk: Skeleton, chains: list[list[int]], pose, roles, kind: str)
     """(side, chain) for the two chains of one kind: by their names, else by the pose."""
     named = {}
     for ch in chains:
-        sides = [_side(sk.names[j]) for j in ch]
+        sides = [joint_names.side(sk.names[j]) for j in ch]
         sides = [s for s in sides if s]
         if sides:
             s = max(set(sides), key=sides.count)

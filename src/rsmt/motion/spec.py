@@ -20,24 +20,10 @@ import numpy as np
 
 from rsmt.errors import SkeletonError
 from rsmt.motion import quat
+from rsmt.motion.names import side_pairs
 from rsmt.motion.skeleton import Skeleton, global_to_local
 
 UP = np.array([0.0, 1.0, 0.0])
-_SIDE_TOKENS = [("Left", "Right"), ("left", "right"), ("_L", "_R"), ("_l", "_r"), (".L", ".R"), ("L_", "R_"),
-                ("l_", "r_"), ("LEFT", "RIGHT")]
-
-
-def find_pairs(names: list[str]) -> list[tuple[str, str]]:
-    """Left/right joint pairs from the usual naming patterns (LeftHand/RightHand, Hand_L/Hand_R, l_hand/r_hand...)."""
-    pairs = []
-    for n in names:
-        for a, b in _SIDE_TOKENS:
-            if a in n:
-                other = n.replace(a, b)
-                if other in names and other != n:
-                    pairs.append((n, other))
-                    break
-    return pairs
 
 
 @dataclass
@@ -86,7 +72,7 @@ class SkeletonSpec:
             raise SkeletonError(f"the {self.name!r} skeleton has {self.joints} joints, this one has {skeleton.num_joints}")
         if skeleton.names[0] != self.root:
             raise SkeletonError(f"skeleton root is {skeleton.names[0]!r}, the {self.name!r} description wants {self.root!r}")
-        pairs = self.pairs or find_pairs(skeleton.names)
+        pairs = self.pairs or side_pairs(skeleton.names)
         mirror = np.arange(skeleton.num_joints)
         for a, b in pairs:
             ia, ib = skeleton.index(a), skeleton.index(b)
@@ -224,7 +210,7 @@ def guess_spec(bvh, datasets) -> SkeletonSpec | None:
 def generic_spec(names: list[str]) -> SkeletonSpec | None:
     """A minimal description for an unknown skeleton: its root and the left/right pairs found from the names (the pair
     nearest the root stands in for the hips, which mirroring uses for the side axis). None without any pair."""
-    pairs = find_pairs(names)
+    pairs = side_pairs(names)
     if not pairs:
         return None
     return SkeletonSpec(name="generic", root=names[0], hips=pairs[0], feet={"left": [pairs[0][0]], "right": [pairs[0][1]]},

@@ -19,7 +19,8 @@ from rsmt.data.clips import load_clip
 from rsmt.errors import RsmtError
 from rsmt.io import atomic_path, check_output_path
 from rsmt.motion.motion import Motion, frame_range
-from rsmt.motion.spec import BoundSpec, SkeletonSpec, find_pairs, generic_spec, mirror  # noqa: F401 (generic_spec)
+from rsmt.motion.names import side_pairs
+from rsmt.motion.spec import BoundSpec, SkeletonSpec, generic_spec, mirror  # noqa: F401 (generic_spec)
 
 LEFT, RIGHT, CENTRE = "#1f77b4", "#d62728", "#555555"
 GRID, TRAIL, MARK = "#b8b8b8", "#e0a030", "#2ca02c"  # floor grid, root trail, target mark
@@ -38,7 +39,7 @@ def joint_sides(names: list[str], spec: BoundSpec | SkeletonSpec | None = None) 
     """(J,) -1 for left joints, +1 for right joints, 0 for the centre, from the spec's pairs or the names."""
     if isinstance(spec, BoundSpec):
         spec = spec.spec
-    pairs = (spec.pairs if spec is not None else None) or find_pairs(names)
+    pairs = (spec.pairs if spec is not None else None) or side_pairs(names)
     side = np.zeros(len(names), dtype=int)
     for a, b in pairs:
         if a in names and b in names:
