@@ -125,6 +125,7 @@ def test_the_skate_term_is_the_benchmarks_foot_skate(phased_cache):
     """On captured feet the training term equals the benchmark's metric (same floor), and it grows when the feet
     slide: the whole window dragged along the ground."""
     from rsmt.evaluation.metrics import foot_skate as metric
+    from rsmt.motion.contacts import contact_height
     from rsmt.training.controls import foot_skate
 
     cache = load_cache(phased_cache)
@@ -134,7 +135,7 @@ def test_the_skate_term_is_the_benchmarks_foot_skate(phased_cache):
     gt = b.positions[:, :, feet]
     gen = gt[:, CONTEXT:CONTEXT + L]
     c = b.contacts[:, CONTEXT:CONTEXT + L]
-    floor = ((gen[..., 1] * c).sum((0, 1)) / c.sum((0, 1))).numpy()
+    floor = contact_height(gen[..., 1].numpy(), c.numpy())  # the benchmark's floor: median height on contact frames
     want = metric(gt[:, CONTEXT - 1:CONTEXT + L].numpy(), list(range(len(feet))), floor)
     got = float(foot_skate(gen, gt, b.contacts, L))
     assert got == pytest.approx(want, rel=1e-4)

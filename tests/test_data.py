@@ -14,6 +14,7 @@ from rsmt.data.clips import load_clip
 from rsmt.data.prepare import prepare, time_rescale
 from rsmt.data.sources import ClipSource, scan_100style, scan_bandai
 from rsmt.errors import DataError
+from rsmt.motion.contacts import speed_contacts
 from rsmt.motion.spec import SkeletonSpec
 
 DATA = Path(__file__).parent / "data"
@@ -102,9 +103,9 @@ def test_foot_contacts_weights_and_real_gait():
     speeds = np.array([0.0, 0.25, 0.5, 0.75, 1.0, 2.0])
     pos = np.zeros((len(speeds) + 1, J, 3))
     pos[1:, :, 0] = np.cumsum(speeds)[:, None]
-    w = features.foot_contacts(pos, spec)
+    w = speed_contacts(pos, spec.feet)
     assert np.allclose(w[:-1, 0], [1, 1, 1, 0.5, 0, 0]) and np.allclose(w[-1], w[-2])
-    c = features.foot_contacts(m.positions(), spec)
+    c = speed_contacts(m.positions(), spec.feet)
     left, right = c[:, :2].max(1) > 0.5, c[:, 2:].max(1) > 0.5  # heel or toe down
     assert 0.2 < left.mean() < 0.8 and 0.2 < right.mean() < 0.8
     assert (left | right).mean() > 0.9  # walking: some foot is (nearly) always on the ground

@@ -91,3 +91,21 @@ def test_diversity_of_shifted_samples():
     d = M.diversity(samples)
     assert d["rsmt"] == pytest.approx((0.25 + 0.25 + 0) / 3)
     assert d["apd"] == pytest.approx((2 * np.sqrt(6 * 4 * 3 * 0.25)) / 3)
+
+
+def test_contact_height_and_skate_weight_are_one_definition_for_numpy_and_torch():
+    """The benchmark's floor and the training's (rsmt.motion.contacts): the same numbers from arrays and tensors."""
+    import torch
+
+    from rsmt.motion.contacts import contact_height, skate_weight
+
+    rng = np.random.default_rng(0)
+    h = rng.normal(5.0, 2.0, (3, 40, 4))
+    c = (rng.random((3, 40, 4)) > 0.4).astype(float)
+    c[..., 3] = 0.0  # a joint never in contact: its lowest height
+    want = [np.median(h[..., k][c[..., k] > 0.5]) for k in range(3)] + [h[..., 3].min()]
+    assert np.allclose(contact_height(h, c), want)
+    assert np.allclose(contact_height(torch.tensor(h), torch.tensor(c)).numpy(), want)
+    x = np.array([-1.0, 0.0, 1.0, 2.5, 4.0])
+    assert np.allclose(skate_weight(x), [1.0, 1.0, 2 - 2 ** 0.4, 0.0, 0.0])
+    assert np.allclose(skate_weight(torch.tensor(x)).numpy(), skate_weight(x))

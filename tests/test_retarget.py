@@ -12,12 +12,12 @@ import pytest
 
 from rsmt.cli import main
 from rsmt.motion.bvh import format_bvh, motion_to_bvh, parse_bvh, read_bvh
+from rsmt.motion.contacts import planted
 from rsmt.motion.retarget import (
     ROLES,
     Retargeter,
     RetargetError,
     find_roles,
-    foot_contacts,
     humanoid_of,
     retarget_files,
 )
@@ -186,7 +186,7 @@ def test_retarget_measured(clips, humanoids, src, dst, tmp_path):
     for side in ("left", "right"):
         sa, st = rt.src.joints[f"{side}_ankle"], rt.src.joints.get(f"{side}_toe")
         da = rt.dst.joints[f"{side}_ankle"]
-        contact = foot_contacts(sp, [sa] + ([st] if st is not None else []), rt.dst.leg_length(), sm.fps)
+        contact = planted(sp, [sa] + ([st] if st is not None else []), rt.dst.leg_length(), sm.fps)
         assert contact.mean() > 0.2  # the clips stand or walk: feet are on the floor a good part of the time
         assert np.abs(dp[contact, da, 1] - sp[contact, sa, 1]).max() < 1.0 * cm
         runs = np.flatnonzero(np.diff(np.concatenate([[0], contact.astype(int), [0]])))
@@ -246,7 +246,7 @@ def test_reduced_skeleton_both_ways(clips):
         sp = humanoid_of(src)[1].positions() * rt.scale + np.array([0, rt.floor_offset, 0])
         for side in ("left", "right"):
             sa, da = rt.src.joints[f"{side}_ankle"], rt.dst.joints[f"{side}_ankle"]
-            c = foot_contacts(sp, [sa], rt.dst.leg_length(), src.fps)
+            c = planted(sp, [sa], rt.dst.leg_length(), src.fps)
             assert c.any() and np.abs(p[c, da, 1] - sp[c, sa, 1]).max() < 1.0
         assert (p[:, rt.dst.joints["head"], 1] - p[:, 0, 1]).min() > 30.0
 

@@ -17,22 +17,6 @@ from rsmt.motion import quat
 from rsmt.motion.spec import BoundSpec
 
 WINDOW_REF_FRAME = 9  # frame 10: the last context frame
-CONTACT_LOW, CONTACT_HIGH = 0.5, 1.0  # cm/frame
-
-
-def foot_contacts(positions, spec: BoundSpec):
-    """(T, J, 3) global positions -> (T, 4) contact weights of [left ankle, left toe, right ankle, right toe].
-
-    Foot speed v (cm/frame, forward difference, last frame repeated): weight 1 below 0.5, 2x³ − 3x² + 1 with
-    x = (v − 0.5)/0.5 on [0.5, 1), 0 above.
-    """
-    xp = quat._xp(positions)
-    feet = positions[..., spec.feet, :]
-    d = feet[1:] - feet[:-1]
-    speed = xp.sqrt((d * d).sum(-1))
-    speed = quat._cat([speed, speed[-1:]], axis=0)
-    x = xp.clip((speed - CONTACT_LOW) / (CONTACT_HIGH - CONTACT_LOW), 0.0, 1.0)
-    return 2 * x ** 3 - 3 * x ** 2 + 1
 
 
 def yaw_quat(theta):

@@ -23,6 +23,7 @@ from rsmt.data.sources import ClipSource
 from rsmt.errors import DataError, RsmtError
 from rsmt.io import atomic_write_json
 from rsmt.motion import quat
+from rsmt.motion.contacts import speed_contacts
 from rsmt.motion.motion import Motion
 from rsmt.motion.spec import BoundSpec, SkeletonSpec, mirror, mirror_frames
 
@@ -66,7 +67,7 @@ def _process(args) -> list[dict]:
                      "frames": list(src.frames) if src.frames else None},
             "rotations": mo.rotations.astype(np.float32), "root_positions": mo.root_positions.astype(np.float32),
             "positions": g_pos.astype(np.float32), "global_rotations": quat.unroll(g_rot, 0).astype(np.float32),
-            "contacts": features.foot_contacts(g_pos, bound).astype(np.float32),
+            "contacts": speed_contacts(g_pos, bound.feet).astype(np.float32),
         })
     return out
 

@@ -28,6 +28,7 @@ from rsmt.evaluation import metrics as M
 from rsmt.evaluation.judge import SECOND_JUDGE
 from rsmt.io import atomic_write_json, atomic_write_text
 from rsmt.motion import quat
+from rsmt.motion.contacts import contact_height
 from rsmt.motion.motion import Motion
 from rsmt.motion.skeleton import fk
 from rsmt.motion.turn import turned
@@ -215,10 +216,7 @@ class Scorer:
         Q = w.rotations.reshape(-1, *w.rotations.shape[2:])
         self.p_stats, self.q_stats = (P.mean(0), P.std(0) + 1e-6), (Q.mean(0), Q.std(0) + 1e-6)
         self.feet = spec.feet
-        contact = w.contacts.reshape(-1, len(self.feet)) > 0.5
-        heights = P[:, self.feet, 1]
-        self.floor = np.array([np.median(heights[contact[:, k], k]) if contact[:, k].any() else heights[:, k].min()
-                               for k in range(len(self.feet))])
+        self.floor = contact_height(P[:, self.feet, 1], w.contacts.reshape(-1, len(self.feet)))
         self.w, self.classifier = w, classifier
         if classifier is not None:  # the class of each window's style (-1: a style the classifier does not know)
             self.style_class = np.array([classifier.styles.index(s) if s in classifier.styles else -1

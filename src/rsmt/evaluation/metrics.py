@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-SKATE_HEIGHT = 2.5  # cm: the foot-skate weight falls from 1 at the contact height to 0 at 2.5 cm above it
+from rsmt.motion.contacts import SKATE_HEIGHT, skate_weight  # noqa: F401 (SKATE_HEIGHT: the metric's constant)
 
 
 def l2_zscored(pred: np.ndarray, gt: np.ndarray, mean: np.ndarray, std: np.ndarray) -> float:
@@ -66,7 +66,7 @@ def skate_terms(positions: np.ndarray, feet: list[int], floor: np.ndarray | floa
     p = positions[..., feet, :]
     h = p[:, 1:, :, 1] - np.asarray(floor)
     return (np.linalg.norm(p[:, 1:] - p[:, :-1], axis=-1), h,
-            np.clip(2.0 - np.power(2.0, h / SKATE_HEIGHT), 0.0, 1.0))
+            skate_weight(h))
 
 
 def foot_skate(positions: np.ndarray, feet: list[int], floor: np.ndarray | float = 0.0) -> float:

@@ -34,6 +34,7 @@ from pathlib import Path
 import numpy as np
 
 from rsmt.errors import SkeletonError
+from rsmt.motion import contacts as contacts_of
 from rsmt.motion import names as joint_names
 from rsmt.motion import quat
 from rsmt.motion.motion import Motion
@@ -473,7 +474,7 @@ class Retargeter:
         for side in SIDES:
             sa = self.src.joints[f"{side}_ankle"]
             st = self.src.joints.get(f"{side}_toe")
-            contact = foot_contacts(s_pos, [sa] + ([st] if st is not None else []), self.dst.leg_length(), fps)
+            contact = contacts_of.planted(s_pos, [sa] + ([st] if st is not None else []), self.dst.leg_length(), fps)
             contacts[side] = contact
             if not contact.any():
                 continue
@@ -712,22 +713,6 @@ def _aim(hint, targets, fit: bool):
     ok = (np.linalg.norm(d, axis=-1) > _EPS)[:, None]
     turned = quat.normalize(quat.mul(quat.between(cur, np.where(ok, d, cur)), hint))
     return np.where(ok, turned, hint)
-
-
-def foot_contacts(positions: np.ndarray, joints: list[int], leg: float, fps: float) -> np.ndarray:
-    """(F,) bool: frames where any of ``joints`` is near its lowest height (within 5% of the leg length) and slow
-    (under 35% of the leg length per second). ``positions`` (F, J, 3), Y up."""
-    F = positions.shape[0]
-    out = np.zeros(F, dtype=bool)
-    for j in joints:
-        y = positions[:, j, 1]
-        vel = np.zeros(F)
-        if F > 1:
-            step = np.linalg.norm(np.diff(positions[:, j], axis=0), axis=-1) * fps
-            vel = np.concatenate([step[:1], np.maximum(step[1:], step[:-1]), step[-1:]]) if F > 2 else \
-                np.concatenate([step, step])
-        out |= (y < np.percentile(y, 5) + 0.05 * leg) & (vel < 0.35 * leg)
-    return out
 
 
 def _runs(mask: np.ndarray):

@@ -55,8 +55,8 @@ from rsmt.data.constants import CONTEXT_FRAMES as CONTEXT
 from rsmt.data.features import heading_angle, style_features, yaw_quat
 from rsmt.errors import DataError
 from rsmt.motion import quat
+from rsmt.motion.contacts import SKATE_HEIGHT, contact_height, skate_weight
 
-CONTACT_BAND = 2.5  # cm: contact weight clamp(2 − 2^{h/2.5}, 0, 1) at h above the foot joint's contact height
 STYLE_LAYERS = 2  # the classifier's last layers whose statistics the style term compares
 CROSSFADE = 15  # frames over which a style switch's ground truth blends into the other style's motion
 
@@ -99,19 +99,15 @@ def generated_style_features(positions: torch.Tensor, rot6d: torch.Tensor, befor
 
 
 def _contact_height(gt_feet: torch.Tensor, gt_contacts: torch.Tensor) -> torch.Tensor:
-    """(4,) each foot joint's contact height: the contact-weighted mean height of the ground-truth joint in the batch."""
-    return (gt_feet[..., 1] * gt_contacts).sum(dim=(0, 1)) / gt_contacts.sum(dim=(0, 1)).clamp_min(1e-6)
-
-
-def _weights(h: torch.Tensor) -> torch.Tensor:
-    """Contact weights of heights h above the contact height: 1 at or under it, 0 from 2.5 cm above."""
-    return (2.0 - torch.pow(2.0, h.clamp_min(0.0) / CONTACT_BAND)).clamp(0.0, 1.0)
+    """(4,) each foot joint's contact height in the batch (:func:`rsmt.motion.contacts.contact_height`: the median
+    height of its ground-truth frames in contact), the benchmark's floor."""
+    return contact_height(gt_feet[..., 1], gt_contacts)
 
 
 def height_contacts(feet: torch.Tensor, gt_feet: torch.Tensor, gt_contacts: torch.Tensor) -> torch.Tensor:
     """Contact weights (B, L, 4) of generated foot joints (B, L, 4, 3) from their heights: 1 at the joint's contact
-    height (the contact-weighted mean height of the ground-truth joint in the batch), 0 from 2.5 cm above it."""
-    return _weights(feet[..., 1] - _contact_height(gt_feet, gt_contacts))
+    height (:func:`_contact_height`), 0 from 2.5 cm above it."""
+    return skate_weight(feet[..., 1] - _contact_height(gt_feet, gt_contacts))
 
 
 def foot_skate(feet: torch.Tensor, gt_feet: torch.Tensor, gt_contacts: torch.Tensor, length: int,
@@ -128,9 +124,9 @@ def foot_skate(feet: torch.Tensor, gt_feet: torch.Tensor, gt_contacts: torch.Ten
     p = torch.cat([gt_feet[:, CONTEXT - 1:CONTEXT], feet], dim=1)
     v = ((p[:, 1:] - p[:, :-1]).pow(2).sum(-1) + 1e-8).sqrt()  # (B, L, 4) cm/frame, smooth at rest
     h = feet[..., 1] - _contact_height(gt_feet[:, sl], gt_contacts[:, sl]).detach()
-    w = _weights(h).detach()  # height_contacts' weights, from the heights the lift also needs
+    w = skate_weight(h).detach()  # height_contacts' weights, from the heights the lift also needs
     if lift:
-        s = -lift * torch.pow(2.0, (h.clamp_min(0.0) if band else h) / CONTACT_BAND)
+        s = -lift * torch.pow(2.0, (h.clamp_min(0.0) if band else h) / SKATE_HEIGHT)
         w = w + (s - s.detach()) * (w > 0)
     return (v * w).sum() / (w > 0).sum().clamp_min(1)
 
