@@ -207,3 +207,27 @@ def test_ik_torch_gradients_flow():
         out.sum().backward()
         assert torch.isfinite(p.grad).all() and torch.isfinite(h.grad).all()
         assert p.grad.abs().sum() > 0
+
+
+def test_two_bone_ik_is_one_solve_for_numpy_and_torch():
+    """rsmt.motion.ik.two_bone: the same knee and ankle from arrays and tensors; bones keep their lengths; a
+    reachable ankle is met (hard reach) or met short of the soft zone, and an unreachable one lies on the line."""
+    import torch
+
+    from rsmt.motion.ik import SOFT_ZONE, two_bone
+
+    rng = np.random.default_rng(1)
+    hip, knee = rng.normal(size=(64, 3)), rng.normal(size=(64, 3))
+    target = hip + rng.normal(size=(64, 3)) * 0.8
+    l1, l2 = np.full((64, 1), 0.6), np.full((64, 1), 0.5)
+    for soft in (0.0, SOFT_ZONE):
+        k, a = two_bone(hip, knee, target, l1, l2, soft=soft)
+        kt, at = two_bone(*(torch.tensor(x) for x in (hip, knee, target, l1, l2)), soft=soft)
+        assert np.allclose(k, kt.numpy()) and np.allclose(a, at.numpy())
+        assert np.allclose(np.linalg.norm(k - hip, axis=-1), 0.6) and np.allclose(np.linalg.norm(a - k, axis=-1), 0.5)
+        reach = np.linalg.norm(target - hip, axis=-1)
+        ok = (reach < (1 - SOFT_ZONE) * 1.1 - 1e-3) & (reach > 0.1 + 1e-3)
+        assert ok.sum() > 10 and np.allclose(a[ok], target[ok], atol=1e-6)
+        far = reach > 1.1
+        u = (target - hip)[far] / reach[far, None]
+        assert far.sum() > 3 and np.allclose(np.cross(a[far] - hip[far], u), 0.0, atol=1e-6)

@@ -122,7 +122,8 @@ def test_projection_keeps_each_ankle_where_the_leg_reaches(phased_cache):
     it, the leg eased short of straight),
     its knee bends in the plane of hip, ankle and predicted knee, on the predicted knee's side; captured poses come
     back as they are. The legs come from the spec's feet, none named here."""
-    from rsmt.models.manifold import SOFT_ZONE, SkeletonOps, leg_chains
+    from rsmt.models.manifold import SkeletonOps, leg_chains
+    from rsmt.motion.ik import SOFT_ZONE
 
     cache = load_cache(phased_cache)
     sk = cache.skeleton

@@ -254,7 +254,7 @@ def test_download_bvh(url, studio):
     # centimetre on average
     ops, page = studio.engine.ops, pos[:, 0]
     knees = {k for _, k, _ in ops.legs}
-    from rsmt.models.manifold import SOFT_ZONE
+    from rsmt.motion.ik import SOFT_ZONE
 
     kept = {a: np.linalg.norm(page[:, a] - out[10:, h], axis=-1)
             < (1 - SOFT_ZONE) * float(ops.lengths[k] + ops.lengths[a]) - 0.01 for h, k, a in ops.legs}

@@ -24,8 +24,9 @@ import torch
 from torch import nn
 from torch.nn import functional as F
 
-from rsmt.models.manifold import leg_chains, two_bone
+from rsmt.models.manifold import leg_chains
 from rsmt.motion import quat
+from rsmt.motion.ik import two_bone
 from rsmt.motion.skeleton import fk_positions
 
 
@@ -75,7 +76,7 @@ def _rotate(q: torch.Tensor, maps: torch.Tensor) -> torch.Tensor:
 
 class LegSolve(nn.Module):
     """The per-frame world pose with each leg solved onto its predicted ankle, as the engine's transitions are
-    (docs/design.md §3.3): knee and ankle by two-bone IK (:func:`rsmt.models.manifold.two_bone`), the hip's and
+    (docs/design.md §3.3): knee and ankle by two-bone IK (:func:`rsmt.motion.ik.two_bone`), the hip's and
     knee's rotations turned onto the new bones, the ankle's and those of the joints under it along their predicted
     longest child bones, and the joints under the ankle placed by the skeleton's offsets. Positions (B, J, 3) and
     rotations (B, J, 4), window frame. All legs at once, the quaternion products as constant bilinear maps and the

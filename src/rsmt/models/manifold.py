@@ -22,6 +22,7 @@ from torch import nn
 from torch.nn import functional as F
 
 from rsmt.motion import quat
+from rsmt.motion.ik import SOFT_ZONE, two_bone  # noqa: F401 (SOFT_ZONE: the projection's zone)
 from rsmt.motion.skeleton import fk_levels, fk_positions
 
 PHASE_DIM = 20  # 10 channels × (A·cos, A·sin)
@@ -215,7 +216,6 @@ def from_config(config: dict) -> PhaseManifold:
 
 # --- skeleton-side post-processing shared by training and inference ------------------------------------------------
 
-SOFT_ZONE = 0.01  # the share of a leg's length over which its IK eases into full extension (soft IK)
 
 
 def leg_chains(parents: list[int], feet: list[int]) -> list[tuple[int, int, int]]:
@@ -228,34 +228,6 @@ def leg_chains(parents: list[int], feet: list[int]) -> list[tuple[int, int, int]
             continue
         out.append((parents[k], k, a))
     return out
-
-
-def two_bone(hip, knee, ankle, l1, l2) -> tuple[torch.Tensor, torch.Tensor]:
-    """Two-bone IK (..., 3): the (knee, ankle) of a leg with thigh l1 and shin l2 from ``hip``, the ankle at ``ankle``
-    where the leg reaches it short of its last :data:`SOFT_ZONE` (else on the line from the hip towards it, eased short
-    of full extension), the knee in the plane of hip, ankle and ``knee``, on its side. Branch-free, so that it traces
-    into the exported step graph."""
-    v = ankle - hip
-    d = v.norm(dim=-1, keepdim=True).clamp_min(1e-6)
-    u = v / d
-    # soft IK: within SOFT_ZONE of full extension the reach eases towards the leg's length instead of meeting it, so
-    # that the knee does not snap straight (its offset from the hip-ankle line goes as the square root of the slack);
-    # the ankle falls short by at most the zone
-    soft = SOFT_ZONE * (l1 + l2)
-    start = l1 + l2 - soft
-    d = d.clamp(min=(l1 - l2).abs() + 1e-3)
-    d = torch.where(d > start, start + soft * (1 - torch.exp(-(d - start) / soft)), d)
-    x = (l1 * l1 - l2 * l2 + d * d) / (2 * d)  # the knee's distance along u, then its distance off the line
-    y = (l1 * l1 - x * x).clamp_min(1e-8).sqrt()
-    side = knee - hip
-    side = side - (side * u).sum(-1, keepdim=True) * u
-    n = side.norm(dim=-1, keepdim=True)
-    # a predicted knee on the hip-ankle line: bend towards +z (the window frame's forward), or +x if u is along z
-    fallback = torch.where(u[..., 2:3].abs() < 0.9, u.new_tensor([0.0, 0.0, 1.0]), u.new_tensor([1.0, 0.0, 0.0]))
-    fallback = fallback - (fallback * u).sum(-1, keepdim=True) * u
-    side = torch.where(n > 1e-4, side, fallback)
-    side = side / side.norm(dim=-1, keepdim=True).clamp_min(1e-8)
-    return hip + u * x + side * y, hip + u * d
 
 
 class SkeletonOps(nn.Module):
@@ -290,7 +262,7 @@ class SkeletonOps(nn.Module):
         """Give every bone the skeleton's length (docs/design.md §3.3). Parents first, each joint is moved along its
         predicted bone, except, with ``keep_ankles``, the legs of :attr:`legs`: their knee and ankle come from
         two-bone IK, so that the ankle stays where it was predicted (a planted foot stays planted) as far as the leg
-        reaches short of its last :data:`SOFT_ZONE` (soft IK), and the knee bends in the plane of the hip, the ankle
+        reaches short of its last :data:`rsmt.motion.ik.SOFT_ZONE` (soft IK), and the knee bends in the plane of the hip, the ankle
         and the predicted knee. The ankle's own children then follow it as the other joints follow theirs."""
         out: list[torch.Tensor | None] = [positions[..., 0, :]] + [None] * (len(self.parents) - 1)
         for j in range(1, len(self.parents)):

@@ -37,6 +37,7 @@ from rsmt.errors import SkeletonError
 from rsmt.motion import contacts as contacts_of
 from rsmt.motion import names as joint_names
 from rsmt.motion import quat
+from rsmt.motion.ik import two_bone
 from rsmt.motion.motion import Motion
 from rsmt.motion.skeleton import Skeleton, _kabsch, fk, global_to_local
 
@@ -739,23 +740,9 @@ def _two_bone_ik(sk: Skeleton, g_rot, pos, h: int, k: int, a: int, target, forwa
     ``target`` (F, 3) where it can; the ankle keeps its world rotation, the knee its bend plane (nudged towards
     ``forward``, the foot's direction, so that a straight leg bends the way the toes point)."""
     H, K, A = pos[:, h], pos[:, k], pos[:, a]
-    l1, l2 = np.linalg.norm(K - H, axis=-1), np.linalg.norm(A - K, axis=-1)
-    to = target - H
-    d = np.clip(np.linalg.norm(to, axis=-1), np.abs(l1 - l2) + 1e-6, (l1 + l2) * (1 - 1e-6))
-    u = quat.normalize(to)
+    l1, l2 = np.linalg.norm(K - H, axis=-1, keepdims=True), np.linalg.norm(A - K, axis=-1, keepdims=True)
+    K2, A2 = two_bone(H, K, target, l1, l2, soft=0.0, bend=forward)
     kh = K - H
-
-    def perp(x):
-        return x - (x * u).sum(-1, keepdims=True) * u
-
-    v = perp(kh)
-    if forward is not None:
-        v = v + 0.05 * l1[:, None] * quat.normalize(perp(forward))
-    v = quat.normalize(v)
-    along = (l1 ** 2 - l2 ** 2 + d ** 2) / (2 * d)
-    up = np.sqrt(np.maximum(l1 ** 2 - along ** 2, 0.0))
-    K2 = H + along[:, None] * u + up[:, None] * v
-    A2 = H + d[:, None] * u
     r1 = quat.between(kh, K2 - H)
     upper = _path(sk, h, k)[:-1]
     lower = _path(sk, k, a)[:-1]
