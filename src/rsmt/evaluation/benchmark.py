@@ -29,8 +29,8 @@ from rsmt.evaluation.judge import SECOND_JUDGE
 from rsmt.io import atomic_write_json, atomic_write_text
 from rsmt.motion import quat
 from rsmt.motion.contacts import contact_height
+from rsmt.motion.interpolate import interpolated
 from rsmt.motion.motion import Motion
-from rsmt.motion.skeleton import fk
 from rsmt.motion.turn import turned
 
 WINDOW, STEP = WINDOWS["benchmark"]  # (65, 40): the windows the cache marks for the benchmark
@@ -134,13 +134,9 @@ def zero_velocity(w: Windows, L: int, skeleton) -> tuple[np.ndarray, np.ndarray]
 
 
 def interpolation(w: Windows, L: int, skeleton) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`rsmt.motion.interpolate.interpolated` from each window's last context frame to its target frame."""
     a, b = CONTEXT - 1, CONTEXT - 1 + L
-    t = (np.arange(1, L + 1) / L)[None, :, None]
-    root = w.root[:, a:a + 1] * (1 - t) + w.root[:, b:b + 1] * t
-    local = quat.slerp(np.repeat(w.local[:, a:a + 1], L, 1), np.repeat(w.local[:, b:b + 1], L, 1),
-                       np.broadcast_to(t[..., None], (len(w.root), L, skeleton.num_joints, 1)))
-    g_rot, g_pos = fk(local, root, skeleton)
-    return g_pos, g_rot
+    return interpolated(w.root[:, a], w.local[:, a], w.root[:, b], w.local[:, b], L, skeleton)
 
 
 def replayed(p: np.ndarray, frames: int, q: np.ndarray | None = None):
