@@ -24,17 +24,10 @@ import numpy as np
 import torch
 
 from rsmt.data.cache import load_cache
-from rsmt.evaluation.benchmark import (
-    CONDITIONS,
-    ModelMethod,
-    Windows,
-    _classifier,
-    build_windows,
-    evaluate,
-    interpolation,
-    trained_takes,
-    zero_velocity,
-)
+from rsmt.evaluation.baselines import ModelMethod, interpolation, zero_velocity
+from rsmt.evaluation.benchmark import _classifier
+from rsmt.evaluation.scoring import CONDITIONS, evaluate
+from rsmt.evaluation.windows import Windows, build_windows, trained_takes
 from rsmt.inference.transition import Transition
 from rsmt.io import atomic_write_json, atomic_write_text
 

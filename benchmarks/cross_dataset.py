@@ -18,7 +18,10 @@ import sys
 
 from rsmt.data.cache import load_cache
 from rsmt.errors import RsmtError
-from rsmt.evaluation import benchmark as B
+from rsmt.evaluation.baselines import ModelMethod, interpolation
+from rsmt.evaluation.report import _fmt
+from rsmt.evaluation.scoring import evaluate
+from rsmt.evaluation.windows import build_windows
 from rsmt.inference.transition import Transition
 from rsmt.io import atomic_write_json, atomic_write_text, check_output_path
 
@@ -40,10 +43,10 @@ def run(rows: dict[str, str], tests: dict[str, str], lengths: tuple[int, ...]) -
     result = {"lengths": list(lengths), "rows": rows, "tests": {}}
     for test, data in tests.items():
         cache = load_cache(data)
-        w = B.build_windows(cache, next(iter(engines.values())))
-        methods = {name: B.ModelMethod(e) for name, e in engines.items()}
-        methods["interpolation"] = B.interpolation
-        r = B.evaluate(methods, w, cache.skeleton, cache.spec, lengths, seeds=1, desc=f"on {test}")
+        w = build_windows(cache, next(iter(engines.values())))
+        methods = {name: ModelMethod(e) for name, e in engines.items()}
+        methods["interpolation"] = interpolation
+        r = evaluate(methods, w, cache.skeleton, cache.spec, lengths, seeds=1, desc=f"on {test}")
         result["tests"][test] = {"data": data, "windows": r["windows"], "methods": r["methods"],
                                  "ground_truth": r["ground_truth"]}
     return result
@@ -60,10 +63,10 @@ def report(result: dict) -> str:
         for test, part in result["tests"].items():
             for name in rows + ["interpolation"]:
                 vals = [part["methods"][name][L][key] for L in lengths]
-                out.append(f"| {title} | {name} on {test} | " + " | ".join(B._fmt(v, key) for v in vals) + " |")
+                out.append(f"| {title} | {name} on {test} | " + " | ".join(_fmt(v, key) for v in vals) + " |")
             if key == "foot_skate":
                 vals = [part["ground_truth"][L]["foot_skate"] for L in lengths]
-                out.append(f"| {title} | ground truth on {test} | " + " | ".join(B._fmt(v, key) for v in vals) + " |")
+                out.append(f"| {title} | ground truth on {test} | " + " | ".join(_fmt(v, key) for v in vals) + " |")
     out += ["", "NPSS ratio to interpolation on the same windows:", ""]
     for test, part in result["tests"].items():
         m = part["methods"]

@@ -28,8 +28,11 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from rsmt.evaluation.benchmark import CONTEXT, ModelMethod, Scorer, replayed
+from rsmt.data.constants import CONTEXT_FRAMES as CONTEXT
+from rsmt.evaluation.baselines import ModelMethod
 from rsmt.evaluation.metrics import matched_floor, matched_skate, skate_terms
+from rsmt.evaluation.scoring import Scorer
+from rsmt.evaluation.windows import replayed
 from rsmt.io import atomic_write_json
 from rsmt.phase.label import from_phase_vector
 from rsmt.training.controls import resample, warp_time

@@ -16,7 +16,9 @@ from pathlib import Path
 
 import numpy as np
 
-from rsmt.evaluation.benchmark import CONTEXT, ModelMethod, moved_target
+from rsmt.data.constants import CONTEXT_FRAMES as CONTEXT
+from rsmt.evaluation.baselines import ModelMethod
+from rsmt.evaluation.windows import moved_target
 from rsmt.io import atomic_write_json
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))

@@ -39,19 +39,13 @@ import numpy as np
 import torch
 
 from rsmt.data.cache import load_cache
-from rsmt.evaluation.benchmark import (
-    CONTEXT,
-    ModelMethod,
-    build_windows,
-    by_style_table,
-    evaluate,
-    interpolation,
-    judged_as,
-    style_donors,
-    trained_takes,
-    zero_velocity,
-)
+from rsmt.data.constants import CONTEXT_FRAMES as CONTEXT
+from rsmt.evaluation.baselines import ModelMethod, interpolation, zero_velocity
 from rsmt.evaluation.judge import load_style_judge
+from rsmt.evaluation.report import by_style_table
+from rsmt.evaluation.scoring import evaluate
+from rsmt.evaluation.style_controls import judged_as
+from rsmt.evaluation.windows import build_windows, style_donors, trained_takes
 from rsmt.models.judge import STATIC, motion_features
 from rsmt.training.classifier import JudgeCrops, JudgeTrainConfig, fitting_clips
 

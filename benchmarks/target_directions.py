@@ -16,7 +16,8 @@ import argparse
 import numpy as np
 
 from rsmt.data.cache import load_cache
-from rsmt.evaluation.benchmark import CONTEXT, select_windows
+from rsmt.data.constants import CONTEXT_FRAMES as CONTEXT
+from rsmt.evaluation.windows import select_windows
 from rsmt.io import atomic_write_json
 
 L = 40

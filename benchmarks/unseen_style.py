@@ -32,22 +32,13 @@ import numpy as np
 import torch
 
 from rsmt.data.cache import load_cache
+from rsmt.data.constants import CONTEXT_FRAMES as CONTEXT
 from rsmt.errors import RsmtError
-from rsmt.evaluation.benchmark import (
-    CONTEXT,
-    ModelMethod,
-    Scorer,
-    build_windows,
-    interpolation,
-    judge_real,
-    judge_scores,
-    judged_as,
-    style_controls,
-    trained_takes,
-    unfitted_windows,
-    zero_velocity,
-)
+from rsmt.evaluation.baselines import ModelMethod, interpolation, zero_velocity
 from rsmt.evaluation.judge import load_style_judge
+from rsmt.evaluation.scoring import Scorer
+from rsmt.evaluation.style_controls import judge_real, judge_scores, judged_as, style_controls, unfitted_windows
+from rsmt.evaluation.windows import build_windows, trained_takes
 from rsmt.training.classifier import fitting_clips, train_styles
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))

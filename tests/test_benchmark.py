@@ -6,30 +6,36 @@ import numpy as np
 import pytest
 
 from rsmt.data.cache import load_cache
-from rsmt.evaluation import benchmark as B
+from rsmt.data.constants import CONTEXT_FRAMES as CONTEXT
 from rsmt.evaluation import metrics as M
+from rsmt.evaluation.baselines import ModelMethod, interpolation, zero_velocity
+from rsmt.evaluation.benchmark import run_benchmark
+from rsmt.evaluation.judge import SECOND_JUDGE
+from rsmt.evaluation.report import attention_figure, plot, report
+from rsmt.evaluation.scoring import Scorer, evaluate
+from rsmt.evaluation.windows import build_windows, moved_target, replayed, select_windows, swap_styles, trained_takes
 from rsmt.motion import quat
 from rsmt.motion.turn import turned
 
 
 @pytest.fixture(scope="module")
 def windows(phased_cache, engine):
-    return B.build_windows(load_cache(phased_cache), engine, all_clips=True)
+    return build_windows(load_cache(phased_cache), engine, all_clips=True)
 
 
 def test_windows_are_in_their_window_frame(windows, phased_cache):
     spec = load_cache(phased_cache).spec
-    f = spec.facing(windows.positions[:, B.CONTEXT - 1])
+    f = spec.facing(windows.positions[:, CONTEXT - 1])
     assert np.allclose(f, [0, 0, 1], atol=1e-6)
-    assert np.allclose(windows.positions[:, B.CONTEXT - 1, 0, [0, 2]], 0, atol=1e-6)
+    assert np.allclose(windows.positions[:, CONTEXT - 1, 0, [0, 2]], 0, atol=1e-6)
     assert windows.style_clip.shape[1:] == (120, 12 * spec.skeleton.num_joints)
 
 
 def test_captured_feet_held_up_skate_less_but_not_on_the_matched_floor(windows, phased_cache):
     """The floor-matched skate is the guard inside the measure: the captured frames lifted 1 cm slide the same but
     skate far less on the contact heights, while on each window's own floor they skate as before."""
-    sc = B.Scorer(windows, load_cache(phased_cache).spec)
-    gt = windows.positions[:, B.CONTEXT - 1:B.CONTEXT + 40]
+    sc = Scorer(windows, load_cache(phased_cache).spec)
+    gt = windows.positions[:, CONTEXT - 1:CONTEXT + 40]
     up = gt + np.array([0.0, 1.0, 0.0])
     assert sc.skate(up) < 0.8 * sc.skate(gt)
     assert sc.lowest_foot(up) == pytest.approx(sc.lowest_foot(gt) + 1.0)
@@ -38,36 +44,36 @@ def test_captured_feet_held_up_skate_less_but_not_on_the_matched_floor(windows, 
 
 def test_baselines(windows, phased_cache):
     sk = load_cache(phased_cache).skeleton
-    p, q = B.interpolation(windows, 20, sk)
-    gt = windows.positions[:, B.CONTEXT + 19]
+    p, q = interpolation(windows, 20, sk)
+    gt = windows.positions[:, CONTEXT + 19]
     assert np.abs(p[:, -1] - gt).max() < 1e-3  # interpolation lands exactly on the target
-    assert quat.angle_between(q[:, -1], windows.rotations[:, B.CONTEXT + 19]).max() < 1e-4
-    z, _ = B.zero_velocity(windows, 10, sk)
-    assert np.allclose(z, windows.positions[:, B.CONTEXT - 1:B.CONTEXT]) and z.shape[1] == 10
+    assert quat.angle_between(q[:, -1], windows.rotations[:, CONTEXT + 19]).max() < 1e-4
+    z, _ = zero_velocity(windows, 10, sk)
+    assert np.allclose(z, windows.positions[:, CONTEXT - 1:CONTEXT]) and z.shape[1] == 10
 
 
 def test_evaluate_layout_and_report(windows, phased_cache, engine, tmp_path):
     cache = load_cache(phased_cache)
-    methods = {"rsmt": B.ModelMethod(engine), "interpolation": B.interpolation, "zero_velocity": B.zero_velocity}
-    res = B.evaluate(methods, windows, cache.skeleton, cache.spec, lengths=(10, 20), seeds=2, progress=False)
+    methods = {"rsmt": ModelMethod(engine), "interpolation": interpolation, "zero_velocity": zero_velocity}
+    res = evaluate(methods, windows, cache.skeleton, cache.spec, lengths=(10, 20), seeds=2, progress=False)
     assert set(res["methods"]) == {"rsmt", "interpolation", "zero_velocity"}
     for name in res["methods"]:
         for L in ("10", "20"):
             assert {"l2p", "l2q", "npss", "foot_skate", "diversity"} <= set(res["methods"][name][L])
     assert res["methods"]["interpolation"]["20"]["last_l2p"] < 1e-3
-    gt10 = windows.positions[:, B.CONTEXT:B.CONTEXT + 10]
-    assert res["ground_truth"]["10"]["lowest_foot"] == pytest.approx(B.Scorer(windows, cache.spec).lowest_foot(gt10),
+    gt10 = windows.positions[:, CONTEXT:CONTEXT + 10]
+    assert res["ground_truth"]["10"]["lowest_foot"] == pytest.approx(Scorer(windows, cache.spec).lowest_foot(gt10),
                                                                      abs=1e-5)
     assert abs(res["ground_truth"]["10"]["lowest_foot"]) < 1.0  # captured feet come down to their contact height
     assert res["methods"]["zero_velocity"]["10"]["lowest_foot"] == pytest.approx(  # the last context pose, held
-        B.Scorer(windows, cache.spec).lowest_foot(windows.positions[:, B.CONTEXT - 1:B.CONTEXT]), abs=1e-5)
+        Scorer(windows, cache.spec).lowest_foot(windows.positions[:, CONTEXT - 1:CONTEXT]), abs=1e-5)
     assert res["methods"]["rsmt"]["10"]["diversity"] > 0  # target noise changes the samples
     assert res["methods"]["zero_velocity"]["10"]["diversity"] == 0
     assert set(res["ground_truth"]) == {"10", "20"} and res["windows"] == len(windows.positions)
     json.dumps(res)
-    md = B.report(res, "test")
+    md = report(res, "test")
     assert "| L2P | interpolation |" in md and "ground truth" in md and "| Lowest foot (cm above its contact" in md
-    B.plot(res, tmp_path / "bench.png")
+    plot(res, tmp_path / "bench.png")
     assert (tmp_path / "bench.png").stat().st_size > 1000
 
 
@@ -87,16 +93,16 @@ def test_a_turned_target_is_turned_about_the_last_context_root(windows):
     from rsmt.motion import quat
 
     L = 10
-    a, b = B.moved_target(windows, L), B.moved_target(windows, L, turn=90.0)
+    a, b = moved_target(windows, L), moved_target(windows, L, turn=90.0)
     ra, rb = a[:, 1, 0] * [1, 0, 1], b[:, 1, 0] * [1, 0, 1]  # target roots on the ground
     np.testing.assert_allclose(np.linalg.norm(ra, axis=-1), np.linalg.norm(rb, axis=-1), atol=1e-6)
     np.testing.assert_allclose((ra * rb).sum(-1), 0, atol=1e-6)  # a quarter turn
     np.testing.assert_allclose(a[..., 1], b[..., 1], atol=1e-9)  # heights kept
     np.testing.assert_allclose(np.linalg.norm(a - a[:, :, :1], axis=-1), np.linalg.norm(b - b[:, :, :1], axis=-1),
                                atol=1e-6)
-    np.testing.assert_allclose(B.moved_target(windows, L, turn=360.0), a, atol=1e-6)
+    np.testing.assert_allclose(moved_target(windows, L, turn=360.0), a, atol=1e-6)
     assert turned(a, 0.0) is a
-    tgt = B.CONTEXT - 1 + L
+    tgt = CONTEXT - 1 + L
     q = turned(windows.rotations[:, tgt], 90.0)
     v = np.broadcast_to(np.array([0.3, -0.5, 0.8]), q.shape[:-1] + (3,))  # each joint's frame turned as positions are
     np.testing.assert_allclose(quat.mul_vec(q, v), turned(quat.mul_vec(windows.rotations[:, tgt], v), 90.0),
@@ -105,13 +111,13 @@ def test_a_turned_target_is_turned_about_the_last_context_root(windows):
 def test_style_scores_conditions_and_seed_spread(windows, phased_cache, engine, tmp_path):
     cache = load_cache(phased_cache)
     styles = sorted(set(windows.style))
-    methods = {"rsmt": B.ModelMethod(engine), "interpolation": B.interpolation}
+    methods = {"rsmt": ModelMethod(engine), "interpolation": interpolation}
     conditions = {"dt=2, d=1": (2.0, 1.0), "dt=1, d=-1": (1.0, -1.0), "turn=90": (1.0, 1.0, 90.0)}
     from rsmt.assets import bundled
     from rsmt.evaluation.judge import load_style_judge
 
-    judges = {"judge": load_style_judge(), "second_judge": load_style_judge(bundled(B.SECOND_JUDGE))}
-    res = B.evaluate(methods, windows, cache.skeleton, cache.spec, lengths=(10,), seeds=2, progress=False,
+    judges = {"judge": load_style_judge(), "second_judge": load_style_judge(bundled(SECOND_JUDGE))}
+    res = evaluate(methods, windows, cache.skeleton, cache.spec, lengths=(10,), seeds=2, progress=False,
                      classifier=ConstantClassifier(styles + ["not-in-data"]), conditions=conditions, **judges)
     share = np.mean([s == styles[0] for s in windows.style])
     for name in methods:
@@ -127,15 +133,15 @@ def test_style_scores_conditions_and_seed_spread(windows, phased_cache, engine, 
     asked, start = [], engine.start
     engine.start = lambda *a, **k: (asked.append(a[3:5]), start(*a, **k))[1]
     try:
-        p, _ = B.ModelMethod(engine)(windows, 10, cache.skeleton, turn=90.0)
+        p, _ = ModelMethod(engine)(windows, 10, cache.skeleton, turn=90.0)
     finally:
         del engine.start
-    tgt = B.CONTEXT + 9
-    np.testing.assert_allclose(np.concatenate([a[0] for a in asked]), B.moved_target(windows, 10, turn=90.0))
+    tgt = CONTEXT + 9
+    np.testing.assert_allclose(np.concatenate([a[0] for a in asked]), moved_target(windows, 10, turn=90.0))
     np.testing.assert_allclose(np.concatenate([a[1] for a in asked]),
                                turned(windows.rotations[:, tgt - 1:tgt + 1], 90.0))
-    sc = B.Scorer(windows, cache.spec)
-    want = sc.last_l2p(p, B.moved_target(windows, 10, turn=90.0)[:, 1:])
+    sc = Scorer(windows, cache.spec)
+    want = sc.last_l2p(p, moved_target(windows, 10, turn=90.0)[:, 1:])
     assert res["conditions"]["rsmt"]["turn=90"]["last_l2p"] == pytest.approx(want, rel=1e-5)
     for c in conditions:  # each condition's transitions judged by both judges: its own style, or static
         row = res["conditions"]["rsmt"][c]
@@ -148,9 +154,9 @@ def test_style_scores_conditions_and_seed_spread(windows, phased_cache, engine, 
     spread = res["seed_spread"]["rsmt"]["10"]
     assert spread["l2p"]["std"] > 0 and spread["l2p"]["mean"] > 0  # samples with target noise differ
     st = res["style_transfer"]  # the constant classifier: asked-for = share of windows asked for styles[0]
-    _, asked = B.swap_styles(windows)
+    _, asked = swap_styles(windows)
     assert st["rsmt"]["asked_style"] == pytest.approx(np.mean([a == styles[0] for a in asked]), abs=1e-6)
-    md = B.report(res, "test")
+    md = report(res, "test")
     assert "Style accuracy" in md and "Table 3" in md and "±" in md and "Style transfer" in md
     assert "| Judged its own style (second judge) | rsmt |" in md and "| Judged static (judge) | rsmt |" in md
     assert "| Judged static (judge) | captured, replayed at that pace | " in md and "| Last-frame L2P | captured" not in md
@@ -160,16 +166,16 @@ def test_moved_target_is_where_the_model_is_sent(windows, phased_cache, engine):
     """d = -1 mirrors the target's root offset through the last context root: an interpolation-free check that the
     engine is handed that target (its last frame is measured against it)."""
     L = 10
-    m = B.ModelMethod(engine)
+    m = ModelMethod(engine)
     m(windows, L, None, distance=-1.0)
-    tgt = B.CONTEXT - 1 + L
+    tgt = CONTEXT - 1 + L
     sent = engine.prep.target_pos[:, 0].cpu().numpy()  # root of the target, window frame
     expect = windows.root[-len(sent):, tgt] * [-1, 1, -1]
     assert np.allclose(sent[:, [0, 2]], expect[:, [0, 2]], atol=1e-3)
 
 
 def test_swapped_styles_come_from_another_style(windows):
-    swapped, asked = B.swap_styles(windows)
+    swapped, asked = swap_styles(windows)
     assert all(a != s for a, s in zip(asked, windows.style))
     for i, a in enumerate(asked):  # each style clip is one of a window of the asked-for style
         donors = [j for j, s in enumerate(windows.style) if s == a]
@@ -178,10 +184,10 @@ def test_swapped_styles_come_from_another_style(windows):
 
 def test_attention_figure(windows, engine, tmp_path):
     out = tmp_path / "att.png"
-    B.attention_figure(engine, windows, windows.style[0], out, L=10)
+    attention_figure(engine, windows, windows.style[0], out, L=10)
     assert out.stat().st_size > 1000
     with pytest.raises(Exception, match="no benchmark window of style"):
-        B.attention_figure(engine, windows, "no-such-style", out)
+        attention_figure(engine, windows, "no-such-style", out)
 
 
 def _benchmark_script(name: str = "duration_profile"):
@@ -230,10 +236,10 @@ def test_captured_paces_bin_every_stretch_and_score_them_as_the_benchmark(window
     bin, the skate of each is the benchmark's, and the ratio at twice the pace is over the windows' own skate."""
     dp = _benchmark_script()
     cache = load_cache(phased_cache)
-    sc = B.Scorer(windows, cache.spec)
+    sc = Scorer(windows, cache.spec)
     out = dp.captured_paces(cache, windows, sc, step=5)
     assert out["stretches"] > 50 and sum(b["stretches"] for b in out["by_pace"].values()) <= out["stretches"]
-    own = windows.positions[:, B.CONTEXT - 1:B.CONTEXT + 40]
+    own = windows.positions[:, CONTEXT - 1:CONTEXT + 40]
     gt = sc.skate(own)
     assert out["ground_truth_skate"] == round(gt, 3) and 0 < out["held_out_pace"] < 20
     assert out["ground_truth_skate_matched"] == round(M.matched_skate(own, sc.feet, sc.floor), 3)
@@ -254,9 +260,9 @@ def test_the_halved_duration_split_by_window_pace_covers_every_window_once(windo
     """benchmarks/duration_profile.py's by_window_pace: walks and runs (by the captured root's pace) partition the
     windows, each part's skates are the benchmark's over its windows, and the captured frames score 1x themselves."""
     dp = _benchmark_script()
-    sc = B.Scorer(windows, load_cache(phased_cache).spec)
-    own = windows.positions[:, B.CONTEXT - 1:B.CONTEXT + 40]
-    fast = windows.positions[:, B.CONTEXT - 1:B.CONTEXT + 40:2]
+    sc = Scorer(windows, load_cache(phased_cache).spec)
+    own = windows.positions[:, CONTEXT - 1:CONTEXT + 40]
+    fast = windows.positions[:, CONTEXT - 1:CONTEXT + 40:2]
     out = dp.by_window_pace({"own": own, "fast": fast}, windows, sc)
     assert sum(r["windows"] for r in out.values()) == len(own)
     runs = dp.pace(own) >= dp.RUN_PACE
@@ -273,15 +279,15 @@ def test_a_replay_in_half_the_frames_is_every_other_frame_and_keeps_both_ends(wi
     """benchmark.replayed: 41 frames replayed in 20 are frames 0, 2, …, 40 (rotations too); 37 frames in 20 start on
     the first frame, end on the last and step 1.8 frames between (linearly interpolated); in 80, every other frame
     is a captured one and the rotations stay unit quaternions."""
-    p = windows.positions[:3, B.CONTEXT - 1:B.CONTEXT + 40]
-    r = windows.rotations[:3, B.CONTEXT - 1:B.CONTEXT + 40]
-    np.testing.assert_allclose(B.replayed(p, 20), p[:, ::2], atol=1e-9)
-    p2, r2 = B.replayed(p, 20, r)
+    p = windows.positions[:3, CONTEXT - 1:CONTEXT + 40]
+    r = windows.rotations[:3, CONTEXT - 1:CONTEXT + 40]
+    np.testing.assert_allclose(replayed(p, 20), p[:, ::2], atol=1e-9)
+    p2, r2 = replayed(p, 20, r)
     np.testing.assert_allclose(p2, p[:, ::2], atol=1e-9) and np.testing.assert_allclose(r2, r[:, ::2], atol=1e-9)
-    q = B.replayed(p[:, :37], 20)
+    q = replayed(p[:, :37], 20)
     assert q.shape[1] == 21
     np.testing.assert_allclose(q[:, [0, -1]], p[:, [0, 36]], atol=1e-9)
-    p8, r8 = B.replayed(p, 80, r)
+    p8, r8 = replayed(p, 80, r)
     np.testing.assert_allclose(p8[:, ::2], p, atol=1e-9) and np.testing.assert_allclose(r8[:, ::2], r, atol=1e-9)
     np.testing.assert_allclose(np.linalg.norm(r8, axis=-1), 1.0, atol=1e-6)
     np.testing.assert_allclose(q[:, 1], 0.2 * p[:, 1] + 0.8 * p[:, 2], atol=1e-6)
@@ -310,8 +316,8 @@ def test_the_takes_a_sampler_trained_on_are_left_out_of_windows_and_style_clips(
     names = sorted({n.rsplit("@", 1)[0] for n in windows.names})
     gone = next(n for n in names if used(windows, n))  # a take that gives a style clip
     fake = [SimpleNamespace(config={"fitted_takes": [gone]}), SimpleNamespace(config={})]
-    assert B.trained_takes(fake) == {gone} and B.trained_takes([engine]) == set()
-    w = B.build_windows(cache, engine, all_clips=True, leave_out=B.trained_takes(fake))
+    assert trained_takes(fake) == {gone} and trained_takes([engine]) == set()
+    w = build_windows(cache, engine, all_clips=True, leave_out=trained_takes(fake))
     kept = [n for n in windows.names if n.rsplit("@", 1)[0] != gone]
     assert w.names == kept and 0 < len(kept) < len(windows.names)
     assert not used(w, gone)
@@ -344,10 +350,10 @@ def test_rsmt_benchmark_leaves_out_and_reports_the_takes_a_sampler_trained_on(ph
     (tmp_path / "taught").mkdir()
     ckpt.save_model(tmp_path / "taught", sampler, {**config, "fitted_takes": [gone]})
     out = tmp_path / "bench.json"
-    text = B.run_benchmark(str(phased_cache), {"rsmt": str(tmp_path / "taught")}, str(out), None, lengths=(10,),
+    text = run_benchmark(str(phased_cache), {"rsmt": str(tmp_path / "taught")}, str(out), None, lengths=(10,),
                            seeds=1, classifier="none", conditions=False, judge="none")
     r = json.loads(out.read_text())
-    every = B.select_windows(cache)
+    every = select_windows(cache)
     assert r["left_out_takes"] == [gone] and r["windows"] == len(every) - sum(cache.clips[c]["name"] == gone
                                                                                for c, _ in every)
     assert "Left out, as windows and as style clips: 1 held-out take that a sampler trained on" in text

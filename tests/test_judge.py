@@ -12,13 +12,18 @@ import pytest
 from rsmt.assets import bundled
 from rsmt.cli import main
 from rsmt.data.cache import load_cache
-from rsmt.evaluation import benchmark as B
-from rsmt.evaluation.judge import load_style_judge
+from rsmt.data.constants import CONTEXT_FRAMES as CONTEXT
+from rsmt.evaluation.baselines import interpolation, zero_velocity
+from rsmt.evaluation.benchmark import run_benchmark
+from rsmt.evaluation.judge import SECOND_JUDGE, load_style_judge
+from rsmt.evaluation.report import _controls_report, _second_report
+from rsmt.evaluation.style_controls import effect_size, judge_real, judge_scores, style_controls, unfitted_windows
+from rsmt.evaluation.windows import build_windows, style_donors, switch_windows
 from rsmt.models.judge import STATIC, motion_features
 from rsmt.training.classifier import JudgeCrops, JudgeTrainConfig, fitting_clips, train_classifier
 
 HAS_JUDGE = (bundled("style-judge") / "model.safetensors").exists()
-HAS_SECOND = (bundled(B.SECOND_JUDGE) / "model.safetensors").exists()
+HAS_SECOND = (bundled(SECOND_JUDGE) / "model.safetensors").exists()
 needs_judge = pytest.mark.skipif(not HAS_JUDGE, reason="no bundled style judge")
 needs_second = pytest.mark.skipif(not HAS_SECOND, reason="no bundled second judge")
 
@@ -99,11 +104,11 @@ def test_a_judge_fitted_on_the_unseen_takes_knows_their_style_and_is_scored_on_t
     unseen = {c["name"] for c in cache.clips if c["split"] == "unseen"}
     assert j.styles == styles and len(styles) > len(train_styles(cache))
     assert j.fitted_takes == {cache.clips[i]["name"] for i in clips} & unseen and 0 < len(j.fitted_takes) < len(unseen)
-    keep = B.unfitted_windows(j, windows)
+    keep = unfitted_windows(j, windows)
     names = [n.rsplit("@", 1)[0] for n in windows.names]
     assert not keep.all() and all((n not in j.fitted_takes) == k for n, k in zip(names, keep))
     if HAS_JUDGE:  # the bundled judge was fitted on no unseen take
-        assert B.unfitted_windows(load_style_judge(), windows).all()
+        assert unfitted_windows(load_style_judge(), windows).all()
 
 
 
@@ -123,7 +128,7 @@ def test_unseen_takes_without_an_unseen_split_is_a_one_line_error(bandai_cache, 
 
 
 @pytest.mark.parametrize("name", [pytest.param("style-judge", marks=needs_judge),
-                                  pytest.param(B.SECOND_JUDGE, marks=needs_second)])
+                                  pytest.param(SECOND_JUDGE, marks=needs_second)])
 def test_bundled_judges_reject_a_frozen_pose(bandai_cache, name):
     """Real motion of the committed clips is judged its style by both bundled judges; the same crops with their
     first pose held still get little of the style's probability, and are judged static."""
@@ -150,7 +155,7 @@ def test_rsmt_benchmark_reads_the_study_by_a_second_judge(tmp_path, capsys):
 
     data = str(DATA / "bandai")
     out, md = tmp_path / "b.json", tmp_path / "b.md"
-    B.run_benchmark(data, {}, str(out), str(md), lengths=(40,), seeds=1, classifier="none", conditions=False)
+    run_benchmark(data, {}, str(out), str(md), lengths=(40,), seeds=1, classifier="none", conditions=False)
     r = json.loads(out.read_text())
     assert r["second_judge"]["architecture"] == "recurrent" and r["style_judge"]["architecture"] == "conv"
     assert r["second_judge_real"]["40"]["accuracy"] > 0.8 and r["second_judge_real"]["40"]["windows"] > 0
@@ -160,7 +165,7 @@ def test_rsmt_benchmark_reads_the_study_by_a_second_judge(tmp_path, capsys):
     text = md.read_text()
     assert "#### The same motion by a second judge (recurrent network" in text
     assert "| zero_velocity | 0.0% / 0.0% | 100.0% | +0.0 |" in text
-    B.run_benchmark(data, {}, str(out), None, lengths=(40,), seeds=1, classifier="none", conditions=False,
+    run_benchmark(data, {}, str(out), None, lengths=(40,), seeds=1, classifier="none", conditions=False,
                     second_judge="none")
     r = json.loads(out.read_text())
     assert "second" not in r["style_controls"] and "second_judge" not in r and "second_judge_real" not in r
@@ -214,26 +219,26 @@ def test_effect_size_on_a_toy_case(bandai_cache):
     p, _, _ = _crops(load_cache(bandai_cache), L=10)
     up = np.zeros_like(p)
     up[..., 1:, 1] = 1.0
-    e = B.effect_size(p, p + 2 * up, p + up, spec)
+    e = effect_size(p, p + 2 * up, p + up, spec)
     J = p.shape[2]
     assert e["style_cm"] == pytest.approx(2 * (J - 1) / J, abs=1e-6)
     assert e["noise_cm"] == pytest.approx((J - 1) / J, abs=1e-6) and e["ratio"] == pytest.approx(2.0, abs=1e-6)
     moved = p + np.array([30.0, 0.0, -12.0])  # the root's path is not pose: moving everything changes nothing
-    assert B.effect_size(p, moved, p, spec)["style_cm"] < 1e-6
-    assert np.isnan(B.effect_size(p, p, p, spec)["ratio"])
+    assert effect_size(p, moved, p, spec)["style_cm"] < 1e-6
+    assert np.isnan(effect_size(p, p, p, spec)["ratio"])
 
 
 @pytest.fixture(scope="module")
 def windows(phased_cache, engine):
-    return B.build_windows(load_cache(phased_cache), engine, all_clips=True)
+    return build_windows(load_cache(phased_cache), engine, all_clips=True)
 
 
 def test_switch_windows_take_the_target_from_the_donor(windows):
-    asked, donors = B.style_donors(windows)
-    sw, asked2 = B.switch_windows(windows, True)
-    own, _ = B.switch_windows(windows, False)
+    asked, donors = style_donors(windows)
+    sw, asked2 = switch_windows(windows, True)
+    own, _ = switch_windows(windows, False)
     assert asked == asked2 and all(a != s for a, s in zip(asked, windows.style))
-    C = B.CONTEXT
+    C = CONTEXT
     assert np.array_equal(sw.positions[:, :C], windows.positions[:, :C])
     assert np.array_equal(sw.positions[:, C:], windows.positions[donors, C:])
     assert np.array_equal(sw.style_clip, windows.style_clip[donors])
@@ -246,7 +251,7 @@ def test_style_controls_score_an_oracle_high_and_zero_velocity_low(windows, phas
     window's motion scores high switch; zero velocity scores nothing and is judged static."""
     cache = load_cache(phased_cache)
     j = load_style_judge()
-    L, C = 40, B.CONTEXT
+    L, C = 40, CONTEXT
 
     def oracle(w, L_, skeleton, **_):  # the real motion of the window whose style clip this is
         idx = [next(k for k in range(len(windows.style_clip)) if np.array_equal(c, windows.style_clip[k]))
@@ -256,8 +261,8 @@ def test_style_controls_score_an_oracle_high_and_zero_velocity_low(windows, phas
     def target_follower(w, L_, skeleton, **_):  # the frames after the context, as given (the donor's in S3)
         return w.positions[:, C:C + L_], w.rotations[:, C:C + L_]
 
-    second = load_style_judge(bundled(B.SECOND_JUDGE)) if HAS_SECOND else None
-    res = B.style_controls({"oracle": oracle, "follower": target_follower, "zero_velocity": B.zero_velocity},
+    second = load_style_judge(bundled(SECOND_JUDGE)) if HAS_SECOND else None
+    res = style_controls({"oracle": oracle, "follower": target_follower, "zero_velocity": zero_velocity},
                            windows, j, L, cache.skeleton, cache.spec, second=second)
     m = res["methods"]
     assert res["asked_known"] == len(windows.style)
@@ -268,7 +273,7 @@ def test_style_controls_score_an_oracle_high_and_zero_velocity_low(windows, phas
     assert z["transfer"]["asked"] == 0 and z["transfer"]["own"] == 0 and z["transfer"]["static"] == 1
     assert z["switch"]["asked"] == 0 and z["effect"]["style_cm"] == 0 and np.isnan(z["effect"]["ratio"])
     assert m["oracle"]["effect"]["style_cm"] > 1 and np.isnan(m["oracle"]["effect"]["ratio"])  # no noise: no ratio
-    asked = B.style_donors(windows)[0]  # per asked-for style: every style asked for, averaging to the overall share
+    asked = style_donors(windows)[0]  # per asked-for style: every style asked for, averaging to the overall share
     per, n = m["oracle"]["transfer_by_style"], {s: asked.count(s) for s in set(asked)}
     assert set(per) == set(n) and set(z["switch_by_style"].values()) == {0.0}
     assert np.isclose(sum(per[s] * n[s] for s in per) / len(asked), m["oracle"]["transfer"]["asked"])
@@ -276,10 +281,10 @@ def test_style_controls_score_an_oracle_high_and_zero_velocity_low(windows, phas
     assert {s: sum(c.values()) for s, c in judged.items()} == n
     assert all(np.isclose(judged[s].get(s, 0) / n[s], per[s]) for s in per)
     assert m["zero_velocity"]["transfer_judged"] == {s: {"static": k} for s, k in n.items()}
-    real = B.judge_real(j, windows.positions[:, C:C + L], windows.rotations[:, C:C + L], windows.style)
+    real = judge_real(j, windows.positions[:, C:C + L], windows.rotations[:, C:C + L], windows.style)
     assert real["accuracy"] > 0.8 and np.array(real["confusion"]).sum() == len(windows.style)
     res["judge_real"] = {"40": real}
-    md = "\n".join(B._controls_report(res, {"40": real}, {"styles": j.styles, "sessions": j.sessions}))
+    md = "\n".join(_controls_report(res, {"40": real}, {"styles": j.styles, "sessions": j.sessions}))
     assert "| oracle |" in md and "| zero_velocity | 0.0% / 0.0% | 100.0% |" in md and "Confusion at L = 40" in md
     assert "Per asked-for style Y" in md and "| zero_velocity | " + " | ".join(["0 / 0%"] * len(per)) + " |" in md
     json.dumps(res)
@@ -291,8 +296,8 @@ def test_style_controls_score_an_oracle_high_and_zero_velocity_low(windows, phas
     assert s2["oracle"]["transfer"]["asked"] > 0.8 and s2["follower"]["switch"]["asked"] > 0.8
     assert s2["zero_velocity"]["transfer"]["static"] == 1 and s2["zero_velocity"]["switch"]["asked"] == 0
     assert res["second"]["real"]["own"]["own"] > 0.8
-    real2 = B.judge_real(second, windows.positions[:, C:C + L], windows.rotations[:, C:C + L], windows.style)
-    md = "\n".join(B._second_report(res, {"40": real2}, {"architecture": second.architecture}))
+    real2 = judge_real(second, windows.positions[:, C:C + L], windows.rotations[:, C:C + L], windows.style)
+    md = "\n".join(_second_report(res, {"40": real2}, {"architecture": second.architecture}))
     assert "by a second judge (recurrent network" in md and "| zero_velocity | 0.0% / 0.0% | 100.0% | +0.0 |" in md
     assert "| 40 | " in md
 
@@ -324,25 +329,25 @@ def test_second_judge_reads_real_styles_and_calls_trivial_methods_static(windows
     assert info["family"] == family and info["crops"] == crops and 0 < info["static_crops"] < crops
     per_frame = 12 * cache.spec.skeleton.num_joints + 1
     assert info["features"] == (per_frame if family == "recurrent" else 3 * per_frame)
-    L, C = 40, B.CONTEXT
+    L, C = 40, CONTEXT
 
     def oracle(w, L_, skeleton, **_):
         idx = [next(k for k in range(len(windows.style_clip)) if np.array_equal(c, windows.style_clip[k]))
                for c in w.style_clip]
         return windows.positions[idx, C:C + L_], windows.rotations[idx, C:C + L_]
 
-    methods = {"oracle": oracle, "zero_velocity": B.zero_velocity, "interpolation": B.interpolation}
-    res = B.style_controls(methods, windows, j, L, cache.skeleton, cache.spec)
+    methods = {"oracle": oracle, "zero_velocity": zero_velocity, "interpolation": interpolation}
+    res = style_controls(methods, windows, j, L, cache.skeleton, cache.spec)
     m = res["methods"]
     assert res["asked_known"] > 0 and m["oracle"]["transfer"]["asked"] > 0.8
-    same = {n: {"40": B.judge_scores(j, *fn(windows, L, cache.skeleton), windows.style)} for n, fn in methods.items()}
+    same = {n: {"40": judge_scores(j, *fn(windows, L, cache.skeleton), windows.style)} for n, fn in methods.items()}
     g = sj.by_group({"style_controls": res, "methods": same}, j, windows, styles)  # all trained: the overall shares
     assert sum(same["zero_velocity"]["40"]["judged"][s]["static"] for s in set(windows.style)) == len(windows.style)
     assert np.isclose(g["oracle"]["transfer_trained"], m["oracle"]["transfer"]["asked"])
     assert g["zero_velocity"]["same_trained"] == 0 and np.isnan(g["zero_velocity"]["same_unseen"])
     for trivial in ("zero_velocity", "interpolation"):
         assert m[trivial]["transfer"]["static"] == 1 and m[trivial]["transfer"]["asked"] == 0
-    real = B.judge_real(j, windows.positions[:, C:C + L], windows.rotations[:, C:C + L], windows.style)
+    real = judge_real(j, windows.positions[:, C:C + L], windows.rotations[:, C:C + L], windows.style)
     assert real["accuracy"] > 0.8
 
 
@@ -409,7 +414,7 @@ def test_unseen_style_study_leaves_out_fitted_takes_and_calls_trivial_methods_st
     # the asked part, on windows of the training styles (all the committed clips' windows, the trained ones as `test`)
     w = windows.take(np.arange(len(windows.names)))
     w.split = ["test" if s != style else "unseen" for s in w.style]
-    got = us.asked_unseen({"interpolation": B.interpolation, "zero_velocity": B.zero_velocity}, w, judge, style,
+    got = us.asked_unseen({"interpolation": interpolation, "zero_velocity": zero_velocity}, w, judge, style,
                           cache.skeleton)
     assert got["windows"] == w.split.count("test") > 0
     assert all(m["share"] == 0 and m["judged"] == {"static": got["windows"]} for m in got["methods"].values())
