@@ -26,7 +26,7 @@ CONTEXT_CLIP = "dataset-2_walk_normal_023"
 CONTEXT_FRAME, TARGET_FRAME, FRAMES = 60, 100, 40
 STYLES = ["active", "elderly", "exhausted", "feminine", "masculine", "youthful"]
 SWITCH_STYLE = "elderly"  # the style switch: the target pose from this style's sample clip, with its style clip
-DISTANCES = (1.0, 2.0, -1.0)  # the moved target: d as in the benchmark's Table 3 (rsmt.evaluation.benchmark.CONDITIONS)
+DISTANCES = (1.0, 2.0, -1.0)  # the moved target: d as in the benchmark's Table 3 (rsmt.evaluation.scoring.CONDITIONS)
 TURN = 90.0  # and the target turned (offset and facing) by this many degrees about the last context root (turn=90)
 
 
