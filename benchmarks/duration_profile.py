@@ -21,21 +21,17 @@ window's (each stretch's) own floor too (the benchmark's floor-matched skate).
 
 from __future__ import annotations
 
-import sys
 from dataclasses import replace
-from pathlib import Path
 
 import numpy as np
 import torch
 
 from rsmt.evaluation.benchmark import CONTEXT, ModelMethod, Scorer, replayed
 from rsmt.evaluation.metrics import matched_floor, matched_skate, skate_terms
+from rsmt.evaluation.studies import probe_arguments, probe_windows
 from rsmt.io import atomic_write_json
 from rsmt.phase.label import from_phase_vector
 from rsmt.training.controls import resample, warp_time
-
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from controls import probe_arguments, probe_windows  # noqa: E402
 
 L = 40
 

@@ -30,10 +30,8 @@ numbers for the same samplers are in ``results/controls.md``).
 from __future__ import annotations
 
 import argparse
-import sys
 import time
 from collections import Counter
-from pathlib import Path
 
 import numpy as np
 import torch
@@ -52,11 +50,9 @@ from rsmt.evaluation.benchmark import (
     zero_velocity,
 )
 from rsmt.evaluation.judge import load_style_judge
+from rsmt.evaluation.studies import footer, load_engines, publish
 from rsmt.models.judge import STATIC, motion_features
 from rsmt.training.classifier import JudgeCrops, JudgeTrainConfig, fitting_clips
-
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from controls import footer, load_engines, publish  # noqa: E402
 
 L = 40
 

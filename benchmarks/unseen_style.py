@@ -48,10 +48,10 @@ from rsmt.evaluation.benchmark import (
     zero_velocity,
 )
 from rsmt.evaluation.judge import load_style_judge
+from rsmt.evaluation.studies import footer, load_engines, publish
 from rsmt.training.classifier import fitting_clips, train_styles
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from controls import footer, load_engines, publish  # noqa: E402
 from second_judge import FAMILIES, fit  # noqa: E402
 
 L = 40
