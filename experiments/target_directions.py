@@ -3,7 +3,7 @@ facing there and the root's offset to the target frame (L = 40 frames on), and t
 training window and for the benchmark's held-out windows with their targets as asked (d = 1) and moved (d = 2,
 d = −1: the offset scaled by d, as in Table 3).
 
-    .venv/bin/python benchmarks/target_directions.py --data cache/bandai [--stride 5] [--json OUT]
+    .venv/bin/python experiments/target_directions.py --data cache/bandai [--stride 5] [--json OUT]
 
 It tells which moved targets have any captured motion to learn from: a target behind the character (d = −1) is one
 the training windows would have to show as a turn-around or a backward walk.

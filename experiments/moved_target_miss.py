@@ -3,7 +3,7 @@ d (Table 3: 1, 2, −1), the generated last frame against the target pose, split
 the facing's miss and the posture's (joints relative to the root), how far the root went along the asked offset, and
 the root's last step along the target's facing against the target's own (its frame before to it).
 
-    .venv/bin/python benchmarks/moved_target_miss.py --data cache/bandai [--checkpoint RUN] [--every 2] [--json OUT]
+    .venv/bin/python experiments/moved_target_miss.py --data cache/bandai [--checkpoint RUN] [--every 2] [--json OUT]
 
 The windows, the moved targets and the runner are the benchmark's (:mod:`rsmt.evaluation.benchmark`): the whole
 target pose and the frame before it move together, so a moved target keeps the captured velocity it had.
@@ -11,16 +11,11 @@ target pose and the frame before it move together, so a moved target keeps the c
 
 from __future__ import annotations
 
-import sys
-from pathlib import Path
-
 import numpy as np
 
 from rsmt.evaluation.benchmark import CONTEXT, ModelMethod, moved_target
+from rsmt.evaluation.studies import probe_arguments, probe_windows
 from rsmt.io import atomic_write_json
-
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from controls import probe_arguments, probe_windows  # noqa: E402
 
 L = 40
 DISTANCES = (1.0, 2.0, -1.0)
