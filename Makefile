@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: test test-all lint demo demo-docs setup clean studio-build
+.PHONY: test test-all lint demo demo-docs setup clean studio-build results
 
 setup: $(STAMP)
 
@@ -34,6 +34,11 @@ test: $(STAMP)
 
 test-all: $(STAMP)
 	$(BIN)/python -m pytest $(XDIST)
+
+# benchmarks/RESULTS.md and the README's results table from benchmarks/results/*.json (tests/test_results_page.py
+# checks both are current); plain Python, no torch
+results:
+	$(PY) tools/results_page.py
 
 demo: $(STAMP)
 	$(BIN)/rsmt demo --out demo-output
