@@ -308,8 +308,7 @@ def duration_profile(d: dict) -> list[str]:
         ("captured", "captured, L = 40"), ("captured_twice_as_fast", "captured, played twice as fast"),
         ("model_40_frames", "sampler, L = 40"), ("model_20_frames", "sampler, dt = 0.5 (20 frames)"),
         ("model_40_frames_replayed_in_20", "sampler's L = 40 replayed in 20 frames"))]
-    return ([f"Where the halved duration's skate comes from ({d['windows']} windows; cm/frame, plain and "
-             "floor-matched):", ""] + table(["transition", "skate", "floor-matched"], rows) + [""])
+    return ([f"The halved duration's skate, cm/frame ({d['windows']} windows):", ""] + table(["transition", "skate", "floor-matched"], rows) + [""])
 
 
 def speed(s: dict, p: dict, studio: dict) -> list[str]:
@@ -368,8 +367,7 @@ def page() -> str:
              "each table, the command that wrote its file. The benchmarks: [README](README.md); the models: "
              "[model cards](../docs/models.md), [CHANGELOG](../CHANGELOG.md). `rsmt`: the bundled sampler; "
              "`rsmt_no_phase`, `rsmt_no_atn`: its bundled ablations.", ""]
-    lines += paper_tables(b) + ["![the benchmark's plot](results/bandai-heldout.png) "
-                                "![attention over an elderly style clip](results/bandai-heldout-attention.png)", ""]
+    lines += paper_tables(b) + ["![plot](results/bandai-heldout.png) ![attention map](results/bandai-heldout-attention.png)", ""]
     lines += source("bandai-heldout.json", seen=seen)
     lines += conditions_table(b) + duration_profile(load("duration-profile.json"))
     lines += source("bandai-heldout.json", "duration-profile.json", seen=seen)
