@@ -60,3 +60,15 @@ def test_the_page_reads_its_numbers_from_the_json(rp, tmp_path, monkeypatch):
 def test_a_readme_without_the_markers_is_a_one_line_error(rp):
     with pytest.raises(SystemExit, match="markers"):
         rp.with_readme_table("# no markers\n", "| a |\n")
+
+
+def test_the_benchmarks_readme_describes_the_scripts_and_types_no_result():
+    """benchmarks/README.md: under 15 KB, every maintained script in it, no result typed by hand (shares, ratios,
+    times: those are on the generated page)."""
+    import re
+
+    text = (ROOT / "benchmarks" / "README.md").read_text()
+    assert len(text.encode()) <= 15 * 1024
+    for script in (ROOT / "benchmarks").glob("*.py"):
+        assert f"`{script.name}`" in text, script.name
+    assert not re.findall(r"\d(?:\.\d+)?\s?(?:%|×|ms\b|cm/frame)", text)
