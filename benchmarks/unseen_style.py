@@ -37,12 +37,12 @@ from rsmt.errors import RsmtError
 from rsmt.evaluation.baselines import ModelMethod, interpolation, zero_velocity
 from rsmt.evaluation.judge import load_style_judge
 from rsmt.evaluation.scoring import Scorer
+from rsmt.evaluation.studies import footer, load_engines, publish
 from rsmt.evaluation.style_controls import judge_real, judge_scores, judged_as, style_controls, unfitted_windows
 from rsmt.evaluation.windows import build_windows, trained_takes
 from rsmt.training.classifier import fitting_clips, train_styles
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from controls import footer, load_engines, publish  # noqa: E402
 from second_judge import FAMILIES, fit  # noqa: E402
 
 L = 40
