@@ -13,7 +13,7 @@ import torch
 
 from rsmt.inference.foreign import load_clip_for, to_model
 from rsmt.motion.bvh import format_bvh, parse_bvh, read_bvh
-from rsmt.motion.retarget import humanoid_of
+from rsmt.motion.humanoid import humanoid_of
 
 DATA = Path(__file__).parent / "data"
 CLIPS = {  # clip, context frames to try (in the file's own frames), lengths

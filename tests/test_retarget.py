@@ -13,14 +13,8 @@ import pytest
 from rsmt.cli import main
 from rsmt.motion.bvh import format_bvh, motion_to_bvh, parse_bvh, read_bvh
 from rsmt.motion.contacts import planted
-from rsmt.motion.retarget import (
-    ROLES,
-    Retargeter,
-    RetargetError,
-    find_roles,
-    humanoid_of,
-    retarget_files,
-)
+from rsmt.motion.humanoid import ROLES, RetargetError, find_roles, humanoid_of
+from rsmt.motion.retarget import Retargeter, retarget_files
 from rsmt.motion.skeleton import global_to_local
 
 DATA = Path(__file__).parent / "data"

@@ -300,7 +300,7 @@ def test_clips_of_other_skeletons(url, studio):
     """A 100STYLE and a CMU clip uploaded: retargeted onto the checkpoint's skeleton as the commands do, a transition
     between them, and its download written back in the context clip's own hierarchy, channels and rate."""
     from rsmt.motion.bvh import parse_bvh, read_bvh
-    from rsmt.motion.retarget import humanoid_of
+    from rsmt.motion.humanoid import humanoid_of
 
     ids = {}
     files = {"Angry_FW.bvh": DATA / "100style" / "Angry_FW.bvh", "01_01.bvh": DATA / "cmu" / "01_01.bvh"}

@@ -24,7 +24,7 @@ def parse_clip_frame(text: str, what: str) -> tuple[Path, int]:
 
 
 def _roles(args) -> dict | None:
-    from rsmt.motion.retarget import load_map
+    from rsmt.motion.humanoid import load_map
 
     return load_map(args.map)[0] if getattr(args, "map", None) else None
 

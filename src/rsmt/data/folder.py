@@ -22,8 +22,8 @@ from pathlib import Path
 from rsmt.data.sources import ClipSource
 from rsmt.errors import DataError
 from rsmt.motion.bvh import read_bvh
+from rsmt.motion.humanoid import SIDES, humanoid_of
 from rsmt.motion.names import side_pairs
-from rsmt.motion.retarget import SIDES, humanoid_of
 from rsmt.motion.spec import SkeletonSpec
 
 LABELS = "labels.csv"

@@ -13,8 +13,9 @@ from pathlib import Path
 
 from rsmt.data.clips import load_clip
 from rsmt.motion.bvh import BvhFile, motion_into_template, read_bvh
+from rsmt.motion.humanoid import HumanoidMap, find_roles, humanoid_of
 from rsmt.motion.motion import Motion
-from rsmt.motion.retarget import HumanoidMap, Retargeter, find_roles, humanoid_of
+from rsmt.motion.retarget import Retargeter
 from rsmt.motion.skeleton import Skeleton
 from rsmt.motion.spec import SkeletonSpec
 
@@ -85,7 +86,7 @@ def to_model(motion: Motion, skeleton: Skeleton, given: dict[str, str] | None = 
     pose = motion.slice(0, 1).positions()[0]
     roles = find_roles(motion.skeleton, pose, given, what)
     if roles.joints["hips"] != 0:
-        from rsmt.motion.retarget import RetargetError
+        from rsmt.motion.humanoid import RetargetError
 
         raise RetargetError(f"{what}: its root {motion.skeleton.names[0]!r} is not its pelvis "
                             f"{roles.name('hips')!r}: load it with to_motion(root={roles.name('hips')!r})")
