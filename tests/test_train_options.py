@@ -66,3 +66,24 @@ def test_shared_style_clips_give_the_same_rollout_as_repeated_clips(phased_cache
                          keep_attention=True)
     for k in shared:
         assert (shared[k] - repeated[k]).abs().max() < 1e-3, (k, (shared[k] - repeated[k]).abs().max())
+
+
+def test_every_config_option_is_one_flag_with_its_check(capsys):
+    """The options of `rsmt train sampler` come from SamplerTrainConfig's fields (declared once, with help and check):
+    each field is a flag, and each check refuses a bad value with a one-line error naming the flag."""
+    from rsmt.training.config import CHECKS, flag, options
+
+    fields = options(SamplerTrainConfig)
+    assert main(["train", "sampler", "--help"]) == 0
+    text = capsys.readouterr().out
+    assert len(fields) >= 25 and all(flag(f.name) in text for f in fields)
+    bad = {"positive": "0", "non-negative": "-1", "steps": "0", "share": "1.5", "decay": "1", "degrees": "181"}
+    assert set(bad) == set(CHECKS)
+    for f in fields:
+        check = f.metadata["check"]
+        if check is None:
+            continue
+        code = main(["train", "sampler", "--data", "none", "--manifold", "none", "--out", "none",
+                     flag(f.name), bad[check]])
+        err = capsys.readouterr().err.strip().splitlines()
+        assert code == 2 and err[-1].startswith(f"rsmt: error: {flag(f.name)} "), (f.name, err)

@@ -223,3 +223,17 @@ def compact_gif(src: str | Path, dst: str | Path, step: int = 2) -> Path:
     with atomic_path(dst) as tmp:
         frames[0].save(tmp, format="GIF", save_all=True, append_images=frames[1:], duration=duration * step, loop=0)
     return dst
+
+
+def register(sub) -> None:
+    from rsmt.commands.common import CHECKPOINT, add_command
+
+    s = add_command(sub, "demo", "Stylized transitions between one context and target in several styles, from "
+                                 "bundled samples.", "rsmt demo --out demo-output")
+    s.add_argument("--out", default="demo-output", help="folder for the BVH files and previews")
+    s.add_argument("--checkpoint", default=None, help=CHECKPOINT)
+    s.add_argument("--no-preview", action="store_true", help="write the BVH files only")
+    s.add_argument("--context", default=None, metavar="CLIP.bvh:FRAME",
+                   help="your own clip (any humanoid skeleton) as context, its frame FRAME+40 as target")
+    s.set_defaults(func=lambda args: print(run_demo(args.out, args.checkpoint, preview=not args.no_preview,
+                                                    context=args.context)) or 0)

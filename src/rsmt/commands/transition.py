@@ -162,3 +162,39 @@ def run_sequence(args) -> str:
         render_motions([out], args.preview, titles=[plan_path.stem], specs=[engine.spec])
         lines.append(f"wrote {args.preview}")
     return "\n".join(lines)
+
+
+def register(sub) -> None:
+    from rsmt.commands.common import CHECKPOINT, MAP, STRENGTH, add_command
+    from rsmt.data.constants import CONTEXT_FRAMES
+
+    s = add_command(sub, "transition", "Generate a stylized transition from a context frame to a target frame; "
+                                       "writes a BVH.",
+                    "rsmt transition --context walk.bvh:60 --target walk.bvh:90 --frames 30 --style elderly.bvh "
+                    "--out out.bvh --preview out.gif")
+    s.add_argument("--checkpoint", default=None, help=CHECKPOINT)
+    s.add_argument("--context", required=True, metavar="CLIP.bvh:FRAME",
+                   help=f"the {CONTEXT_FRAMES} frames ending at FRAME")
+    s.add_argument("--target", required=True, metavar="CLIP.bvh:FRAME", help="the pose to reach")
+    s.add_argument("--frames", required=True, type=int, help="frames to generate (the last one is the target)")
+    s.add_argument("--style", required=True, help="style clip (BVH, at least 4 s)")
+    s.add_argument("--out", required=True, help="output BVH: the context frames, then the generated frames")
+    s.add_argument("--preview", default=None, help="also write an animated preview (.gif or .mp4)")
+    s.add_argument("--offset", nargs=2, type=float, default=None, metavar=("X", "Z"),
+                   help="move the target's root by X, Z cm")
+    s.add_argument("--attention", default=None, help="also plot the attention map (.png)")
+    s.add_argument("--style-strength", type=float, default=None, metavar="W", help=STRENGTH)
+    s.add_argument("--seed", type=int, default=0)
+    s.add_argument("--map", default=None, metavar="MAP.json", help=MAP)
+    s.set_defaults(func=lambda args: print(run_transition(args)) or 0)
+
+    s = add_command(sub, "sequence", "Chain transitions through key targets with per-segment durations and styles.",
+                    "rsmt sequence --plan plan.json --out long.bvh --preview long.gif")
+    s.add_argument("--style-strength", type=float, default=None, metavar="W", help=STRENGTH)
+    s.add_argument("--plan", required=True, help='JSON: {"context": "CLIP.bvh:FRAME", "segments": [{"target": '
+                   '"CLIP.bvh:FRAME", "frames": N, "style": "STYLE.bvh", "offset": [X, Z]}, ...]}')
+    s.add_argument("--checkpoint", default=None, help=CHECKPOINT)
+    s.add_argument("--out", required=True, help="output BVH")
+    s.add_argument("--preview", default=None, help="also write an animated preview (.gif or .mp4)")
+    s.add_argument("--map", default=None, metavar="MAP.json", help=MAP)
+    s.set_defaults(func=lambda args: print(run_sequence(args)) or 0)

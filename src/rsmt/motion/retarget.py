@@ -42,10 +42,7 @@ from rsmt.motion.humanoid import (
     HumanoidMap,
     RetargetError,
     _path,
-    body_height,
-    guess_units,
     humanoid_of,
-    load_map,
 )
 from rsmt.motion.motion import Motion
 from rsmt.motion.skeleton import Skeleton, _kabsch, fk, global_to_local
@@ -425,21 +422,3 @@ def retarget_files(source, template, src_map: dict | None = None, dst_map: dict 
     rate = float(fps or template.fps)
     out = rt.apply(src_motion.resample(rate))
     return motion_into_template(template, out), rt
-
-
-def run_retarget(args) -> str:
-    """``rsmt retarget SRC --to TEMPLATE --out OUT [--map MAP.json] [--fps N] [--no-feet]``."""
-    from rsmt.io import check_output_path
-    from rsmt.motion.bvh import read_bvh, write_bvh
-
-    check_output_path(args.out)
-    if args.fps is not None and not 0 < args.fps <= 1000:
-        raise RetargetError(f"--fps must be between 0 and 1000, got {args.fps:g}")
-    src_map, dst_map = load_map(args.map) if args.map else ({}, {})
-    source, template = read_bvh(args.clip), read_bvh(args.to)
-    out, rt = retarget_files(source, template, src_map, dst_map, fps=args.fps, feet=not args.no_feet)
-    write_bvh(args.out, out)
-    hs, hd = body_height(rt.src), body_height(rt.dst)
-    return (f"wrote {args.out}: {out.num_frames} frames at {out.fps:g} fps on {len(template.names)} joints "
-            f"(source {len(source.names)} joints at {source.fps:g} fps); body height {hs:.3g} {guess_units(hs)} -> "
-            f"{hd:.3g} {guess_units(hd)} (scale {rt.scale:.4g})")

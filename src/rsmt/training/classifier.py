@@ -32,16 +32,17 @@ from rsmt.models.classifier import ClassifierConfig, StyleClassifier
 from rsmt.models.judge import STATIC, JudgeConfig, StyleJudge, motion_features
 from rsmt.motion import quat
 from rsmt.motion.skeleton import fk
+from rsmt.training.config import RolloutTrainConfig, option
 from rsmt.training.distributed import cleanup, init_distributed, wrap_model
-from rsmt.training.loop import RolloutTrainConfig, Trainer, rollout_lr, run, step_seed, validation_means
+from rsmt.training.loop import Trainer, rollout_lr, run, step_seed, validation_means
 
 
 @dataclass
 class ClassifierTrainConfig(RolloutTrainConfig):
-    steps: int = 1000
+    steps: int = option(1000, "planned updates (sets the LR schedule)", "steps")
     batch_size: int = 64
     weight_decay: float = 1e-4
-    checkpoint_every: int = 250
+    checkpoint_every: int = option(250, "updates between checkpoints and validation", "steps")
     min_length: int = 10
     max_length: int = 40
     long_fraction: float = 0.2  # batches of long crops, max_length+1 .. long_length frames
@@ -149,7 +150,7 @@ class StyleCrops:
 class JudgeTrainConfig(ClassifierTrainConfig):
     """``rsmt train judge``: the classifier's schedule and crops, plus ``static`` crops (held poses, interpolations)."""
 
-    steps: int = 2000
+    steps: int = option(2000, "planned updates (sets the LR schedule)", "steps")
     static_share: float = 0.15  # expected share of each batch that is a held pose or an interpolation ("static")
     jitter_cm: float = 0.5  # held poses get per-frame position noise of std U(0, jitter_cm)
 

@@ -24,7 +24,6 @@ import signal
 import sys
 import threading
 import time
-from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any, Callable
 
@@ -36,6 +35,7 @@ import rsmt.cpu
 from rsmt import checkpoint as ckpt
 from rsmt.errors import RsmtError
 from rsmt.io import atomic_write_json, atomic_write_text
+from rsmt.training.config import RolloutTrainConfig
 from rsmt.training.distributed import DistContext, all_reduce_mean, barrier, broadcast_flag
 
 LOSS_LOG = "loss.jsonl"
@@ -54,28 +54,6 @@ def _tensorboard(run_dir: Path):
     return SummaryWriter(str(run_dir / TENSORBOARD_DIR))
 
 
-@dataclass
-class TrainConfig:
-    """Optimisation settings shared by the trainers (each model adds its own fields in its own config)."""
-
-    steps: int = 15000  # planned number of updates: fixes the schedule; --max-steps may stop earlier or go further
-    batch_size: int = 32  # per process (DistributedSampler convention)
-    lr: float = 1e-3
-    weight_decay: float = 1e-4
-    restart_period: int = 1000  # first cosine cycle, in steps (SGDR's T_0)
-    restart_mult: int = 2  # each cycle is this many times longer than the previous (T_mult)
-    min_lr: float = 1e-5
-    seed: int = 0
-    checkpoint_every: int = 500
-
-    def to_json(self) -> dict:
-        return asdict(self)
-
-    @classmethod
-    def from_json(cls, d: dict) -> "TrainConfig":
-        return cls(**d)
-
-
 def cosine_restarts(step: int, base: float, period: int, mult: int = 2, floor: float = 0.0) -> float:
     """SGDR learning rate at ``step``: cosine from ``base`` to ``floor`` over cycles of ``period``, ``period·mult``, ...
     (the same curve as ``torch.optim.lr_scheduler.CosineAnnealingWarmRestarts``, but stateless)."""
@@ -87,24 +65,6 @@ def cosine_restarts(step: int, base: float, period: int, mult: int = 2, floor: f
             t -= T
             T *= mult
     return floor + (base - floor) * (1 + math.cos(math.pi * t / T)) / 2
-
-
-@dataclass
-class RolloutTrainConfig:
-    """What the manifold, sampler and classifier trainers share: Adam (amsgrad) at ``lr``, constant, then a linear decay to
-    ``final_lr`` over the last ``1 − decay_start`` of the planned ``steps``; gradient clipping."""
-
-    steps: int = 20000  # planned updates (fixes the LR schedule)
-    batch_size: int = 32
-    lr: float = 1e-3
-    final_lr: float = 1e-5
-    decay_start: float = 0.5  # fraction of the steps at constant LR before the linear decay
-    grad_clip: float = 1.0
-    checkpoint_every: int = 0  # updates between checkpoints and validation; 0 = one epoch
-    seed: int = 0
-    bf16: bool = False  # bf16 autocast of the forward pass, where the device has bf16 matrix units (:func:`bf16_on`)
-    ema: float = 0.0  # weight averaging: per-update decay of an exponential moving average of the weights (0: off);
-    # validation and the model file use the average (the checkpoint keeps both), see :class:`Trainer`
 
 
 def bf16_on(asked: bool, ctx: DistContext) -> bool:

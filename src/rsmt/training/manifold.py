@@ -19,9 +19,9 @@ from rsmt.data.cache import load_cache
 from rsmt.errors import DataError
 from rsmt.models.manifold import ManifoldConfig, PhaseManifold, SkeletonOps
 from rsmt.motion import quat
+from rsmt.training.config import RolloutTrainConfig
 from rsmt.training.distributed import cleanup, init_distributed, wrap_model
 from rsmt.training.loop import (
-    RolloutTrainConfig,
     Trainer,
     bf16_on,
     init_record,

@@ -23,8 +23,9 @@ from rsmt.errors import DataError, RsmtError
 from rsmt.io import atomic_write_json
 from rsmt.models.phase import PhaseAutoencoder, PhaseConfig
 from rsmt.phase.features import root_local_velocities, window_starts, windows
+from rsmt.training.config import TrainConfig
 from rsmt.training.distributed import cleanup, init_distributed, wrap_model
-from rsmt.training.loop import LOSS_LOG, EpochSampler, TrainConfig, Trainer, cosine_restarts, loss_curve, read_loss_log
+from rsmt.training.loop import LOSS_LOG, EpochSampler, Trainer, cosine_restarts, loss_curve, read_loss_log
 
 PAE_WINDOW, PAE_STEP = WINDOWS["pae"]
 MAX_VALIDATION_WINDOWS = 2048

@@ -25,6 +25,7 @@ from rsmt.data.constants import STYLE_FRAMES
 from rsmt.errors import DataError
 from rsmt.models.manifold import PhaseManifold
 from rsmt.models.sampler import SamplerConfig, StyleSampler
+from rsmt.training.config import RolloutTrainConfig, option
 from rsmt.training.controls import (
     foot_skate,
     generated_style_features,
@@ -41,7 +42,6 @@ from rsmt.training.controls import (
 )
 from rsmt.training.distributed import cleanup, init_distributed, wrap_model
 from rsmt.training.loop import (
-    RolloutTrainConfig,
     Trainer,
     bf16_on,
     init_record,
@@ -68,33 +68,52 @@ class SamplerTrainConfig(RolloutTrainConfig):
     contact_weight: float = 0.01
     val_windows: int = 128
     val_length: int = 30
-    style_clips: int = 0  # distinct style clips per training batch, each shared by batch_size / style_clips windows
-    # (0: one per window). The batch has one style, so this only thins the clips' variety; it is faster
+    # the batch has one style, so style_clips only thins the clips' variety
+    style_clips: int = option(0, "distinct style clips per batch, each shared by batch-size / N windows of the batch's "
+                              "style (0: one per window; fewer is faster, see benchmarks/train_speed.py)", "non-negative")
     # the controls (rsmt.training.controls, docs/design.md §4.6); all off by default
-    style_swap: float = 0.0  # share of each batch's style-clip groups given a clip of another style
-    switch_fraction: float = 0.0  # share of the swapped rows that switch into the clip's style (cross-faded truth)
-    move_fraction: float = 0.0  # share of the other rows whose target (and captured root path) is moved
+    style_swap: float = option(0.0, "share of each batch's style clips replaced by a clip of another style (scored by "
+                               "target, contact and the style term)", "share", "SHARE")
+    switch_fraction: float = option(0.0, "share of the swapped windows that switch into the clip's style: frames after "
+                                    "the context from a phase-matched window of that style, cross-faded in", "share",
+                                    "SHARE")
+    move_fraction: float = option(0.0, "share of the other windows whose target's offset from the context is scaled by "
+                                  "d in --move-range (d = 1: unmoved)", "share", "SHARE")
     move_min: float = -1.0  # the target's offset from the last context root is scaled by d ~ U(move_min, move_max)
-    move_max: float = 2.0  # (d = 1: unmoved; the benchmark's Table 3 asks d = 2 and d = -1)
-    move_target_weight: float = 1.0  # the target-frame loss of a moved row, times this
-    turn_fraction: float = 0.0  # share of the moved rows also turned about the last context root (turned targets)
-    turn_max: float = 180.0  # degrees: their turn θ ~ U(-turn_max, turn_max)
-    warp_fraction: float = 0.0  # share of the other rows resampled in time (speed 0.5 to 2: durations)
-    warp_top: float = 0.0  # share of the sped-up rows at the top speed: the whole crop's motion in L frames
-    warp_ease: bool = False  # eased warps: the speed goes from 1 at the context to above s and back to 1 at the
-    # target (rsmt.training.controls.time_warp), so the target keeps its captured velocity, as at inference
-    pace_switch: float = 0.0  # share of the other rows switched into a window of their style at twice the pace
-    # (rsmt.training.controls.pace_switches): a faster gait as truth for shorter durations
-    short_fraction: float = 0.0  # share of the updates at min_length, where the top speed is 2 (the crop's 40 frames
-    # in 20: the benchmark's dt = 0.5); the others' lengths are uniform up to the ramped maximum
-    style_weight: float = 0.0  # weight of the style term (a frozen style classifier's statistics)
-    skate_weight: float = 0.0  # weight of the foot-skate term: generated feet's speed where their height says contact
-    skate_lift: float = 0.0  # the skate term also lifts a foot that moves near the floor (gradient to its height, ×)
-    skate_lift_band: bool = False  # only in the band above the contact height, not a foot at or under it
-    ground_weight: float = 0.0  # weight of the ground term: the lowest generated foot's |height| above its contact height
-    style_model: str = ""  # that classifier's folder ("": the bundled style classifier)
-    unseen_takes: float = 0.0  # > 0: also train on every other take of the unseen split's styles (the config's
-    # fitted_takes; the benchmark leaves their windows out), their batches drawn this share of the updates
+    move_max: float = 2.0  # (d = 1: unmoved; the benchmark's Table 3 asks d = 2 and d = -1); both: --move-range
+    move_target_weight: float = option(1.0, "the target-frame loss of a moved window, times this", "non-negative")
+    turn_fraction: float = option(0.0, "share of the moved windows also turned: the frames after the context turned "
+                                  "about the last context root by up to --turn-max degrees (the target lies and faces "
+                                  "further round)", "share", "SHARE")
+    turn_max: float = option(180.0, "the largest turn of a turned window, degrees", "degrees", "DEG")
+    warp_fraction: float = option(0.0, "share of the other windows replayed faster or slower (speed 0.5 to 2), for "
+                                  "durations", "share", "SHARE")
+    warp_top: float = option(0.0, "share of the sped-up rows at the top speed: all the crop's captured frames (40 after "
+                             "the context) in the L generated ones, as the benchmark's dt = L/40 asks", "share", "SHARE")
+    warp_ease: bool = option(False, "eased time warps (rsmt.training.controls.time_warp): from the context's speed up "
+                             "and back down to the target's captured speed (the target keeps its velocity, as at "
+                             "inference), instead of one speed throughout")
+    pace_switch: float = option(0.0, "share of the other windows switched, after the context, into a window of their "
+                                "style that walks about twice as fast (cross-faded truth): a faster gait for shorter "
+                                "durations", "share", "SHARE")
+    short_fraction: float = option(0.0, "share of the updates at the shortest length (20 frames), the only one where "
+                                   "the top speed is 2, as the benchmark's dt = 0.5 asks (the others' lengths are "
+                                   "uniform up to the ramped maximum)", "share", "SHARE")
+    style_weight: float = option(0.0, "weight of the style term (a frozen style classifier's statistics)",
+                                 "non-negative")
+    skate_weight: float = option(0.0, "weight of the foot-skate term (generated feet's speed where their own height "
+                                 "says contact)", "non-negative")
+    skate_lift: float = option(0.0, "the skate term also lifts a foot that moves near the floor (a gradient to its "
+                               "height, times W), so that it steps rather than slides", "non-negative", "W")
+    skate_lift_band: bool = option(False, "lift only a foot in the band above its contact height, not one at or "
+                                   "under it")
+    ground_weight: float = option(0.0, "weight of the ground term (the lowest generated foot's distance from its "
+                                  "contact height)", "non-negative")
+    style_model: str = option("", "the frozen style classifier of the style term (default: the bundled one; never "
+                              "the judge)", None, "RUN")
+    unseen_takes: float = option(0.0, "also train on every other take of the unseen split's styles (recorded as "
+                                 "fitted_takes; the benchmark leaves their windows out), drawing this share of the "
+                                 "batches from them", "share", "SHARE")
 
 
 def load_manifold(folder: str | Path, cache=None) -> tuple[PhaseManifold, dict]:
