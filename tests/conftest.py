@@ -84,6 +84,27 @@ def engine(phased_cache, tmp_path_factory):
 
 
 @pytest.fixture(scope="session")
+def gru_engine(phased_cache, tmp_path_factory):
+    """A Transition on an untrained small sampler whose recurrent core is a GRU (``core="gru"``)."""
+    import torch
+
+    from rsmt import checkpoint as ckpt
+    from rsmt.data.cache import load_cache
+    from rsmt.inference.transition import Transition
+    from rsmt.training.manifold import build_model
+    from rsmt.training.sampler import SamplerTrainConfig, build_sampler, run_config
+
+    torch.manual_seed(0)
+    cache = load_cache(phased_cache)
+    manifold = build_model(cache, "small", True).eval()
+    sampler = build_sampler(cache, manifold, "small", True, core="gru")
+    folder = tmp_path_factory.mktemp("gru-sampler")
+    mcfg = {"model": manifold.cfg.to_json(), "digest": "test"}
+    ckpt.save_model(folder, sampler, run_config(cache, sampler, SamplerTrainConfig(), mcfg, "test"))
+    return Transition(folder)
+
+
+@pytest.fixture(scope="session")
 def dropout_engine(phased_cache, tmp_path_factory):
     """A Transition on an untrained small sampler with a null style (style dropout), its null token drawn at random."""
     import torch

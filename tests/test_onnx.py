@@ -9,7 +9,7 @@ import torch
 import torch.nn.functional as F
 
 from rsmt.export.fused import fused, pose_vector, window_inputs
-from rsmt.export.onnx import STATE, example_inputs, export
+from rsmt.export.onnx import example_inputs, export
 
 
 def _frame(batch):
@@ -23,6 +23,7 @@ def test_onnx_graphs_match_the_folded_step_in_pytorch_over_40_frames(engine, tmp
 
     sidecar = export(engine.model, tmp_path / "m.onnx", engine.config)
     prepare, step = fused(engine.model, engine.config)
+    STATE = list(step.state_names)  # pose, phase, the LSTM's h, c
     prep_sess = ort.InferenceSession(str(tmp_path / "m.prepare.onnx"))
     step_sess = ort.InferenceSession(str(tmp_path / "m.onnx"))
     prep_in, (pos, vel, rot6d, phase), recurrent = example_inputs(engine.model, 3)
@@ -51,6 +52,7 @@ def test_onnx_graphs_match_the_folded_step_in_pytorch_over_40_frames(engine, tmp
     # extension turns the rounding of an ankle into up to several times that of its knee
     assert worst < 1e-4 and pose < 1e-3, (worst, pose)
     assert sidecar["feedback"]["next_h"] == "h" and (tmp_path / "m.json").exists()
+    assert STATE == ["pose", "phase", "h", "c"] and sidecar["recurrent_state"]["core"] == "lstm"
     assert [n for n in sidecar["step_outputs"] if n.startswith("next_")] == [f"next_{n}" for n in STATE]
 
 
@@ -72,17 +74,18 @@ def degrees_between(a: torch.Tensor, b: torch.Tensor) -> float:
 WORLD_CM, WORLD_DEG = 0.1, 0.5
 
 
-@pytest.mark.parametrize("which", ["untrained", "bundled", "no-phase", "no-atn"])
+@pytest.mark.parametrize("which", ["untrained", "gru", "bundled", "no-phase", "no-atn"])
 def test_the_folded_step_is_the_samplers_step_and_world_pose(which, request):
     """Over 40 frames, the folded step (each frame from its own state, as an engine runs it) puts every joint within
     WORLD_CM centimetres and WORLD_DEG degrees of the float64 sampler's step + WorldPose (from the float64 state), as
     the eager float32 step does; and from its own state its attention weights are the float64 step's within 1e-3.
-    For the test's untrained sampler, the bundled one and both bundled ablations (no phase; no attention)."""
+    For the test's untrained sampler (and its GRU-core twin), the bundled one and both bundled ablations (no phase;
+    no attention)."""
     from rsmt.assets import bundled
     from rsmt.inference.transition import Transition
 
-    if which == "untrained":
-        engine = request.getfixturevalue("engine")
+    if which in ("untrained", "gru"):
+        engine = request.getfixturevalue("engine" if which == "untrained" else "gru_engine")
     else:
         folder = bundled("sampler" if which == "bundled" else f"sampler-{which}")
         if not (folder / "model.safetensors").exists():

@@ -74,25 +74,26 @@ def test_the_recurrent_state_is_one_object_through_step(engine):
     """initial_state returns the core's state and step takes and returns one of the same kind."""
     import torch
 
-    from rsmt.export.onnx import STATE
-    from rsmt.models.recurrent import RecurrentState
+    from rsmt.export.fused import fused
+    from rsmt.models.cores import CORES, LSTMState
 
     m = engine.model
     state = m.initial_state(2)
-    assert isinstance(state, RecurrentState)
+    assert isinstance(state, LSTMState) and "core" not in engine.config["model"]  # the default core: the LSTM
     args = _transitions(engine, 2)
     engine.start(*args[:5], 2, args[5])
     pos, vel, rot6d, phase, recurrent = engine.state
-    assert isinstance(recurrent, RecurrentState)
+    assert isinstance(recurrent, LSTMState)
     with torch.no_grad():
         o = m.step(engine.prep, pos, vel, rot6d, phase, recurrent, engine.tta[0])
-    assert isinstance(o.state, RecurrentState)
-    assert STATE[2:] == list(RecurrentState._fields)  # the exported graph names the state's fields
+    assert isinstance(o.state, LSTMState)
+    step = fused(m, engine.config)[1]
+    assert step.state_names[2:] == CORES["lstm"].state_names == ("h", "c")  # the exported graph names its fields
 
 
 def test_another_recurrent_core_runs_in_the_engine_unchanged(engine):
-    """The runners carry the recurrent state without looking inside it: a core with a one-field state (a GRU) runs in
-    the engine as it is; the folded export asks for its folded form."""
+    """The runners carry the recurrent state without looking inside it: a core with a one-field state that is not in
+    the registry (an Elman RNN) runs in the engine as it is; the folded export asks for its folded form."""
     import copy
     from typing import NamedTuple
 
@@ -102,28 +103,29 @@ def test_another_recurrent_core_runs_in_the_engine_unchanged(engine):
     from rsmt.export.fused import FusedRunner
     from rsmt.inference.transition import Transition
 
-    class GRUState(NamedTuple):
+    class RNNState(NamedTuple):
         h: torch.Tensor
 
-    class GRUCore(torch.nn.GRUCell):
-        State = GRUState
+    class RNNCore(torch.nn.RNNCell):
+        State = RNNState
 
         def initial_state(self, batch, device=None):
-            return GRUState(torch.zeros(batch, self.hidden_size, device=device))
+            return RNNState(torch.zeros(batch, self.hidden_size, device=device))
 
         def forward(self, x, state):
             h = super().forward(x, state.h)
-            return h, GRUState(h)
+            return h, RNNState(h)
 
     runner = Transition(engine.folder)
     runner.model = copy.deepcopy(runner.model)
     old = runner.model.lstm
-    runner.model.lstm = GRUCore(old.input_size, old.hidden_size).eval()
+    runner.model.lstm = RNNCore(old.input_size, old.hidden_size).eval()
     args = _transitions(engine, 2)
     poses = _rollout(runner, args, 4)[0]
     assert poses.shape == (4, 2, engine.skeleton.num_joints, 3) and np.isfinite(poses).all()
-    assert isinstance(runner.state[-1], GRUState)
-    with pytest.raises(RsmtError, match="no folded form of the recurrent core GRUCore"):
+    assert isinstance(runner.state[-1], RNNState)
+    with pytest.raises(RsmtError, match="no folded form of the recurrent core RNNCore: not a core of "
+                                        r"rsmt.models.cores \(known: lstm, gru\)"):
         FusedRunner(runner.model, engine.config)
 
 

@@ -154,6 +154,7 @@ def _parser() -> argparse.ArgumentParser:
     t.add_argument("--config", default="small", choices=["small", "paper"], help="network size")
     t.add_argument("--manifold", required=True, help="trained manifold run folder")
     t.add_argument("--no-attention", action="store_true", help='the "w/o ATN" ablation: FiLM only')
+    t.add_argument("--core", default="lstm", help='the recurrent core: "lstm" (the paper\'s) or "gru"')
     t.add_argument("--style-clips", type=int, default=None,
                    help="distinct style clips per batch, each shared by batch-size / N windows of the batch's style "
                         "(default 0: one per window; fewer is faster, see benchmarks/train_speed.py)")
@@ -485,7 +486,7 @@ def cmd_train_sampler(args) -> int:
 
     return _train(args, train_sampler, args.data, args.manifold, args.out, size=args.config,
                   use_attention=not args.no_attention, overrides=_train_overrides(args), init=args.init,
-                  style_dropout=_share("--style-dropout", args.style_dropout))
+                  style_dropout=_share("--style-dropout", args.style_dropout), core=args.core)
 
 
 def cmd_train_classifier(args) -> int:

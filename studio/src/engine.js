@@ -66,7 +66,8 @@ export class Runner {
     for (const n of WINDOW) this.consts[n] = t(n, decode(inp[n]), inp[n].dims);
     const [_, T, D] = inp.pose.dims, M2 = inp.phase.dims[2];
     const pose = decode(inp.pose), phase = decode(inp.phase);
-    // the recurrent state (the LSTM's h and c): the fed-back inputs other than pose and phase, zero at first
+    // the recurrent state (the core's: the LSTM's h and c, the GRU's h): the fed-back inputs other than pose and
+    // phase, zero at first
     const fb = sidecar.feedback, rec = Object.values(fb).filter((n) => n !== 'pose' && n !== 'phase');
     const nextOf = Object.fromEntries(Object.entries(fb).map(([o, i]) => [i, o]));
     let state = {};

@@ -12,8 +12,9 @@ operation removed is time saved:
   LSTM and the decoder, the attention query folded into the keys (``score = x · (W_qᵀ k) + b_q · k``), the target
   offset; what depends only on the frames remaining (the time-to-arrival embedding's contribution to three layers) is
   one table row;
-- the recurrent core is its folded form (:func:`folded_core`; the LSTM's: :class:`FoldedLSTM`, its two matrix
-  products one, its gates reordered so that one sigmoid covers three of them);
+- the recurrent core is its folded form (:mod:`rsmt.models.cores`; the LSTM's: its two matrix products one, its
+  gates reordered so that one sigmoid covers three of them; the GRU's: its two products, the reset gate's part
+  of the new gate kept apart);
 - the world pose comes out of the same graph: forward kinematics, the cross product and Shepperd's quaternion
   candidates are constant linear maps of ``[a, b, a bᵀ]`` (a joint's two Gram-Schmidt columns and their outer
   product), then the window frame's yaw is one batched product for the positions and one for the quaternions (as the
@@ -26,7 +27,7 @@ rounding of an int8 input by up to 1/std).
 State: ``pose`` (B, 3P + 6J + 3P) = positions of the position joints, 6D rotations of all joints, the position joints'
 velocities, all in the window frame and flattened; ``phase`` (B, 2M), the phase vectors divided by the manifold's
 per-channel scale (:attr:`FusedStep.phase_scale`); the recurrent core's state, one tensor per field of its state
-(:mod:`rsmt.models.recurrent`; the LSTM's ``h`` and ``c``), zeros before the first frame. :attr:`FusedStep.state_names`
+(:mod:`rsmt.models.cores`; the LSTM's ``h`` and ``c``, the GRU's ``h``), zeros before the first frame. :attr:`FusedStep.state_names`
 names them all. The graph returns the next state, then
 world joint positions (B, J, 3) and rotations (B, J, 4, (w, x, y, z)), then (with attention) the state embedding's
 attention weights (B, 1, T'). Like the exported step it runs without target noise and without the engine's
@@ -48,22 +49,13 @@ from torch.nn import functional as F
 from rsmt.errors import RsmtError
 from rsmt.inference.runner import Pose, Runner, Window, recorded_style_strength
 from rsmt.inference.world import WorldPose, _shepperd_map
-from rsmt.models.recurrent import LSTMCore
+from rsmt.models.cores import frozen_linear as _linear
+from rsmt.models.cores import spec_of
 from rsmt.models.sampler import StyleEmbedding, StyleSampler, plu
 from rsmt.motion import quat
 
 PLU_ALPHA, PLU_C = (inspect.signature(plu).parameters[n].default for n in ("alpha", "c"))  # the model's PLU
 EPS_DIR = 1e-6  # the phase update's clamp
-
-
-def _linear(weight: torch.Tensor, bias: torch.Tensor | None = None) -> nn.Linear:
-    """An nn.Linear (out × in) holding ``weight`` and ``bias`` (float64 in, float32 stored)."""
-    layer = nn.Linear(weight.shape[1], weight.shape[0], bias=bias is not None)
-    with torch.no_grad():
-        layer.weight.copy_(weight.float())
-        if bias is not None:
-            layer.bias.copy_(bias.float())
-    return layer.requires_grad_(False)
 
 
 def _affine(f, n: int) -> tuple[torch.Tensor, torch.Tensor]:
@@ -91,54 +83,6 @@ def _unit(x: torch.Tensor) -> torch.Tensor:
     """Unit length for :func:`rsmt.motion.quat.gram_schmidt` in the graph: x / max(|x|, 1e-8), three graph operations
     (``quat.normalize``'s x / sqrt(x·x + 1e-16) takes five; the two agree to float rounding)."""
     return _normalize(x, 1e-8)
-
-
-def _lstm_rows(w: torch.Tensor, hidden: int) -> torch.Tensor:
-    """PyTorch's gate order (i, f, g, o) -> (i, f, o, g): one sigmoid over the first three."""
-    i, f, g, o = w.split(hidden, dim=0)
-    return torch.cat([i, f, o, g], dim=0)
-
-
-class FoldedLSTM(nn.Module):
-    """The folded form of :class:`rsmt.models.recurrent.LSTMCore`: gates reordered (i, f, o, g) so that one sigmoid
-    covers three, the input and recurrent products one ``gates`` layer on ``[x, h]``, the rest of the gates' input
-    (biases, the target's and the time-to-arrival's contributions) added as given. ``forward(x, pre, h, c)`` with
-    ``pre`` a list of tensors added to the gates -> (output h, (h, c))."""
-
-    @staticmethod
-    def folding(core: LSTMCore) -> tuple[torch.Tensor, torch.Tensor]:
-        """The core's input weight (4H, in) and constant bias (4H,), float64, in the folded gate order: what the
-        per-frame, per-transition and time-to-arrival inputs' contributions are folded from."""
-        H = core.hidden_size
-        return _lstm_rows(core.weight_ih.double(), H), _lstm_rows((core.bias_ih + core.bias_hh).double(), H)
-
-    def __init__(self, core: LSTMCore, input_weight: torch.Tensor):
-        """``input_weight`` (4H, n): the weight of the per-frame input x, folded from :meth:`folding`'s."""
-        super().__init__()
-        self.H = core.hidden_size
-        self.state_names = tuple(core.State._fields)
-        self.gates = _linear(torch.cat([input_weight, _lstm_rows(core.weight_hh.double(), self.H)], 1))
-
-    def forward(self, x, pre, h, c):
-        gates = self.gates(torch.cat([x, h], 1))
-        for p in pre:
-            gates = gates + p
-        sig, g = gates.split([3 * self.H, self.H], dim=1)
-        i, f, o = torch.sigmoid(sig).split(self.H, dim=1)
-        c = f * c + i * torch.tanh(g)
-        h = o * torch.tanh(c)
-        return h, (h, c)
-
-
-FOLDED_CORES = {LSTMCore: FoldedLSTM}  # recurrent core class -> its folded form (what export and FusedRunner run)
-
-
-def folded_core(core: nn.Module):
-    """The folded class of a sampler's recurrent core (:data:`FOLDED_CORES`)."""
-    try:
-        return FOLDED_CORES[type(core)]
-    except KeyError:
-        raise RsmtError(f"no folded form of the recurrent core {type(core).__name__} (see rsmt.export.fused)") from None
 
 
 STEP_STATE = ("pose", "phase")  # the folded step's state before the recurrent core's
@@ -206,10 +150,11 @@ class FusedStep(nn.Module):
             self.offset_enc2 = _linear(_plu_next(oe2.weight), oe2.bias)
             self.state_style = _Style(s.state_style, _plu_next(s.state_style.proj.weight))
             # the recurrent core on [styled, offset code]; the target code's part and the bias come per transition
-            Core = folded_core(s.lstm)
-            w_sty, w_tgt, w_off = Core.folding(s.lstm)[0].split([C, K, K], dim=1)
-            self.lstm = Core(s.lstm, torch.cat([w_sty, _plu_next(w_off)], 1))
-            self.state_names = STEP_STATE + self.lstm.state_names
+            core = spec_of(s.lstm)
+            w_sty, w_tgt, w_off = core.folded.folding(s.lstm)[0].split([C, K, K], dim=1)
+            self.lstm = core.folded(s.lstm, torch.cat([w_sty, _plu_next(w_off)], 1))
+            self.core = core.name  # its CoreSpec's
+            self.state_names = STEP_STATE + core.state_names
             # dec1 on [h, phase] (the state's phase is already divided by the channel scale)
             ph_rep = mf.phase_scale.repeat_interleave(2)
             self.phase_scale = ph_rep.float().tolist()
@@ -378,7 +323,7 @@ class FusedPrepare(nn.Module):
         self.sampler = sampler
         s, C, K = sampler, sampler.cfg.style_channels, sampler.cfg.code
         with torch.no_grad():
-            w_in, bias = folded_core(s.lstm).folding(s.lstm)
+            w_in, bias = spec_of(s.lstm).folded.folding(s.lstm)
             self.lstm_tgt = _linear(w_in.split([C, K, K], dim=1)[1], bias)
             w1 = s.dec1.weight
             self.dec1_tgt = _linear(w1[:, w1.shape[1] - K:].double(), s.dec1.bias.double())

@@ -4,10 +4,11 @@ in Python (onnxruntime).
 - ``prepare``: once per transition — style clip (B, 120, 12J) and target pose (window frame) in, and for a sampler
   with a null style (trained with style dropout; the sidecar's ``null_style``) the style strength ``style_strength``
   (B,) (1 as trained, 0 no style, above 1 more; the checkpoint's default: the sidecar's ``style_strength_default``);
-  the FiLM vectors, attention keys/values of both style embeddings, the target's contributions to the LSTM and the
-  decoder, and the target offset out (:class:`rsmt.export.fused.FusedPrepare`).
+  the FiLM vectors, attention keys/values of both style embeddings, the target's contributions to the recurrent
+  core and the decoder, and the target offset out (:class:`rsmt.export.fused.FusedPrepare`).
 - ``step``: once per frame — those tensors, the window frame (``window_to_world``, ``window_quat``,
-  ``window_origin``: :func:`rsmt.export.fused.window_inputs`), the state (``pose``, ``phase``, LSTM ``h`` and ``c``)
+  ``window_origin``: :func:`rsmt.export.fused.window_inputs`), the state (``pose``, ``phase``, the recurrent core's:
+  the LSTM's ``h`` and ``c``, the GRU's ``h``; the sidecar's ``recurrent_state``)
   and the frames remaining (``tta``, int64) in; the next state, the world pose (joint positions (B, J, 3) and
   rotations (B, J, 4), (w, x, y, z)) and the attention weights (B, 1, T') out. Feed ``next_*`` back as the next
   inputs. The graph is :class:`rsmt.export.fused.FusedStep`: the sampler's step and the world conversion with every
@@ -39,17 +40,16 @@ from rsmt.errors import RsmtError
 from rsmt.export.fused import STEP_STATE, FoldedRunner, TransitionInputs, fused, pose_vector, window_inputs
 from rsmt.inference.runner import Pose, recorded_style_strength
 from rsmt.io import atomic_path, atomic_write_json
-from rsmt.models.recurrent import RecurrentState
+from rsmt.models.cores import spec_of
 from rsmt.models.sampler import StyleSampler
 
 PREPARE_IN = ["style_clip", "target_pos", "target_vel", "target_rot6d"]
 # the prepare graph's input after PREPARE_IN for a sampler with a null style: (B,) float32. (No default value: an
 # input with an initializer of its name is one onnxruntime-web will not take a feed for.)
 STYLE_STRENGTH = "style_strength"
-# the step graph's state inputs (its outputs are "next_" + each): the folded step's, then the recurrent core's fields
-STATE = [*STEP_STATE, *RecurrentState._fields]
+# the step graph's state inputs (its outputs are "next_" + each) are FusedStep.state_names: STEP_STATE, then the
+# recurrent core's (rsmt.models.cores: the LSTM's h, c; the GRU's h)
 FRAME_IN = ["tta", "window_to_world", "window_quat", "window_origin"]
-STEP_OUT = [f"next_{n}" for n in STATE] + ["positions", "rotations"]
 # Layers left in float32 by the int8 export. pose_norm reads the raw state (centimetres next to unit 6D columns: one
 # int8 scale cannot hold both). The other two (one feeds a LayerNorm, the other reads the attention output) carry the
 # most quantization error of the rest: over the int8 test's 4 transitions of the bundled sampler (7-bit weights),
@@ -124,7 +124,8 @@ def export(sampler: StyleSampler, out: str | Path, config: dict, int8: bool = Fa
                "null_style": null_style, "style_strength_default": default if null_style else None,
                "shapes_without_batch": {n: list(t.shape[1:]) for n, t in zip(step_in, step_inputs)},
                "feedback": {f"next_{n}": n for n in state},
-               "recurrent_state": {"inputs": state[len(STEP_STATE):], "initial": "zeros"},
+               "recurrent_state": {"core": step.core, "inputs": state[len(STEP_STATE):], "initial": "zeros",
+                                   "shapes_without_batch": spec_of(sampler.lstm).state_shapes(sampler.cfg.lstm)},
                "phase_scale": step.phase_scale,
                "fps": sampler.cfg.fps, "skeleton": config.get("skeleton"), "spec": config.get("spec"),
                "pose_layout": f"window frame, flattened: positions of the {P} spec position joints (3 each), 6D "

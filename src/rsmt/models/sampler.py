@@ -21,8 +21,8 @@ from torch import nn
 from torch.nn import functional as F
 
 from rsmt.data.constants import CONTEXT_FRAMES
+from rsmt.models.cores import DEFAULT_CORE, RecurrentState, core_spec
 from rsmt.models.manifold import ManifoldConfig, PhaseManifold
-from rsmt.models.recurrent import RecurrentCore, RecurrentState
 from rsmt.motion import quat
 
 
@@ -32,7 +32,8 @@ class SamplerConfig:
     style_channels: int = 256  # style tokens and style-embedding width (paper 512)
     encoder_hidden: int = 256  # state/target/offset encoders' hidden layer (paper 512)
     code: int = 128  # their output (paper 256)
-    lstm: int = 512  # (paper 1024)
+    lstm: int = 512  # the recurrent core's width (paper 1024)
+    core: str = DEFAULT_CORE  # the recurrent core: "lstm" (the paper's) or "gru" (rsmt.models.cores.CORES)
     decoder: list[int] = field(default_factory=lambda: [512, 256, 256])  # (paper 1024, 512, 512)
     use_attention: bool = True  # False: the "w/o ATN" ablation (FiLM only)
     use_phase: bool = True  # False: the "w/o phase" ablation (on a phase-free manifold: no phase in, none predicted)
@@ -59,7 +60,12 @@ class SamplerConfig:
         return cls(size=size, **{**sizes[size], **kw})
 
     def to_json(self) -> dict:
-        return asdict(self)
+        """The config as saved; the default core is left out, so that an LSTM sampler's config is the one written
+        before the core was a choice (and a config without ``core`` reads as the LSTM)."""
+        out = asdict(self)
+        if out["core"] == DEFAULT_CORE:
+            del out["core"]
+        return out
 
 
 def plu(x: torch.Tensor, alpha: float = 0.1, c: float = 1.0) -> torch.Tensor:
@@ -230,7 +236,8 @@ class StyleSampler(nn.Module):
         self.target_encoder = plu_encoder(pose_dim, cfg.encoder_hidden, K)
         self.offset_encoder = plu_encoder(P * 3 + J * 6, cfg.encoder_hidden, K)
         self.state_style = StyleEmbedding(K, C, cfg.use_attention)
-        self.lstm = RecurrentCore(C + 2 * K, cfg.lstm)  # the recurrent core (its weights are "lstm.*" in checkpoints)
+        # the recurrent core (rsmt.models.cores; its weights are "lstm.*" in checkpoints whatever the core)
+        self.lstm = core_spec(cfg.core).build(C + 2 * K, cfg.lstm)
         d1, d2, d3 = cfg.decoder
         if cfg.use_phase != manifold.cfg.use_phase:
             raise ValueError(f"sampler use_phase={cfg.use_phase} does not fit a manifold with "
@@ -292,7 +299,7 @@ class StyleSampler(nn.Module):
         return Prepared(state, decoder, code, target_pos, target_rot6d)
 
     def initial_state(self, batch: int, device=None) -> RecurrentState:
-        """The recurrent core's state before the first frame (:mod:`rsmt.models.recurrent`)."""
+        """The recurrent core's state before the first frame (:mod:`rsmt.models.cores`)."""
         return self.lstm.initial_state(batch, device)
 
     # --- per frame ---------------------------------------------------------------------------------------------------

@@ -23,6 +23,7 @@ from rsmt.data.cache import load_cache
 from rsmt.data.constants import CONTEXT_FRAMES as CONTEXT
 from rsmt.data.constants import STYLE_FRAMES
 from rsmt.errors import DataError
+from rsmt.models.cores import DEFAULT_CORE, core_spec
 from rsmt.models.manifold import PhaseManifold
 from rsmt.models.sampler import SamplerConfig, StyleSampler
 from rsmt.training.controls import (
@@ -293,10 +294,10 @@ def _phase_source(cache) -> str | None:
 
 
 def build_sampler(cache, manifold: PhaseManifold, size: str, use_attention: bool,
-                  style_dropout: float = 0.0) -> StyleSampler:
+                  style_dropout: float = 0.0, core: str = DEFAULT_CORE) -> StyleSampler:
     spec = cache.spec
     cfg = SamplerConfig.preset(size, use_attention=use_attention, use_phase=manifold.cfg.use_phase,
-                               style_dropout=style_dropout,
+                               style_dropout=style_dropout, core=core,
                                num_joints=spec.skeleton.num_joints,
                                num_position_joints=len(spec.position_joints),
                                style_features=int(cache.stats["style_mean"].shape[0]), latent=manifold.cfg.latent,
@@ -334,10 +335,11 @@ def init_chain(config: dict) -> list[str]:
 
 def sampler_session(data: str, manifold_run: str, out: str, size: str = "small", use_attention: bool = True,
                     device: str | None = None, overrides: dict | None = None, ctx=None, validate: bool = True,
-                    init: str | dict | None = None, style_dropout: float = 0.0):
+                    init: str | dict | None = None, style_dropout: float = 0.0, core: str = DEFAULT_CORE):
     """Everything one sampler training run needs: (trainer, batch_at, objective, config). ``overrides``: fields of
     :class:`SamplerTrainConfig` (steps, batch_size, lr, seed, checkpoint_every, style_clips, ...); ``init``: a trained
-    sampler to start from (:func:`warm_start`)."""
+    sampler to start from (:func:`warm_start`); ``core``: the recurrent core (:data:`rsmt.models.cores.CORES`)."""
+    core_spec(core)  # an unknown core fails before the data loads
     ctx = ctx or init_distributed(device)
     t = SamplerTrainConfig(**(overrides or {}))
     t.bf16 = bf16_on(t.bf16, ctx)  # the config records what ran
@@ -355,7 +357,7 @@ def sampler_session(data: str, manifold_run: str, out: str, size: str = "small",
             val = SamplerData(cache, "test", t)
         except DataError:
             pass
-    model = build_sampler(cache, manifold, size, use_attention, style_dropout)
+    model = build_sampler(cache, manifold, size, use_attention, style_dropout, core)
     config = run_config(cache, model, t, mcfg, manifold_run)
     if extra:
         config["fitted_takes"] = cache.take_names(extra)
@@ -383,7 +385,8 @@ def sampler_session(data: str, manifold_run: str, out: str, size: str = "small",
     trainer = Trainer(out, ddp, opt, config=config, lr_at=lambda s: rollout_lr(s, t), ctx=ctx,
                       checkpoint_every=t.checkpoint_every or steps_per_epoch, grad_clip=t.grad_clip,
                       evaluate=evaluate if val is not None else None, bf16=t.bf16, ema=t.ema,
-                      desc=f"sampler[{size}{'' if use_attention else ', no ATN'}"
+                      desc=f"sampler[{size}{'' if core == DEFAULT_CORE else ', ' + core}"
+                           f"{'' if use_attention else ', no ATN'}"
                            f"{'' if model.cfg.use_phase else ', no phase'}]")
     return trainer, batch_at, objective, t
 
@@ -391,13 +394,13 @@ def sampler_session(data: str, manifold_run: str, out: str, size: str = "small",
 def train_sampler(data: str, manifold_run: str, out: str, size: str = "small", use_attention: bool = True,
                   resume: bool = False, max_steps: int | None = None, device: str | None = None,
                   overrides: dict | None = None, init: str | None = None,
-                  style_dropout: float = 0.0) -> dict | None:
+                  style_dropout: float = 0.0, core: str = DEFAULT_CORE) -> dict | None:
     ctx = init_distributed(device)
     init = init_record(out, init, resume)
     try:
         trainer, batch_at, objective, t = sampler_session(data, manifold_run, out, size, use_attention, device,
                                                           overrides, ctx, init=init,
-                                                          style_dropout=style_dropout)
+                                                          style_dropout=style_dropout, core=core)
         return run(trainer, batch_at, objective, resume, t.steps if max_steps is None else max_steps, out)
     finally:
         cleanup()
