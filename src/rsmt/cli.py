@@ -240,7 +240,8 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("--target", required=True, metavar="CLIP.bvh:FRAME", help="the pose to reach")
     s.add_argument("--frames", required=True, type=int, help="frames to generate (the last one is the target)")
     s.add_argument("--style", required=True, help="style clip (BVH, at least 4 s)")
-    s.add_argument("--out", required=True, help="output BVH: the context frames, then the generated frames")
+    s.add_argument("--out", required=True, help="output BVH (or .glb / .gltf: glTF 2.0, metres): the "
+                   "context frames, then the generated frames")
     s.add_argument("--preview", default=None, help="also write an animated preview (.gif or .mp4)")
     s.add_argument("--offset", nargs=2, type=float, default=None, metavar=("X", "Z"),
                    help="move the target's root by X, Z cm")

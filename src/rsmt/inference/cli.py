@@ -48,14 +48,23 @@ def _roles(args) -> dict | None:
     return load_map(args.map)[0] if getattr(args, "map", None) else None
 
 
+def _save(path, bvh) -> str:
+    """Write ``bvh``: BVH, or glTF 2.0 for a .glb / .gltf path (:mod:`rsmt.export.gltf`); a note for the message."""
+    from rsmt.export.gltf import is_gltf, write_gltf
+
+    if is_gltf(path):
+        return f"; glTF {write_gltf(path, bvh)}"
+    write_bvh(path, bvh)
+    return ""
+
+
 def _write(path, ctx_bvh, back, out) -> str:
     """Write ``out`` (the model's skeleton) in the context clip's hierarchy; a note for the message."""
     if back is None:
-        write_bvh(path, motion_into_template(ctx_bvh, out))
-        return ""
-    write_bvh(path, back.to_file(out))
+        return _save(path, motion_into_template(ctx_bvh, out))
+    units = _save(path, back.to_file(out))
     return (f" (retargeted from and back onto the context clip's {len(ctx_bvh.names)}-joint skeleton; written at "
-            f"{ctx_bvh.fps:g} fps)")
+            f"{ctx_bvh.fps:g} fps){units}")
 
 
 def frame_at(motion: Motion, frame: int, fps: float, what: str) -> int:
