@@ -246,7 +246,7 @@ def test_export_command_writes_the_graphs_and_rejects_a_bad_path(engine, capsys,
     out = tmp_path / "m.onnx"
     assert main(["export-onnx", "--checkpoint", str(engine.folder), "--out", str(out)]) == 0
     assert "m.prepare.onnx (once per transition)" in capsys.readouterr().out
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["m.json", "m.onnx", "m.prepare.onnx"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["m.json", "m.onnx", "m.phase.onnx", "m.prepare.onnx"]
     args = _transitions(engine, 1)
     assert _rollout(OnnxRunner(out, threads=1), args, 5)[0].shape == (5, 1, engine.skeleton.num_joints, 3)
     assert main(["export-onnx", "--checkpoint", str(engine.folder), "--out", str(tmp_path / "m.txt")]) == 2

@@ -25,6 +25,7 @@ outputs with their shapes, the skeleton, and the conventions needed to build the
 
 from __future__ import annotations
 
+import copy
 import json
 import os
 import warnings
@@ -71,9 +72,43 @@ def example_inputs(sampler: StyleSampler, batch: int = 1):
     return (style, tp, tv, tr), state, sampler.initial_state(batch)
 
 
-def export(sampler: StyleSampler, out: str | Path, config: dict, int8: bool = False) -> dict:
+class PhaseEncoder(torch.nn.Module):
+    """The phase model's encoder as one graph (``out``.phase.onnx): (B, 3J, N) mean-removed root-local velocity
+    windows (:func:`rsmt.phase.features.windows`) -> its curves ``latent`` (B, M, N) and ``phase_xy`` (B, M, 2), the
+    phase layer's output, whose angle atan2(y, x) / 2π is the shift S. The FFT's frequency and amplitude of the curves
+    are left to the caller (:mod:`rsmt.runtime` computes them with numpy's real FFT, as
+    :func:`rsmt.models.phase.fft_parameters` does)."""
+
+    def __init__(self, model):
+        super().__init__()
+        self.model = copy.deepcopy(model).eval()  # the caller's model keeps its mode and BatchNorm statistics
+
+    def forward(self, x):
+        y = self.model.encoder(x)
+        return y, torch.einsum("bmn,mkn->bmk", y, self.model.phase_weight) + self.model.phase_bias
+
+
+def export_phase(model, out: str | Path) -> dict:
+    """Write the phase model's encoder (:class:`PhaseEncoder`) to ``out``; returns its sidecar entry."""
+    cfg = model.config
+    x = torch.randn(2, cfg.input_channels, cfg.window, generator=torch.Generator().manual_seed(0))
+    with atomic_path(out) as tmp:
+        torch.onnx.export(PhaseEncoder(model).eval(), (x,), str(tmp), input_names=["windows"],
+                          output_names=["latent", "phase_xy"],
+                          dynamic_axes={n: {0: "batch"} for n in ("windows", "latent", "phase_xy")},
+                          opset_version=17, dynamo=False)
+    return {"graph": Path(out).name, "joints": list(cfg.joints), "channels": cfg.channels, "window": cfg.window,
+            "fps": cfg.fps, "inputs": ["windows"], "outputs": ["latent", "phase_xy"],
+            "windows": "(B, 3J, N): per-frame joint displacements in the root-local facing frame (cm/frame), "
+                       "joint-major, each window mean-removed per channel; it labels its centre frame",
+            "labels": "S = atan2(phase_xy[..., 1], phase_xy[..., 0]) / 2pi mod 1; F, A from the real FFT of latent "
+                      "(DC dropped): F = sum(power * k / (N dt)) / sum(power), A = 2 sqrt(sum(power)) / N"}
+
+
+def export(sampler: StyleSampler, out: str | Path, config: dict, int8: bool = False, phase_model=None) -> dict:
     """Write ``out`` (the step graph), ``out``.prepare.onnx, with ``int8`` also ``out``.int8.onnx (the quantized step
-    graph), and ``out``.json; returns the sidecar."""
+    graph), with ``phase_model`` also ``out``.phase.onnx (its encoder, :func:`export_phase`: what a torch-free
+    runtime labels the context's phase with), and ``out``.json; returns the sidecar."""
     out = Path(out)
     if out.suffix != ".onnx":
         raise RsmtError(f"{out}: the output must end in .onnx")
@@ -106,10 +141,11 @@ def export(sampler: StyleSampler, out: str | Path, config: dict, int8: bool = Fa
     if int8:
         with atomic_path(int8_path) as tmp:
             quantize_step(out, tmp)
+    phase = export_phase(phase_model, out.with_suffix(".phase.onnx")) if phase_model is not None else None
     P, J = sampler.cfg.num_position_joints, sampler.cfg.num_joints
     sidecar = {"step": out.name, "prepare": prep_path.name, "step_int8": int8_path.name if int8 else None,
                "step_inputs": step_in, "step_outputs": step_out,
-               "prepare_inputs": prep_names, "prepare_outputs": list(step.constant_names),
+               "prepare_inputs": prep_names, "prepare_outputs": list(step.constant_names), "phase_model": phase,
                "null_style": null_style, "style_strength_default": default if null_style else None,
                "shapes_without_batch": {n: list(t.shape[1:]) for n, t in zip(step_in, step_inputs)},
                "feedback": {f"next_{n}": n for n in state},
@@ -360,8 +396,8 @@ def export_checkpoint(checkpoint: str | None, out: str, int8: bool = False) -> s
     from rsmt.inference.transition import Transition
 
     e = Transition(checkpoint)
-    s = export(e.model, out, e.config, int8=int8)
+    s = export(e.model, out, e.config, int8=int8, phase_model=e.phase_model)
     extra = f", {Path(out).with_suffix('.int8.onnx')} (per-frame step, int8)" if int8 else ""
     return f"wrote {out} (per-frame step), {Path(out).with_suffix('.prepare.onnx')} (once per transition)" \
-           f"{extra} and " \
+           f"{extra}, {Path(out).with_suffix('.phase.onnx')} (the phase model, for rsmt.runtime) and " \
            f"{Path(out).with_suffix('.json')}; inputs: {', '.join(s['step_inputs'])}"

@@ -209,13 +209,32 @@ def from_euler(angles, order: str):
 
 
 def to_euler(q, order: str):
-    """(..., 4) -> Euler angles (..., 3) in radians, listed in ``order`` (numpy; uses scipy's intrinsic convention)."""
-    from scipy.spatial.transform import Rotation
+    """(..., 4) -> Euler angles (..., 3) in radians, listed in ``order`` (numpy; uses scipy's intrinsic convention;
+    without scipy, as in the torch-free runtime's install, :func:`to_euler_numpy`)."""
+    try:
+        from scipy.spatial.transform import Rotation
+    except ImportError:
+        return to_euler_numpy(q, order)
 
     qn = np.asarray(q, dtype=np.float64)
     shape = qn.shape[:-1]
     r = Rotation.from_quat(qn.reshape(-1, 4)[:, [1, 2, 3, 0]])
     return r.as_euler(order.upper()).reshape(*shape, 3)
+
+
+def to_euler_numpy(q, order: str):
+    """:func:`to_euler` in numpy alone: intrinsic Tait-Bryan angles (a, b, c) with R = R_A(a) R_B(b) R_C(c) for
+    ``order`` = "ABC", b in [-π/2, π/2]; at gimbal lock (|sin b| = 1) c = 0, as scipy sets it."""
+    qn = np.asarray(q, dtype=np.float64)
+    shape = qn.shape[:-1]
+    m = to_matrix(normalize(qn.reshape(-1, 4)))
+    i, j, k = ("XYZ".index(a) for a in order.upper())
+    s = 1.0 if (i, j, k) in ((0, 1, 2), (1, 2, 0), (2, 0, 1)) else -1.0  # the axes' parity
+    sb = np.clip(s * m[:, i, k], -1.0, 1.0)
+    lock = np.abs(sb) > 1 - 1e-12
+    a = np.where(lock, np.arctan2(np.sign(sb) * m[:, j, i], m[:, j, j]), np.arctan2(-s * m[:, j, k], m[:, k, k]))
+    c = np.where(lock, 0.0, np.arctan2(-s * m[:, i, j], m[:, i, i]))
+    return np.stack([a, np.arcsin(sb), c], -1).reshape(*shape, 3)
 
 
 def between(a, b):
