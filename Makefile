@@ -4,15 +4,26 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: test test-all demo demo-docs setup clean studio-build
+.PHONY: test test-all lint demo demo-docs setup clean studio-build
 
 setup: $(STAMP)
 
-$(STAMP): pyproject.toml
+$(STAMP): pyproject.toml constraints.txt
 	test -x $(BIN)/python || $(PY) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -e ".[test]"
+	$(BIN)/python -m pip install --quiet -c constraints.txt -e ".[test]"
 	touch $(STAMP)
+
+# ruff (pyflakes, import order; settings in pyproject.toml) at the version pinned in constraints.txt, in .venv without
+# the rest: a fresh clone lints in seconds. CI (.ci/run) runs it before the tests
+RUFF_STAMP := $(VENV)/.ruff-installed
+$(RUFF_STAMP): constraints.txt
+	test -x $(BIN)/python || $(PY) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet -c constraints.txt ruff
+	touch $(RUFF_STAMP)
+
+lint: $(RUFF_STAMP)
+	$(BIN)/ruff check .
 
 # the fast tier (CI): every behaviour, the long versions deselected; test-all adds them (tests marked slow). Two
 # pytest workers, a test file each at a time (its module fixtures built once): every test runs torch on one thread
@@ -29,7 +40,7 @@ demo: $(STAMP)
 
 # the README's demo previews (docs/demo_*.gif): the demo's comparisons at 15 fps in the renderer's palette
 demo-docs: demo
-	$(BIN)/python -c "from rsmt.inference.demo import compact_gif as c; \
+	$(BIN)/python -c "from rsmt.commands.demo import compact_gif as c; \
 	c('demo-output/styles_side_by_side.gif', 'docs/demo_styles.gif'); \
 	c('demo-output/switch_elderly.gif', 'docs/demo_switch.gif'); c('demo-output/moved_target.gif', 'docs/demo_moved.gif')"
 

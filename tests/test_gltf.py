@@ -7,10 +7,11 @@ import struct
 import numpy as np
 import pytest
 
-from conftest import DATA
 from rsmt.errors import RsmtError
 from rsmt.motion import quat
 from rsmt.motion.bvh import read_bvh
+
+from conftest import DATA
 
 pygltflib = pytest.importorskip("pygltflib")
 

@@ -23,8 +23,8 @@ from pathlib import Path
 import numpy as np
 
 from rsmt.data import features
+from rsmt.data.constants import CONTEXT_FRAMES, STYLE_FRAMES
 from rsmt.errors import DataError, SkeletonError
-from rsmt.models.constants import CONTEXT_FRAMES, STYLE_FRAMES
 from rsmt.motion import quat
 from rsmt.motion.bvh import BvhFile, motion_into_template, read_bvh
 from rsmt.motion.motion import Motion

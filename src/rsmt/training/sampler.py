@@ -20,16 +20,37 @@ import torch
 
 from rsmt import checkpoint as ckpt
 from rsmt.data.cache import load_cache
+from rsmt.data.constants import CONTEXT_FRAMES as CONTEXT
+from rsmt.data.constants import STYLE_FRAMES
 from rsmt.errors import DataError
 from rsmt.models.manifold import PhaseManifold
-from rsmt.models.constants import CONTEXT_FRAMES as CONTEXT, STYLE_FRAMES
 from rsmt.models.sampler import SamplerConfig, StyleSampler
-from rsmt.training.controls import (foot_skate, generated_style_features, ground, height_contacts,
-                                    load_style_model, move_targets, pace_switches, style_distance, swap_style_clips,
-                                    time_warp, turn_targets, window_paces)
+from rsmt.training.controls import (
+    foot_skate,
+    generated_style_features,
+    ground,
+    height_contacts,
+    load_style_model,
+    move_targets,
+    pace_switches,
+    style_distance,
+    swap_style_clips,
+    time_warp,
+    turn_targets,
+    window_paces,
+)
 from rsmt.training.distributed import cleanup, init_distributed, wrap_model
-from rsmt.training.loop import (RolloutTrainConfig, Trainer, bf16_on, init_record, rollout_lr, run, step_seed,
-                                validation_means, warm_start_files)
+from rsmt.training.loop import (
+    RolloutTrainConfig,
+    Trainer,
+    bf16_on,
+    init_record,
+    rollout_lr,
+    run,
+    step_seed,
+    validation_means,
+    warm_start_files,
+)
 from rsmt.training.manifold import skeleton_ops
 from rsmt.training.manifold_data import Batch, WindowData
 
