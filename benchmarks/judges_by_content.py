@@ -25,10 +25,10 @@ import numpy as np
 from tqdm import tqdm
 
 from rsmt.assets import bundled
+from rsmt.data.foreign import load_clip_for
 from rsmt.data.sources import scan_bandai
 from rsmt.errors import RsmtError
 from rsmt.evaluation.judge import KIND, SECOND_JUDGE, load_style_judge
-from rsmt.inference.foreign import load_clip_for
 from rsmt.io import atomic_write_json, atomic_write_text
 
 DS1_TO_DS2 = "old=elderly,tired=exhausted,masculinity=masculine,childish=youthful,feminine=feminine,active=active," \

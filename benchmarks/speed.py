@@ -94,7 +94,7 @@ class Clip:
 # --- backends --------------------------------------------------------------------------------------------------------
 
 class Backend:
-    """One way of running the per-frame step: ``runner`` is a :class:`rsmt.inference.runner.Runner` (the engine's
+    """One way of running the per-frame step: ``runner`` is a :class:`rsmt.data.runner.Runner` (the engine's
     ``start(...)`` / ``step()``: :class:`Transition`, :class:`FusedRunner` or :class:`OnnxRunner`)."""
 
     runner = None

@@ -1,4 +1,4 @@
-"""The engine on clips of other skeletons (rsmt.inference.foreign): a 100STYLE and a CMU clip retargeted onto the
+"""The engine on clips of other skeletons (rsmt.data.foreign): a 100STYLE and a CMU clip retargeted onto the
 model's skeleton, a transition generated there, the result written back in the clip's own hierarchy, channel
 layout, units and frame rate; measured: re-reads, upright, feet at the floor, lands on the target."""
 
@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 import torch
 
-from rsmt.inference.foreign import load_clip_for, to_model
+from rsmt.data.foreign import load_clip_for, to_model
 from rsmt.motion.bvh import format_bvh, parse_bvh, read_bvh
 from rsmt.motion.retarget import humanoid_of
 

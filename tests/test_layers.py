@@ -1,6 +1,7 @@
 """The import graph keeps its layers, with no cycle: base (errors, file writing, CPU flags, bundled asset paths) <
-motion < data < models (with the checkpoint loader and the phase labelling) < training | inference (with the ONNX
-export) < evaluation (with the renderer) < commands (the CLI, the demo, the studio server, the package's facade).
+motion < data (with the engine's per-frame contract and the clip loaders) < models (with the checkpoint loader and the
+phase labelling) < training | inference (with the ONNX export) | runtime (torch-free: on base, motion and data alone)
+< evaluation (with the renderer) < commands (the CLI, the demo, the studio server, the package's facade).
 A module imports its own layer or lower ones, every import counted (those inside functions too); inference,
 evaluation, the model files and the checkpoint layer never import the trainers (``rsmt.training``), which sit beside
 inference: they load model folders through :mod:`rsmt.checkpoint`."""
@@ -69,6 +70,7 @@ LAYERS = [
     ("models", 3, ["models", "checkpoint", "phase"]),
     ("training", 4, ["training"]),
     ("inference", 4, ["inference", "export"]),
+    ("runtime", 4, ["runtime"]),  # torch-free: it may import base, motion and data only (test below)
     ("evaluation", 5, ["evaluation", "viz"]),
     ("commands", 6, ["commands", "cli", "studio", "__init__", "__main__"]),
 ]
@@ -170,13 +172,26 @@ def test_the_checks_see_cycles_and_upward_imports():
     assert "rsmt.motion" not in edges["rsmt.motion.skeleton"]  # its own package is not an import arrow
 
 
+TORCH_FREE_LAYERS = {"base", "motion", "data"}
+
+
+def test_the_runtime_imports_only_the_torch_free_layers():
+    """rsmt.runtime (numpy + onnxruntime) builds on base, motion and data alone, never on the torch layers."""
+    bad = [f"{m} imports {d} ({layer_of(d)[0]})" for m, deps in graph().items() if m.startswith("rsmt.runtime")
+           for d in sorted(deps) if not d.startswith("rsmt.runtime") and layer_of(d)[0] not in TORCH_FREE_LAYERS]
+    assert not bad, "\n".join(bad)
+    assert "rsmt.data.runner" in graph()["rsmt.runtime.graphs"]
+
+
 def test_the_torch_free_modules_import_without_torch():
-    """The asset paths, the motion core and the clip loaders load in a process where torch cannot be imported."""
+    """The asset paths, the motion core, the clip loaders and the torch-free runtime load in a process where torch
+    cannot be imported."""
     import subprocess
     import sys
 
     code = ("import sys; sys.modules['torch'] = None\n"
             "import rsmt, rsmt.assets, rsmt.motion, rsmt.motion.turn, rsmt.data.registry, rsmt.data.clips\n"
+            "import rsmt.data.runner, rsmt.data.foreign, rsmt.data.phase_features, rsmt.runtime, rsmt.runtime.graphs\n"
             "print(rsmt.assets.samples_dir().is_dir())")
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert done.returncode == 0 and done.stdout.strip() == "True", done.stderr[-2000:]

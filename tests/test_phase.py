@@ -11,12 +11,12 @@ import torch
 from rsmt import checkpoint as ckpt
 from rsmt.cli import main
 from rsmt.data.clips import load_clip
+from rsmt.data.phase_features import root_local_velocities, window_starts, windows
 from rsmt.errors import RsmtError, SkeletonError
 from rsmt.models.phase import PhaseAutoencoder, PhaseConfig, fft_parameters, load_phase_model
 from rsmt.motion import quat
 from rsmt.motion.bvh import motion_to_bvh, write_bvh
 from rsmt.motion.motion import Motion
-from rsmt.phase.features import root_local_velocities, window_starts, windows
 from rsmt.phase.gait import gait_check, gait_frequency
 from rsmt.phase.label import from_phase_vector, label_motion, label_velocities, phase_vector, strongest_channels, wrap
 

@@ -5,8 +5,8 @@ same world poses for the same inputs."""
 import numpy as np
 import pytest
 
+from rsmt.data.runner import Runner
 from rsmt.errors import DataError
-from rsmt.inference.runner import Runner
 
 from test_onnx import _rollout, _transitions
 

@@ -64,8 +64,8 @@ def judge_clip(path: str | Path, frames: str | None = None, judges=None, given: 
     (``A:B`` in the file's own frames, end exclusive; default all) of a BVH clip of any humanoid skeleton
     (retargeted onto the judges' as the commands load clips; ``given``: joint roles by hand). Per judge: the classes
     by probability, most likely first."""
+    from rsmt.data.foreign import load_clip_for
     from rsmt.errors import DataError
-    from rsmt.inference.foreign import load_clip_for
     from rsmt.motion.motion import frame_range
 
     judges = bundled_judges() if judges is None else judges

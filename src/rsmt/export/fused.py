@@ -45,8 +45,8 @@ import torch
 from torch import nn
 from torch.nn import functional as F
 
+from rsmt.data.runner import Pose, Runner, Window, recorded_style_strength
 from rsmt.errors import RsmtError
-from rsmt.inference.runner import Pose, Runner, Window, recorded_style_strength
 from rsmt.inference.world import WorldPose, _shepperd_map
 from rsmt.models.recurrent import LSTMCore
 from rsmt.models.sampler import StyleEmbedding, StyleSampler, plu
@@ -460,7 +460,7 @@ class TransitionInputs(NamedTuple):
 
 def folded_inputs(window: Window, context_phase, style_clip, phase_scale) -> TransitionInputs:
     """What :class:`FusedPrepare` and :class:`FusedStep` read of a batch of transitions: their window frame and frames
-    (:func:`rsmt.inference.runner.window_frames`, computed in float64), the context phase, the style-clip features.
+    (:func:`rsmt.data.runner.window_frames`, computed in float64), the context phase, the style-clip features.
     ``phase_scale`` (2M,): :attr:`FusedStep.phase_scale`."""
     f32 = lambda x: np.ascontiguousarray(x, dtype=np.float32)  # noqa: E731
     B, T, P = window.pos.shape[:3]

@@ -36,9 +36,9 @@ import torch
 
 import rsmt.cpu
 from rsmt.data.constants import STYLE_FRAMES
+from rsmt.data.runner import Pose, recorded_style_strength
 from rsmt.errors import RsmtError
 from rsmt.export.fused import STEP_STATE, FoldedRunner, TransitionInputs, fused, pose_vector, window_inputs
-from rsmt.inference.runner import Pose, recorded_style_strength
 from rsmt.io import atomic_path, atomic_write_json
 from rsmt.models.recurrent import RecurrentState
 from rsmt.models.sampler import StyleSampler
@@ -84,7 +84,7 @@ def example_inputs(sampler: StyleSampler, batch: int = 1):
 
 class PhaseEncoder(torch.nn.Module):
     """The phase model's encoder as one graph (``out``.phase.onnx): (B, 3J, N) mean-removed root-local velocity
-    windows (:func:`rsmt.phase.features.windows`) -> its curves ``latent`` (B, M, N) and ``phase_xy`` (B, M, 2), the
+    windows (:func:`rsmt.data.phase_features.windows`) -> its curves ``latent`` (B, M, N) and ``phase_xy`` (B, M, 2), the
     phase layer's output, whose angle atan2(y, x) / 2π is the shift S. The FFT's frequency and amplitude of the curves
     are left to the caller (:mod:`rsmt.runtime` computes them with numpy's real FFT, as
     :func:`rsmt.models.phase.fft_parameters` does)."""
@@ -297,7 +297,7 @@ def quantize_step(src: str | Path, dst: str | Path) -> None:
 
 class OnnxRunner(FoldedRunner):
     """The exported graphs in onnxruntime, driven like :class:`rsmt.inference.transition.Transition` (the
-    :class:`rsmt.inference.runner.Runner` contract): ``start(...)`` once per transition (the same arguments, numpy
+    :class:`rsmt.data.runner.Runner` contract): ``start(...)`` once per transition (the same arguments, numpy
     arrays), ``step()`` per frame for the whole batch, world poses out.
 
     Per frame it runs the step graph once through an I/O binding set up in ``start``: the state lives in two

@@ -22,9 +22,9 @@ from rsmt import checkpoint as ckpt
 from rsmt.assets import bundled
 from rsmt.data import features
 from rsmt.data.constants import CONTEXT_FRAMES, STYLE_FRAMES
+from rsmt.data.foreign import load_clip_for
+from rsmt.data.runner import MAX_FRAMES, Pose, Runner, Window, check_style_strength, recorded_style_strength
 from rsmt.errors import DataError, SkeletonError
-from rsmt.inference.foreign import load_clip_for
-from rsmt.inference.runner import MAX_FRAMES, Pose, Runner, Window, check_style_strength, recorded_style_strength
 from rsmt.inference.world import WorldPose
 from rsmt.models.manifold import SkeletonOps
 from rsmt.motion import quat
@@ -47,7 +47,7 @@ class Segment:
 
 
 class Transition(Runner):
-    """The engine (:class:`rsmt.inference.runner.Runner`'s contract) over the sampler in PyTorch, with the motion-level
+    """The engine (:class:`rsmt.data.runner.Runner`'s contract) over the sampler in PyTorch, with the motion-level
     helpers :meth:`generate` and :meth:`sequence` on top."""
 
     def __init__(self, checkpoint: str | Path | None = None, phase: str | Path | None = None, device: str = "cpu",
@@ -95,14 +95,14 @@ class Transition(Runner):
 
     def load_clip(self, path, what: str = "clip", given: dict | None = None):
         """(file, motion on the model's skeleton at the file's rate, way back or None) of a BVH clip (a path or a
-        file already read) of the model's or any other humanoid skeleton: :func:`rsmt.inference.foreign.load_clip_for`
+        file already read) of the model's or any other humanoid skeleton: :func:`rsmt.data.foreign.load_clip_for`
         on this checkpoint's skeleton, what the commands and ``rsmt studio`` load every clip with."""
         return load_clip_for(self.skeleton, self.spec.spec, path, what, given)
 
     def on_model(self, motion: Motion, what: str = "clip"):
         """(``motion`` on the model's skeleton, the way back or None): a clip of another humanoid skeleton is
-        retargeted (:mod:`rsmt.inference.foreign`, ``docs/retarget.md``); one of the model's passes through."""
-        from rsmt.inference.foreign import to_model
+        retargeted (:mod:`rsmt.data.foreign`, ``docs/retarget.md``); one of the model's passes through."""
+        from rsmt.data.foreign import to_model
 
         return to_model(motion, self.skeleton, what=what)
 
@@ -258,7 +258,7 @@ class Transition(Runner):
     @staticmethod
     def _retargeted(motion: Motion, skeleton: Skeleton) -> bool:
         """Whether a clip is of another skeleton than the model's or came through retargeting onto it
-        (:mod:`rsmt.inference.foreign` marks those with ``meta["retargeted_from"]``)."""
+        (:mod:`rsmt.data.foreign` marks those with ``meta["retargeted_from"]``)."""
         return motion.skeleton.names != skeleton.names or "retargeted_from" in motion.meta
 
     def generate(self, context: Motion, target: Motion, frames: int, style: Motion, offset=None,

@@ -1,7 +1,7 @@
 """DeepPhase periodic autoencoder (Starke et al. 2022) in RSMT's variant (docs/design.md §2.2).
 
 Input ``x`` (B, 3J, N): root-local joint velocities ×dt over an N = 61 frame window (2 s at 30 fps), mean-removed per
-channel (:func:`rsmt.phase.features.windows`). Encoder Conv1d(3J→H, kernel N, same padding) → BatchNorm → tanh →
+channel (:func:`rsmt.data.phase_features.windows`). Encoder Conv1d(3J→H, kernel N, same padding) → BatchNorm → tanh →
 Conv1d(H→M) gives M latent curves y (B, M, N); per curve, from the real FFT with the DC bin dropped (bins k = 1..N/2 at
 f_k = k/(N·dt) Hz, power p_k = |c_k|²):
 

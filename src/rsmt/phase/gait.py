@@ -39,7 +39,7 @@ def gait_agreement(model, positions: np.ndarray, spec: BoundSpec, fps: float, k:
     """How well the ``k`` strongest phase channels of a clip match its gait cycle: the gait frequency from left-foot
     touch-downs, each channel's median FFT frequency and phase velocity over the labelled frames, and the smallest
     relative error among the ``k`` (``None`` where the clip has fewer than two cycles or no labelled frame)."""
-    from rsmt.phase.features import root_local_velocities
+    from rsmt.data.phase_features import root_local_velocities
     from rsmt.phase.label import label_velocities, strongest_channels
 
     gait = gait_frequency(positions, spec, fps)

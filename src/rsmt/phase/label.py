@@ -19,9 +19,9 @@ import numpy as np
 import torch
 from tqdm import tqdm
 
+from rsmt.data.phase_features import root_local_velocities, window_starts, windows
 from rsmt.errors import DataError, SkeletonError
 from rsmt.models.phase import PhaseAutoencoder
-from rsmt.phase.features import root_local_velocities, window_starts, windows
 
 AMPLITUDE_SCALE = 0.1  # the phase vector holds A / 0.1 (docs/design.md §2.4)
 BATCH = 1024

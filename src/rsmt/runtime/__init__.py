@@ -134,7 +134,7 @@ class Runtime:
     def phase_of(self, motion: Motion) -> np.ndarray:
         """(T, 2M) phase vectors of every frame of a clip, from the exported phase model (``Transition.phase_of``):
         frames too close to the ends take the nearest labelled frame's phase advanced by its phase velocity."""
-        from rsmt.phase.features import root_local_velocities
+        from rsmt.data.phase_features import root_local_velocities
 
         if self.phase_graph is None:
             raise DataError("this export has no phase model (export it again with rsmt export-onnx), so the context's "

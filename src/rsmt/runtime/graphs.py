@@ -1,5 +1,5 @@
 """The exported graphs in onnxruntime, numpy only: :class:`GraphRunner` (the engine's per-frame contract,
-:class:`rsmt.inference.runner.Runner`) and :class:`PhaseGraph` (the phase model's labels).
+:class:`rsmt.data.runner.Runner`) and :class:`PhaseGraph` (the phase model's labels).
 
 What :class:`rsmt.export.onnx.OnnxRunner` does, without PyTorch: the window inputs (:func:`window_inputs`, as
 :func:`rsmt.export.fused.window_inputs` builds them), the pose vectors (:func:`pose_vector`), then the prepare graph once
@@ -14,8 +14,8 @@ from pathlib import Path
 
 import numpy as np
 
+from rsmt.data.runner import Pose, Runner, Window
 from rsmt.errors import DataError, RsmtError
-from rsmt.inference.runner import Pose, Runner, Window
 
 STYLE_STRENGTH = "style_strength"  # rsmt.export.onnx.STYLE_STRENGTH
 PREPARE_IN = ["style_clip", "target_pos", "target_vel", "target_rot6d"]  # rsmt.export.onnx.PREPARE_IN
@@ -164,7 +164,7 @@ class PhaseGraph:
     def label(self, velocities: np.ndarray):
         """(T−1, 3J) root-local velocities of a T-frame clip -> (shift, amplitude, velocity (Hz), valid) per frame,
         (T, M) each and (T,) bool (zero where no centred window fits)."""
-        from rsmt.phase.features import window_starts, windows
+        from rsmt.data.phase_features import window_starts, windows
 
         N, M, T = self.window, self.channels, len(velocities) + 1
         starts = window_starts(len(velocities), N, 1)

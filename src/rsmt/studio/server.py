@@ -59,7 +59,7 @@ class Clip:
     source: str  # "sample", "folder" or "upload"
     bvh: object  # BvhFile
     motion: object  # Motion at the model's fps, the checkpoint's skeleton
-    foreign: object = None  # rsmt.inference.foreign.Foreign: the way back onto the clip's own skeleton, or None
+    foreign: object = None  # rsmt.data.foreign.Foreign: the way back onto the clip's own skeleton, or None
 
     def info(self) -> dict:
         return {"id": self.id, "name": self.name, "source": self.source, "frames": self.motion.num_frames,
@@ -69,8 +69,8 @@ class Clip:
 def step_inputs(spec, phase_scale, cp, cr, ph, tp, tr, style):
     """The inputs of the exported graphs for a batch of transitions (world arrays as ``OnnxRunner.start`` takes them):
     the window frame and its frames in float64, then :func:`rsmt.export.fused.folded_inputs`."""
+    from rsmt.data.runner import window_frames
     from rsmt.export.fused import folded_inputs
-    from rsmt.inference.runner import window_frames
 
     f64 = lambda x: np.asarray(x, dtype=np.float64)  # noqa: E731
     return folded_inputs(window_frames(spec, *map(f64, (cp, cr, tp, tr))), f64(ph), f64(style), phase_scale)
@@ -174,7 +174,7 @@ class Studio:
     # --- queries -----------------------------------------------------------------------------------------------------
     def info(self) -> dict:
         from rsmt.data.constants import CONTEXT_FRAMES, STYLE_FRAMES
-        from rsmt.inference.runner import MAX_FRAMES
+        from rsmt.data.runner import MAX_FRAMES
 
         sk, sc = self.engine.skeleton, self.sidecar()
         return {"fps": self.fps, "names": list(sk.names), "parents": [int(p) for p in sk.parents],
@@ -227,7 +227,7 @@ class Studio:
         style_clip)."""
         from rsmt.data.constants import CONTEXT_FRAMES
         from rsmt.data.features import yaw_quat
-        from rsmt.inference.runner import MAX_FRAMES
+        from rsmt.data.runner import MAX_FRAMES
         from rsmt.motion import quat
 
         try:
@@ -286,8 +286,8 @@ class Studio:
         return cp, cr, np.repeat(phase[None], B, 0), tp, tr, frames, style
 
     def transition(self, req: dict) -> dict:
+        from rsmt.data.runner import check_style_strength
         from rsmt.export.onnx import STYLE_STRENGTH
-        from rsmt.inference.runner import check_style_strength
 
         with self.lock:
             cp, cr, ph, tp, tr, frames, style = self.arrays(req)

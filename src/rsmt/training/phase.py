@@ -19,10 +19,10 @@ from torch.nn import functional as Fn
 
 from rsmt import checkpoint as ckpt
 from rsmt.data.cache import WINDOWS, load_cache
+from rsmt.data.phase_features import root_local_velocities, window_starts, windows
 from rsmt.errors import DataError, RsmtError
 from rsmt.io import atomic_write_json
 from rsmt.models.phase import PhaseAutoencoder, PhaseConfig
-from rsmt.phase.features import root_local_velocities, window_starts, windows
 from rsmt.training.distributed import cleanup, init_distributed, wrap_model
 from rsmt.training.loop import LOSS_LOG, EpochSampler, TrainConfig, Trainer, cosine_restarts, loss_curve, read_loss_log
 
