@@ -269,6 +269,10 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("--out", required=True, help="step graph path (.onnx); .prepare.onnx and .json are written beside")
     s.add_argument("--int8", action="store_true",
                    help="also write OUT.int8.onnx: the per-frame step in int8 (faster; ~0.1 cm mean joint error)")
+    s.add_argument("--character", default=None, metavar="CHAR.bvh",
+                   help="also write OUT.character.json: a humanoid character's retargeting onto the model's skeleton "
+                        "and back, for rsmt.runtime's transitions in the character's own joints and units")
+    s.add_argument("--map", default=None, help="joint roles of the character by hand (JSON, as rsmt retarget --map)")
     s.set_defaults(func=cmd_export_onnx)
 
     s = add("studio", "The transition editor in the browser: a local web page running the exported per-frame step.")
@@ -521,8 +525,10 @@ def cmd_sequence(args) -> int:
 
 def cmd_export_onnx(args) -> int:
     from rsmt.export.onnx import export_checkpoint
+    from rsmt.motion.retarget import load_map
 
-    print(export_checkpoint(args.checkpoint, args.out, int8=args.int8))
+    given = load_map(args.map)[0] if args.map else None
+    print(export_checkpoint(args.checkpoint, args.out, int8=args.int8, character=args.character, given=given))
     return 0
 
 

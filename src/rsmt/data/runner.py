@@ -116,6 +116,20 @@ def check_style_strength(strength, null_style, batch: int):
     return None if (w == 1).all() else np.ascontiguousarray(np.broadcast_to(w, (batch,)), dtype=np.float32)
 
 
+def land(positions: np.ndarray, target_root: np.ndarray) -> np.ndarray:
+    """Landing correction for a transition on retargeted clips: the generated frames (frames, J, 3) moved, whole body,
+    by ``(i + 1) / frames`` of the last frame's horizontal root miss at frame ``i``, so that the last frame's root
+    is over ``target_root``. On retargeted input the model misses the target's ground position by more than on its
+    own data (up to 5 cm, against 0.4-0.8 cm); spread over the transition the correction is a constant drift of
+    miss / frames per frame (0.1-0.3 cm), and it starts where the context ends. The root height is the height
+    pull's (step()); the correction leaves it as it is."""
+    miss = target_root - positions[-1, 0]
+    miss[1] = 0.0
+    ramp = np.arange(1, len(positions) + 1, dtype=np.float64) / len(positions)
+    return positions + ramp[:, None, None] * miss
+
+
+
 class Runner(ABC):
     """The per-frame engine: ``start(...)`` once per transition, ``step()`` per frame for the whole batch (a world
     ``Pose``), ``done`` once the transition's frames are out (and before the first ``start``).

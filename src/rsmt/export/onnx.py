@@ -115,10 +115,35 @@ def export_phase(model, out: str | Path) -> dict:
                       "(DC dropped): F = sum(power * k / (N dt)) / sum(power), A = 2 sqrt(sum(power)) / N"}
 
 
-def export(sampler: StyleSampler, out: str | Path, config: dict, int8: bool = False, phase_model=None) -> dict:
+def character_entry(path: str | Path, skeleton, spec, given: dict | None = None) -> dict:
+    """``export-onnx --character``'s ``OUT.character.json``: a humanoid clip's skeleton (re-rooted at its pelvis),
+    units and rate, and the retargeters onto the model's ``skeleton`` and back that ``rsmt transition`` builds for a
+    context clip of that file (:func:`rsmt.data.foreign.between_model`), for :class:`rsmt.runtime.Character`."""
+    from rsmt.data.foreign import between_model
+    from rsmt.motion.bvh import read_bvh
+    from rsmt.motion.retarget import body_height, guess_units, humanoid_of
+
+    bvh = read_bvh(path)
+    if spec.root in bvh.names and bvh.to_motion(root=spec.root).skeleton.names == skeleton.names:
+        raise RsmtError(f"{path}: --character: this clip is of the model's own skeleton (export without --character)")
+    roles, motion = humanoid_of(bvh, given, f"{path}: --character")
+    into, back = between_model(roles, motion, skeleton)
+    sk = roles.skeleton
+    mapped = {int(j) for j in into.weights.nonzero()[1]}
+    return {"file": Path(path).name, "fps": float(bvh.fps), "units": guess_units(body_height(roles, motion)),
+            "joints": list(sk.names), "parents": [int(p) for p in sk.parents], "roles": roles.names(),
+            "unmapped_joints": [n for j, n in enumerate(sk.names) if j not in mapped],
+            "inputs": "per clip: local rotations (T, J, 4) (w, x, y, z) in the order of joints, root positions (T, 3) "
+                      "in the character's units, at fps; rsmt.runtime.Runtime.character_transition",
+            "into": into.to_json(), "back": back.to_json()}
+
+
+def export(sampler: StyleSampler, out: str | Path, config: dict, int8: bool = False, phase_model=None,
+           character: dict | None = None) -> dict:
     """Write ``out`` (the step graph), ``out``.prepare.onnx, with ``int8`` also ``out``.int8.onnx (the quantized step
     graph), with ``phase_model`` also ``out``.phase.onnx (its encoder, :func:`export_phase`: what a torch-free
-    runtime labels the context's phase with), and ``out``.json; returns the sidecar."""
+    runtime labels the context's phase with), with ``character`` (:func:`character_entry`) also
+    ``out``.character.json, and ``out``.json; returns the sidecar."""
     out = Path(out)
     if out.suffix != ".onnx":
         raise RsmtError(f"{out}: the output must end in .onnx")
@@ -153,10 +178,16 @@ def export(sampler: StyleSampler, out: str | Path, config: dict, int8: bool = Fa
         with atomic_path(int8_path) as tmp:
             quantize_step(out, tmp)
     phase = export_phase(phase_model, out.with_suffix(".phase.onnx")) if phase_model is not None else None
+    char_path = out.with_suffix(".character.json")
+    if character is not None:
+        atomic_write_json(char_path, character)
     P, J = sampler.cfg.num_position_joints, sampler.cfg.num_joints
     sidecar = {"step": out.name, "prepare": prep_path.name, "step_int8": int8_path.name if int8 else None,
                "step_inputs": step_in, "step_outputs": step_out,
                "prepare_inputs": prep_names, "prepare_outputs": list(step.constant_names), "phase_model": phase,
+               "character": char_path.name if character is not None else None,
+               "character_joints": character["joints"] if character is not None else None,
+               "character_units": character["units"] if character is not None else None,
                "null_style": null_style, "style_strength_default": default if null_style else None,
                "shapes_without_batch": {n: list(t.shape[1:]) for n, t in zip(step_in, step_inputs)},
                "feedback": {f"next_{n}": n for n in state},
@@ -404,12 +435,22 @@ class OnnxRunner(FoldedRunner):
         return Pose(self.positions[i], self.rotations[i])
 
 
-def export_checkpoint(checkpoint: str | None, out: str, int8: bool = False) -> str:
+def export_checkpoint(checkpoint: str | None, out: str, int8: bool = False, character: str | None = None,
+                      given: dict | None = None) -> str:
+    """``rsmt export-onnx``: the graphs of a sampler checkpoint (default: the bundled one); with ``character`` (a
+    BVH clip of any humanoid skeleton, ``given``: its joint roles by hand) also the character's retargeting for
+    :mod:`rsmt.runtime` (checked before anything is written)."""
     from rsmt.inference.transition import Transition
 
+    if Path(out).suffix != ".onnx":
+        raise RsmtError(f"{out}: the output must end in .onnx")
     e = Transition(checkpoint)
-    s = export(e.model, out, e.config, int8=int8, phase_model=e.phase_model)
+    entry = character_entry(character, e.skeleton, e.spec.spec, given) if character else None
+    s = export(e.model, out, e.config, int8=int8, phase_model=e.phase_model, character=entry)
     extra = f", {Path(out).with_suffix('.int8.onnx')} (per-frame step, int8)" if int8 else ""
+    if entry:
+        extra += (f", {Path(out).with_suffix('.character.json')} (the {len(entry['joints'])}-joint character "
+                  f"{entry['file']}, {entry['units']}, retargeted in rsmt.runtime)")
     return f"wrote {out} (per-frame step), {Path(out).with_suffix('.prepare.onnx')} (once per transition)" \
            f"{extra}, {Path(out).with_suffix('.phase.onnx')} (the phase model, for rsmt.runtime) and " \
            f"{Path(out).with_suffix('.json')}; inputs: {', '.join(s['step_inputs'])}"

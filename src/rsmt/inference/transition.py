@@ -23,7 +23,7 @@ from rsmt.assets import bundled
 from rsmt.data import features
 from rsmt.data.constants import CONTEXT_FRAMES, STYLE_FRAMES
 from rsmt.data.foreign import load_clip_for
-from rsmt.data.runner import MAX_FRAMES, Pose, Runner, Window, check_style_strength, recorded_style_strength
+from rsmt.data.runner import MAX_FRAMES, Pose, Runner, Window, check_style_strength, land, recorded_style_strength
 from rsmt.errors import DataError, SkeletonError
 from rsmt.inference.world import WorldPose
 from rsmt.models.manifold import SkeletonOps
@@ -79,7 +79,7 @@ class Transition(Runner):
         self._tta, self._frame = (), None
         self.out_pos = self.out_rot6d = self.out_phase = self.attention = None
         self.attention_maps, self.last_phase = [], None  # sequence()'s
-        self.landing = []  # sequence()'s: per segment on retargeted clips, the ground miss (cm) that _land corrected
+        self.landing = []  # sequence()'s: per segment on retargeted clips, the ground miss (cm) that land corrected
 
     # --- inputs ------------------------------------------------------------------------------------------------------
     @property
@@ -304,7 +304,7 @@ class Transition(Runner):
                 g_pos = g.positions[0].cpu().numpy().astype(np.float64)
                 if foreign:
                     self.landing.append(float(np.linalg.norm((t_pos[-1, 0] - g_pos[-1, 0])[[0, 2]])))
-                    g_pos = _land(g_pos, t_pos[-1, 0])
+                    g_pos = land(g_pos, t_pos[-1, 0])
                 pos_hist.append(g_pos)
                 rot_hist.append(g.rotations[0].cpu().numpy().astype(np.float64))
                 phase_hist.append(self.out_phase[0].cpu().numpy())
@@ -319,16 +319,3 @@ class Transition(Runner):
                       "segments": [s.frames for s in segments]})
         self.last_phase = np.concatenate(phase_hist)
         return out if back is None else back.to_clip(out, rate).with_meta(**out.meta)
-
-
-def _land(positions: np.ndarray, target_root: np.ndarray) -> np.ndarray:
-    """Landing correction for a transition on retargeted clips: the generated frames (frames, J, 3) moved, whole body,
-    by ``(i + 1) / frames`` of the last frame's horizontal root miss at frame ``i``, so that the last frame's root
-    is over ``target_root``. On retargeted input the model misses the target's ground position by more than on its
-    own data (up to 5 cm, against 0.4-0.8 cm); spread over the transition the correction is a constant drift of
-    miss / frames per frame (0.1-0.3 cm), and it starts where the context ends. The root height is the height
-    pull's (step()); the correction leaves it as it is."""
-    miss = target_root - positions[-1, 0]
-    miss[1] = 0.0
-    ramp = np.arange(1, len(positions) + 1, dtype=np.float64) / len(positions)
-    return positions + ramp[:, None, None] * miss

@@ -106,6 +106,15 @@ class HumanoidMap:
         return float(np.mean([_path_length(self.skeleton, self.joints[f"{s}_hip"], self.joints[f"{s}_ankle"])
                               for s in SIDES]))
 
+    def to_json(self) -> dict:
+        return {"skeleton": self.skeleton.to_json(), "joints": {r: int(j) for r, j in self.joints.items()},
+                "spine": [int(j) for j in self.spine]}
+
+    @classmethod
+    def from_json(cls, d: dict) -> "HumanoidMap":
+        return cls(Skeleton.from_json(d["skeleton"]), {r: int(j) for r, j in d["joints"].items()},
+                   [int(j) for j in d.get("spine", [])])
+
 
 def _path(sk: Skeleton, a: int, b: int) -> list[int] | None:
     """Joints from ``a`` down to ``b`` (inclusive), or None if ``a`` is not an ancestor of ``b``."""
@@ -452,6 +461,29 @@ class Retargeter:
             toe = ankle_height(dst_ref, dst, "toe") if "left_toe" in dst.joints else None
             levels = (ankle_height(dst_ref, dst), toe)
         return cls(src, dst, weights, anchor, aims, fit, align, scale, same, feet, floor, lift, levels)
+
+    def to_json(self) -> dict:
+        """Everything :meth:`apply` reads, as JSON (exact: float64 values round-trip through JSON); what
+        ``rsmt export-onnx --character`` stores for :mod:`rsmt.runtime`."""
+        return {"src": self.src.to_json(), "dst": self.dst.to_json(), "weights": self.weights.tolist(),
+                "anchor": self.anchor.tolist(), "fit": self.fit.tolist(), "align": self.align.tolist(),
+                "aims": [[[int(a), int(b), np.asarray(r, dtype=np.float64).tolist()] for a, b, r in found]
+                         for found in self.aims],
+                "scale": float(self.scale), "same_name": self.same_name.tolist(), "feet": bool(self.feet),
+                "floor_offset": float(self.floor_offset), "toe_lift": float(self.toe_lift),
+                "floor_levels": None if self.floor_levels is None else [None if v is None else float(v)
+                                                                         for v in self.floor_levels],
+                "keep_above_floor": bool(self.keep_above_floor)}
+
+    @classmethod
+    def from_json(cls, d: dict) -> "Retargeter":
+        levels = d.get("floor_levels")
+        return cls(HumanoidMap.from_json(d["src"]), HumanoidMap.from_json(d["dst"]),
+                   np.asarray(d["weights"], dtype=np.float64), np.asarray(d["anchor"], dtype=np.int64),
+                   [[(int(a), int(b), np.asarray(r, dtype=np.float64)) for a, b, r in found] for found in d["aims"]],
+                   np.asarray(d["fit"], dtype=bool), np.asarray(d["align"], dtype=np.float64), float(d["scale"]),
+                   np.asarray(d["same_name"], dtype=np.int64), bool(d["feet"]), float(d["floor_offset"]),
+                   float(d["toe_lift"]), None if levels is None else tuple(levels), bool(d["keep_above_floor"]))
 
     def apply(self, motion: Motion) -> Motion:
         """The motion on the destination skeleton, same frames and frame rate; root scaled by :attr:`scale`."""

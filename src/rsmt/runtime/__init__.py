@@ -1,18 +1,21 @@
 """A transition without PyTorch: the graphs ``rsmt export-onnx`` writes, run with numpy and onnxruntime only
-(``pip install "rsmt[runtime]"``; importing this package imports neither torch nor anything that does).
+(the ``runtime`` extra's packages; importing this package imports neither torch nor anything that does).
 
-:class:`Runtime` is :class:`rsmt.inference.transition.Transition`'s ``generate`` on the exported graphs, for clips of
-the model's skeleton (the export's sidecar names it): the context's phase from the exported phase model
-(:meth:`Runtime.phase_of`), the style clip's features in numpy (:meth:`Runtime.style_features`), the prepare graph
-once, the step graph per frame (:class:`rsmt.runtime.graphs.GraphRunner`, the engine's ``start`` / ``step``
-contract), then the engine's output stage in numpy: every bone given the skeleton's length with each leg solved onto
-its predicted ankle (:func:`project_bones`), inverse kinematics to local rotations. From arrays
-(:meth:`Runtime.start` / :meth:`Runtime.step`, a game loop's per-frame call), from :class:`~rsmt.motion.motion.Motion`
-clips (:meth:`Runtime.generate`) or from BVH files (:meth:`Runtime.transition`, as ``rsmt transition`` on the model's
-skeleton). ``docs/engines.md``: the game loop and what it costs per character.
+:class:`Runtime` is :class:`rsmt.inference.transition.Transition` on the exported graphs: the context's phase from
+the exported phase model (:meth:`Runtime.phase_of`), the style clip's features in numpy
+(:meth:`Runtime.style_features`), the prepare graph once, the step graph per frame
+(:class:`rsmt.runtime.graphs.GraphRunner`, the engine's ``start`` / ``step`` contract), then the engine's output
+stage in numpy: every bone given the skeleton's length with each leg solved onto its predicted ankle
+(:func:`project_bones`), inverse kinematics to local rotations. From arrays of the model's skeleton
+(:meth:`Runtime.start` / :meth:`Runtime.step`, a game loop's per-frame call), from
+:class:`~rsmt.motion.motion.Motion` clips (:meth:`Runtime.generate`), from BVH files of any humanoid skeleton
+(:meth:`Runtime.transition`, what ``rsmt transition`` does, retargeting included) or from arrays in the joints of
+the character an export was made for (``rsmt export-onnx --character``: :meth:`Runtime.character_transition`).
+``docs/engines.md``: the game loop and what it costs per character.
 
-Differences from the PyTorch engine: no target noise, no height pull (a transition from captured motion on the
-model's skeleton uses neither); clips of other skeletons are not retargeted here (``rsmt retarget`` them first).
+The retargeting onto and back from the model's skeleton (:mod:`rsmt.motion.retarget`, numpy) runs here, on the
+graphs' inputs and outputs, not inside the graphs: it works on whole clips (the feet are pinned on the contact frames
+the source clip has), which a per-frame graph cannot see. Differences from the PyTorch engine: no target noise.
 """
 
 from __future__ import annotations
@@ -24,15 +27,18 @@ import numpy as np
 
 from rsmt.data import features
 from rsmt.data.constants import CONTEXT_FRAMES, STYLE_FRAMES
+from rsmt.data.foreign import Foreign, load_clip_for, to_model
+from rsmt.data.runner import MAX_FRAMES, land
 from rsmt.errors import DataError, SkeletonError
 from rsmt.motion import quat
-from rsmt.motion.bvh import BvhFile, motion_into_template, read_bvh
+from rsmt.motion.bvh import BvhFile, motion_into_template
 from rsmt.motion.motion import Motion
+from rsmt.motion.retarget import Retargeter
 from rsmt.motion.skeleton import Skeleton, fk_levels, fk_positions, ik
 from rsmt.motion.spec import SkeletonSpec
 from rsmt.runtime.graphs import GraphRunner, PhaseGraph, read_sidecar
 
-__all__ = ["Runtime", "project_bones", "two_bone"]
+__all__ = ["Character", "Runtime", "project_bones", "two_bone"]
 
 SOFT_ZONE = 0.01  # rsmt.models.manifold.SOFT_ZONE: the share of a leg's length over which its IK eases (soft IK)
 
@@ -111,25 +117,26 @@ class Runtime:
         self._legs = leg_chains(parents, list(self.spec.feet))
         self._position_joints = list(self.spec.position_joints)
         self._levels = fk_levels(parents, self._position_joints)
+        self.landing: list[float] = []  # generate()'s on retargeted clips: the ground miss (cm) that land() corrected
+        self.character = None  # export-onnx --character: the character's way onto the model's skeleton and back
+        if sc.get("character"):
+            self.character = Character.read(step_path.parent / sc["character"])
 
     # --- inputs ------------------------------------------------------------------------------------------------------
     def check(self, motion: Motion, what: str) -> None:
         if motion.skeleton.names != self.skeleton.names:
             raise SkeletonError(f"{what}: its skeleton ({motion.skeleton.num_joints} joints, root "
                                 f"{motion.skeleton.names[0]!r}) is not the exported model's ({self.skeleton.num_joints} "
-                                f"joints); rsmt.runtime takes clips of the model's skeleton (rsmt retarget others)")
+                                f"joints)")
 
-    def load(self, path: str | os.PathLike | BvhFile, what: str = "clip") -> Motion:
-        """A BVH clip of the model's skeleton as a Motion (on the skeleton's root, at the file's rate)."""
-        bvh = path if isinstance(path, BvhFile) else read_bvh(path)
-        root = self.spec.spec.root
-        if root not in bvh.names:
-            raise SkeletonError(f"{bvh.path or what}: no joint {root!r}: not the exported model's skeleton "
-                                f"(rsmt.runtime takes clips of the model's skeleton; rsmt retarget others)")
-        motion = bvh.to_motion(root=root)
-        motion.meta.setdefault("name", Path(bvh.path or what).stem)
-        self.check(motion, f"{bvh.path or what}: {what}")
-        return motion
+    def load_clip(self, path: str | os.PathLike | BvhFile, what: str = "clip", given: dict | None = None):
+        """(file, motion on the model's skeleton at the file's rate, way back or None) of a BVH clip of the model's or
+        any other humanoid skeleton: :func:`rsmt.data.foreign.load_clip_for`, as ``Transition.load_clip``."""
+        return load_clip_for(self.skeleton, self.spec.spec, path, what, given)
+
+    def on_model(self, motion: Motion, what: str = "clip"):
+        """(``motion`` on the model's skeleton, the way back or None), as ``Transition.on_model``."""
+        return to_model(motion, self.skeleton, what=what)
 
     def phase_of(self, motion: Motion) -> np.ndarray:
         """(T, 2M) phase vectors of every frame of a clip, from the exported phase model (``Transition.phase_of``):
@@ -139,7 +146,7 @@ class Runtime:
         if self.phase_graph is None:
             raise DataError("this export has no phase model (export it again with rsmt export-onnx), so the context's "
                             "phase must be given")
-        self.check(motion, "clip")
+        motion = self.on_model(motion)[0]
         if list(self.phase_graph.joints) != list(motion.skeleton.names):
             raise SkeletonError("the exported phase model reads another skeleton than this clip's")
         motion = motion.resample(self.phase_graph.fps)
@@ -161,6 +168,7 @@ class Runtime:
 
     def style_features(self, style: Motion) -> np.ndarray:
         """(120, 12J) style-clip features from the first 120 frames of ``style`` at the model's fps."""
+        style = self.on_model(style, "style clip")[0]
         self.check(style, "style clip")
         style = style.resample(self.fps)
         if style.num_frames < STYLE_FRAMES:
@@ -170,6 +178,7 @@ class Runtime:
         return features.style_features(g_pos, g_rot, self.spec).astype(np.float32)
 
     def _globals(self, motion: Motion, frames: int, what: str, offset=None):
+        motion = self.on_model(motion, what)[0]
         self.check(motion, what)
         motion = motion.resample(self.fps)
         if motion.num_frames < frames:
@@ -179,7 +188,7 @@ class Runtime:
             g_pos = g_pos + np.array([offset[0], 0.0, offset[1]])
         return g_rot, g_pos
 
-    # --- the per-frame loop (arrays) ---------------------------------------------------------------------------------
+    # --- the per-frame loop (arrays of the model's skeleton) --------------------------------------------------------
     def start(self, context_positions, context_rotations, context_phase, target_positions, target_rotations,
               frames: int, style_clip, style_strength=None) -> None:
         """Begin a batch of B transitions, as ``Transition.start``: world positions (B, 10, J, 3) and rotations
@@ -196,10 +205,20 @@ class Runtime:
     def done(self) -> bool:
         return self.runner.done
 
-    def generated(self):
+    @property
+    def height_pull(self) -> bool:
+        """Close the root's height error over the frames left (``Transition.height_pull``; generate() sets it for
+        transitions on retargeted clips)."""
+        return self.runner.height_pull
+
+    @height_pull.setter
+    def height_pull(self, on: bool) -> None:
+        self.runner.height_pull = bool(on)
+
+    def generated(self, keep_ankles: bool = True):
         """All frames generated so far as the engine hands them out (``Transition.generated()``): world positions
-        (B, i, J, 3) with the bones projected to the skeleton's lengths, each leg onto its predicted ankle, and world
-        rotations (B, i, J, 4)."""
+        (B, i, J, 3) with the bones projected to the skeleton's lengths, each leg onto its predicted ankle
+        (``keep_ankles=False``: parents first), and world rotations (B, i, J, 4)."""
         r = self.runner
         i, P, J = r.i, len(self._position_joints), self.skeleton.num_joints
         s = np.moveaxis(r.states[:i], 0, 1).astype(np.float64)  # (B, i, D)
@@ -212,41 +231,57 @@ class Runtime:
             return (mats[..., par, :, :] @ offsets[joints][..., None])[..., 0]
 
         pos = fk_positions(pos_p, bone, self._parents, self._position_joints, self._levels)
-        pos = project_bones(pos, self._parents, self._lengths, self._legs)
+        pos = project_bones(pos, self._parents, self._lengths, self._legs if keep_ankles else [])
         return features.from_window(pos, quat.from_6d(rot6d), r.theta, r.origin)
 
     # --- whole transitions -------------------------------------------------------------------------------------------
+    @staticmethod
+    def _retargeted(motion: Motion, skeleton: Skeleton) -> bool:
+        return motion.skeleton.names != skeleton.names or "retargeted_from" in motion.meta
+
     def generate(self, context: Motion, target: Motion, frames: int, style: Motion, offset=None,
                  context_phase: np.ndarray | None = None, style_strength=None) -> Motion:
         """``Transition.generate`` on the graphs: the context's last 10 frames, then ``frames`` generated frames
-        ending on ``target``'s last frame, as a Motion of the model's skeleton at its fps (local rotations by IK).
-        The context's phase comes from the exported phase model unless given (T, 2M)."""
-        self.check(context, "context clip")
+        ending on ``target``'s last frame. The context's phase comes from the exported phase model unless given
+        (T, 2M). Clips of another humanoid skeleton are retargeted onto the model's, and the transition is then made
+        as ``Transition`` makes one on retargeted clips (the root's height pulled onto the target's, the legs
+        parents first, the landing corrected); the result comes back on the context's skeleton at its rate."""
+        if not 1 <= int(frames) <= MAX_FRAMES:
+            raise DataError(f"transition length must be 1..{MAX_FRAMES} frames, got {frames}")
+        rate = context.fps
+        foreign = self._retargeted(context, self.skeleton) or self._retargeted(target, self.skeleton)
+        context, back = self.on_model(context, "context clip")
         context = context.resample(self.fps)
         phase = self.phase_of(context) if context_phase is None else np.asarray(context_phase, dtype=np.float32)
         c_rot, c_pos = self._globals(context, CONTEXT_FRAMES, "context clip")
         t_rot, t_pos = self._globals(target, 2, "target clip", offset)
         sf = self.style_features(style)
-        self.start(c_pos[None], c_rot[None], phase[-CONTEXT_FRAMES:][None], t_pos[None], t_rot[None], frames,
-                   sf[None], style_strength)
-        while not self.done:
-            self.step()
-        g_pos, g_rot = self.generated()
-        positions = np.concatenate([c_pos, g_pos[0]])
+        self.landing = []
+        self.height_pull = foreign
+        try:
+            self.start(c_pos[None], c_rot[None], phase[-CONTEXT_FRAMES:][None], t_pos[None], t_rot[None], frames,
+                       sf[None], style_strength)
+            while not self.done:
+                self.step()
+        finally:
+            self.height_pull = False
+        g_pos, g_rot = self.generated(keep_ankles=not foreign)
+        g_pos = g_pos[0]
+        if foreign:
+            self.landing.append(float(np.linalg.norm((t_pos[-1, 0] - g_pos[-1, 0])[[0, 2]])))
+            g_pos = land(g_pos, t_pos[-1, 0])
+        positions = np.concatenate([c_pos, g_pos])
         rotations = np.concatenate([c_rot, g_rot[0]])
         local, root = ik(positions, rotations, context.skeleton)
-        return Motion(context.skeleton, quat.unroll(local, 0), root, self.fps,
-                      {**context.meta, "generated_from": CONTEXT_FRAMES, "segments": [frames]})
+        out = Motion(context.skeleton, quat.unroll(local, 0), root, self.fps,
+                     {**context.meta, "generated_from": CONTEXT_FRAMES, "segments": [int(frames)]})
+        return out if back is None else back.to_clip(out, rate).with_meta(**out.meta)
 
-    def transition(self, context: str | os.PathLike, context_frame: int, target: str | os.PathLike,
-                   target_frame: int, frames: int, style: str | os.PathLike, offset=None) -> tuple[BvhFile, Motion]:
-        """``rsmt transition`` on BVH files of the model's skeleton: from ``context_frame`` of the context clip to
-        ``target_frame`` of the target clip (frames of the files), in the style of ``style``; the phase labelled on the
-        whole context clip. Returns (the result in the context file's hierarchy, to write with
-        :func:`rsmt.motion.bvh.write_bvh` or :func:`rsmt.export.gltf.write_gltf`, and the Motion)."""
-        ctx_bvh = read_bvh(context)
-        ctx, tgt = self.load(ctx_bvh, "context clip"), self.load(target, "target clip")
-        sty = self.load(style, "style clip")
+    def _transition(self, ctx: Motion, context_frame: int, tgt: Motion, target_frame: int, frames: int,
+                    sty: Motion, offset=None) -> Motion:
+        """``rsmt transition``'s steps on clips already on the model's skeleton (at their files' rates)."""
+        if not 1 <= int(frames) <= MAX_FRAMES:
+            raise DataError(f"frames must be between 1 and {MAX_FRAMES}, got {frames}")
         ci, ti = (self._frame_at(m, f, what) for m, f, what in ((ctx, context_frame, "context"),
                                                                  (tgt, target_frame, "target")))
         ctx, tgt = ctx.resample(self.fps), tgt.resample(self.fps)
@@ -254,12 +289,98 @@ class Runtime:
             raise DataError(f"context frame {context_frame}: the context needs {CONTEXT_FRAMES} frames up to it")
         if ti < 1:
             raise DataError(f"target frame {target_frame}: the target needs the frame before it")
-        phase = self.phase_of(ctx)
-        out = self.generate(ctx.slice(0, ci + 1), tgt.slice(0, ti + 1), frames, sty, offset=offset,
-                            context_phase=phase[:ci + 1])
-        return motion_into_template(ctx_bvh, out), out
+        phase = self.phase_of(ctx)  # labelled on the whole context clip, then cut at the context frame
+        return self.generate(ctx.slice(0, ci + 1), tgt.slice(0, ti + 1), frames, sty, offset=offset,
+                             context_phase=phase[:ci + 1])
+
+    def transition(self, context: str | os.PathLike | BvhFile, context_frame: int, target: str | os.PathLike,
+                   target_frame: int, frames: int, style: str | os.PathLike, offset=None,
+                   given: dict | None = None) -> tuple[BvhFile, Motion]:
+        """``rsmt transition`` on BVH files of the model's or any other humanoid skeleton (``given``: joint roles by
+        hand, as ``--map``): from ``context_frame`` of the context clip to ``target_frame`` of the target clip
+        (frames of the files), in the style of ``style``. Returns (the result in the context file's hierarchy, units
+        and rate, to write with :func:`rsmt.motion.bvh.write_bvh` or :func:`rsmt.export.gltf.write_gltf`, and the
+        Motion on the model's skeleton at its fps)."""
+        ctx_bvh, ctx, back = self.load_clip(context, "context clip", given)
+        _, tgt, _ = self.load_clip(target, "target clip", given)
+        _, sty, _ = self.load_clip(style, "style clip", given)
+        out = self._transition(ctx, context_frame, tgt, target_frame, frames, sty, offset)
+        return (motion_into_template(ctx_bvh, out) if back is None else back.to_file(out)), out
+
+    def character_transition(self, context, context_frame: int, target, target_frame: int, frames: int, style,
+                             offset=None) -> Motion:
+        """A transition in the joints of the character this export was made for (``rsmt export-onnx --character``):
+        ``context``, ``target`` and ``style`` are each (local rotations (T, J, 4), w first, in the order of the
+        sidecar's ``character.joints``; root positions (T, 3) in the character's units), at the character's frame
+        rate (``character.fps``); the frames are indices into them, as ``rsmt transition``'s. Any of them may instead
+        be a :class:`~rsmt.motion.motion.Motion` of the character's, the model's or another humanoid skeleton (e.g.
+        a style clip of the model's skeleton, ``Runtime.load_clip``'s). Returns the context's
+        last 10 frames and the generated ones on the character's skeleton, at its rate: ``.rotations`` (local) and
+        ``.root_positions`` (its units). Joints the model lacks (fingers, twist bones, extra spine bones) are
+        placed as the retargeter places them: those between two mapped joints share their chain's turn, the others
+        follow their mapped parent in their rest pose."""
+        ch = self._require_character()
+        on_model = [ch.on_model(c, what) for c, what in ((context, "context"), (target, "target"), (style, "style"))]
+        out = self._transition(on_model[0], context_frame, on_model[1], target_frame, frames, on_model[2], offset)
+        return ch.way.to_clip(out, ch.fps).with_meta(**out.meta)
+
+    def _require_character(self) -> "Character":
+        if self.character is None:
+            raise DataError("this export was made without a character (rsmt export-onnx --character CHAR.bvh)")
+        return self.character
 
     def _frame_at(self, motion: Motion, frame: int, what: str) -> int:
         if not 0 <= frame < motion.num_frames:
             raise DataError(f"{what} frame {frame} is outside the clip's {motion.num_frames} frames")
         return int(round(frame * self.fps / motion.fps))
+
+
+class Character:
+    """The character an export was made for (``rsmt export-onnx --character``; ``OUT.character.json``): its
+    skeleton (re-rooted at its pelvis), units and frame rate, and the retargeters onto the model's skeleton and back
+    (:class:`rsmt.motion.retarget.Retargeter`, built on the character's clip as ``rsmt transition`` builds them)."""
+
+    def __init__(self, entry: dict):
+        self.entry = entry
+        self.into = Retargeter.from_json(entry["into"])
+        self.back = Retargeter.from_json(entry["back"])
+        self.skeleton = self.into.src.skeleton
+        self.fps = float(entry["fps"])
+        self.units = entry.get("units", "units")
+        self.way = Foreign(self.into, self.back)
+
+    @classmethod
+    def read(cls, path: Path) -> "Character":
+        import json
+
+        try:
+            return cls(json.loads(Path(path).read_text()))
+        except FileNotFoundError:
+            raise DataError(f"{path}: the export's character file is missing; export it again") from None
+        except (json.JSONDecodeError, UnicodeDecodeError, KeyError, TypeError, ValueError) as e:
+            raise DataError(f"{path}: not a valid character file ({type(e).__name__}: {e})") from None
+
+    def on_model(self, clip, what: str) -> Motion:
+        """A clip of the character on the model's skeleton (:meth:`motion`, then :attr:`into`, whole); a Motion of
+        another skeleton passes through (``Runtime.generate`` retargets it as ``Transition`` would)."""
+        if isinstance(clip, Motion) and clip.skeleton.names != self.skeleton.names:
+            return clip
+        m = self.motion(clip, what)
+        return self.into.apply(m).with_meta(name=what, retargeted_from="character")
+
+    def motion(self, clip, what: str) -> Motion:
+        """A (local rotations, root positions) pair of the character as a Motion at its rate (a Motion as it is)."""
+        if isinstance(clip, Motion):
+            return clip
+        try:
+            rot, root = clip
+        except (TypeError, ValueError):
+            raise DataError(f"{what} clip: give (local rotations (T, J, 4), root positions (T, 3))") from None
+        rot, root = np.asarray(rot, dtype=np.float64), np.asarray(root, dtype=np.float64)
+        J = self.skeleton.num_joints
+        if rot.ndim != 3 or rot.shape[1:] != (J, 4) or root.shape != (len(rot), 3):
+            raise DataError(f"{what} clip: rotations must be (T, {J}, 4) and root positions (T, 3), got "
+                            f"{rot.shape} and {root.shape}")
+        if not (np.isfinite(rot).all() and np.isfinite(root).all()):
+            raise DataError(f"{what} clip: its rotations or root positions are not finite")
+        return Motion(self.skeleton, quat.normalize(rot), root, self.fps, {"name": what})

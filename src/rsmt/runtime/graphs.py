@@ -76,8 +76,10 @@ class GraphRunner(Runner):
     """The prepare and step graphs driven like the engine: ``start(...)`` once per transition (the engine's arguments,
     numpy), ``step()`` per frame (a world :class:`Pose` of numpy arrays). Keeps the transition's history:
     :attr:`positions` / :attr:`rotations` (frames, B, J, ·) world, :attr:`states` (frames, B, D) the window-frame
-    pose vectors, :attr:`phases` (frames, B, 2M) the phase in the data's units. No target noise, no height pull (as
-    the exported step). ``int8``: the quantized step graph, where the export has one."""
+    pose vectors, :attr:`phases` (frames, B, 2M) the phase in the data's units. No target noise (as the exported step).
+    :attr:`height_pull` (off by default, as in ``Transition``): the root's height error closed over the frames left,
+    in numpy between the steps, as ``Transition`` does for a transition on retargeted clips. ``int8``: the quantized
+    step graph, where the export has one."""
 
     def __init__(self, path: str | os.PathLike, spec, threads: int | None = None, int8: bool = False):
         step_path, sc = read_sidecar(path)
@@ -97,6 +99,8 @@ class GraphRunner(Runner):
         self._state: dict = {}
         self.positions = self.rotations = self.states = self.phases = None
         self.theta = self.origin = None
+        self.height_pull = False
+        self._target_height = None
 
     def _array(self, x) -> np.ndarray:
         return np.asarray(x, dtype=np.float64)
@@ -105,6 +109,7 @@ class GraphRunner(Runner):
         if noise_seed is not None:
             raise DataError("the exported step graph generates without target noise (noise_seed)")
         self.theta, self.origin = window.theta, window.origin  # the window frame (float64)
+        self._target_height = np.asarray(window.pos[:, -1, 0, 1], dtype=np.float32)  # the target root's, window frame
         f32 = lambda x: np.ascontiguousarray(x, dtype=np.float32)  # noqa: E731
         B, T, P = window.pos.shape[:3]
         pose = pose_vector(window.pos.reshape(B * T, P, 3), window.vel.reshape(B * T, P, 3),
@@ -141,7 +146,16 @@ class GraphRunner(Runner):
     def _advance(self, i: int) -> Pose:
         s = self._state
         names = self.sidecar["step_outputs"]
-        out = dict(zip(names, self._run(s["pose"], s["phase"], [s[n] for n in self._recurrent], self.frames - 1 - i)))
+        tta = self.frames - 1 - i
+        out = dict(zip(names, self._run(s["pose"], s["phase"], [s[n] for n in self._recurrent], tta)))
+        if self.height_pull:  # Transition._frame_step's: the root's height error closed in equal parts over the rest
+            pose, P = out["next_pose"].copy(), len(self.spec.position_joints)
+            dy = (self._target_height - pose[:, 1]) / np.float32(tta + 1)
+            pose[:, 1:3 * P:3] += dy[:, None]
+            pose[:, pose.shape[1] - 3 * P + 1::3] += dy[:, None]
+            out["next_pose"] = pose
+            out["positions"] = out["positions"].copy()
+            out["positions"][..., 1] += dy[:, None]
         self._state = {n: out[f"next_{n}"] for n in self.state_names}
         self.positions[i], self.rotations[i] = out["positions"], out["rotations"]
         self.states[i] = self._state["pose"]
