@@ -211,6 +211,18 @@ def test_to_euler_round_trip(order, rng):
     np.testing.assert_allclose(quat.to_euler(torch.tensor(q), order), e, atol=1e-12)
 
 
+@pytest.mark.parametrize("order", ORDERS)
+def test_to_euler_without_scipy_gives_scipys_angles(order, rng):
+    """The torch-free runtime's install has no scipy: quat.to_euler_numpy gives scipy's angles, at gimbal lock too
+    (the middle angle at ±90°, the third set to 0 as scipy sets it)."""
+    q = rand_quat(rng, (200,))
+    np.testing.assert_allclose(quat.to_euler_numpy(q, order), quat.to_euler(q, order), atol=1e-9)
+    lock = quat.from_euler(np.array([[0.4, np.pi / 2, 0.0], [-1.1, -np.pi / 2, 0.0]]), order)
+    e = quat.to_euler_numpy(lock, order)
+    assert_same_rotation(quat.from_euler(e, order), lock, atol=1e-9)
+    np.testing.assert_allclose(np.abs(e[:, 1]), np.pi / 2, atol=1e-9)
+
+
 def test_to_euler_known_value():
     q = axis_angle(Y, 30.0)
     np.testing.assert_allclose(np.rad2deg(quat.to_euler(q, "ZXY")), [0, 0, 30], atol=1e-10)
