@@ -183,3 +183,34 @@ def test_bad_input_is_one_line(exports, tmp_path, capsys):
         assert main(["export-onnx", "--out", str(out), "--character", str(clip)]) == 2
         err = capsys.readouterr().err.strip()
         assert says in err and len(err.splitlines()) == 1 and not list(out.parent.iterdir())
+
+
+@pytest.mark.slow
+def test_the_runtime_runs_in_a_venv_without_torch(exports, tmp_path):
+    """A fresh venv with rsmt (no dependencies), numpy and onnxruntime alone, pinned by constraints.txt (pip's own
+    configuration finds them): the BVH transition and the character's give what they give here."""
+    from pathlib import Path
+
+    ROOT = Path(__file__).resolve().parents[1]
+    venv = tmp_path / "venv"
+    subprocess.run([sys.executable, "-m", "venv", str(venv)], check=True)
+    py = venv / "bin" / "python"
+    pip = [str(py), "-m", "pip", "install", "-q", "-c", str(ROOT / "constraints.txt")]
+    subprocess.run([*pip, "--no-deps", str(ROOT)], check=True, capture_output=True)
+    subprocess.run([*pip, "numpy>=2.0,<3", "onnxruntime>=1.18,<2"], check=True, capture_output=True)
+    assert subprocess.run([str(py), "-c", "import torch"], capture_output=True).returncode != 0
+    assert subprocess.run([str(py), "-c", "import scipy"], capture_output=True).returncode != 0
+    npz = tmp_path / "out.npz"
+    done = subprocess.run([str(py), "-c", RUN_WITHOUT_TORCH, str(exports["mixamo"]), str(WALK), str(RUN),
+                           str(ACTIVE), str(MIXAMO), str(npz)], capture_output=True, text=True, cwd=tmp_path)
+    assert done.returncode == 0 and done.stdout.strip() == "ok", done.stderr[-3000:]
+    from rsmt.runtime import Runtime
+
+    rt = Runtime(exports["mixamo"], threads=1)
+    bvh, _ = rt.transition(WALK, 40, RUN, 60, 30, ACTIVE)
+    m = read_bvh(MIXAMO).to_motion(root=rt.character.skeleton.names[0])
+    arrays = (m.rotations, m.root_positions)
+    char = rt.character_transition(arrays, 40, arrays, 68, 30, rt.load_clip(ACTIVE)[1])
+    got = np.load(npz)
+    assert np.abs(got["character"] - char.positions()).max() < 1e-9
+    assert np.abs(got["model"] - bvh.to_motion(root="Hips").positions()).max() < 1e-9
