@@ -183,6 +183,8 @@ def test_bad_input_is_one_line(exports, tmp_path, capsys):
         assert main(["export-onnx", "--out", str(out), "--character", str(clip)]) == 2
         err = capsys.readouterr().err.strip()
         assert says in err and len(err.splitlines()) == 1 and not list(out.parent.iterdir())
+    assert main(["export-onnx", "--out", str(out), "--map", str(tmp_path / "map.json")]) == 2
+    assert "--map gives the joint roles of --character" in capsys.readouterr().err
 
 
 @pytest.mark.slow

@@ -37,7 +37,7 @@ EXAMPLES = {
     "demo": "rsmt demo --out demo-output",
     "benchmark": "rsmt benchmark --data cache/bandai --json bench.json --report bench.md",
     "sequence": "rsmt sequence --plan plan.json --out long.bvh --preview long.gif",
-    "export-onnx": "rsmt export-onnx --out rsmt.onnx [--int8]",
+    "export-onnx": "rsmt export-onnx --out rsmt.onnx [--int8] [--character my_character.bvh [--map map.json]]",
     "studio": "rsmt studio [--port 8000] [--clips my-clips/] [--checkpoint runs/sampler] [--no-browser]",
     "label-phase": "rsmt label-phase --data cache/bandai [--phase runs/phase]",
     "phase": "rsmt phase tests/data/bandai/dataset-2_walk_normal_001.bvh --plot walk_phase.png --json walk_phase.json",
@@ -527,6 +527,8 @@ def cmd_export_onnx(args) -> int:
     from rsmt.export.onnx import export_checkpoint
     from rsmt.motion.retarget import load_map
 
+    if args.map and not args.character:
+        raise RsmtError("--map gives the joint roles of --character CHAR.bvh: give the character too")
     given = load_map(args.map)[0] if args.map else None
     print(export_checkpoint(args.checkpoint, args.out, int8=args.int8, character=args.character, given=given))
     return 0
