@@ -27,13 +27,27 @@ WORLD_CM = 0.1  # tests/test_onnx.py's bound of the folded step's world pose on 
 
 @pytest.fixture(scope="module")
 def exports(tmp_path_factory):
-    """The bundled model exported once per character by the command (its graphs also serve the model's skeleton)."""
-    out = {}
-    for name, (clip, *_) in CHARACTERS.items():
-        path = tmp_path_factory.mktemp(name) / "m.onnx"
-        assert main(["export-onnx", "--out", str(path), "--character", str(clip)]) == 0
-        out[name] = path
-    return out
+    """The bundled model exported by the command for the Mixamo character (its graphs also serve the model's
+    skeleton); for CMU the same graphs beside the character file the command writes for it (character_entry)."""
+    import shutil
+
+    from rsmt.export.onnx import character_entry
+    from rsmt.inference.transition import Transition
+    from rsmt.io import atomic_write_json
+
+    path = tmp_path_factory.mktemp("mixamo") / "m.onnx"
+    assert main(["export-onnx", "--out", str(path), "--character", str(MIXAMO)]) == 0
+    cmu = tmp_path_factory.mktemp("cmu") / "m.onnx"
+    for f in path.parent.iterdir():
+        if f.name != "m.character.json":
+            shutil.copy(f, cmu.parent / f.name)
+    e = Transition()
+    entry = character_entry(CMU, e.skeleton, e.spec.spec)
+    atomic_write_json(cmu.with_suffix(".character.json"), entry)
+    sc = json.loads(cmu.with_suffix(".json").read_text())
+    sc.update(character_joints=entry["joints"], character_units=entry["units"])
+    atomic_write_json(cmu.with_suffix(".json"), sc)
+    return {"mixamo": path, "cmu": cmu}
 
 
 def _cli(tmp_path, context, target, frames, style, name="ref.bvh"):
