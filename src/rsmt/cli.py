@@ -525,7 +525,7 @@ def cmd_sequence(args) -> int:
 
 def cmd_export_onnx(args) -> int:
     from rsmt.export.onnx import export_checkpoint
-    from rsmt.motion.retarget import load_map
+    from rsmt.motion.humanoid import load_map
 
     if args.map and not args.character:
         raise RsmtError("--map gives the joint roles of --character CHAR.bvh: give the character too")

@@ -121,7 +121,7 @@ def character_entry(path: str | Path, skeleton, spec, given: dict | None = None)
     context clip of that file (:func:`rsmt.data.foreign.between_model`), for :class:`rsmt.runtime.Character`."""
     from rsmt.data.foreign import between_model
     from rsmt.motion.bvh import read_bvh
-    from rsmt.motion.retarget import body_height, guess_units, humanoid_of
+    from rsmt.motion.humanoid import body_height, guess_units, humanoid_of
 
     bvh = read_bvh(path)
     if spec.root in bvh.names and bvh.to_motion(root=spec.root).skeleton.names == skeleton.names:

@@ -32,57 +32,23 @@ from rsmt.data.runner import MAX_FRAMES, land
 from rsmt.errors import DataError, SkeletonError
 from rsmt.motion import quat
 from rsmt.motion.bvh import BvhFile, motion_into_template
+from rsmt.motion.ik import leg_chains, two_bone
 from rsmt.motion.motion import Motion
 from rsmt.motion.retarget import Retargeter
 from rsmt.motion.skeleton import Skeleton, fk_levels, fk_positions, ik
 from rsmt.motion.spec import SkeletonSpec
 from rsmt.runtime.graphs import GraphRunner, PhaseGraph, read_sidecar
 
-__all__ = ["Character", "Runtime", "project_bones", "two_bone"]
-
-SOFT_ZONE = 0.01  # rsmt.models.manifold.SOFT_ZONE: the share of a leg's length over which its IK eases (soft IK)
-
-
-def leg_chains(parents, feet) -> list[tuple[int, int, int]]:
-    """(hip, knee, ankle) of each leg (:func:`rsmt.models.manifold.leg_chains`)."""
-    out = []
-    for a in feet:
-        k = parents[a]
-        if k in feet or k <= 0:
-            continue
-        out.append((parents[k], k, a))
-    return out
-
+__all__ = ["Character", "Runtime", "project_bones"]
 
 def _norm(x):
     return np.sqrt((x * x).sum(-1, keepdims=True))
 
 
-def two_bone(hip, knee, ankle, l1: float, l2: float):
-    """Two-bone IK in numpy, :func:`rsmt.models.manifold.two_bone`: (knee, ankle) of a leg of thigh l1 and shin l2 from
-    ``hip`` towards ``ankle`` (soft near full extension), the knee in the plane of hip, ankle and ``knee``."""
-    v = ankle - hip
-    d = np.maximum(_norm(v), 1e-6)
-    u = v / d
-    soft = SOFT_ZONE * (l1 + l2)
-    start = l1 + l2 - soft
-    d = np.maximum(d, abs(l1 - l2) + 1e-3)
-    d = np.where(d > start, start + soft * (1 - np.exp(-(d - start) / soft)), d)
-    x = (l1 * l1 - l2 * l2 + d * d) / (2 * d)
-    y = np.sqrt(np.maximum(l1 * l1 - x * x, 1e-8))
-    side = knee - hip
-    side = side - (side * u).sum(-1, keepdims=True) * u
-    n = _norm(side)
-    fallback = np.where(np.abs(u[..., 2:3]) < 0.9, np.array([0.0, 0.0, 1.0]), np.array([1.0, 0.0, 0.0]))
-    fallback = fallback - (fallback * u).sum(-1, keepdims=True) * u
-    side = np.where(n > 1e-4, side, fallback)
-    side = side / np.maximum(_norm(side), 1e-8)
-    return hip + u * x + side * y, hip + u * d
-
-
 def project_bones(positions, parents, lengths, legs) -> np.ndarray:
-    """Every bone given the skeleton's length, parents first, each leg's knee and ankle by :func:`two_bone` so that the
-    ankle stays where it was predicted (``SkeletonOps.project_bones(keep_ankles=True)``, docs/design.md §3.3)."""
+    """Every bone given the skeleton's length, parents first, each leg's knee and ankle by
+    :func:`rsmt.motion.ik.two_bone` so that the ankle stays where it was predicted
+    (``SkeletonOps.project_bones(keep_ankles=True)``, docs/design.md §3.3)."""
     knee_of = {k: (h, a) for h, k, a in legs}
     out = [None] * len(parents)
     out[0] = positions[..., 0, :]
