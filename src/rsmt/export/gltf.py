@@ -82,7 +82,7 @@ def metres_per_unit(clip, units: str | float | None = None) -> tuple[float, str]
             raise RsmtError(f"glTF units {units!r}: expected one of {', '.join(METRES_PER)} or metres per unit")
         return METRES_PER[units], units
     from rsmt.motion.bvh import BvhFile
-    from rsmt.motion.retarget import body_height, find_roles, guess_units
+    from rsmt.motion.humanoid import body_height, find_roles, guess_units
 
     motion = clip.to_motion() if isinstance(clip, BvhFile) else clip
     try:
