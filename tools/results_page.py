@@ -69,6 +69,8 @@ SOURCES = {
     "speed-paper.json": ("python benchmarks/speed.py --config paper --json benchmarks/results/speed-paper.json",
                          "the paper's sizes with random weights (speed does not depend on the weights)"),
     "studio-speed.json": ("OMP_NUM_THREADS=1 python benchmarks/studio_speed.py", ""),
+    "runtime.json": ("python benchmarks/runtime.py --export M.onnx --json benchmarks/results/runtime.json --sizes",
+                     "`M.onnx`: `rsmt export-onnx --int8 --character tests/data/mixamo/idle.bvh`"),
     "train-speed-sampler.json": (
         "python benchmarks/train_speed.py --trainer sampler --data cache/bandai --rounds 2 --updates 8 "
         "--baseline-src BEFORE/src --json benchmarks/results/train-speed-sampler.json",
@@ -340,6 +342,16 @@ def speed(s: dict, p: dict, studio: dict) -> list[str]:
     return out
 
 
+def runtime(r: dict) -> list[str]:
+    """The torch-free runtime (docs/engines.md): its batch-1 step, a character's transition, the install sizes."""
+    step = {s["int8"]: s["median_ms"] for s in r["step"] if s["batch"] == 1}
+    load_avg = r.get("load_average_1min", {})
+    return [f"`rsmt.runtime` (no torch; load {load_avg.get('start')}→{load_avg.get('end')}): batch-1 step "
+            f"{step[False]:.2f} ms, int8 {step[True]:.2f}; a Mixamo transition "
+            f"{r['per_transition']['character_transition_30_frames']['median_ms']:.0f} ms; installed "
+            f"{r['install']['runtime']['total_mb']:.0f} MiB (full: {r['install']['full']['total_mb']:.0f}).", ""]
+
+
 def training_speed(files: dict[str, dict], levers: dict) -> list[str]:
     rows = []
     for name, t in files.items():
@@ -379,7 +391,8 @@ def page() -> str:
     lines += unseen_style(load("unseen-style.json")) + source("unseen-style.json", seen=seen)
     lines += cross_dataset(load("cross-dataset.json")) + source("cross-dataset.json", seen=seen)
     lines += speed(load("speed-small.json"), load("speed-paper.json"), load("studio-speed.json"))
-    lines += source("speed-small.json", "speed-paper.json", "studio-speed.json", seen=seen)
+    lines += runtime(load("runtime.json"))
+    lines += source("speed-small.json", "speed-paper.json", "studio-speed.json", "runtime.json", seen=seen)
     lines += training_speed(trains, load("train-levers.json"))
     lines += source("train-speed-sampler.json", "train-levers.json", seen=seen)
     return "\n".join(lines).rstrip() + "\n"

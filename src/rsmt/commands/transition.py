@@ -29,14 +29,23 @@ def _roles(args) -> dict | None:
     return load_map(args.map)[0] if getattr(args, "map", None) else None
 
 
+def _save(path, bvh) -> str:
+    """Write ``bvh``: BVH, or glTF 2.0 for a .glb / .gltf path (:mod:`rsmt.export.gltf`); a note for the message."""
+    from rsmt.export.gltf import is_gltf, write_gltf
+
+    if is_gltf(path):
+        return f"; glTF {write_gltf(path, bvh)}"
+    write_bvh(path, bvh)
+    return ""
+
+
 def _write(path, ctx_bvh, back, out) -> str:
     """Write ``out`` (the model's skeleton) in the context clip's hierarchy; a note for the message."""
     if back is None:
-        write_bvh(path, motion_into_template(ctx_bvh, out))
-        return ""
-    write_bvh(path, back.to_file(out))
+        return _save(path, motion_into_template(ctx_bvh, out))
+    units = _save(path, back.to_file(out))
     return (f" (retargeted from and back onto the context clip's {len(ctx_bvh.names)}-joint skeleton; written at "
-            f"{ctx_bvh.fps:g} fps)")
+            f"{ctx_bvh.fps:g} fps){units}")
 
 
 def frame_at(motion: Motion, frame: int, fps: float, what: str) -> int:
@@ -178,7 +187,8 @@ def register(sub) -> None:
     s.add_argument("--target", required=True, metavar="CLIP.bvh:FRAME", help="the pose to reach")
     s.add_argument("--frames", required=True, type=int, help="frames to generate (the last one is the target)")
     s.add_argument("--style", required=True, help="style clip (BVH, at least 4 s)")
-    s.add_argument("--out", required=True, help="output BVH: the context frames, then the generated frames")
+    s.add_argument("--out", required=True, help="output BVH (or .glb / .gltf: glTF 2.0, metres): the "
+                   "context frames, then the generated frames")
     s.add_argument("--preview", default=None, help="also write an animated preview (.gif or .mp4)")
     s.add_argument("--offset", nargs=2, type=float, default=None, metavar=("X", "Z"),
                    help="move the target's root by X, Z cm")

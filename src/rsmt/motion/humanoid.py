@@ -59,6 +59,15 @@ class HumanoidMap:
         return float(np.mean([_path_length(self.skeleton, self.joints[f"{s}_hip"], self.joints[f"{s}_ankle"])
                               for s in SIDES]))
 
+    def to_json(self) -> dict:
+        return {"skeleton": self.skeleton.to_json(), "joints": {r: int(j) for r, j in self.joints.items()},
+                "spine": [int(j) for j in self.spine]}
+
+    @classmethod
+    def from_json(cls, d: dict) -> "HumanoidMap":
+        return cls(Skeleton.from_json(d["skeleton"]), {r: int(j) for r, j in d["joints"].items()},
+                   [int(j) for j in d.get("spine", [])])
+
 
 def _path(sk: Skeleton, a: int, b: int) -> list[int] | None:
     """Joints from ``a`` down to ``b`` (inclusive), or None if ``a`` is not an ancestor of ``b``."""

@@ -153,6 +153,29 @@ class Retargeter:
             levels = (ankle_height(dst_ref, dst), toe)
         return cls(src, dst, weights, anchor, aims, fit, align, scale, same, feet, floor, lift, levels)
 
+    def to_json(self) -> dict:
+        """Everything :meth:`apply` reads, as JSON (exact: float64 values round-trip through JSON); what
+        ``rsmt export-onnx --character`` stores for :mod:`rsmt.runtime`."""
+        return {"src": self.src.to_json(), "dst": self.dst.to_json(), "weights": self.weights.tolist(),
+                "anchor": self.anchor.tolist(), "fit": self.fit.tolist(), "align": self.align.tolist(),
+                "aims": [[[int(a), int(b), np.asarray(r, dtype=np.float64).tolist()] for a, b, r in found]
+                         for found in self.aims],
+                "scale": float(self.scale), "same_name": self.same_name.tolist(), "feet": bool(self.feet),
+                "floor_offset": float(self.floor_offset), "toe_lift": float(self.toe_lift),
+                "floor_levels": None if self.floor_levels is None else [None if v is None else float(v)
+                                                                         for v in self.floor_levels],
+                "keep_above_floor": bool(self.keep_above_floor)}
+
+    @classmethod
+    def from_json(cls, d: dict) -> "Retargeter":
+        levels = d.get("floor_levels")
+        return cls(HumanoidMap.from_json(d["src"]), HumanoidMap.from_json(d["dst"]),
+                   np.asarray(d["weights"], dtype=np.float64), np.asarray(d["anchor"], dtype=np.int64),
+                   [[(int(a), int(b), np.asarray(r, dtype=np.float64)) for a, b, r in found] for found in d["aims"]],
+                   np.asarray(d["fit"], dtype=bool), np.asarray(d["align"], dtype=np.float64), float(d["scale"]),
+                   np.asarray(d["same_name"], dtype=np.int64), bool(d["feet"]), float(d["floor_offset"]),
+                   float(d["toe_lift"]), None if levels is None else tuple(levels), bool(d["keep_above_floor"]))
+
     def apply(self, motion: Motion) -> Motion:
         """The motion on the destination skeleton, same frames and frame rate; root scaled by :attr:`scale`."""
         ss, ds = self.src.skeleton, self.dst.skeleton
