@@ -45,7 +45,7 @@ from rsmt.evaluation.scoring import evaluate
 from rsmt.evaluation.studies import footer, load_engines, publish
 from rsmt.evaluation.style_controls import judged_as
 from rsmt.evaluation.windows import build_windows, style_donors, trained_takes
-from rsmt.models.judge import STATIC, motion_features
+from rsmt.models.judge import STATIC, JudgeConfig, StyleJudge, motion_features
 from rsmt.training.classifier import JudgeCrops, JudgeTrainConfig, fitting_clips
 
 L = 40
@@ -105,32 +105,20 @@ class NeighbourJudge(StatsJudge):
         return np.log(votes + 1e-6)
 
 
-class GRUNet(torch.nn.Module):
-    """A one-layer GRU over the frames, its last state and its mean state over the frames into a linear head."""
-
-    def __init__(self, features: int, classes: int, hidden: int = 96):
-        super().__init__()
-        self.gru = torch.nn.GRU(features, hidden, batch_first=True)
-        self.head = torch.nn.Linear(2 * hidden, classes)
-
-    def forward(self, x: torch.Tensor) -> torch.Tensor:
-        h, last = self.gru(x)
-        return self.head(torch.cat([last[0], h.mean(1)], dim=-1))
-
-
 class RecurrentJudge(StatsJudge):
-    """A recurrent network over the standardised per-frame motion features, fitted here: a temporal model, as the
-    bundled judge is, of another architecture (a GRU, no convolution, no pooling over a dilated stack)."""
+    """A recurrent network over the per-frame motion features, fitted here: a temporal model, as the bundled judge
+    is, of another architecture: the library's recurrent style judge (:class:`rsmt.models.judge.StyleJudge`,
+    ``architecture="recurrent"``: a GRU, no convolution, no pooling over a dilated stack; it standardises its
+    inputs), trained by this script on another seed and schedule."""
 
-    def __init__(self, spec, styles, mean, std, net, sessions):
-        super().__init__(spec, styles, mean, std, None, None, sessions)
+    def __init__(self, spec, styles, net: StyleJudge, sessions):
+        super().__init__(spec, styles, None, None, None, None, sessions)
         self.net = net.eval()
 
     def logits(self, positions, rotations) -> np.ndarray:
         p, q = np.asarray(positions, np.float64), np.asarray(rotations, np.float64)
-        x = (motion_features(p, q, self.spec) - self.mean) / self.std
         with torch.no_grad():
-            return self.net(torch.from_numpy(x).float()).double().numpy()
+            return self.net(torch.from_numpy(motion_features(p, q, self.spec)).float()).double().numpy()
 
 
 def fit_recurrent(crops, t, styles, sessions, batches: int, seed: int) -> tuple[RecurrentJudge, dict]:
@@ -139,9 +127,10 @@ def fit_recurrent(crops, t, styles, sessions, batches: int, seed: int) -> tuple[
     first = np.concatenate([crops.train_batch(s, t).features.numpy() for s in range(8)])
     mean, std = first.mean((0, 1)), np.maximum(first.std((0, 1)), 1e-6)
     torch.manual_seed(seed)
-    net = GRUNet(first.shape[-1], len(styles) + 1)
+    cfg = JudgeConfig(features=int(first.shape[-1]), num_styles=len(styles),
+                      channels=96, dropout=0.0, architecture="recurrent")
+    net = StyleJudge(cfg, {"mean": mean, "std": std})
     opt = torch.optim.Adam(net.parameters(), lr=2e-3)
-    m, sd = torch.from_numpy(mean).float(), torch.from_numpy(std).float()
     updates, right, seen, static = batches * 8, 0, 0, 0
     for step in range(updates):
         if step == updates * 4 // 5:
@@ -149,16 +138,16 @@ def fit_recurrent(crops, t, styles, sessions, batches: int, seed: int) -> tuple[
                 g["lr"] = 2e-4
         b = crops.train_batch(step, t)
         static += int((b.labels == len(styles)).sum())
-        z = net((b.features.float() - m) / sd)
+        z = net(b.features.float())
         loss = torch.nn.functional.cross_entropy(z, b.labels)
         opt.zero_grad()
         loss.backward()
         opt.step()
         if step >= updates - 40:  # the training accuracy of the last 40 batches
             right, seen = right + int((z.argmax(-1) == b.labels).sum()), seen + len(b.labels)
-    judge = RecurrentJudge(crops.spec, styles, mean, std, net, sessions)
+    judge = RecurrentJudge(crops.spec, styles, net.eval(), sessions)
     return judge, {"crops": updates * t.batch_size, "static_crops": static, "train_accuracy": right / seen,
-                   "updates": updates, "hidden": net.gru.hidden_size, "features": int(first.shape[-1])}
+                   "updates": updates, "hidden": cfg.channels, "features": int(first.shape[-1])}
 
 
 def fit(cache, styles: list[str], sessions, seed: int, batches: int, l2: float,
