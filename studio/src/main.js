@@ -1,6 +1,7 @@
 // rsmt studio: the page. Plain modules: engine.js (the ONNX game loop), view.js (three.js), this file (the UI).
 import { View, Skeletons } from './view.js';
 import { loadModel, Runner, decode } from './engine.js';
+import { turnedPose } from './pose.js';
 
 const $ = (id) => document.getElementById(id);
 const base = new URL('./', import.meta.url); // /static/
@@ -97,16 +98,7 @@ function labels() {
 // the target pose at its frame, turned about its root and moved by the handle: (J, 3)
 function ghostPose(c, frame, turnDeg, dx, dz) {
   const J = app.info.parents.length, o = frame * J * 3;
-  const p = c.positions.subarray(o, o + J * 3);
-  const out = new Float32Array(J * 3), a = (turnDeg * Math.PI) / 180, cs = Math.cos(a), sn = Math.sin(a);
-  const rx = p[0], rz = p[2];
-  for (let j = 0; j < J; j++) {
-    const x = p[j * 3] - rx, z = p[j * 3 + 2] - rz;
-    out[j * 3] = x * cs + z * sn + rx + dx;
-    out[j * 3 + 1] = p[j * 3 + 1];
-    out[j * 3 + 2] = -x * sn + z * cs + rz + dz;
-  }
-  return out;
+  return turnedPose(c.positions.subarray(o, o + J * 3), J, turnDeg, dx, dz);
 }
 
 // the orbit camera's centre between the context and the target (on clip changes, not while scrubbing)
