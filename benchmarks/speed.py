@@ -6,7 +6,7 @@ Measures one frame for every character of a batch (sampler + manifold decoder + 
 
 - PyTorch: eager as the engine runs by default, inference mode on 1 and on all cores, bf16 autocast,
   ``Transition.compile()`` (torch.compile, inductor, frozen weights), and the folded step that the ONNX export writes
-  (:class:`rsmt.export.fused.FusedRunner`), eager and compiled;
+  (:class:`rsmt.export.runners.FusedRunner`), eager and compiled;
 - ONNX Runtime (:class:`rsmt.export.onnx.OnnxRunner` over the exported prepare and step graphs, I/O bound to
   preallocated buffers): float32 and the int8 step graph (dynamic quantization), on 1 and on all cores.
 
@@ -42,8 +42,8 @@ import torch
 
 from rsmt.assets import bundled
 from rsmt.data.constants import CONTEXT_FRAMES
-from rsmt.export.fused import FusedRunner
 from rsmt.export.onnx import OnnxRunner, cpu_flags, export
+from rsmt.export.runners import FusedRunner
 from rsmt.inference.transition import Transition
 from rsmt.models.manifold import ManifoldConfig, MixtureLinear, PhaseManifold
 from rsmt.models.sampler import SamplerConfig, StyleSampler
@@ -144,7 +144,7 @@ class TorchBackend(Backend):
 
 
 class FusedBackend(Backend):
-    """The folded step (the exported graph's computation) in PyTorch: :class:`rsmt.export.fused.FusedRunner`."""
+    """The folded step (the exported graph's computation) in PyTorch: :class:`rsmt.export.runners.FusedRunner`."""
 
     kind = "pytorch"
 

@@ -59,8 +59,8 @@ def test_the_export_names_the_grus_one_state_tensor(gru_run):
 def test_every_runner_runs_the_same_gru_transition(gru_run):
     """The eager engine, the folded step in PyTorch and the exported graphs in onnxruntime (float32) give the same
     world poses, within the LSTM runners' bounds (tests/test_runner.py)."""
-    from rsmt.export.fused import FusedRunner
     from rsmt.export.onnx import OnnxRunner
+    from rsmt.export.runners import FusedRunner
     from rsmt.models.cores import GRUState
 
     _, engine, onnx, _ = gru_run

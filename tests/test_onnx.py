@@ -8,8 +8,9 @@ import pytest
 import torch
 import torch.nn.functional as F
 
-from rsmt.export.fused import fused, pose_vector, window_inputs
+from rsmt.export.fused import fused
 from rsmt.export.onnx import example_inputs, export
+from rsmt.export.packing import pose_vector, window_inputs
 
 
 def _frame(batch):
@@ -182,7 +183,7 @@ def test_onnx_runner_matches_the_engine_in_world_coordinates(engine, tmp_path):
 
 def test_fused_runner_in_pytorch_gives_the_engines_world_poses(engine):
     """The folded step without onnxruntime (FusedRunner, eager) gives the engine's world poses and attention."""
-    from rsmt.export.fused import FusedRunner
+    from rsmt.export.runners import FusedRunner
 
     args = _transitions(engine, 3)
     ref_p, ref_q = _rollout(engine, args, 30)

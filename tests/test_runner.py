@@ -13,8 +13,8 @@ from test_onnx import _rollout, _transitions
 
 @pytest.fixture(scope="module")
 def runners(engine, tmp_path_factory):
-    from rsmt.export.fused import FusedRunner
     from rsmt.export.onnx import OnnxRunner, export
+    from rsmt.export.runners import FusedRunner
     from rsmt.inference.transition import Transition
 
     out = tmp_path_factory.mktemp("runner") / "m.onnx"
@@ -100,7 +100,7 @@ def test_another_recurrent_core_runs_in_the_engine_unchanged(engine):
     import torch
 
     from rsmt.errors import RsmtError
-    from rsmt.export.fused import FusedRunner
+    from rsmt.export.runners import FusedRunner
     from rsmt.inference.transition import Transition
 
     class RNNState(NamedTuple):
@@ -140,8 +140,8 @@ def test_every_runner_takes_the_style_strength_of_a_sampler_with_a_null_style(dr
     exported graphs (the prepare graph's style_strength input, (B,))."""
     import onnxruntime as ort
 
-    from rsmt.export.fused import FusedRunner
     from rsmt.export.onnx import PREPARE_IN, OnnxRunner, export
+    from rsmt.export.runners import FusedRunner
 
     e = dropout_engine
     sidecar = export(e.model, tmp_path / "m.onnx", e.config)

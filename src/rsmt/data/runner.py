@@ -1,7 +1,7 @@
 """The per-frame engine's contract, :class:`Runner`: ``start(...)`` once per transition, ``step()`` per frame, ``done``.
 
 Three runners implement it: the engine (:class:`rsmt.inference.transition.Transition`, the sampler in PyTorch), the
-folded step in PyTorch (:class:`rsmt.export.fused.FusedRunner`) and the exported graphs in onnxruntime
+folded step in PyTorch (:class:`rsmt.export.runners.FusedRunner`) and the exported graphs in onnxruntime
 (:class:`rsmt.export.onnx.OnnxRunner`). What they share is here, once: the argument checks, the window frame of a
 transition (facing +Z at the last context frame, origin under its root; see ``docs/conventions.md``), the warm-up of
 the recurrent state on the context, and the frame bookkeeping. A runner supplies its array type and four steps

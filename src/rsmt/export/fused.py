@@ -39,15 +39,13 @@ from __future__ import annotations
 import copy
 import inspect
 import math
-from typing import NamedTuple
 
-import numpy as np
 import torch
 from torch import nn
 from torch.nn import functional as F
 
-from rsmt.data.runner import Pose, Runner, Window, recorded_style_strength
 from rsmt.errors import RsmtError
+from rsmt.export.packing import pose_vector
 from rsmt.inference.world import WorldPose, _shepperd_map
 from rsmt.models.cores import frozen_linear as _linear
 from rsmt.models.cores import spec_of
@@ -360,23 +358,6 @@ class FusedPrepare(nn.Module):
                      + [self.lstm_tgt(p.target_code), self.dec1_tgt(p.target_code), target * self.offset_scale])
 
 
-def pose_vector(pos, vel, rot6d):
-    """(B, P, 3), (B, P, 3), (B, J, 6) -> the fused state's pose (B, 3P + 6J + 3P) (torch or numpy)."""
-    n = pos.shape[0]
-    parts = [pos.reshape(n, -1), rot6d.reshape(n, -1), vel.reshape(n, -1)]
-    return torch.cat(parts, 1) if isinstance(pos, torch.Tensor) else np.concatenate(parts, 1)
-
-
-def window_inputs(theta, origin):
-    """Window frame (yaw θ (B,), origin (B, 3)) -> the step's ``window_to_world`` (B, 3, 3) and ``window_quat``
-    (B, 4, 4), the yaw as matrices applied to row vectors (``world = v @ window_to_world + window_origin``,
-    ``q_world = q @ window_quat``), and ``window_origin`` (B, 1, 3). numpy float32."""
-    yaw, quat, origin = WorldPose.frame(torch.as_tensor(np.asarray(theta, dtype=np.float64)),
-                                        torch.as_tensor(np.asarray(origin, dtype=np.float64)))
-    f32 = lambda t: np.ascontiguousarray(t.numpy(), dtype=np.float32)  # noqa: E731
-    return f32(yaw.transpose(1, 2)), f32(quat.transpose(1, 2)), f32(origin[:, None])
-
-
 def world_pose(config: dict) -> WorldPose:
     """The :class:`WorldPose` of a checkpoint's skeleton and spec (``config`` as saved beside the weights)."""
     from rsmt.motion.skeleton import Skeleton
@@ -389,119 +370,8 @@ def world_pose(config: dict) -> WorldPose:
 
 def fused(sampler: StyleSampler, config: dict) -> tuple[FusedPrepare, FusedStep]:
     """The once-per-transition and per-frame modules of a sampler (eval mode, float32): what ``rsmt export-onnx``
-    writes and :class:`FusedRunner` runs."""
+    writes and :class:`rsmt.export.runners.FusedRunner` runs."""
     step = FusedStep(sampler.eval(), world_pose(config)).eval()
     return FusedPrepare(sampler, step).eval(), step
 
 
-class TransitionInputs(NamedTuple):
-    """A batch of transitions as the folded step reads them (numpy float32)."""
-
-    pose: np.ndarray  # (B, 12, D) window-frame poses: the 10 context frames, the frame before the target, the target
-    phase: np.ndarray  # (B, 10, 2M) context phases in the state's units
-    prepare: tuple  # the prepare inputs: style clip (B, 120, 12J), target pos, vel (B, P, 3), rot6d (B, J, 6)
-    window: tuple  # window_to_world, window_quat, window_origin
-
-
-def folded_inputs(window: Window, context_phase, style_clip, phase_scale) -> TransitionInputs:
-    """What :class:`FusedPrepare` and :class:`FusedStep` read of a batch of transitions: their window frame and frames
-    (:func:`rsmt.data.runner.window_frames`, computed in float64), the context phase, the style-clip features.
-    ``phase_scale`` (2M,): :attr:`FusedStep.phase_scale`."""
-    f32 = lambda x: np.ascontiguousarray(x, dtype=np.float32)  # noqa: E731
-    B, T, P = window.pos.shape[:3]
-    pose = pose_vector(window.pos.reshape(B * T, P, 3), window.vel.reshape(B * T, P, 3),
-                       window.rot6d.reshape(B * T, -1, 6)).reshape(B, T, -1)
-    phase = np.asarray(context_phase, dtype=np.float32) / np.asarray(phase_scale, dtype=np.float32)
-    prepare = (f32(style_clip), f32(window.pos[:, -1]), f32(window.vel[:, -1]), f32(window.rot6d[:, -1]))
-    return TransitionInputs(f32(pose), f32(phase), prepare, window_inputs(window.theta, window.origin))
-
-
-class FoldedRunner(Runner):
-    """What the runners of the folded step share (:class:`FusedRunner` here, :class:`rsmt.export.onnx.OnnxRunner`):
-    the inputs in float64 numpy (as the exported graphs' users build them), then :func:`folded_inputs`. The recurrent
-    state is the step's tensors after ``pose`` and ``phase``, in the order of ``state_names``. A subclass runs the
-    prepare graph in ``_transition`` and one step in ``_warm_up``, ``_ready`` and ``_advance``."""
-
-    def __init__(self, spec, num_joints: int, phase_scale):
-        super().__init__(spec, num_joints)
-        self.phase_scale = np.asarray(phase_scale, dtype=np.float32)
-        self.positions = self.rotations = self.attention = None  # (frames, B, J, ·) world history of the transition
-
-    def _array(self, x) -> np.ndarray:
-        return np.asarray(x, dtype=np.float64)
-
-    def _begin(self, window: Window, phase, style_clip, frames: int, style_strength=None):
-        x = folded_inputs(window, phase, style_clip, self.phase_scale)
-        return x, self._transition(x, frames, style_strength)
-
-    def _transition(self, x: TransitionInputs, frames: int, style_strength=None):
-        """The per-transition constants of the inputs ``x`` and the style strength (None: 1, or (B,) float32, checked)
-        (stored); returns the initial recurrent state."""
-        raise NotImplementedError
-
-
-class FusedRunner(FoldedRunner):
-    """The folded step in PyTorch, driven like :class:`rsmt.inference.transition.Transition` (``start(...)`` once per
-    transition, ``step()`` per frame for the batch, world poses out): what the exported graphs compute, without
-    onnxruntime. ``compile=True`` compiles the step with ``torch.compile`` (frozen weights; each new batch size
-    compiles first unless ``dynamic=True``). Like the exported step: no target noise, no ``height_pull``."""
-
-    def __init__(self, sampler: StyleSampler, config: dict, compile: bool = False, dynamic: bool = False):
-        from rsmt.motion.skeleton import Skeleton
-        from rsmt.motion.spec import SkeletonSpec
-
-        skeleton = Skeleton.from_json(config["skeleton"])
-        self.sampler = sampler
-        self.null_style = sampler.has_null_style
-        self.style_strength = recorded_style_strength(config)  # as Transition's default
-        self.prepare_module, self.step_module = fused(sampler, config)
-        super().__init__(SkeletonSpec.from_json(config["spec"]).bind(skeleton), skeleton.num_joints,
-                         self.step_module.phase_scale)
-        self._step = self.step_module
-        if compile:
-            self._step = torch.compile(self.step_module, dynamic=dynamic,
-                                       options={"freezing": True, "cpp_wrapper": True})
-        self._n_state = len(self.step_module.state_names)
-        self._consts, self._window, self._tta, self.state = (), (), (), ()
-
-    @torch.no_grad()
-    def start(self, context_positions, context_rotations, context_phase, target_positions, target_rotations,
-              frames: int, style_clip, style_strength=None) -> None:
-        """As :meth:`rsmt.export.onnx.OnnxRunner.start`."""
-        super().start(context_positions, context_rotations, context_phase, target_positions, target_rotations, frames,
-                      style_clip, style_strength=style_strength)
-
-    def _transition(self, x: TransitionInputs, frames: int, style_strength=None):
-        t = torch.from_numpy
-        strength = () if style_strength is None else (t(style_strength),)
-        self._consts = self.prepare_module(*map(t, x.prepare), *strength)
-        self._window = tuple(map(t, x.window))
-        B = x.pose.shape[0]
-        self._tta = (frames - 1 - torch.arange(frames))[:, None].expand(-1, B).contiguous().unbind(0)
-        return tuple(self.sampler.initial_state(B))
-
-    def _warm_up(self, x: TransitionInputs, k: int, tta: int, state):  # eager: its outputs are not used
-        t = torch.from_numpy
-        remaining = torch.full((x.pose.shape[0],), tta, dtype=torch.long)
-        out = self.step_module(t(x.pose[:, k]), t(x.phase[:, k]), *state, remaining, *self._window, *self._consts)
-        return out[2:self._n_state]
-
-    def _ready(self, x: TransitionInputs, k: int, state, frames: int) -> None:
-        t = torch.from_numpy
-        self.state = (t(x.pose[:, k]).contiguous(), t(x.phase[:, k]).contiguous(), *state)
-        B, J = x.pose.shape[0], self.num_joints
-        self.positions = torch.zeros(frames, B, J, 3)  # world
-        self.rotations = torch.zeros(frames, B, J, 4)
-        T = self._consts[2].shape[-1] if self.step_module.use_attention else 0  # s_keys (B, C, T')
-        self.attention = torch.zeros(frames, B, T) if self.step_module.use_attention else None
-
-    @torch.no_grad()
-    def _advance(self, i: int):
-        """The next frame of every transition in the batch: a ``Pose`` of (B, J, 3) and (B, J, 4) world tensors."""
-        out = self._step(*self.state, self._tta[i], *self._window, *self._consts)
-        n = self._n_state
-        self.state = out[:n]
-        self.positions[i], self.rotations[i] = out[n], out[n + 1]
-        if self.attention is not None:
-            self.attention[i] = out[n + 2][:, 0]
-        return Pose(self.positions[i], self.rotations[i])

@@ -39,7 +39,9 @@ import rsmt.cpu
 from rsmt.data.constants import STYLE_FRAMES
 from rsmt.data.runner import Pose, recorded_style_strength
 from rsmt.errors import RsmtError
-from rsmt.export.fused import STEP_STATE, FoldedRunner, TransitionInputs, fused, pose_vector, window_inputs
+from rsmt.export.fused import STEP_STATE, fused
+from rsmt.export.packing import TransitionInputs, pose_vector, window_inputs
+from rsmt.export.runners import FoldedRunner
 from rsmt.io import atomic_path, atomic_write_json
 from rsmt.models.cores import spec_of
 from rsmt.models.sampler import StyleSampler

@@ -10,7 +10,7 @@ a core reads, so that a new core is one entry here and a config choice:
   to frame, the folded step and the exported graphs name their state inputs after its fields (the ONNX inputs ``h``
   and ``c``, the outputs ``next_h`` and ``next_c``) and start them at zeros (:meth:`CoreSpec.state_shapes`);
 - :attr:`CoreSpec.folded`: the core's folded form, as :class:`rsmt.export.fused.FusedStep` runs it (and so the ONNX
-  step graph and :class:`rsmt.export.fused.FusedRunner`): ``folding(core)`` gives the input weight and the constant
+  step graph and :class:`rsmt.export.runners.FusedRunner`): ``folding(core)`` gives the input weight and the constant
   bias that the per-frame, per-transition and time-to-arrival contributions are folded from (rows in the folded
   order), ``Folded(core, input_weight)`` the module, ``forward(x, pre, *state) -> (output, next state tuple)`` with
   ``pre`` the tensors added to the input's contribution.

@@ -68,9 +68,9 @@ class Clip:
 
 def step_inputs(spec, phase_scale, cp, cr, ph, tp, tr, style):
     """The inputs of the exported graphs for a batch of transitions (world arrays as ``OnnxRunner.start`` takes them):
-    the window frame and its frames in float64, then :func:`rsmt.export.fused.folded_inputs`."""
+    the window frame and its frames in float64, then :func:`rsmt.export.packing.folded_inputs`."""
     from rsmt.data.runner import window_frames
-    from rsmt.export.fused import folded_inputs
+    from rsmt.export.packing import folded_inputs
 
     f64 = lambda x: np.asarray(x, dtype=np.float64)  # noqa: E731
     return folded_inputs(window_frames(spec, *map(f64, (cp, cr, tp, tr))), f64(ph), f64(style), phase_scale)
