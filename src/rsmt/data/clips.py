@@ -33,7 +33,7 @@ def load_clip(clip: str | Path | BvhFile | ClipSource, dataset: str | None = Non
               check: Callable[[Motion], None] | None = None) -> tuple[Motion, BoundSpec | None]:
     """A BVH clip on its skeleton description's root, and that description bound to the clip's skeleton.
 
-    ``clip``: a path, a BVH file already read, or a dataset's :class:`~rsmt.data.ClipSource` (its frame range
+    ``clip``: a path, a BVH file already read, or a dataset's :class:`~rsmt.data.sources.ClipSource` (its frame range
     is cut from the file, its labels go into ``meta`` with ``augmentation="none"``); otherwise ``meta["name"]`` is the
     file's stem. ``dataset`` / ``spec`` / ``generic``: which description (see the module). ``fps``: resample to it
     (default: the file's own rate). ``check``: called with the motion before the description is bound (a caller's own

@@ -6,7 +6,7 @@ folded step in PyTorch (:class:`rsmt.export.runners.FusedRunner`) and the export
 transition (facing +Z at the last context frame, origin under its root; see ``docs/conventions.md``), the warm-up of
 the recurrent state on the context, and the frame bookkeeping. A runner supplies its array type and four steps
 (:meth:`Runner._begin`, :meth:`Runner._warm_up`, :meth:`Runner._ready`, :meth:`Runner._advance`); the recurrent state
-passes through them as an opaque value (:mod:`rsmt.models.recurrent`).
+passes through them as an opaque value (:mod:`rsmt.models.cores`).
 """
 
 from __future__ import annotations

@@ -12,7 +12,7 @@ What the file holds:
   joint whose translation moves (the root; any joint whose position channels change), sampled at the clip's frame
   times (``i / fps``), LINEAR interpolation; quaternions are kept in one hemisphere from frame to frame;
 - units: glTF is metres, so every translation is converted from the clip's units. ``units=None`` guesses them from
-  the body's standing height (:func:`rsmt.motion.retarget.guess_units`: Bandai-Namco's and 100STYLE's clips are
+  the body's standing height (:func:`rsmt.motion.humanoid.guess_units`: Bandai-Namco's and 100STYLE's clips are
   centimetres; CMU's are its 1/0.45-inch units); the factor is recorded in ``asset.extras``.
 
 ``.glb`` writes one binary file, ``.gltf`` one JSON file with the buffer embedded as a data URI. Written atomically
@@ -31,7 +31,7 @@ from rsmt.errors import RsmtError
 from rsmt.motion import quat
 
 SUFFIXES = (".glb", ".gltf")
-# metres per unit of each unit name rsmt.motion.retarget.guess_units gives; "units" is CMU's 1/0.45 inch, the one
+# metres per unit of each unit name rsmt.motion.humanoid.guess_units gives; "units" is CMU's 1/0.45 inch, the one
 # common motion-capture convention it cannot name (the ASF skeletons' ":units length 0.45")
 METRES_PER = {"m": 1.0, "cm": 0.01, "mm": 0.001, "inches": 0.0254, "cmu": 0.0254 / 0.45}
 # CMU-unit bodies stand about 30 units tall (1.7 m at 5.64 cm a unit); the range guess_units leaves unnamed

@@ -7,7 +7,7 @@ in Python (onnxruntime).
   the FiLM vectors, attention keys/values of both style embeddings, the target's contributions to the recurrent
   core and the decoder, and the target offset out (:class:`rsmt.export.fused.FusedPrepare`).
 - ``step``: once per frame — those tensors, the window frame (``window_to_world``, ``window_quat``,
-  ``window_origin``: :func:`rsmt.export.fused.window_inputs`), the state (``pose``, ``phase``, the recurrent core's:
+  ``window_origin``: :func:`rsmt.export.packing.window_inputs`), the state (``pose``, ``phase``, the recurrent core's:
   the LSTM's ``h`` and ``c``, the GRU's ``h``; the sidecar's ``recurrent_state``)
   and the frames remaining (``tta``, int64) in; the next state, the world pose (joint positions (B, J, 3) and
   rotations (B, J, 4), (w, x, y, z)) and the attention weights (B, 1, T') out. Feed ``next_*`` back as the next
@@ -201,7 +201,7 @@ def export(sampler: StyleSampler, out: str | Path, config: dict, int8: bool = Fa
                               f"rotations of all {J} joints (6 each), the position joints' velocities (3 each)",
                "phase": "the phase vectors (interleaved A·cos, A·sin per channel) divided by phase_scale",
                "window_frame": "yaw theta (radians about +Y) and origin (world cm) of the last context frame; "
-                               "window_to_world, window_quat and window_origin as rsmt.export.fused.window_inputs "
+                               "window_to_world, window_quat and window_origin as rsmt.export.packing.window_inputs "
                                "builds them; world rotations are (w, x, y, z)"}
     atomic_write_json(out.with_suffix(".json"), sidecar)
     return sidecar

@@ -2,7 +2,7 @@
 :class:`rsmt.data.runner.Runner`) and :class:`PhaseGraph` (the phase model's labels).
 
 What :class:`rsmt.export.onnx.OnnxRunner` does, without PyTorch: the window inputs (:func:`window_inputs`, as
-:func:`rsmt.export.fused.window_inputs` builds them), the pose vectors (:func:`pose_vector`), then the prepare graph once
+:func:`rsmt.export.packing.window_inputs` builds them), the pose vectors (:func:`pose_vector`), then the prepare graph once
 per transition and the step graph once per frame, the ``next_*`` outputs fed back (``sidecar["feedback"]``).
 """
 
