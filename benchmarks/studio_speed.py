@@ -119,7 +119,7 @@ def main() -> int:
     t0 = time.time()
     load = [round(os.getloadavg()[0], 2)]
     studio = Studio(cache_dir=tempfile.mkdtemp(prefix="rsmt-studio-bench-"))
-    server = make_server(studio, 0)
+    server = make_server(studio, 0, token=None)  # a local script: no token (as --no-token)
     threading.Thread(target=server.serve_forever, daemon=True).start()
     url = f"http://127.0.0.1:{server.server_address[1]}/"
     styles = [c for c in studio.clips]

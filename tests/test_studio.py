@@ -43,21 +43,35 @@ def studio(tmp_path_factory):
     return Studio(cache_dir=str(tmp_path_factory.mktemp("studio-cache")))
 
 
+TOKEN = "test-token-for-the-studio"
+TOKENS = {}  # each served URL's token, as the page reads it from its URL
+
+
 @pytest.fixture(scope="module")
 def url(studio):
+    yield from serve(studio)
+
+
+def serve(studio):
+    """A served studio with its token: yields its URL (the token in TOKENS, sent by call())."""
     from rsmt.studio.server import make_server
 
-    server = make_server(studio, 0)
+    server = make_server(studio, 0, token=TOKEN)
     threading.Thread(target=server.serve_forever, daemon=True).start()
-    yield f"http://127.0.0.1:{server.server_address[1]}/"
-    server.shutdown()
-    server.server_close()
+    base = f"http://127.0.0.1:{server.server_address[1]}/"
+    TOKENS[base] = TOKEN
+    try:
+        yield base
+    finally:
+        server.shutdown()
+        server.server_close()
 
 
 def call(url, path, body=None, headers=None):
-    """(status, headers, body as JSON or bytes) of a GET (body None) or POST."""
+    """(status, headers, body as JSON or bytes) of a GET (body None) or POST, with the server's token."""
     data = body if body is None or isinstance(body, bytes) else json.dumps(body).encode()
-    req = urllib.request.Request(url + path.lstrip("/"), data=data, headers=headers or {})
+    headers = {**({"X-Rsmt-Token": TOKENS[url]} if url in TOKENS else {}), **(headers or {})}
+    req = urllib.request.Request(url + path.lstrip("/"), data=data, headers=headers)
     try:
         with urllib.request.urlopen(req, timeout=60) as r:
             status, h, raw = r.status, r.headers, r.read()
@@ -180,7 +194,7 @@ def test_style_strength_is_checked_and_fed_only_where_the_model_has_a_null_style
         status, _, err = call(url, "/api/transition", {**REQUEST, "style_strength": bad})
         assert status == 400 and "finite number >= 0" in err["error"] and "\n" not in err["error"], err
     plain = Studio(str(PLAIN_SAMPLER), cache_dir=str(tmp_path / "cache"))
-    server = make_server(plain, 0)
+    server = make_server(plain, 0, token=None)  # no token (as --no-token): every call answered
     threading.Thread(target=server.serve_forever, daemon=True).start()
     try:
         purl = f"http://127.0.0.1:{server.server_address[1]}/"
@@ -354,6 +368,10 @@ def test_cli_serves_and_reports_bad_arguments(studio, tmp_path):
         assert "skipped" in out and "snake.bvh" in out and "Angry_FW.bvh" not in out, out
         served = out.split("http://", 1)[1].split("/", 1)[0]
         assert served.startswith("127.0.0.1:")
+        token = out.split("?token=", 1)[1].split()[0]  # the printed URL's per-launch token
+        assert len(token) >= 32
+        assert call(f"http://{served}/", "/api/clips")[0] == 403  # not without it
+        TOKENS[f"http://{served}/"] = token
         status, _, clips_ = call(f"http://{served}/", "/api/clips")
         assert status == 200 and any(c["source"] == "folder" for c in clips_["clips"])
         assert any(c["name"] == "Angry_FW.bvh" and c["retargeted"] for c in clips_["clips"])
@@ -392,7 +410,7 @@ def page(url):
     driver = webdriver.Chrome(options=opts, service=Service(driver_path))
     driver.set_script_timeout(120)
     try:
-        driver.get(url + "?threads=1")
+        driver.get(url + f"?threads=1&token={TOKENS[url]}")
         assert driver.execute_async_script("window.studio.ready.then(arguments[0])"), \
             driver.find_element("id", "message").text
         yield driver
@@ -554,14 +572,11 @@ def test_page_style_strength_slider_starts_at_the_bundled_models_default(page):
 @pytest.fixture(scope="module")
 def dropout_studio(dropout_engine, tmp_path_factory):
     """The studio on an untrained sampler with a null style (the test's dropout sampler), served."""
-    from rsmt.studio.server import Studio, make_server
+    from rsmt.studio.server import Studio
 
     studio = Studio(str(dropout_engine.folder), cache_dir=str(tmp_path_factory.mktemp("studio-dropout-cache")))
-    server = make_server(studio, 0)
-    threading.Thread(target=server.serve_forever, daemon=True).start()
-    yield studio, f"http://127.0.0.1:{server.server_address[1]}/"
-    server.shutdown()
-    server.server_close()
+    for base in serve(studio):
+        yield studio, base
 
 
 def test_page_style_strength_changes_the_poses_as_onnx_runner_does(page, url, dropout_studio):
@@ -573,7 +588,7 @@ def test_page_style_strength_changes_the_poses_as_onnx_runner_does(page, url, dr
     runner = OnnxRunner(studio.model_dir / "rsmt.onnx", threads=1)
     J = studio.engine.skeleton.num_joints
     try:
-        page.get(durl + "?threads=1")
+        page.get(durl + f"?threads=1&token={TOKENS[durl]}")
         assert page.execute_async_script("window.studio.ready.then(arguments[0])"), \
             page.find_element("id", "message").text
         assert page.find_element("id", "style-strength").is_enabled()
@@ -593,5 +608,5 @@ def test_page_style_strength_changes_the_poses_as_onnx_runner_does(page, url, dr
             assert np.abs(rot - runner.rotations).max() < 1e-5, (w, np.abs(rot - runner.rotations).max())
         assert np.abs(got[0.0] - got[2.0]).max() > 1e-2
     finally:
-        page.get(url + "?threads=1")
+        page.get(url + f"?threads=1&token={TOKENS[url]}")
         assert page.execute_async_script("window.studio.ready.then(arguments[0])")

@@ -26,7 +26,7 @@ def main() -> int:
     from rsmt.studio.server import Studio, make_server
 
     studio = Studio(cache_dir=tempfile.mkdtemp(prefix="rsmt-studio-shot-"))
-    server = make_server(studio, 0)
+    server = make_server(studio, 0, token=None)  # a local script: no token (as --no-token)
     threading.Thread(target=server.serve_forever, daemon=True).start()
     d = browser(f"http://127.0.0.1:{server.server_address[1]}/")
     d.set_window_size(1400, 820)

@@ -38,7 +38,7 @@ EXAMPLES = {
     "benchmark": "rsmt benchmark --data cache/bandai --json bench.json --report bench.md",
     "sequence": "rsmt sequence --plan plan.json --out long.bvh --preview long.gif",
     "export-onnx": "rsmt export-onnx --out rsmt.onnx [--int8]",
-    "studio": "rsmt studio [--port 8000] [--clips my-clips/] [--checkpoint runs/sampler] [--no-browser]",
+    "studio": "rsmt studio [--port 8000] [--clips my-clips/] [--checkpoint runs/sampler] [--no-browser] [--no-token]",
     "label-phase": "rsmt label-phase --data cache/bandai [--phase runs/phase]",
     "phase": "rsmt phase tests/data/bandai/dataset-2_walk_normal_001.bvh --plot walk_phase.png --json walk_phase.json",
     "retarget": "rsmt retarget tests/data/cmu/01_01.bvh --to tests/data/bandai/dataset-2_walk_normal_001.bvh "
@@ -275,6 +275,9 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("--clips", default=None, help="a folder of BVH clips to list beside the bundled samples")
     s.add_argument("--checkpoint", default=None, help="sampler run folder (default: the bundled model)")
     s.add_argument("--no-browser", action="store_true", help="print the URL only, open no browser")
+    s.add_argument("--no-token", action="store_true",
+                   help="serve the API without the per-launch token of the printed URL (for scripts; any local "
+                        "program may then call it)")
     s.set_defaults(func=cmd_studio)
 
     s = add("benchmark", "Evaluate the model, its ablations and the baselines on the same held-out windows.")

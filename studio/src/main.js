@@ -4,6 +4,9 @@ import { loadModel, Runner, decode } from './engine.js';
 
 const $ = (id) => document.getElementById(id);
 const base = new URL('./', import.meta.url); // /static/
+// the per-launch token of the URL `rsmt studio` printed (?token=...), sent on every API call
+const token = new URLSearchParams(location.search).get('token') || '';
+const auth = token ? { 'X-Rsmt-Token': token } : {};
 
 const app = {
   info: null, model: null, clips: [], clipCache: new Map(), runner: null, result: null, error: null,
@@ -19,8 +22,9 @@ function message(text, kind = 'error') {
 }
 
 async function api(path, body, headers = {}) {
-  const init = body === undefined ? {} : { method: 'POST', body: typeof body === 'string' ? body : JSON.stringify(body),
-    headers: { 'Content-Type': 'application/json', ...headers } };
+  const init = body === undefined ? { headers: auth } : { method: 'POST',
+    body: typeof body === 'string' ? body : JSON.stringify(body),
+    headers: { 'Content-Type': 'application/json', ...auth, ...headers } };
   const r = await fetch(path, init);
   const type = r.headers.get('Content-Type') || '';
   const data = type.startsWith('application/json') ? await r.json() : await r.text();
@@ -303,7 +307,7 @@ async function play() {
 async function download() {
   if (!app.result) return;
   try {
-    const r2 = await fetch('/api/bvh', { method: 'POST', headers: { 'Content-Type': 'application/json' },
+    const r2 = await fetch('/api/bvh', { method: 'POST', headers: { 'Content-Type': 'application/json', ...auth },
       body: JSON.stringify(firstCharacter()) });
     if (!r2.ok) throw new Error((await r2.json()).error);
     const name = (r2.headers.get('Content-Disposition') || '').match(/filename="(.+)"/)?.[1] || 'transition.bvh';
@@ -316,8 +320,11 @@ async function download() {
 async function upload(file) {
   try {
     const c = await api('/api/upload', await file.text(), { 'Content-Type': 'text/plain', 'X-Name': encodeURIComponent(file.name) });
+    // the server keeps a bounded number of uploads: the least recently used ones it dropped are gone from the lists
+    for (const id of [c.id, ...(c.dropped || [])]) app.clipCache.delete(id);
     await refreshClips();
-    message(`added ${c.name} (${c.frames} frames)`, 'info');
+    const dropped = c.dropped && c.dropped.length ? `; dropped ${c.dropped.join(', ')} (the upload limit)` : '';
+    message(`added ${c.name} (${c.frames} frames)${dropped}`, 'info');
     return { ok: true, clip: c };
   } catch (e) {
     message(e.message);

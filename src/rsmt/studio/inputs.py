@@ -1,0 +1,114 @@
+"""The studio's requests as arrays, without state: an upload's checks before it is parsed, the target moved by the
+page's handle, a crowd's layout, the interpolation baseline, the graphs' inputs and their encoding in JSON."""
+
+from __future__ import annotations
+
+import base64
+import re
+
+import numpy as np
+
+from rsmt.errors import DataError
+
+MAX_BVH_JOINTS = 1000  # an upload declaring more is refused before it is parsed
+MAX_BVH_FRAMES = 200_000  # likewise (an hour at 60 fps)
+_JOINT = re.compile(rb"\b(?:ROOT|JOINT)\b")
+_FRAMES = re.compile(rb"MOTION\s+Frames\s*:\s*(\S{1,32})", re.IGNORECASE)
+
+
+def step_inputs(spec, phase_scale, cp, cr, ph, tp, tr, style):
+    """The inputs of the exported graphs for a batch of transitions (world arrays as ``OnnxRunner.start`` takes them):
+    the window frame and its frames in float64, then :func:`rsmt.export.fused.folded_inputs`."""
+    from rsmt.export.fused import folded_inputs
+    from rsmt.inference.runner import window_frames
+
+    f64 = lambda x: np.asarray(x, dtype=np.float64)  # noqa: E731
+    return folded_inputs(window_frames(spec, *map(f64, (cp, cr, tp, tr))), f64(ph), f64(style), phase_scale)
+
+
+def encode(x) -> dict:
+    """A float32 array as JSON: its dims and its little-endian bytes in base64 (exact, a third of decimal's size)."""
+    x = np.ascontiguousarray(x, dtype="<f4")
+    return {"dims": list(x.shape), "b64": base64.b64encode(x.tobytes()).decode("ascii")}
+
+
+def moved_target(t_pos, t_rot, offset, turn):
+    """The target's two frames (world) turned by ``turn`` degrees about +Y around its root and moved by ``offset``
+    (dx, dz): the page's ground handle."""
+    from rsmt.data.features import yaw_quat
+    from rsmt.motion import quat
+
+    pivot = t_pos[-1, 0] * np.array([1.0, 0.0, 1.0])
+    yq = yaw_quat(np.array(np.radians(turn)))
+    t_pos = quat.mul_vec(np.broadcast_to(yq, t_pos.shape[:-1] + (4,)), t_pos - pivot) + pivot \
+        + np.array([offset[0], 0.0, offset[1]])
+    t_rot = quat.mul(np.broadcast_to(yq, t_rot.shape), t_rot)
+    return t_pos, t_rot
+
+
+def place_crowd(cp, tp, tr, seed: int, spacing: float) -> None:
+    """A crowd (B > 1, in place): each character on its own spot of a grid ``spacing`` cm apart, its target turned
+    and moved a little (drawn from ``seed``)."""
+    from rsmt.data.features import yaw_quat
+    from rsmt.motion import quat
+
+    B = cp.shape[0]
+    rng = np.random.default_rng(seed)
+    side = int(np.ceil(np.sqrt(B)))
+    for k in range(B):
+        shift = np.array([(k % side - (side - 1) / 2) * spacing, 0.0, (k // side) * -spacing])
+        a = rng.uniform(-0.6, 0.6)
+        q = yaw_quat(np.array(a))
+        piv = tp[k, -1, 0] * np.array([1.0, 0.0, 1.0])
+        jitter = np.array([rng.uniform(-40, 40), 0.0, rng.uniform(-40, 40)])
+        tp[k] = quat.mul_vec(np.broadcast_to(q, tp[k].shape[:-1] + (4,)), tp[k] - piv) + piv + jitter + shift
+        tr[k] = quat.mul(np.broadcast_to(q, tr[k].shape), tr[k])
+        cp[k] = cp[k] + shift
+
+
+def interpolation(sk, cp, cr, tp, tr, frames: int) -> np.ndarray:
+    """The interpolation baseline (lerp root, slerp local rotations from the last context frame to the target,
+    as ``rsmt.evaluation.benchmark.interpolation``): world positions (frames, J, 3)."""
+    from rsmt.motion import quat
+    from rsmt.motion.skeleton import fk
+
+    parents = sk.parents
+
+    def local(g_rot):
+        loc = g_rot.copy()
+        for j in range(1, len(parents)):
+            loc[j] = quat.inv_mul(g_rot[parents[j]], g_rot[j])
+        return loc
+
+    a, b = local(cr[-1]), local(tr[-1])
+    t = (np.arange(1, frames + 1) / frames)[:, None]
+    root = cp[-1, 0] * (1 - t) + tp[-1, 0] * t
+    rot = quat.slerp(np.repeat(a[None], frames, 0), np.repeat(b[None], frames, 0),
+                     np.broadcast_to(t[:, None, :], (frames, len(parents), 1)))
+    return fk(rot, root, sk)[1]
+
+
+def upload_name(name: str | None) -> str:
+    """An uploaded file's name as the clip list shows it: its last path part (either slash), printable, at most 100
+    characters."""
+    name = re.split(r"[/\\]", name or "")[-1]
+    name = "".join(ch if ch.isprintable() else "_" for ch in name).strip()[:100]
+    return name if name.strip(".") else "upload.bvh"
+
+
+def bvh_text(body: bytes, name: str) -> str:
+    """An upload's text, refused (a one-line DataError) before any parse where it is binary, or declares more joints
+    or frames than the studio takes (counted without allocating)."""
+    if b"\x00" in body[:65536]:
+        raise DataError(f"{name}: binary data, not a BVH text file")
+    head_end = body.find(b"MOTION")
+    for k, _ in enumerate(_JOINT.finditer(body, 0, len(body) if head_end < 0 else head_end)):
+        if k == MAX_BVH_JOINTS:
+            raise DataError(f"{name}: more than {MAX_BVH_JOINTS} joints (the studio takes up to {MAX_BVH_JOINTS})")
+    m = _FRAMES.search(body, max(head_end, 0))
+    if m and m.group(1).isdigit() and int(m.group(1)) > MAX_BVH_FRAMES:
+        raise DataError(f"{name}: declares {int(m.group(1))} frames (the studio takes up to {MAX_BVH_FRAMES})")
+    try:
+        return body.decode("utf-8")
+    except UnicodeDecodeError:
+        return body.decode("latin-1")
