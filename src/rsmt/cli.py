@@ -55,13 +55,13 @@ class _Parser(argparse.ArgumentParser):
 
 def _parser() -> argparse.ArgumentParser:
     from rsmt import __version__
-    from rsmt.data import sources
-    from rsmt.models.constants import CONTEXT_FRAMES
+    from rsmt.data import registry
+    from rsmt.data.constants import CONTEXT_FRAMES
 
-    datasets = sources.names()  # the registered dataset sources
-    skeletons = f"skeleton description ({', '.join(sources.skeleton_names())}); default: guessed"
+    datasets = registry.names()  # the registered dataset sources
+    skeletons = f"skeleton description ({', '.join(registry.skeleton_names())}); default: guessed"
     contents = "; ".join(f"{s.name}{' default' if i == 0 else ''}: {s.default_contents}"
-                         for i, s in enumerate(sources.sources()))
+                         for i, s in enumerate(registry.sources()))
 
     p = _Parser(prog="rsmt", description="Real-time stylized motion transitions (RSMT).")
     p.add_argument("--version", action="version", version=f"rsmt {__version__}")
@@ -359,7 +359,7 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def cmd_demo(args) -> int:
-    from rsmt.inference.demo import run_demo
+    from rsmt.commands.demo import run_demo
 
     print(run_demo(args.out, args.checkpoint, preview=not args.no_preview, context=args.context))
     return 0
@@ -398,8 +398,8 @@ def cmd_info(args) -> int:
 
 
 def cmd_judge(args) -> int:
+    from rsmt.commands.transition import _roles
     from rsmt.evaluation.judge import judge_clip
-    from rsmt.inference.cli import _roles
 
     out = judge_clip(args.clip, args.frames, given=_roles(args))
     if args.json:
@@ -508,14 +508,14 @@ def cmd_train_judge(args) -> int:
 
 
 def cmd_transition(args) -> int:
-    from rsmt.inference.cli import run_transition
+    from rsmt.commands.transition import run_transition
 
     print(run_transition(args))
     return 0
 
 
 def cmd_sequence(args) -> int:
-    from rsmt.inference.cli import run_sequence
+    from rsmt.commands.transition import run_sequence
 
     print(run_sequence(args))
     return 0
@@ -537,8 +537,8 @@ def cmd_studio(args) -> int:
 def cmd_benchmark(args) -> int:
     from pathlib import Path
 
+    from rsmt.assets import bundled
     from rsmt.evaluation.benchmark import run_benchmark
-    from rsmt.checkpoint import bundled
 
     if any(L < 1 or L > 45 for L in args.lengths):
         raise RsmtError(f"--lengths must be between 1 and 45 frames (65-frame windows), got {args.lengths}")
@@ -592,8 +592,8 @@ def cmd_train_phase(args) -> int:
 
 def cmd_label_phase(args) -> int:
     from rsmt.data.cache import load_cache
-    from rsmt.phase.label import label_cache
     from rsmt.models.phase import load_phase_model
+    from rsmt.phase.label import label_cache
 
     cache = load_cache(args.data)
     model, config, digest = load_phase_model(args.phase, device=args.device)
@@ -609,10 +609,10 @@ def cmd_label_phase(args) -> int:
 def cmd_phase(args) -> int:
     from pathlib import Path
 
-    from rsmt.io import atomic_write_text
     from rsmt.data.clips import load_clip
-    from rsmt.phase.label import describe, label_motion, phase_report
+    from rsmt.io import atomic_write_text
     from rsmt.models.phase import load_phase_model
+    from rsmt.phase.label import describe, label_motion, phase_report
 
     model, _, _ = load_phase_model(args.phase)
     motion, spec = load_clip(args.clip, args.dataset, fps=model.config.fps)

@@ -9,7 +9,7 @@ onnxruntime-web; this server only does what needs the Python library once per tr
 - ``GET /api/info``: skeleton, fps, limits; ``GET /api/clips``: the clip list; ``GET /api/clip/ID``: a clip's world
   joint positions per frame (model fps) for drawing;
 - ``POST /api/upload`` (body: BVH text, ``X-Name`` header): adds a clip read with the project's BVH reader; a clip of
-  another humanoid skeleton is retargeted onto the checkpoint's as the commands do (:func:`rsmt.inference.cli.load_for`,
+  another humanoid skeleton is retargeted onto the checkpoint's as the commands do (:meth:`rsmt.Transition.load_clip`,
   ``docs/retarget.md``);
 - ``POST /api/transition``: the once-per-transition inputs of :func:`rsmt.export.fused.transition_inputs` for the step
   graph (and, on request, the interpolation baseline), for one character or a crowd; with the request's

@@ -109,10 +109,8 @@ class Studio:
         return cid
 
     def _add(self, bvh, name: str, source: str) -> Clip:
-        from rsmt.inference.cli import load_for
-
         # the commands' loader: a clip of the checkpoint's skeleton as it is, one of another humanoid retargeted
-        _, motion, foreign = load_for(self.engine, bvh, "clip")
+        _, motion, foreign = self.engine.load_clip(bvh, "clip")
         motion = motion.resample(self.fps).with_meta(name=name)
         if motion.num_frames < 2:
             raise DataError(f"{name}: {motion.num_frames} frame at {self.fps:g} fps; a clip needs at least 2")
@@ -150,8 +148,8 @@ class Studio:
 
     # --- queries -----------------------------------------------------------------------------------------------------
     def info(self) -> dict:
+        from rsmt.data.constants import CONTEXT_FRAMES, STYLE_FRAMES
         from rsmt.inference.runner import MAX_FRAMES
-        from rsmt.models.constants import CONTEXT_FRAMES, STYLE_FRAMES
 
         sk, sc = self.engine.skeleton, self.sidecar()
         return {"fps": self.fps, "names": list(sk.names), "parents": [int(p) for p in sk.parents],
@@ -208,8 +206,8 @@ class Studio:
         "style": clip or [clips], "frames": N, "crowd": B (optional)}``; frames are model-fps frame indices.
         Returns (context_positions, context_rotations, context_phase, target_positions, target_rotations, frames,
         style_clip)."""
+        from rsmt.data.constants import CONTEXT_FRAMES
         from rsmt.inference.runner import MAX_FRAMES
-        from rsmt.models.constants import CONTEXT_FRAMES
 
         try:
             ctx, tgt = req["context"], req["target"]

@@ -20,8 +20,17 @@ from rsmt.errors import DataError
 from rsmt.models.manifold import ManifoldConfig, PhaseManifold, SkeletonOps
 from rsmt.motion import quat
 from rsmt.training.distributed import cleanup, init_distributed, wrap_model
-from rsmt.training.loop import (RolloutTrainConfig, Trainer, bf16_on, init_record, rollout_lr, run, step_seed,
-                                validation_means, warm_start_files)
+from rsmt.training.loop import (
+    RolloutTrainConfig,
+    Trainer,
+    bf16_on,
+    init_record,
+    rollout_lr,
+    run,
+    step_seed,
+    validation_means,
+    warm_start_files,
+)
 from rsmt.training.manifold_data import Batch, WindowData
 
 
