@@ -132,6 +132,24 @@ def _subtree(sk: Skeleton, j: int) -> list[int]:
     return out
 
 
+def _subtree_sizes(sk: Skeleton) -> list[int]:
+    """The number of joints in each joint's subtree (itself included), in one pass (a 1000-joint chain's subtrees
+    one by one take seconds)."""
+    kids: list[list[int]] = [[] for _ in range(sk.num_joints)]
+    for j, p in enumerate(sk.parents):
+        if p >= 0:
+            kids[int(p)].append(j)
+    order, stack = [], [j for j, p in enumerate(sk.parents) if p < 0]
+    while stack:
+        k = stack.pop()
+        order.append(k)
+        stack.extend(kids[k])
+    size = [1] * sk.num_joints
+    for k in reversed(order):  # children before their parent
+        size[k] += sum(size[c] for c in kids[k])
+    return size
+
+
 def _deepest(sk: Skeleton, j: int) -> list[int]:
     """The path from ``j`` to its descendant farthest along the bones."""
     best, best_len = [j], 0.0
@@ -198,7 +216,8 @@ def find_roles(skeleton: Skeleton, pose: np.ndarray | None = None, given: dict[s
     if hips is None:
         named = [j for j, w in enumerate(words) if w in ("hips", "pelvis", "hip", "hipsjoint", "root hips")
                  and _side(sk.names[j]) is None]
-        branching = [j for j in range(sk.num_joints) if sum(len(_subtree(sk, c)) >= 3 for c in sk.children(j)) >= 3]
+        size = _subtree_sizes(sk)
+        branching = [j for j in range(sk.num_joints) if sum(size[c] >= 3 for c in sk.children(j)) >= 3]
         hips = named[0] if named else (branching[0] if branching else None)
     if hips is None:
         raise RetargetError(f"{what} is not a humanoid: no pelvis (a joint named Hips/Pelvis, or one where legs and "

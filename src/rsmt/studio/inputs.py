@@ -11,9 +11,12 @@ import numpy as np
 from rsmt.errors import DataError
 
 MAX_BVH_JOINTS = 1000  # an upload declaring more is refused before it is parsed
-MAX_BVH_FRAMES = 200_000  # likewise (an hour at 60 fps)
+MAX_BVH_FRAMES = 200_000  # likewise (an hour at 60 fps), declared or as motion lines
+MAX_BVH_VALUES = 20_000_000  # frames x channels (160 MB as float64): a clip of 60 joints at 120 fps for 15 min
 _JOINT = re.compile(rb"\b(?:ROOT|JOINT)\b")
+_CHANNELS = re.compile(rb"\bCHANNELS\s+(\d{1,6})")
 _FRAMES = re.compile(rb"MOTION\s+Frames\s*:\s*(\S{1,32})", re.IGNORECASE)
+_BREAKS = "\n\r\x0b\x0c\x1c\x1d\x1e\x85\u2028\u2029"  # what str.splitlines splits at (the parser's lines)
 
 
 def step_inputs(spec, phase_scale, cp, cr, ph, tp, tr, style):
@@ -106,9 +109,22 @@ def bvh_text(body: bytes, name: str) -> str:
         if k == MAX_BVH_JOINTS:
             raise DataError(f"{name}: more than {MAX_BVH_JOINTS} joints (the studio takes up to {MAX_BVH_JOINTS})")
     m = _FRAMES.search(body, max(head_end, 0))
-    if m and m.group(1).isdigit() and int(m.group(1)) > MAX_BVH_FRAMES:
-        raise DataError(f"{name}: declares {int(m.group(1))} frames (the studio takes up to {MAX_BVH_FRAMES})")
+    if m and m.group(1).isdigit():
+        frames = int(m.group(1))
+        if frames > MAX_BVH_FRAMES:
+            raise DataError(f"{name}: declares {frames} frames (the studio takes up to {MAX_BVH_FRAMES})")
+        channels = sum(int(c) for c in _CHANNELS.findall(body, 0, head_end))
+        if frames * channels > MAX_BVH_VALUES:
+            raise DataError(f"{name}: {frames} frames of {channels} channels is {frames * channels} values (the "
+                            f"studio takes up to {MAX_BVH_VALUES})")
     try:
-        return body.decode("utf-8")
+        text = body.decode("utf-8")
     except UnicodeDecodeError:
-        return body.decode("latin-1")
+        text = body.decode("latin-1")
+    # the motion lines counted (each break character scanned, nothing allocated): a file holding more lines than it
+    # declares is refused before the parser splits them
+    start = max(text.find("MOTION"), 0)
+    lines = sum(text.count(c, start) for c in _BREAKS) - text.count("\r\n", start)
+    if lines > MAX_BVH_FRAMES + 3:
+        raise DataError(f"{name}: holds {lines} lines of motion (the studio takes up to {MAX_BVH_FRAMES} frames)")
+    return text

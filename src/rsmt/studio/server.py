@@ -29,8 +29,10 @@ What it guards (docs in the README's studio section): a request whose ``Host`` i
 ``[::1]`` at the served port (DNS rebinding), or whose ``Origin`` is another site's, is refused (403); ``/api/`` and
 ``/model/`` need the per-launch token of the printed URL (``?token=`` or the ``X-Rsmt-Token`` header; the page sends
 it from its URL), unless started with ``--no-token``; a body needs a ``Content-Length`` (400 otherwise) of at most
-:data:`MAX_BODY` (413, refused unread and the connection closed); a connection idle or a body slower than the
-timeout is closed (408); at most :data:`MAX_CONNECTIONS` connections are served at once (503 past it).
+:data:`MAX_BODY` for an upload, :data:`MAX_JSON_BODY` for the others (413, refused unread and the connection
+closed); the bodies held at once are at most :data:`BODY_BUDGET` bytes in all (a request waits its turn, 503 after
+the timeout); a connection idle or a body slower than the timeout is closed (408); at most :data:`MAX_CONNECTIONS`
+connections are served at once (503 past it).
 """
 
 from __future__ import annotations
@@ -51,7 +53,10 @@ from rsmt.studio.inputs import step_inputs  # noqa: F401 (the page's inputs, imp
 from rsmt.studio.session import Studio
 
 STATIC = Path(__file__).parent / "static"
-MAX_BODY = 64 * 1024 * 1024  # a request body (an upload, the page's generated poses)
+MAX_BODY = 64 * 1024 * 1024  # an upload's body (BVH text)
+MAX_JSON_BODY = 8 * 1024 * 1024  # any other POST's (JSON: the page's generated poses are a few MiB at most)
+BODY_BUDGET = 192 * 1024 * 1024  # the bodies of all connections held in memory at once (a request waits its turn)
+BIG_JSON = 1024 * 1024  # JSON bodies over this are parsed one at a time (a parse takes some 10x its text)
 MAX_CONNECTIONS = 256  # served at once; each is a daemon thread
 TIMEOUT = 30.0  # s: a connection's idle wait or stalled read; a body's whole read gets this plus 1 s per MiB
 TYPES = {".html": "text/html; charset=utf-8", ".js": "text/javascript", ".mjs": "text/javascript",
@@ -59,6 +64,30 @@ TYPES = {".html": "text/html; charset=utf-8", ".js": "text/javascript", ".mjs": 
          ".png": "image/png", ".map": "application/json"}
 MODELS = {"/model/step.onnx": "rsmt.onnx", "/model/prepare.onnx": "rsmt.prepare.onnx",
           "/model/sidecar.json": "rsmt.json"}
+
+
+class Budget:
+    """The bytes of request bodies held at once, across connections: :meth:`take` waits (at most ``wait`` s) for
+    room, else refuses (503, the body unread)."""
+
+    def __init__(self, limit: int):
+        self.limit, self.used = limit, 0
+        self._cond = threading.Condition()
+
+    def take(self, n: int, wait: float):
+        deadline = time.monotonic() + wait
+        with self._cond:
+            while self.used + n > self.limit:
+                left = deadline - time.monotonic()
+                if left <= 0:
+                    raise Refused(503, "the studio holds too many request bodies at once; try again", True)
+                self._cond.wait(left)
+            self.used += n
+
+    def give(self, n: int):
+        with self._cond:
+            self.used -= n
+            self._cond.notify_all()
 
 
 class Refused(Exception):
@@ -111,19 +140,27 @@ class Handler(BaseHTTPRequestHandler):
         self._json({"error": one_line(message)}, code)
 
     def send_error(self, code, message=None, explain=None):
-        """http.server's own refusals (a malformed request line, headers too long, an unknown method) in JSON too."""
+        """http.server's own refusals (a malformed request line, headers too long, an unknown method) in JSON too;
+        an unknown method is a 405 (a client's mistake), not http.server's 501."""
         self.close_connection = True
+        if code == 501:
+            code, message = 405, f"method {str(self.command)[:20]!r} is not served (GET, HEAD and POST are)"
         try:
             self._error(code, message or self.responses.get(code, ("error",))[0], close=True)
         except OSError:
             pass
 
     def _file(self, path: Path):
-        if not path.is_file():
+        try:
+            found = "\x00" not in str(path) and path.is_file()
+        except (OSError, ValueError):  # a name too long for the file system, say
+            found = False
+        if not found:
             return self._error(404, f"not found: {urlparse(self.path).path}")
         self._send(200, path.read_bytes(), TYPES.get(path.suffix, "application/octet-stream"))
 
     def _guard(self, fn):
+        self._held = 0
         try:
             self._check()
             fn()
@@ -144,6 +181,10 @@ class Handler(BaseHTTPRequestHandler):
         except Exception as e:  # a bug: answered, logged, and the server keeps serving
             traceback.print_exc()
             self._error(500, f"internal error: {type(e).__name__}: {e}")
+        finally:
+            if self._held:
+                self.server.budget.give(self._held)
+                self._held = 0
 
     def _linger(self):
         """After refusing an unread body: our answer flushed and our side shut, then at most 1 MiB or 1 s of what
@@ -192,8 +233,11 @@ class Handler(BaseHTTPRequestHandler):
         if not (raw.isascii() and raw.isdigit()) or len(raw) > 20:
             raise Refused(400, f"Content-Length {raw[:30]!r} is not a byte count", True)
         n = int(raw)
-        if n > MAX_BODY:
-            raise Refused(413, f"request body of {n} bytes is larger than {MAX_BODY // 2**20} MiB", True)
+        limit = MAX_BODY if urlparse(self.path).path == "/api/upload" else MAX_JSON_BODY
+        if n > limit:
+            raise Refused(413, f"request body of {n} bytes is larger than {limit // 2**20} MiB", True)
+        self.server.budget.take(n, self.timeout)  # given back when the request is answered (_guard)
+        self._held = n
         buf = bytearray()
         deadline = time.monotonic() + self.timeout + n / 2**20
         while len(buf) < n:
@@ -222,8 +266,9 @@ class Handler(BaseHTTPRequestHandler):
         if path in ("/", "/index.html"):
             return self._file(STATIC / "index.html")
         if path.startswith("/static/"):
-            f = (STATIC / path[len("/static/"):]).resolve()
-            if STATIC.resolve() not in f.parents:
+            rel = path[len("/static/"):]
+            f = None if "\x00" in rel else (STATIC / rel).resolve()  # a NUL: no file name (resolve would raise)
+            if f is None or STATIC.resolve() not in f.parents:
                 return self._error(404, "not found")
             return self._file(f)
         if path in MODELS:
@@ -248,9 +293,14 @@ class Handler(BaseHTTPRequestHandler):
         if path == "/api/upload":
             return self._json(st.upload(body, unquote(self.headers.get("X-Name") or "upload.bvh")))
         try:
-            req = json.loads(body or b"{}")
+            if len(body) > BIG_JSON:
+                with self.server.big_json:
+                    req = json.loads(body)
+            else:
+                req = json.loads(body or b"{}")
         except (ValueError, RecursionError) as e:  # JSONDecodeError, bad UTF-8, an integer of 4300 digits or more
             raise RsmtError(f"the request body is not valid JSON ({type(e).__name__}: {e})") from None
+        del body
         if not isinstance(req, dict):
             raise RsmtError("the request body must be a JSON object")
         if path == "/api/transition":
@@ -270,8 +320,9 @@ class StudioServer(ThreadingHTTPServer):
 
     daemon_threads = True
 
-    def __init__(self, address, handler, max_connections: int = MAX_CONNECTIONS):
+    def __init__(self, address, handler, max_connections: int = MAX_CONNECTIONS, budget: int = BODY_BUDGET):
         self._slots = threading.BoundedSemaphore(max_connections)
+        self.budget, self.big_json = Budget(budget), threading.Lock()
         super().__init__(address, handler)
 
     def process_request(self, request, client_address):
