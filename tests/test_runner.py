@@ -53,6 +53,68 @@ def test_every_runner_keeps_the_contract(which, runners, engine):
         runner.step()
 
 
+def _spoil(args, k: int, how: str):
+    """The start() arguments with argument ``k`` (0 context positions .. 4 target rotations, 5 the style clip)
+    spoiled: a NaN, an infinity, a huge value, a quaternion scaled, the wrong dtype or shape."""
+    args = [np.array(a, dtype=np.float64) for a in args]
+    a = args[k]
+    if how == "nan":
+        a[1, 1, 0] = np.nan  # the second transition: every transition checked
+    elif how == "inf":
+        a[0, -1, -1] = -np.inf
+    elif how == "huge":
+        a[0, 0, 0] = 1e30
+    elif how == "scaled":
+        a[1, 0, 2] *= 1.1
+    elif how == "zero":
+        a[0, 1, 0] = 0.0
+    elif how == "strings":
+        a = a.astype(str)
+    elif how == "complex":
+        a = a.astype(np.complex128)
+    elif how == "objects":
+        a = a.astype(object)
+    elif how == "ragged":
+        a = [a[0], a[1][:-1]]
+    elif how == "short":
+        a = a[:, :-1]
+    elif how == "wide":
+        a = np.concatenate([a, a[..., :1]], -1)
+    elif how == "empty":
+        a = a[:0]
+    args[k] = a
+    return args
+
+
+NAMES = ["context positions", "context rotations", "context phase", "target positions", "target rotations",
+         "style clip"]
+BAD = [(k, how, words) for k in range(6) for how, words in [
+    ("nan", "NaN or infinite values (first at [1, 1, 0"), ("inf", "NaN or infinite values"),
+    ("huge", "values must be within 1e+06"), ("strings", "must be real numbers"), ("complex", "must be real numbers"),
+    ("objects", "must be real numbers"), ("ragged", "must be an array of numbers"), ("short", "must be (batch, "),
+    ("wide", "must be (batch, ")]] + [
+    (k, how, "must be unit quaternions") for k in (1, 4) for how in ("scaled", "zero")] + [(0, "empty", "batch 0")]
+
+
+@pytest.mark.parametrize("which", ["engine", "folded", "onnx"])
+def test_every_runner_refuses_bad_arrays_naming_the_argument(which, runners, engine):
+    """Every bad input through every runner: a one-line DataError naming the argument (one check, Runner.start's),
+    no pose (a NaN pose never comes out), and the runner still runs a good transition after."""
+    runner = runners[which]
+    args = _transitions(engine, 2)
+    for k, how, words in BAD:
+        with pytest.raises(DataError) as e:
+            runner.start(*_spoil(args, k, how)[:5], 3, _spoil(args, k, how)[5])
+        msg = str(e.value)
+        assert f"the {NAMES[k]} " in msg and words in msg and "\n" not in msg, (k, how, msg)
+        assert runner.done and runner.frames == 0
+    with pytest.raises(DataError, match="transition length"):
+        runner.start(*args[:5], True, args[5])
+    runner.start(*args[:5], 3, args[5])
+    out = [np.asarray(runner.step().positions) for _ in range(3)]
+    assert np.isfinite(out).all()
+
+
 def test_every_runner_gives_the_same_world_poses(runners, engine):
     args = _transitions(engine, 2)
     ref_p, ref_q = _rollout(runners["engine"], args, 12)

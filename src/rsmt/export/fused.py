@@ -509,6 +509,7 @@ class FusedRunner(FoldedRunner):
         self.sampler = sampler
         self.null_style = sampler.has_null_style
         self.style_strength = recorded_style_strength(config)  # as Transition's default
+        self.phase_dim = 2 * sampler.cfg.phase_channels
         self.prepare_module, self.step_module = fused(sampler, config)
         super().__init__(SkeletonSpec.from_json(config["spec"]).bind(skeleton), skeleton.num_joints,
                          self.step_module.phase_scale)

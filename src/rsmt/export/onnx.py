@@ -302,6 +302,7 @@ class OnnxRunner(FoldedRunner):
         # an older export has no null style and no style_strength input
         self.null_style = bool(sc.get("null_style")) and STYLE_STRENGTH in sc["prepare_inputs"]
         self.style_strength = sc.get("style_strength_default") if self.null_style else None
+        self.phase_dim = sc["shapes_without_batch"]["phase"][-1]
         self.state_names = list(sc["feedback"].values())  # pose, phase, then the recurrent core's
         self._recurrent = self.state_names[len(STEP_STATE):]
         self._consts: dict = {}

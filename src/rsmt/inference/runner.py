@@ -17,11 +17,13 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from rsmt.data import features
-from rsmt.data.constants import CONTEXT_FRAMES
+from rsmt.data.constants import CONTEXT_FRAMES, STYLE_FRAMES
 from rsmt.errors import DataError
 from rsmt.motion import quat
 
 MAX_FRAMES = 1000  # one transition; longer motions chain segments
+UNIT_TOLERANCE = 1e-3  # how far a rotation's norm may be from 1 (float32 data is some 1e-7 off)
+MAX_MAGNITUDE = 1e6  # the largest value an input array may hold (positions in cm: 10 km), well within float32
 
 
 class Pose(NamedTuple):
@@ -60,23 +62,28 @@ def window_frames(spec, context_positions, context_rotations, target_positions, 
 
 
 def check_transition(num_joints: int, context_positions, context_rotations, context_phase, target_positions,
-                     target_rotations, frames, style_clip) -> int:
-    """Raise a one-line DataError for arguments of :meth:`Runner.start` of the wrong shape; returns ``frames``."""
+                     target_rotations, frames, style_clip, phase_dim: int | None = None) -> int:
+    """The one check of every runner's :meth:`Runner.start` arguments: a one-line DataError naming the argument for a
+    wrong shape or batch, an array that is not of real numbers (strings, objects, complex, bool; a ragged list), a
+    NaN or infinite value or one beyond :data:`MAX_MAGNITUDE`, or a rotation that is not a unit quaternion (within
+    :data:`UNIT_TOLERANCE`); ``phase_dim``: the runner's phase vector size (2M; None: not checked). The style clip is
+    :data:`STYLE_FRAMES` frames of 12·J features. Returns ``frames``."""
     try:
         n = int(frames)
-    except (TypeError, ValueError):
+    except (TypeError, ValueError, OverflowError):
         n = 0
-    if n != frames or not 1 <= n <= MAX_FRAMES:
+    if isinstance(frames, (bool, np.bool_)) or n != frames or not 1 <= n <= MAX_FRAMES:
         raise DataError(f"transition length must be 1..{MAX_FRAMES} frames, got {frames}")
     J = num_joints
     expect = [("context positions", context_positions, (CONTEXT_FRAMES, J, 3)),
               ("context rotations", context_rotations, (CONTEXT_FRAMES, J, 4)),
-              ("context phase", context_phase, (CONTEXT_FRAMES, None)),
+              ("context phase", context_phase, (CONTEXT_FRAMES, phase_dim)),
               ("target positions", target_positions, (2, J, 3)), ("target rotations", target_rotations, (2, J, 4)),
-              ("style clip", style_clip, (None, None))]
+              ("style clip", style_clip, (STYLE_FRAMES, 12 * J))]
     batch = None
     for what, x, want in expect:
-        shape = tuple(np.shape(x))
+        a = _numbers(what, x)
+        shape = a.shape
         ok = len(shape) == len(want) + 1 and all(w is None or s == w for s, w in zip(shape[1:], want))
         if not ok:
             dims = ", ".join("·" if w is None else str(w) for w in want)
@@ -84,7 +91,43 @@ def check_transition(num_joints: int, context_positions, context_rotations, cont
         if batch is not None and shape[0] != batch:
             raise DataError(f"the {what} have batch {shape[0]}, the context positions {batch}")
         batch = shape[0]
+        if batch == 0:
+            raise DataError(f"the {what} hold no transition (batch 0)")
+        _check_values(what, a)
     return n
+
+
+def _numbers(what: str, x) -> np.ndarray:
+    """``x`` as a numpy array of real numbers (no copy where it is one), or a one-line DataError naming ``what``."""
+    try:
+        a = np.asarray(x)
+    except (TypeError, ValueError, RuntimeError) as e:  # ragged lists, a CUDA or grad-tracking tensor, bfloat16
+        msg = " ".join(str(e).split())[:200]
+        raise DataError(f"the {what} must be an array of numbers ({type(e).__name__}: {msg})") from None
+    if a.dtype.kind not in "fiu":
+        raise DataError(f"the {what} must be real numbers (a float or int array), got dtype {a.dtype}")
+    return a
+
+
+def _check_values(what: str, a: np.ndarray) -> None:
+    """No NaN, infinity or value beyond MAX_MAGNITUDE; rotations unit quaternions. The first bad one is named by its
+    (transition, frame, joint) index."""
+    def where(bad) -> str:
+        return ", ".join(map(str, np.argwhere(bad)[0]))
+
+    lo, hi = a.min(), a.max()  # two passes without a temporary (a NaN propagates); the bad value found after
+    if not (np.isfinite(lo) and np.isfinite(hi)):
+        raise DataError(f"the {what} hold NaN or infinite values (first at [{where(~np.isfinite(a))}])")
+    if max(-float(lo), float(hi)) > MAX_MAGNITUDE:
+        big = np.abs(a) > MAX_MAGNITUDE
+        raise DataError(f"the {what} hold {a[tuple(np.argwhere(big)[0])]:g} at [{where(big)}]; values must be within "
+                        f"{MAX_MAGNITUDE:g}")
+    if what.endswith("rotations"):
+        off = np.abs(np.linalg.norm(a.astype(np.float64), axis=-1) - 1.0) > UNIT_TOLERANCE
+        if off.any():
+            k = tuple(np.argwhere(off)[0])
+            raise DataError(f"the {what} must be unit quaternions (w, x, y, z): the one at [{where(off)}] has norm "
+                            f"{np.linalg.norm(a[k].astype(np.float64)):.6g}")
 
 
 def recorded_style_strength(config: dict) -> float | None:
@@ -130,6 +173,7 @@ class Runner(ABC):
 
     style_strength = None  # start()'s default style strength (None: 1); a runner may take its checkpoint's
     null_style = False  # whether the sampler has a learned null style (trained with style dropout)
+    phase_dim = None  # the phase vectors' size (2M), checked by start() where a runner sets it
 
     def __init__(self, spec, num_joints: int):
         self.spec = spec  # the checkpoint's skeleton spec, bound to its skeleton
@@ -149,7 +193,7 @@ class Runner(ABC):
         ``style_strength`` checked (None or (B,) float32, :func:`check_style_strength`)."""
         self.frames = self.i = 0  # a start that fails leaves no transition to step
         frames = check_transition(self.num_joints, context_positions, context_rotations, context_phase,
-                                  target_positions, target_rotations, frames, style_clip)
+                                  target_positions, target_rotations, frames, style_clip, self.phase_dim)
         strength = options.get("style_strength")
         options["style_strength"] = check_style_strength(self.style_strength if strength is None else strength,
                                                          self.null_style, int(np.shape(context_positions)[0]))

@@ -71,6 +71,7 @@ class Transition(Runner):
         self.height_pull = height_pull
         # start()'s default: the one the benchmark chose for this checkpoint (its config's "inference" entry), else 1
         self.style_strength = style_strength if style_strength is not None else recorded_style_strength(config)
+        self.phase_dim = 2 * self.model.cfg.phase_channels
         self._phase_model = None
         self._compiled = None  # compile(): the compiled _frame_step
         super().__init__(self.spec, self.skeleton.num_joints)
