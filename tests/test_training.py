@@ -219,3 +219,146 @@ def test_a_run_from_before_an_option_resumes_and_asking_for_an_average_it_lacks_
         _tiny_run(tmp_path / "old", 5, True, data, config={"kind": "tiny", "train": {"lr": 2e-2, "ema": 0.0}})
     with pytest.raises(RsmtError, match="--ema"):
         _tiny_run(tmp_path / "bad", 2, False, data, ema=1.0)
+
+
+# --- training survives its own faults --------------------------------------------------------------------------------
+
+def _rewrite_meta(path, change):
+    """The checkpoint at ``path`` with its JSON metadata changed by ``change(meta)`` (the tensors, and so their
+    digest, as they were): what another machine's run would have written."""
+    from safetensors import safe_open
+    from safetensors.torch import save_file
+
+    with safe_open(str(path), framework="pt") as f:
+        header, tensors = f.metadata(), {k: f.get_tensor(k) for k in f.keys()}
+    meta = json.loads(header["meta"])
+    change(meta)
+    save_file(tensors, str(path), metadata={**header, "meta": json.dumps(meta)})
+
+
+def _one_update(model, opt, x):
+    opt.zero_grad()
+    model(x).pow(2).mean().backward()
+    opt.step()
+
+
+def test_a_checkpoint_of_a_gpu_run_resumes_on_the_cpu(tmp_path):
+    """A CUDA run's optimizer groups say capturable (and fused) steps, which torch refuses on CPU tensors: the groups'
+    device options are the resuming optimizer's, the rest the file's, and the update after is the uninterrupted
+    run's. (The file itself holds no device: tensors are saved from, and loaded to, the CPU.)"""
+    model, opt = _trained()
+    path = tmp_path / "gpu.safetensors"
+    ckpt.save_checkpoint(path, model=model, optimizer=opt, step=3, config={})
+
+    def as_on_cuda(meta):
+        for g in meta["optimizer"]["param_groups"]:
+            g.update(capturable=True, fused=True, foreach=None)
+
+    _rewrite_meta(path, as_on_cuda)
+    m2 = Tiny()
+    o2 = torch.optim.AdamW(m2.parameters(), lr=1e-2, weight_decay=1e-4)
+    ckpt.load_checkpoint(path, model=m2, optimizer=o2, config={})
+    assert all(g["capturable"] is False and g["fused"] is None for g in o2.param_groups)
+    assert o2.param_groups[0]["betas"] == opt.param_groups[0]["betas"]
+    assert all(t.device.type == "cpu" for st in o2.state.values() for t in st.values() if torch.is_tensor(t))
+    x = torch.randn(8, 3)
+    _one_update(model, opt, x)
+    _one_update(m2, o2, x)  # raised "If capturable=True, params and state_steps must be on supported devices"
+    assert all(torch.equal(a, b) for a, b in zip(model.parameters(), m2.parameters()))
+
+
+def test_a_checkpoint_of_a_cpu_run_resumes_with_the_resuming_optimizers_device_options(tmp_path):
+    """The reverse: a CPU run's file (no fused step) into an optimizer built with the options of another device
+    (here the fused step, which CPUs have too): its options kept, the update the same within float32 rounding."""
+    model, opt = _trained()
+    path = tmp_path / "cpu.safetensors"
+    ckpt.save_checkpoint(path, model=model, optimizer=opt, step=3, config={})
+    m2 = Tiny()
+    o2 = torch.optim.AdamW(m2.parameters(), lr=1e-2, weight_decay=1e-4, fused=True)
+    ckpt.load_checkpoint(path, model=m2, optimizer=o2, config={})
+    assert all(g["fused"] is True for g in o2.param_groups)
+    x = torch.randn(8, 3)
+    _one_update(model, opt, x)
+    _one_update(m2, o2, x)
+    assert all(torch.allclose(a, b, atol=1e-6) for a, b in zip(model.parameters(), m2.parameters()))
+
+
+@pytest.mark.skipif(not torch.cuda.is_available(), reason="no CUDA device here (the CPU tests above simulate it)")
+def test_a_checkpoint_moves_between_cpu_and_cuda(tmp_path):
+    """Where there is a GPU: a run saved on CUDA (capturable AdamW) resumes on the CPU, and a CPU run on CUDA."""
+    for src, dst in (("cuda", "cpu"), ("cpu", "cuda")):
+        torch.manual_seed(0)
+        model = Tiny().to(src)
+        opt = torch.optim.AdamW(model.parameters(), lr=1e-2, capturable=src == "cuda")
+        _one_update(model, opt, torch.randn(8, 3, device=src))
+        path = tmp_path / f"{src}.safetensors"
+        ckpt.save_checkpoint(path, model=model, optimizer=opt, step=1, config={})
+        m2 = Tiny().to(dst)
+        o2 = torch.optim.AdamW(m2.parameters(), lr=1e-2, capturable=dst == "cuda")
+        ckpt.load_checkpoint(path, model=m2, optimizer=o2, config={})
+        x = torch.randn(8, 3)
+        _one_update(model, opt, x.to(src))
+        _one_update(m2, o2, x.to(dst))
+        assert all(torch.allclose(a.cpu(), b.cpu(), atol=1e-5) for a, b in zip(model.parameters(), m2.parameters()))
+
+
+@pytest.mark.parametrize("damage", ["truncated", "tampered", "emptied"])
+def test_a_damaged_checkpoint_is_refused_and_the_one_before_is_kept(tmp_path, damage):
+    """A run checkpointed at steps 3 and 5 keeps the step-3 one beside the latest (a hard link); the latest damaged,
+    --resume refuses it naming the one before, which resumes the same loss curve as an uninterrupted run."""
+    data = torch.randn(20, 3, generator=torch.Generator().manual_seed(0))
+    _tiny_run(tmp_path / "full", 10, False, data)
+    run = tmp_path / "split"
+    _tiny_run(run, 5, False, data)
+    latest, prev = run / ckpt.CHECKPOINT_FILE, run / ckpt.PREVIOUS_FILE
+    assert ckpt.load_meta(latest)["step"] == 5 and ckpt.load_meta(prev)["step"] == 3
+    kept = prev.read_bytes()
+    blob = latest.read_bytes()
+    latest.write_bytes({"truncated": blob[: len(blob) * 2 // 3], "emptied": b"",
+                        "tampered": blob[:-100] + bytes([blob[-100] ^ 0x55]) + blob[-99:]}[damage])
+    with pytest.raises(ckpt.CheckpointError) as e:
+        _tiny_run(run, 10, True, data)
+    msg = str(e.value)
+    assert "\n" not in msg and str(latest) in msg and f"(step 3) is kept in {prev}" in msg, msg
+    assert ("checksum mismatch" if damage == "tampered" else "not a readable safetensors file") in msg
+    assert prev.read_bytes() == kept
+    prev.replace(latest)  # as the message says
+    _tiny_run(run, 10, True, data)
+    full = [r["loss"] for r in read_loss_log(tmp_path / "full" / LOSS_LOG) if "loss" in r]
+    split = [r["loss"] for r in read_loss_log(run / LOSS_LOG) if "loss" in r]
+    assert split == full
+
+
+def test_a_full_disk_during_a_save_leaves_the_last_checkpoint_intact(tmp_path, monkeypatch):
+    """The checkpoint write fails half way with ENOSPC (simulated): a one-line CheckpointError naming the step, the
+    step-3 checkpoint byte for byte as it was, no temporary file left; --resume later continues the same curve."""
+    import errno
+
+    data = torch.randn(20, 3, generator=torch.Generator().manual_seed(0))
+    _tiny_run(tmp_path / "full", 10, False, data)
+    run = tmp_path / "split"
+    _tiny_run(run, 3, False, data)
+    latest = run / ckpt.CHECKPOINT_FILE
+    good, model_file = latest.read_bytes(), (run / ckpt.MODEL_FILE).read_bytes()
+    real = ckpt.save_file
+
+    def full_disk(tensors, filename, metadata=None):
+        real(tensors, filename, metadata=metadata)
+        with open(filename, "r+b") as f:  # what reached the disk before it filled
+            f.truncate(1000)
+        raise OSError(errno.ENOSPC, "No space left on device")
+
+    monkeypatch.setattr(ckpt, "save_file", full_disk)
+    with pytest.raises(ckpt.CheckpointError) as e:
+        _tiny_run(run, 10, True, data)
+    msg = str(e.value)
+    assert "\n" not in msg and "saving step 6" in msg and "No space left on device" in msg, msg
+    assert "the file there before is intact" in msg and "--resume continues" in msg
+    assert latest.read_bytes() == good and (run / ckpt.MODEL_FILE).read_bytes() == model_file
+    assert not list(run.glob(".*.tmp*"))
+    assert not (run / ckpt.PREVIOUS_FILE).exists()  # nothing kept from a save that did not happen
+    monkeypatch.setattr(ckpt, "save_file", real)
+    _tiny_run(run, 10, True, data)
+    full = [r["loss"] for r in read_loss_log(tmp_path / "full" / LOSS_LOG) if "loss" in r]
+    split = [r["loss"] for r in read_loss_log(run / LOSS_LOG) if "loss" in r]
+    assert split == full

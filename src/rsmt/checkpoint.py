@@ -38,6 +38,10 @@ FORMAT_VERSION = 1
 MODEL_FILE = "model.safetensors"
 CONFIG_FILE = "config.json"
 CHECKPOINT_FILE = "checkpoint.safetensors"
+PREVIOUS_FILE = "checkpoint.prev.safetensors"  # the checkpoint before the last, kept by save_checkpoint(keep=...)
+# optimizer options bound to the device it runs on (a CUDA run's capturable or fused step): on load, the optimizer's
+# own (built for this machine), not the file's; the rest of a param group (lr, betas, ...) comes from the file
+DEVICE_OPTIONS = ("capturable", "fused", "foreach")
 
 
 class CheckpointError(RsmtError):
@@ -78,14 +82,36 @@ def tensor_digest(tensors: dict[str, torch.Tensor]) -> str:
     return h.hexdigest()
 
 
-def save_tensors(path: str | os.PathLike, tensors: dict[str, torch.Tensor], meta: dict) -> str:
-    """Write ``tensors`` with ``meta`` (JSON) as one safetensors file, atomically; returns the tensor digest."""
+def save_tensors(path: str | os.PathLike, tensors: dict[str, torch.Tensor], meta: dict,
+                 keep: str | os.PathLike | None = None) -> str:
+    """Write ``tensors`` (moved to the CPU: the file holds no device) with ``meta`` (JSON) as one safetensors file,
+    atomically; returns the tensor digest. ``keep``: where the file ``path`` held before goes (a hard link, made only
+    once the new file is written in full). A failed write (a full disk) is a CheckpointError, and ``path`` and
+    ``keep`` stay as they were."""
     tensors = {k: v.detach().to("cpu").contiguous() for k, v in tensors.items()}
     digest = tensor_digest(tensors)
     header = {"format": FORMAT, "format_version": str(FORMAT_VERSION), "sha256": digest, "meta": json.dumps(meta)}
-    with atomic_path(path) as tmp:
-        save_file(tensors, str(tmp), metadata=header)
+    p = Path(path)
+    try:
+        with atomic_path(p) as tmp:
+            save_file(tensors, str(tmp), metadata=header)
+            if keep is not None and p.is_file():
+                _keep(p, Path(keep))
+    except OSError as e:
+        kept = "; the file there before is intact" if p.exists() else ""
+        raise CheckpointError(f"{p}: could not be written ({e.strerror or e}){kept}") from None
     return digest
+
+
+def _keep(path: Path, keep: Path) -> None:
+    """``keep`` made the file ``path`` is now (a hard link: no copy, no space), replacing what ``keep`` was."""
+    tmp = keep.with_name(f".{keep.name}.link.tmp")
+    tmp.unlink(missing_ok=True)
+    try:
+        os.link(path, tmp)
+    except OSError:  # a file system without hard links: the previous checkpoint is not kept
+        return
+    os.replace(tmp, keep)
 
 
 def load_tensors(path: str | os.PathLike) -> tuple[dict[str, torch.Tensor], dict, str]:
@@ -94,7 +120,7 @@ def load_tensors(path: str | os.PathLike) -> tuple[dict[str, torch.Tensor], dict
     if not p.is_file():
         raise CheckpointError(f"{p}: no such checkpoint file")
     try:
-        with safe_open(str(p), framework="pt") as f:
+        with safe_open(str(p), framework="pt", device="cpu") as f:  # moved to the model's device when loaded into it
             header = f.metadata() or {}
             tensors = {k: f.get_tensor(k) for k in f.keys()}
     except (SafetensorError, OSError, ValueError, RuntimeError) as e:
@@ -259,6 +285,9 @@ def _optimizer_state(optimizer: torch.optim.Optimizer, tensors: dict[str, torch.
         for k, v in c.items():
             if isinstance(v, tuple) and isinstance(g.get(k), list):
                 g[k] = tuple(g[k])
+        for k in DEVICE_OPTIONS:  # a GPU run's capturable step resumes on a CPU, a CPU run's on a GPU
+            if k in c:
+                g[k] = c[k]
     state: dict[int, dict] = {}
     for name, t in tensors.items():
         _, pid, key = name.split("/", 2)
@@ -270,9 +299,10 @@ def _optimizer_state(optimizer: torch.optim.Optimizer, tensors: dict[str, torch.
 
 def save_checkpoint(path: str | os.PathLike, *, model: torch.nn.Module, step: int, config: dict,
                     optimizer: torch.optim.Optimizer | None = None, extra: dict | None = None,
-                    average: torch.nn.Module | None = None) -> str:
-    """Write a training checkpoint atomically (one file: a crash leaves the previous one intact); ``average``: the
-    weights' moving average (:class:`rsmt.training.loop.Trainer`'s ``ema``)."""
+                    average: torch.nn.Module | None = None, keep: str | os.PathLike | None = None) -> str:
+    """Write a training checkpoint atomically (one file: a crash or a full disk leaves the previous one intact);
+    ``average``: the weights' moving average (:class:`rsmt.training.loop.Trainer`'s ``ema``); ``keep``: where the
+    checkpoint it replaces is kept (:func:`save_tensors`)."""
     tensors = {f"model/{k}": v for k, v in unwrap(model).state_dict().items()}
     if average is not None:
         tensors.update({f"ema/{k}": v for k, v in average.state_dict().items()})
@@ -280,7 +310,7 @@ def save_checkpoint(path: str | os.PathLike, *, model: torch.nn.Module, step: in
     if optimizer is not None:
         opt_tensors, meta["optimizer"] = _optimizer_parts(optimizer)
         tensors.update(opt_tensors)
-    return save_tensors(path, tensors, meta)
+    return save_tensors(path, tensors, meta, keep=keep)
 
 
 def load_checkpoint(path: str | os.PathLike, *, model: torch.nn.Module, config: dict | None = None,

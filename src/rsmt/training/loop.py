@@ -10,7 +10,8 @@ rates, weights and optimizer state the uninterrupted run saw: the loss curves ar
 
 Run folder (``RUN``): ``config.json`` + ``model.safetensors`` (the latest weights, loadable for inference; with
 weight averaging, ``ema``, the averaged ones), ``checkpoint.safetensors`` (weights, their average, optimizer state and
-step, for ``--resume``), ``loss.jsonl`` (one JSON object per
+step, for ``--resume``; written whole or not at all, a full disk leaving the last one intact), ``checkpoint.prev.safetensors``
+(the one before it, a hard link: a damaged latest is refused naming it), ``loss.jsonl`` (one JSON object per
 step: ``step``, ``loss``, ``lr``; and ``val_*`` rows at checkpoints when the trainer evaluates), and the same scalars as
 TensorBoard events in ``RUN/tensorboard`` (``tensorboard --logdir RUN``).
 """
@@ -250,9 +251,12 @@ class Trainer:
         if broadcast_flag(error is not None, self.ctx):
             raise error or RsmtError(f"{self.run_dir}: rank 0 could not use the run folder")
         if resume:
-            self.config = options_predating(ckpt.load_meta(self.checkpoint_path).get("config", {}), self.config)
-            meta = ckpt.load_checkpoint(self.checkpoint_path, model=self.model, config=self.config,
-                                        optimizer=self.optimizer, average=self.average)
+            try:
+                self.config = options_predating(ckpt.load_meta(self.checkpoint_path).get("config", {}), self.config)
+                meta = ckpt.load_checkpoint(self.checkpoint_path, model=self.model, config=self.config,
+                                            optimizer=self.optimizer, average=self.average)
+            except ckpt.CheckpointError as e:
+                raise ckpt.CheckpointError(f"{e}{self._previous_hint()}") from None
             self.step, self.wall_time = int(meta["step"]), float(meta["extra"].get("wall_time_s", 0.0))
             world = meta["extra"].get("world_size", self.ctx.world_size)
             if world != self.ctx.world_size and self.ctx.is_main:
@@ -270,6 +274,16 @@ class Trainer:
         barrier(self.ctx)
         return self.step
 
+    def _previous_hint(self) -> str:
+        """Where the checkpoint before the last is, for the message refusing a damaged one ("" where there is none)."""
+        prev = self.run_dir / ckpt.PREVIOUS_FILE
+        try:
+            step = ckpt.load_meta(prev).get("step")
+        except ckpt.CheckpointError:
+            return ""
+        return (f"; the checkpoint before it (step {step}) is kept in {prev}: move it onto "
+                f"{ckpt.CHECKPOINT_FILE} to resume from there")
+
     def _check_folder(self, resume: bool) -> None:
         if self.run_dir.is_dir():  # temporary files of a write that a crash (kill -9) interrupted: never the checkpoint
             for debris in self.run_dir.glob(".*.tmp*"):
@@ -286,11 +300,19 @@ class Trainer:
 
     def save(self) -> None:
         """Checkpoint + model file at the current step (rank 0 writes; all ranks wait for it)."""
+        error = None
         if self.ctx.is_main:
             extra = {"wall_time_s": self.wall_time, "loss": self.last_loss, "world_size": self.ctx.world_size}
-            ckpt.save_checkpoint(self.checkpoint_path, model=self.model, step=self.step, config=self.config,
-                                 optimizer=self.optimizer, extra=extra, average=self.average)
-            ckpt.save_model(self.run_dir, self.model if self.average is None else self.average, self.config)
+            try:
+                ckpt.save_checkpoint(self.checkpoint_path, model=self.model, step=self.step, config=self.config,
+                                     optimizer=self.optimizer, extra=extra, average=self.average,
+                                     keep=self.run_dir / ckpt.PREVIOUS_FILE)
+                ckpt.save_model(self.run_dir, self.model if self.average is None else self.average, self.config)
+            except RsmtError as e:  # a full disk: the last good checkpoint is intact, --resume continues from it
+                error = ckpt.CheckpointError(f"saving step {self.step}: {e}; --resume continues from the last "
+                                             "checkpoint saved")
+        if broadcast_flag(error is not None, self.ctx):  # every rank stops, none waits for rank 0 forever
+            raise error or ckpt.CheckpointError(f"{self.run_dir}: rank 0 could not save step {self.step}")
         barrier(self.ctx)
 
     def fit(self, batch_at: Callable[[int], Any], loss_fn: Callable[[torch.nn.Module, Any], torch.Tensor],
