@@ -3,7 +3,7 @@
 sample clips), uploads of the bundled sample BVH files under new names, clip lists, a clip's positions and impossible
 requests; every answer is checked (status, content). Prints and writes (benchmarks/results/studio-load.json) the
 requests and errors per kind, latency percentiles, the server's resident memory (VmRSS) after a warm-up and at the
-end, and its handler threads left once the clients are gone (none should be).
+end (and a dozen times between), and its handler threads left once the clients are gone (none should be).
 
     OMP_NUM_THREADS=1 .venv/bin/python benchmarks/studio_load.py [--clients 64] [--seconds 60]
 
@@ -170,12 +170,24 @@ def load(base: str, token: str | None, clients: int = 64, seconds: float = 60.0,
         finally:
             cl.close()
 
+    series: list[tuple[float, float]] = []  # (s since the start, the server's RSS in MiB), a dozen times
+
+    def sample():
+        while time.monotonic() < stop_at:
+            rss = probe().get("rss_mib")
+            if rss is not None:
+                series.append((round(time.monotonic() - t0, 1), rss))
+            time.sleep(max(0.2, seconds / 12))
+
     threads = [threading.Thread(target=client, args=(k,), daemon=True) for k in range(clients)]
     t0 = time.monotonic()
     for t in threads:
         t.start()
+    sampler = threading.Thread(target=sample, daemon=True)
+    sampler.start()
     for t in threads:
         t.join(seconds + 300)
+    sampler.join(seconds + 10)
     wall = time.monotonic() - t0
     clients_stuck = sum(t.is_alive() for t in threads)
     # the server's handler threads end once their connections close: wait for them (a stuck one stays)
@@ -193,7 +205,7 @@ def load(base: str, token: str | None, clients: int = 64, seconds: float = 60.0,
     return {"clients": clients, "seconds": seconds, "wall_s": round(wall, 1),
             "requests": sum(s["requests"] for s in stats.values()), "errors": sum(s["errors"] for s in stats.values()),
             "error_examples": errors, "by_kind": by_kind, "clients_stuck": clients_stuck,
-            "server_start": start, "server_end": end,
+            "server_start": start, "server_end": end, "rss_series": series,
             "threads_left": max(0, end.get("threads", 0) - start.get("threads", 0))}
 
 
@@ -202,6 +214,7 @@ def main() -> int:
     ap.add_argument("--clients", type=int, default=64)
     ap.add_argument("--seconds", type=float, default=60.0)
     ap.add_argument("--out", default=str(ROOT / "benchmarks" / "results" / "studio-load.json"))
+    ap.add_argument("--server-log", help="write the server's output (with RSMT_STUDIO_LOG: a line per request) here")
     args = ap.parse_args()
     env = {**os.environ, "OMP_NUM_THREADS": os.environ.get("OMP_NUM_THREADS", "1"),
            "PYTHONPATH": str(ROOT / "src") + os.pathsep + os.environ.get("PYTHONPATH", "")}
@@ -216,7 +229,15 @@ def main() -> int:
                 raise RuntimeError("rsmt studio ended before printing its URL")
             if "http://" in line:
                 url = line.split("http://", 1)[1].split()[0]
-        threading.Thread(target=lambda: [None for _ in p.stdout], daemon=True).start()  # drain its output
+        log = open(args.server_log, "w") if args.server_log else None
+
+        def drain():  # the server's output: kept where asked, else dropped
+            for line in p.stdout:
+                if log:
+                    log.write(line)
+                    log.flush()
+
+        threading.Thread(target=drain, daemon=True).start()
         base, _, query = ("http://" + url).partition("?")
         token = query.split("token=", 1)[1] if "token=" in query else None
         r = load(base, token, args.clients, args.seconds, probe=lambda: proc_status(p.pid))
@@ -233,6 +254,7 @@ def main() -> int:
     print(f"server RSS {r['server_start'].get('rss_mib')} MiB after warm-up, {r['server_end'].get('rss_mib')} MiB "
           f"at the end; threads {r['server_start'].get('threads')} -> {r['server_end'].get('threads')} "
           f"({r['threads_left']} left), clients stuck {r['clients_stuck']}")
+    print("server RSS during the run (s: MiB): " + ", ".join(f"{t:g}: {m:g}" for t, m in r["rss_series"]))
     for e in r["error_examples"]:
         print("  error:", e)
     print(f"wrote {args.out}")

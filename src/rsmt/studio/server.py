@@ -319,6 +319,7 @@ class StudioServer(ThreadingHTTPServer):
     answered 503 and closed."""
 
     daemon_threads = True
+    request_queue_size = 128  # the listen backlog (socketserver's 5 drops a crowd of clients connecting at once)
 
     def __init__(self, address, handler, max_connections: int = MAX_CONNECTIONS, budget: int = BODY_BUDGET):
         self._slots = threading.BoundedSemaphore(max_connections)
