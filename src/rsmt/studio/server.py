@@ -57,6 +57,7 @@ MAX_BODY = 64 * 1024 * 1024  # an upload's body (BVH text)
 MAX_JSON_BODY = 8 * 1024 * 1024  # any other POST's (JSON: the page's generated poses are a few MiB at most)
 BODY_BUDGET = 192 * 1024 * 1024  # the bodies of all connections held in memory at once (a request waits its turn)
 BIG_JSON = 1024 * 1024  # JSON bodies over this are parsed one at a time (a parse takes some 10x its text)
+# (the lock that serialises them, StudioServer.big_json, also builds one clip's positions at a time)
 MAX_CONNECTIONS = 256  # served at once; each is a daemon thread
 TIMEOUT = 30.0  # s: a connection's idle wait or stalled read; a body's whole read gets this plus 1 s per MiB
 TYPES = {".html": "text/html; charset=utf-8", ".js": "text/javascript", ".mjs": "text/javascript",
@@ -283,7 +284,10 @@ class Handler(BaseHTTPRequestHandler):
         if path == "/api/clips":
             return self._json({"clips": st.clip_list()})
         if path.startswith("/api/clip/"):
-            return self._json(st.clip_positions(path[len("/api/clip/"):]))
+            # one clip's positions built at a time (a long upload's are tens of MiB as JSON); sent after, unlocked
+            with self.server.big_json:
+                body = json.dumps(st.clip_positions(path[len("/api/clip/"):]), separators=(",", ":")).encode()
+            return self._send(200, body, "application/json")
         return self._error(404, f"not found: {path}")
 
     def _post(self):

@@ -23,7 +23,7 @@ from rsmt.studio.inputs import bvh_text, encode, interpolation, moved_target, pl
 SAMPLES = Path(__file__).parent.parent / "assets" / "samples"
 MAX_CROWD = 1024
 MAX_UPLOADS = 32  # uploaded clips kept (least recently used dropped past it)
-MAX_UPLOAD_BYTES = 256 * 2**20  # their BVH text in all
+MAX_UPLOAD_BYTES = 128 * 2**20  # their BVH text in all (their arrays take some 2.3x that)
 MAX_DISTANCE = 1e6  # cm: a target offset or crowd spacing beyond 10 km is no transition
 
 
