@@ -311,6 +311,37 @@ def test_an_idle_or_stalled_connection_holds_no_thread(port, baseline):
     good_call(port)
 
 
+@pytest.mark.parametrize("head", [b"GET /api/cl", b"GET /api/clips HTTP/1.1\r\nHost: 127.0.0.1\r\nX-Slow: "])
+def test_a_head_trickled_a_byte_at_a_time_is_cut_at_the_timeout(port, baseline, head):
+    """Slowloris: the request line or a header sent a byte every 0.3 s (each read well within the socket timeout)
+    is cut once the head has taken the timeout, with nothing served."""
+    s = socket.create_connection(("127.0.0.1", port), timeout=10)
+    t0 = time.monotonic()
+    try:
+        s.sendall(head)
+        got = b""
+        while time.monotonic() - t0 < TIMEOUT + 5:
+            try:
+                s.sendall(b"a")
+            except (BrokenPipeError, ConnectionResetError):
+                break
+            s.settimeout(0.3)
+            try:
+                chunk = s.recv(65536)
+            except socket.timeout:
+                continue
+            except ConnectionResetError:
+                break
+            got += chunk
+            if not chunk:
+                break
+        took = time.monotonic() - t0
+        assert TIMEOUT - 0.1 < took < TIMEOUT + 1.5 and b"200 OK" not in got, (took, got[:200])
+    finally:
+        s.close()
+    good_call(port)
+
+
 def test_upload_names_cannot_escape(port, studio):
     """An X-Name with a path (any form) names the clip by its last part; nothing is written anywhere."""
     text = (DATA / "bandai" / "dataset-2_walk_normal_001.bvh").read_bytes()

@@ -31,8 +31,9 @@ What it guards (docs in the README's studio section): a request whose ``Host`` i
 it from its URL), unless started with ``--no-token``; a body needs a ``Content-Length`` (400 otherwise) of at most
 :data:`MAX_BODY` for an upload, :data:`MAX_JSON_BODY` for the others (413, refused unread and the connection
 closed); the bodies held at once are at most :data:`BODY_BUDGET` bytes in all (a request waits its turn, 503 after
-the timeout); a connection idle or a body slower than the timeout is closed (408); at most :data:`MAX_CONNECTIONS`
-connections are served at once (503 past it).
+the timeout); a connection idle, or a request head (line and headers) not in, within the timeout is shut, however
+slowly its bytes come (:class:`HeadWatch`), a body slower than the timeout is refused (408); at most
+:data:`MAX_CONNECTIONS` connections are served at once (503 past it).
 """
 
 from __future__ import annotations
@@ -110,6 +111,21 @@ class Handler(BaseHTTPRequestHandler):
     server_version = "rsmt-studio"
     protocol_version = "HTTP/1.1"
     timeout = TIMEOUT  # set on the socket by StreamRequestHandler.setup: every read and write of the connection
+
+    def handle_one_request(self):
+        self.server.heads.watch(self.connection, self.timeout)  # the idle wait and the head: within the timeout
+        try:
+            super().handle_one_request()
+        finally:
+            if self.server.heads.done(self.connection):
+                self.close_connection = True
+
+    def parse_request(self) -> bool:
+        ok = super().parse_request()
+        if self.server.heads.done(self.connection):  # the head came too late: its socket is shut, nothing served
+            self.close_connection = True
+            return False
+        return ok
 
     def log_message(self, fmt, *args):  # quiet: errors are answered in JSON
         if os.environ.get("RSMT_STUDIO_LOG"):
@@ -318,9 +334,52 @@ class Handler(BaseHTTPRequestHandler):
         return self._error(404, f"not found: {path}")
 
 
+class HeadWatch:
+    """The deadline of each connection's request head (request line and headers, from the moment the server waits
+    for it): one thread, waking twice a second, shuts the socket of a head not in by then, so that a client sending
+    a byte now and then (slowloris, each read within the socket's timeout) holds no thread past it."""
+
+    def __init__(self):
+        self._due: dict = {}  # socket -> deadline (time.monotonic)
+        self._late: set = set()
+        self._lock = threading.Lock()
+        self._thread = None
+
+    def watch(self, sock, seconds: float) -> None:
+        with self._lock:
+            self._due[sock] = time.monotonic() + seconds
+            self._late.discard(sock)
+            if self._thread is None:
+                self._thread = threading.Thread(target=self._run, name="rsmt-studio-head-watch", daemon=True)
+                self._thread.start()
+
+    def done(self, sock) -> bool:
+        """Stop watching ``sock``; True where its head came too late (its socket shut)."""
+        with self._lock:
+            self._due.pop(sock, None)
+            late = sock in self._late
+            self._late.discard(sock)
+            return late
+
+    def _run(self) -> None:
+        while True:
+            time.sleep(0.5)
+            now = time.monotonic()
+            with self._lock:
+                late = [s for s, t in self._due.items() if t < now]
+                for s in late:
+                    del self._due[s]
+                    self._late.add(s)
+            for s in late:
+                try:
+                    s.shutdown(socket.SHUT_RDWR)
+                except OSError:
+                    pass
+
+
 class StudioServer(ThreadingHTTPServer):
     """ThreadingHTTPServer with daemon threads and at most :data:`MAX_CONNECTIONS` of them: past it a connection is
-    answered 503 and closed."""
+    answered 503 and closed. A request's head must come within the timeout (:class:`HeadWatch`)."""
 
     daemon_threads = True
     request_queue_size = 128  # the listen backlog (socketserver's 5 drops a crowd of clients connecting at once)
@@ -328,6 +387,7 @@ class StudioServer(ThreadingHTTPServer):
     def __init__(self, address, handler, max_connections: int = MAX_CONNECTIONS, budget: int = BODY_BUDGET):
         self._slots = threading.BoundedSemaphore(max_connections)
         self.budget, self.big_json = Budget(budget), threading.Lock()
+        self.heads = HeadWatch()
         super().__init__(address, handler)
 
     def process_request(self, request, client_address):
