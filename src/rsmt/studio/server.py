@@ -38,6 +38,7 @@ slowly its bytes come (:class:`HeadWatch`), a body slower than the timeout is re
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import secrets
@@ -58,7 +59,8 @@ MAX_BODY = 64 * 1024 * 1024  # an upload's body (BVH text)
 MAX_JSON_BODY = 8 * 1024 * 1024  # any other POST's (JSON: the page's generated poses are a few MiB at most)
 BODY_BUDGET = 192 * 1024 * 1024  # the bodies of all connections held in memory at once (a request waits its turn)
 BIG_JSON = 1024 * 1024  # JSON bodies over this are parsed one at a time (a parse takes some 10x its text)
-# (the lock that serialises them, StudioServer.big_json, also builds one clip's positions at a time)
+BIG_CLIP_VALUES = 300_000  # a clip with more position values than this (some 5 MiB of JSON) is sent one at a time
+# (under the lock that serialises the big JSON parses, StudioServer.big_json; a bundled sample has 9,450)
 MAX_CONNECTIONS = 256  # served at once; each is a daemon thread
 TIMEOUT = 30.0  # s: a connection's idle wait or stalled read; a body's whole read gets this plus 1 s per MiB
 TYPES = {".html": "text/html; charset=utf-8", ".js": "text/javascript", ".mjs": "text/javascript",
@@ -300,9 +302,12 @@ class Handler(BaseHTTPRequestHandler):
         if path == "/api/clips":
             return self._json({"clips": st.clip_list()})
         if path.startswith("/api/clip/"):
-            # one clip's positions built at a time (a long upload's are tens of MiB as JSON); sent after, unlocked
-            with self.server.big_json:
-                body = json.dumps(st.clip_positions(path[len("/api/clip/"):]), separators=(",", ":")).encode()
+            # a long clip's positions (tens of MiB as JSON for a long upload) built one at a time; sent after, unlocked
+            cid = path[len("/api/clip/"):]
+            c = st.clips.get(cid)
+            big = c is not None and c.motion.num_frames * len(c.motion.skeleton.parents) * 3 > BIG_CLIP_VALUES
+            with self.server.big_json if big else contextlib.nullcontext():
+                body = json.dumps(st.clip_positions(cid), separators=(",", ":")).encode()
             return self._send(200, body, "application/json")
         return self._error(404, f"not found: {path}")
 
