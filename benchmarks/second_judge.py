@@ -30,33 +30,23 @@ numbers for the same samplers are in ``results/controls.md``).
 from __future__ import annotations
 
 import argparse
-import sys
 import time
 from collections import Counter
-from pathlib import Path
 
 import numpy as np
 import torch
 
 from rsmt.data.cache import load_cache
-from rsmt.evaluation.benchmark import (
-    CONTEXT,
-    ModelMethod,
-    build_windows,
-    by_style_table,
-    evaluate,
-    interpolation,
-    judged_as,
-    style_donors,
-    trained_takes,
-    zero_velocity,
-)
+from rsmt.data.constants import CONTEXT_FRAMES as CONTEXT
+from rsmt.evaluation.baselines import ModelMethod, interpolation, zero_velocity
 from rsmt.evaluation.judge import load_style_judge
+from rsmt.evaluation.report import by_style_table
+from rsmt.evaluation.scoring import evaluate
+from rsmt.evaluation.studies import footer, load_engines, publish
+from rsmt.evaluation.style_controls import judged_as
+from rsmt.evaluation.windows import build_windows, style_donors, trained_takes
 from rsmt.models.judge import STATIC, motion_features
 from rsmt.training.classifier import JudgeCrops, JudgeTrainConfig, fitting_clips
-
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from controls import footer, load_engines, publish  # noqa: E402
 
 L = 40
 

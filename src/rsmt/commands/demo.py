@@ -26,7 +26,7 @@ CONTEXT_CLIP = "dataset-2_walk_normal_023"
 CONTEXT_FRAME, TARGET_FRAME, FRAMES = 60, 100, 40
 STYLES = ["active", "elderly", "exhausted", "feminine", "masculine", "youthful"]
 SWITCH_STYLE = "elderly"  # the style switch: the target pose from this style's sample clip, with its style clip
-DISTANCES = (1.0, 2.0, -1.0)  # the moved target: d as in the benchmark's Table 3 (rsmt.evaluation.benchmark.CONDITIONS)
+DISTANCES = (1.0, 2.0, -1.0)  # the moved target: d as in the benchmark's Table 3 (rsmt.evaluation.scoring.CONDITIONS)
 TURN = 90.0  # and the target turned (offset and facing) by this many degrees about the last context root (turn=90)
 
 
@@ -223,3 +223,17 @@ def compact_gif(src: str | Path, dst: str | Path, step: int = 2) -> Path:
     with atomic_path(dst) as tmp:
         frames[0].save(tmp, format="GIF", save_all=True, append_images=frames[1:], duration=duration * step, loop=0)
     return dst
+
+
+def register(sub) -> None:
+    from rsmt.commands.common import CHECKPOINT, add_command
+
+    s = add_command(sub, "demo", "Stylized transitions between one context and target in several styles, from "
+                                 "bundled samples.", "rsmt demo --out demo-output")
+    s.add_argument("--out", default="demo-output", help="folder for the BVH files and previews")
+    s.add_argument("--checkpoint", default=None, help=CHECKPOINT)
+    s.add_argument("--no-preview", action="store_true", help="write the BVH files only")
+    s.add_argument("--context", default=None, metavar="CLIP.bvh:FRAME",
+                   help="your own clip (any humanoid skeleton) as context, its frame FRAME+40 as target")
+    s.set_defaults(func=lambda args: print(run_demo(args.out, args.checkpoint, preview=not args.no_preview,
+                                                    context=args.context)) or 0)

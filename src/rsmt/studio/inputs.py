@@ -36,17 +36,12 @@ def encode(x) -> dict:
 
 
 def moved_target(t_pos, t_rot, offset, turn):
-    """The target's two frames (world) turned by ``turn`` degrees about +Y around its root and moved by ``offset``
-    (dx, dz): the page's ground handle."""
-    from rsmt.data.features import yaw_quat
-    from rsmt.motion import quat
+    """The target's two frames (world) turned by ``turn`` degrees about +Y around its root
+    (:func:`rsmt.motion.turn.turned`) and moved by ``offset`` (dx, dz): the page's ground handle."""
+    from rsmt.motion.turn import turned
 
-    pivot = t_pos[-1, 0] * np.array([1.0, 0.0, 1.0])
-    yq = yaw_quat(np.array(np.radians(turn)))
-    t_pos = quat.mul_vec(np.broadcast_to(yq, t_pos.shape[:-1] + (4,)), t_pos - pivot) + pivot \
-        + np.array([offset[0], 0.0, offset[1]])
-    t_rot = quat.mul(np.broadcast_to(yq, t_rot.shape), t_rot)
-    return t_pos, t_rot
+    t_pos = turned(t_pos, turn, pivot=t_pos[-1, 0]) + np.array([offset[0], 0.0, offset[1]])
+    return t_pos, turned(t_rot, turn)
 
 
 def place_crowd(cp, tp, tr, seed: int, spacing: float) -> None:
@@ -70,25 +65,13 @@ def place_crowd(cp, tp, tr, seed: int, spacing: float) -> None:
 
 
 def interpolation(sk, cp, cr, tp, tr, frames: int) -> np.ndarray:
-    """The interpolation baseline (lerp root, slerp local rotations from the last context frame to the target,
-    as ``rsmt.evaluation.benchmark.interpolation``): world positions (frames, J, 3)."""
-    from rsmt.motion import quat
-    from rsmt.motion.skeleton import fk
+    """The interpolation baseline (:func:`rsmt.motion.interpolate.interpolated`, the benchmark's) from the last
+    context frame to the target: world positions (frames, J, 3)."""
+    from rsmt.motion.interpolate import interpolated
+    from rsmt.motion.skeleton import global_to_local
 
-    parents = sk.parents
-
-    def local(g_rot):
-        loc = g_rot.copy()
-        for j in range(1, len(parents)):
-            loc[j] = quat.inv_mul(g_rot[parents[j]], g_rot[j])
-        return loc
-
-    a, b = local(cr[-1]), local(tr[-1])
-    t = (np.arange(1, frames + 1) / frames)[:, None]
-    root = cp[-1, 0] * (1 - t) + tp[-1, 0] * t
-    rot = quat.slerp(np.repeat(a[None], frames, 0), np.repeat(b[None], frames, 0),
-                     np.broadcast_to(t[:, None, :], (frames, len(parents), 1)))
-    return fk(rot, root, sk)[1]
+    return interpolated(cp[-1, 0], global_to_local(cr[-1], sk), tp[-1, 0], global_to_local(tr[-1], sk), frames,
+                        sk)[0]
 
 
 def upload_name(name: str | None) -> str:
