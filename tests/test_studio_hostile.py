@@ -354,8 +354,11 @@ def test_upload_names_cannot_escape(port, studio):
 
 def test_token_in_the_url_and_no_token(port, studio):
     """The page's URL carries the token (?token=); the page itself is served without one; --no-token serves all."""
+    from rsmt.cli import _parser
     from rsmt.studio.server import make_server
 
+    assert _parser().parse_args(["studio", "--no-token"]).no_token is True
+    assert _parser().parse_args(["studio"]).no_token is False
     assert request(port, "GET", f"/api/clips?token={TOKEN}", token=None)[0] == 200
     assert request(port, "GET", "/api/clips?token=nope", token=None)[0] == 403
     assert request(port, "GET", "/", token=None)[0] == 200
