@@ -23,7 +23,7 @@ def rp():
 def test_the_committed_results_page_is_the_regenerated_one(rp):
     text = rp.page()
     assert rp.PAGE.read_text() == text, "benchmarks/RESULTS.md is stale: run `make results`"
-    assert len(text.encode()) <= 15 * 1024
+    assert len(text.encode()) <= 16 * 1024  # 15 KiB until the studio's load line
 
 
 def test_the_readmes_results_table_is_the_regenerated_one(rp):

@@ -88,6 +88,7 @@ def register(sub) -> None:
     t.add_argument("--config", default="small", choices=["small", "paper"], help="network size")
     t.add_argument("--manifold", required=True, help="trained manifold run folder")
     t.add_argument("--no-attention", action="store_true", help='the "w/o ATN" ablation: FiLM only')
+    t.add_argument("--core", default="lstm", help='the recurrent core: "lstm" (the paper\'s) or "gru"')
     c = t.add_argument_group("controls", "training signals that make the style clip and a moved target act "
                              "(docs/design.md §4.6); all off by default")
     controls = [f for f in sampler if f.name not in base]
@@ -158,7 +159,7 @@ def cmd_train_sampler(args) -> int:
                         f"{args.style_dropout}")
     return _run(args, train_sampler, args.data, args.manifold, args.out, size=args.config,
                 use_attention=not args.no_attention, overrides=overrides, init=args.init,
-                style_dropout=args.style_dropout)
+                style_dropout=args.style_dropout, core=args.core)
 
 
 def _classifier_args(args) -> dict:

@@ -4,10 +4,11 @@ in Python (onnxruntime).
 - ``prepare``: once per transition — style clip (B, 120, 12J) and target pose (window frame) in, and for a sampler
   with a null style (trained with style dropout; the sidecar's ``null_style``) the style strength ``style_strength``
   (B,) (1 as trained, 0 no style, above 1 more; the checkpoint's default: the sidecar's ``style_strength_default``);
-  the FiLM vectors, attention keys/values of both style embeddings, the target's contributions to the LSTM and the
-  decoder, and the target offset out (:class:`rsmt.export.fused.FusedPrepare`).
+  the FiLM vectors, attention keys/values of both style embeddings, the target's contributions to the recurrent
+  core and the decoder, and the target offset out (:class:`rsmt.export.fused.FusedPrepare`).
 - ``step``: once per frame — those tensors, the window frame (``window_to_world``, ``window_quat``,
-  ``window_origin``: :func:`rsmt.export.fused.window_inputs`), the state (``pose``, ``phase``, LSTM ``h`` and ``c``)
+  ``window_origin``: :func:`rsmt.export.fused.window_inputs`), the state (``pose``, ``phase``, the recurrent core's:
+  the LSTM's ``h`` and ``c``, the GRU's ``h``; the sidecar's ``recurrent_state``)
   and the frames remaining (``tta``, int64) in; the next state, the world pose (joint positions (B, J, 3) and
   rotations (B, J, 4), (w, x, y, z)) and the attention weights (B, 1, T') out. Feed ``next_*`` back as the next
   inputs. The graph is :class:`rsmt.export.fused.FusedStep`: the sampler's step and the world conversion with every
@@ -25,6 +26,7 @@ outputs with their shapes, the skeleton, and the conventions needed to build the
 
 from __future__ import annotations
 
+import copy
 import json
 import os
 import warnings
@@ -35,21 +37,20 @@ import torch
 
 import rsmt.cpu
 from rsmt.data.constants import STYLE_FRAMES
+from rsmt.data.runner import Pose, recorded_style_strength
 from rsmt.errors import RsmtError
 from rsmt.export.fused import STEP_STATE, FoldedRunner, TransitionInputs, fused, pose_vector, window_inputs
-from rsmt.inference.runner import Pose, recorded_style_strength
 from rsmt.io import atomic_path, atomic_write_json
-from rsmt.models.recurrent import RecurrentState
+from rsmt.models.cores import spec_of
 from rsmt.models.sampler import StyleSampler
 
 PREPARE_IN = ["style_clip", "target_pos", "target_vel", "target_rot6d"]
 # the prepare graph's input after PREPARE_IN for a sampler with a null style: (B,) float32. (No default value: an
 # input with an initializer of its name is one onnxruntime-web will not take a feed for.)
 STYLE_STRENGTH = "style_strength"
-# the step graph's state inputs (its outputs are "next_" + each): the folded step's, then the recurrent core's fields
-STATE = [*STEP_STATE, *RecurrentState._fields]
+# the step graph's state inputs (its outputs are "next_" + each) are FusedStep.state_names: STEP_STATE, then the
+# recurrent core's (rsmt.models.cores: the LSTM's h, c; the GRU's h)
 FRAME_IN = ["tta", "window_to_world", "window_quat", "window_origin"]
-STEP_OUT = [f"next_{n}" for n in STATE] + ["positions", "rotations"]
 # Layers left in float32 by the int8 export. pose_norm reads the raw state (centimetres next to unit 6D columns: one
 # int8 scale cannot hold both). The other two (one feeds a LayerNorm, the other reads the attention output) carry the
 # most quantization error of the rest: over the int8 test's 4 transitions of the bundled sampler (7-bit weights),
@@ -81,9 +82,68 @@ def example_inputs(sampler: StyleSampler, batch: int = 1):
     return (style, tp, tv, tr), state, sampler.initial_state(batch)
 
 
-def export(sampler: StyleSampler, out: str | Path, config: dict, int8: bool = False) -> dict:
+class PhaseEncoder(torch.nn.Module):
+    """The phase model's encoder as one graph (``out``.phase.onnx): (B, 3J, N) mean-removed root-local velocity
+    windows (:func:`rsmt.data.phase_features.windows`) -> its curves ``latent`` (B, M, N) and ``phase_xy`` (B, M, 2), the
+    phase layer's output, whose angle atan2(y, x) / 2π is the shift S. The FFT's frequency and amplitude of the curves
+    are left to the caller (:mod:`rsmt.runtime` computes them with numpy's real FFT, as
+    :func:`rsmt.models.phase.fft_parameters` does)."""
+
+    def __init__(self, model):
+        super().__init__()
+        self.model = copy.deepcopy(model).eval()  # the caller's model keeps its mode and BatchNorm statistics
+
+    def forward(self, x):
+        y = self.model.encoder(x)
+        return y, torch.einsum("bmn,mkn->bmk", y, self.model.phase_weight) + self.model.phase_bias
+
+
+def export_phase(model, out: str | Path) -> dict:
+    """Write the phase model's encoder (:class:`PhaseEncoder`) to ``out``; returns its sidecar entry."""
+    cfg = model.config
+    x = torch.randn(2, cfg.input_channels, cfg.window, generator=torch.Generator().manual_seed(0))
+    with atomic_path(out) as tmp:
+        torch.onnx.export(PhaseEncoder(model).eval(), (x,), str(tmp), input_names=["windows"],
+                          output_names=["latent", "phase_xy"],
+                          dynamic_axes={n: {0: "batch"} for n in ("windows", "latent", "phase_xy")},
+                          opset_version=17, dynamo=False)
+    return {"graph": Path(out).name, "joints": list(cfg.joints), "channels": cfg.channels, "window": cfg.window,
+            "fps": cfg.fps, "inputs": ["windows"], "outputs": ["latent", "phase_xy"],
+            "windows": "(B, 3J, N): per-frame joint displacements in the root-local facing frame (cm/frame), "
+                       "joint-major, each window mean-removed per channel; it labels its centre frame",
+            "labels": "S = atan2(phase_xy[..., 1], phase_xy[..., 0]) / 2pi mod 1; F, A from the real FFT of latent "
+                      "(DC dropped): F = sum(power * k / (N dt)) / sum(power), A = 2 sqrt(sum(power)) / N"}
+
+
+def character_entry(path: str | Path, skeleton, spec, given: dict | None = None) -> dict:
+    """``export-onnx --character``'s ``OUT.character.json``: a humanoid clip's skeleton (re-rooted at its pelvis),
+    units and rate, and the retargeters onto the model's ``skeleton`` and back that ``rsmt transition`` builds for a
+    context clip of that file (:func:`rsmt.data.foreign.between_model`), for :class:`rsmt.runtime.Character`."""
+    from rsmt.data.foreign import between_model
+    from rsmt.motion.bvh import read_bvh
+    from rsmt.motion.humanoid import body_height, guess_units, humanoid_of
+
+    bvh = read_bvh(path)
+    if spec.root in bvh.names and bvh.to_motion(root=spec.root).skeleton.names == skeleton.names:
+        raise RsmtError(f"{path}: --character: this clip is of the model's own skeleton (export without --character)")
+    roles, motion = humanoid_of(bvh, given, f"{path}: --character")
+    into, back = between_model(roles, motion, skeleton)
+    sk = roles.skeleton
+    mapped = {int(j) for j in into.weights.nonzero()[1]}
+    return {"file": Path(path).name, "fps": float(bvh.fps), "units": guess_units(body_height(roles, motion)),
+            "joints": list(sk.names), "parents": [int(p) for p in sk.parents], "roles": roles.names(),
+            "unmapped_joints": [n for j, n in enumerate(sk.names) if j not in mapped],
+            "inputs": "per clip: local rotations (T, J, 4) (w, x, y, z) in the order of joints, root positions (T, 3) "
+                      "in the character's units, at fps; rsmt.runtime.Runtime.character_transition",
+            "into": into.to_json(), "back": back.to_json()}
+
+
+def export(sampler: StyleSampler, out: str | Path, config: dict, int8: bool = False, phase_model=None,
+           character: dict | None = None) -> dict:
     """Write ``out`` (the step graph), ``out``.prepare.onnx, with ``int8`` also ``out``.int8.onnx (the quantized step
-    graph), and ``out``.json; returns the sidecar."""
+    graph), with ``phase_model`` also ``out``.phase.onnx (its encoder, :func:`export_phase`: what a torch-free
+    runtime labels the context's phase with), with ``character`` (:func:`character_entry`) also
+    ``out``.character.json, and ``out``.json; returns the sidecar."""
     out = Path(out)
     if out.suffix != ".onnx":
         raise RsmtError(f"{out}: the output must end in .onnx")
@@ -117,14 +177,22 @@ def export(sampler: StyleSampler, out: str | Path, config: dict, int8: bool = Fa
     if int8:
         with atomic_path(int8_path) as tmp:
             quantize_step(out, tmp)
+    phase = export_phase(phase_model, out.with_suffix(".phase.onnx")) if phase_model is not None else None
+    char_path = out.with_suffix(".character.json")
+    if character is not None:
+        atomic_write_json(char_path, character)
     P, J = sampler.cfg.num_position_joints, sampler.cfg.num_joints
     sidecar = {"step": out.name, "prepare": prep_path.name, "step_int8": int8_path.name if int8 else None,
                "step_inputs": step_in, "step_outputs": step_out,
-               "prepare_inputs": prep_names, "prepare_outputs": list(step.constant_names),
+               "prepare_inputs": prep_names, "prepare_outputs": list(step.constant_names), "phase_model": phase,
+               "character": char_path.name if character is not None else None,
+               "character_joints": character["joints"] if character is not None else None,
+               "character_units": character["units"] if character is not None else None,
                "null_style": null_style, "style_strength_default": default if null_style else None,
                "shapes_without_batch": {n: list(t.shape[1:]) for n, t in zip(step_in, step_inputs)},
                "feedback": {f"next_{n}": n for n in state},
-               "recurrent_state": {"inputs": state[len(STEP_STATE):], "initial": "zeros"},
+               "recurrent_state": {"core": step.core, "inputs": state[len(STEP_STATE):], "initial": "zeros",
+                                   "shapes_without_batch": spec_of(sampler.lstm).state_shapes(sampler.cfg.lstm)},
                "phase_scale": step.phase_scale,
                "fps": sampler.cfg.fps, "skeleton": config.get("skeleton"), "spec": config.get("spec"),
                "pose_layout": f"window frame, flattened: positions of the {P} spec position joints (3 each), 6D "
@@ -261,7 +329,7 @@ def quantize_step(src: str | Path, dst: str | Path) -> None:
 
 class OnnxRunner(FoldedRunner):
     """The exported graphs in onnxruntime, driven like :class:`rsmt.inference.transition.Transition` (the
-    :class:`rsmt.inference.runner.Runner` contract): ``start(...)`` once per transition (the same arguments, numpy
+    :class:`rsmt.data.runner.Runner` contract): ``start(...)`` once per transition (the same arguments, numpy
     arrays), ``step()`` per frame for the whole batch, world poses out.
 
     Per frame it runs the step graph once through an I/O binding set up in ``start``: the state lives in two
@@ -369,12 +437,22 @@ class OnnxRunner(FoldedRunner):
         return Pose(self.positions[i], self.rotations[i])
 
 
-def export_checkpoint(checkpoint: str | None, out: str, int8: bool = False) -> str:
+def export_checkpoint(checkpoint: str | None, out: str, int8: bool = False, character: str | None = None,
+                      given: dict | None = None) -> str:
+    """``rsmt export-onnx``: the graphs of a sampler checkpoint (default: the bundled one); with ``character`` (a
+    BVH clip of any humanoid skeleton, ``given``: its joint roles by hand) also the character's retargeting for
+    :mod:`rsmt.runtime` (checked before anything is written)."""
     from rsmt.inference.transition import Transition
 
+    if Path(out).suffix != ".onnx":
+        raise RsmtError(f"{out}: the output must end in .onnx")
     e = Transition(checkpoint)
-    s = export(e.model, out, e.config, int8=int8)
+    entry = character_entry(character, e.skeleton, e.spec.spec, given) if character else None
+    s = export(e.model, out, e.config, int8=int8, phase_model=e.phase_model, character=entry)
     extra = f", {Path(out).with_suffix('.int8.onnx')} (per-frame step, int8)" if int8 else ""
+    if entry:
+        extra += (f", {Path(out).with_suffix('.character.json')} (the {len(entry['joints'])}-joint character "
+                  f"{entry['file']}, {entry['units']}, retargeted in rsmt.runtime)")
     return f"wrote {out} (per-frame step), {Path(out).with_suffix('.prepare.onnx')} (once per transition)" \
-           f"{extra} and " \
+           f"{extra}, {Path(out).with_suffix('.phase.onnx')} (the phase model, for rsmt.runtime) and " \
            f"{Path(out).with_suffix('.json')}; inputs: {', '.join(s['step_inputs'])}"

@@ -24,9 +24,8 @@ import torch
 from torch import nn
 from torch.nn import functional as F
 
-from rsmt.models.manifold import leg_chains
 from rsmt.motion import quat
-from rsmt.motion.ik import two_bone
+from rsmt.motion.ik import leg_chains, two_bone
 from rsmt.motion.skeleton import fk_positions
 
 

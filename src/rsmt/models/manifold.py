@@ -22,7 +22,7 @@ from torch import nn
 from torch.nn import functional as F
 
 from rsmt.motion import quat
-from rsmt.motion.ik import SOFT_ZONE, two_bone  # noqa: F401 (SOFT_ZONE: the projection's zone)
+from rsmt.motion.ik import SOFT_ZONE, leg_chains, two_bone  # noqa: F401 (SOFT_ZONE: the projection's zone)
 from rsmt.motion.skeleton import fk_levels, fk_positions
 
 PHASE_DIM = 20  # 10 channels × (A·cos, A·sin)
@@ -216,18 +216,6 @@ def from_config(config: dict) -> PhaseManifold:
 
 # --- skeleton-side post-processing shared by training and inference ------------------------------------------------
 
-
-
-def leg_chains(parents: list[int], feet: list[int]) -> list[tuple[int, int, int]]:
-    """(hip, knee, ankle) joint indices of each leg: the foot joints whose parent is not a foot joint are ankles, their
-    parent the knee, its parent the hip (a leg whose knee would be the root is left out)."""
-    out = []
-    for a in feet:
-        k = parents[a]
-        if k in feet or k <= 0:
-            continue
-        out.append((parents[k], k, a))
-    return out
 
 
 class SkeletonOps(nn.Module):

@@ -62,3 +62,15 @@ def two_bone(hip, knee, ankle, l1, l2, soft: float = SOFT_ZONE, bend=None):
     side = xp.where(_norm(side) > 1e-4, side, _perp(fallback, u))
     side = side / _max(_norm(side), 1e-8)
     return hip + u * x + side * y, hip + u * d
+
+
+def leg_chains(parents: list[int], feet: list[int]) -> list[tuple[int, int, int]]:
+    """(hip, knee, ankle) joint indices of each leg: the foot joints whose parent is not a foot joint are ankles, their
+    parent the knee, its parent the hip (a leg whose knee would be the root is left out)."""
+    out = []
+    for a in feet:
+        k = parents[a]
+        if k in feet or k <= 0:
+            continue
+        out.append((parents[k], k, a))
+    return out

@@ -34,7 +34,7 @@ class Clip:
     source: str  # "sample", "folder" or "upload"
     bvh: object  # BvhFile
     motion: object  # Motion at the model's fps, the checkpoint's skeleton
-    foreign: object = None  # rsmt.inference.foreign.Foreign: the way back onto the clip's own skeleton, or None
+    foreign: object = None  # rsmt.data.foreign.Foreign: the way back onto the clip's own skeleton, or None
 
     def info(self) -> dict:
         return {"id": self.id, "name": self.name, "source": self.source, "frames": self.motion.num_frames,
@@ -149,7 +149,7 @@ class Studio:
     # --- queries -----------------------------------------------------------------------------------------------------
     def info(self) -> dict:
         from rsmt.data.constants import CONTEXT_FRAMES, STYLE_FRAMES
-        from rsmt.inference.runner import MAX_FRAMES
+        from rsmt.data.runner import MAX_FRAMES
 
         sk, sc = self.engine.skeleton, self.sidecar()
         return {"fps": self.fps, "names": list(sk.names), "parents": [int(p) for p in sk.parents],
@@ -207,7 +207,7 @@ class Studio:
         Returns (context_positions, context_rotations, context_phase, target_positions, target_rotations, frames,
         style_clip)."""
         from rsmt.data.constants import CONTEXT_FRAMES
-        from rsmt.inference.runner import MAX_FRAMES
+        from rsmt.data.runner import MAX_FRAMES
 
         try:
             ctx, tgt = req["context"], req["target"]
@@ -254,8 +254,8 @@ class Studio:
         return cp, cr, np.repeat(phase[None], B, 0), tp, tr, frames, style
 
     def transition(self, req: dict) -> dict:
+        from rsmt.data.runner import check_style_strength
         from rsmt.export.onnx import STYLE_STRENGTH
-        from rsmt.inference.runner import check_style_strength
 
         with self.lock:
             cp, cr, ph, tp, tr, frames, style = self.arrays(req)
