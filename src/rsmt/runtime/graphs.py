@@ -93,6 +93,7 @@ class GraphRunner(Runner):
         self.phase_scale = np.asarray(sc["phase_scale"], dtype=np.float32)
         self.null_style = bool(sc.get("null_style")) and STYLE_STRENGTH in sc["prepare_inputs"]
         self.style_strength = sc.get("style_strength_default") if self.null_style else None
+        self.phase_dim = sc["shapes_without_batch"]["phase"][-1]  # checked by Runner.start
         self.state_names = list(sc["feedback"].values())  # pose, phase, then the recurrent core's
         self._recurrent = self.state_names[2:]
         self._consts: dict = {}
