@@ -136,7 +136,7 @@ def manifold_reference(phased_cache, tmp_path_factory):
     import subprocess
     import sys
 
-    from rsmt.training.loop import read_loss_log
+    from rsmt.training.run_folder import read_loss_log
 
     done = {}
 

@@ -17,7 +17,7 @@ from rsmt.errors import DataError, SkeletonError
 from rsmt.evaluation.style import load_style_classifier
 from rsmt.models.classifier import ClassifierConfig, StyleClassifier
 from rsmt.training.classifier import ClassifierTrainConfig, StyleCrops, train_classifier
-from rsmt.training.loop import read_loss_log
+from rsmt.training.run_folder import read_loss_log
 
 STEPS = 40
 

@@ -34,7 +34,7 @@ def gru_run(phased_cache, tmp_path_factory):
 
 def test_a_gru_sampler_trains_saves_and_loads(gru_run):
     from rsmt.models.cores import GRUCore, GRUState
-    from rsmt.training.loop import read_loss_log
+    from rsmt.training.run_folder import read_loss_log
 
     out, engine, _, _ = gru_run
     config = json.loads((out / "config.json").read_text())

@@ -111,7 +111,7 @@ def test_torchrun_two_gloo_processes(phased_cache, tmp_path, steps):
     assert (run / "config.json").exists()
     with open(run / "model.safetensors", "rb") as f:
         assert f.read(8) != b"\x80\x04\x95" and not f.read(2).startswith(b"PK")  # not pickle / zip
-    from rsmt.training.loop import read_loss_log
+    from rsmt.training.run_folder import read_loss_log
 
     assert [r["step"] for r in read_loss_log(run / "loss.jsonl") if "loss" in r] == list(range(1, steps + 1))
 

@@ -13,7 +13,7 @@ from rsmt.cli import main
 from rsmt.data.cache import load_cache
 from rsmt.data.prepare import prepare
 from rsmt.models.phase import load_phase_model
-from rsmt.training.loop import LOSS_LOG, read_loss_log
+from rsmt.training.run_folder import LOSS_LOG, read_loss_log
 
 
 @pytest.fixture(scope="module")

@@ -10,7 +10,7 @@ import time
 import numpy as np
 import pytest
 
-from rsmt.training.loop import read_loss_log
+from rsmt.training.run_folder import read_loss_log
 
 
 def _train(args, env):

@@ -8,7 +8,7 @@ import sys
 import time
 
 from rsmt.checkpoint import load_tensors
-from rsmt.training.loop import read_loss_log
+from rsmt.training.run_folder import read_loss_log
 
 
 def _train(args):

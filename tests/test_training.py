@@ -10,7 +10,9 @@ import torch
 from rsmt import checkpoint as ckpt
 from rsmt.errors import RsmtError
 from rsmt.training.distributed import DistContext
-from rsmt.training.loop import LOSS_LOG, EpochSampler, Trainer, cosine_restarts, read_loss_log
+from rsmt.training.loop import Trainer
+from rsmt.training.run_folder import LOSS_LOG, read_loss_log
+from rsmt.training.schedules import EpochSampler, cosine_restarts
 
 
 class Tiny(torch.nn.Module):

@@ -20,7 +20,7 @@ import numpy as np
 import torch
 
 from rsmt.checkpoint import bundle_model, load, load_meta
-from rsmt.training.loop import read_loss_log, training_windows
+from rsmt.training.run_folder import read_loss_log, training_windows
 
 LICENCE = "trained on the Bandai-Namco-Research-Motiondataset (CC BY-NC 4.0): non-commercial use only"
 

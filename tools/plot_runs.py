@@ -17,7 +17,7 @@ import json
 from pathlib import Path
 
 from rsmt.checkpoint import CHECKPOINT_FILE, MODEL_FILE, load_meta, stored_digest
-from rsmt.training.loop import read_loss_log
+from rsmt.training.run_folder import read_loss_log
 
 KEYS = ("val_pos_cm", "val_last_cm")  # a manifold's rows have the first only
 FOLDERS: dict[str, Path] = {}  # weights digest -> a folder given with --run

@@ -34,7 +34,8 @@ from rsmt.motion import quat
 from rsmt.motion.skeleton import fk
 from rsmt.training.config import RolloutTrainConfig, option
 from rsmt.training.distributed import cleanup, init_distributed, wrap_model
-from rsmt.training.loop import Trainer, rollout_lr, run, step_seed, validation_means
+from rsmt.training.loop import Trainer, run, validation_means
+from rsmt.training.schedules import rollout_lr, step_seed
 
 
 @dataclass

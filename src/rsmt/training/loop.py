@@ -1,8 +1,7 @@
-"""The training loop every model shares: reproducible data order, LR schedule as a function of the step, loss log,
-progress bar, checkpoints and ``--resume``; and what several trainers share on top of it (:class:`TrainConfig` and
-:func:`cosine_restarts` for the phase model, :class:`RolloutTrainConfig` and :func:`rollout_lr` for the manifold,
-sampler and classifier, :func:`step_seed`, :func:`validation_means`, :func:`run`). Model files and checkpoints are
-:mod:`rsmt.checkpoint`'s.
+"""The training loop every model shares (:class:`Trainer`, :func:`run`): progress bar, loss log, checkpoints and
+``--resume``, a clean stop on SIGTERM, validation means. The settings are :mod:`rsmt.training.config`'s, the schedules
+:mod:`rsmt.training.schedules`', the run folder's files :mod:`rsmt.training.run_folder`'s; model files and
+checkpoints are :mod:`rsmt.checkpoint`'s.
 
 Reproducibility: the data order of epoch ``e`` is a permutation drawn from ``(seed, e)`` alone and the learning rate is
 a pure function of the step, so a run resumed from its checkpoint at step ``s`` sees exactly the batches, learning
@@ -28,7 +27,6 @@ import time
 from pathlib import Path
 from typing import Any, Callable
 
-import numpy as np
 import torch
 from tqdm import tqdm
 
@@ -36,36 +34,8 @@ import rsmt.cpu
 from rsmt import checkpoint as ckpt
 from rsmt.errors import RsmtError
 from rsmt.io import atomic_write_json, atomic_write_text
-from rsmt.training.config import RolloutTrainConfig
 from rsmt.training.distributed import DistContext, all_reduce_mean, barrier, broadcast_flag
-
-LOSS_LOG = "loss.jsonl"
-TENSORBOARD_DIR = "tensorboard"
-
-
-def _tensorboard(run_dir: Path):
-    """A SummaryWriter for the run, or None (and a one-line note naming the ``train`` extra) where tensorboard is not
-    installed: the loss log is written either way."""
-    try:
-        from torch.utils.tensorboard import SummaryWriter
-    except ImportError:
-        print(f"rsmt: no TensorBoard events (tensorboard is not installed: pip install 'rsmt[train]'); "
-              f"the loss log is {run_dir / LOSS_LOG}", file=sys.stderr)
-        return None
-    return SummaryWriter(str(run_dir / TENSORBOARD_DIR))
-
-
-def cosine_restarts(step: int, base: float, period: int, mult: int = 2, floor: float = 0.0) -> float:
-    """SGDR learning rate at ``step``: cosine from ``base`` to ``floor`` over cycles of ``period``, ``period·mult``, ...
-    (the same curve as ``torch.optim.lr_scheduler.CosineAnnealingWarmRestarts``, but stateless)."""
-    t, T = step, period
-    if mult == 1:
-        t = step % period
-    else:
-        while t >= T:
-            t -= T
-            T *= mult
-    return floor + (base - floor) * (1 + math.cos(math.pi * t / T)) / 2
+from rsmt.training.run_folder import LOSS_LOG, _tensorboard, options_predating, read_loss_log
 
 
 def bf16_on(asked: bool, ctx: DistContext) -> bool:
@@ -78,68 +48,6 @@ def bf16_on(asked: bool, ctx: DistContext) -> bool:
         print(f"note: --bf16: {ctx.device.type} has no bf16 matrix units (AMX, AVX-512 BF16): training in float32",
               file=sys.stderr)
     return ok
-
-
-def step_seed(seed: int, step: int, rank: int) -> int:
-    """The torch seed of one update: a pure function of (seed, step, rank), so a resumed run draws the same noise."""
-    return (seed * 1_000_003 + step * 7919 + rank * 104_729) % (2 ** 63)
-
-
-def rollout_lr(step: int, t: RolloutTrainConfig) -> float:
-    """The learning rate of :class:`RolloutTrainConfig` at ``step``: ``lr`` up to ``decay_start·steps``, then linear to
-    ``final_lr`` at ``steps``."""
-    start = int(t.decay_start * t.steps)
-    if step < start:
-        return t.lr
-    frac = min(1.0, (step - start) / max(1, t.steps - start))
-    return t.lr + (t.final_lr - t.lr) * frac
-
-
-class EpochSampler:
-    """Batches of item indices for each step, DistributedSampler-style.
-
-    Epoch ``e`` is a permutation of the ``n`` items drawn from ``(seed, e)``; it is padded (wrapping around) to a
-    multiple of the world size and rank ``r`` takes every ``world``-th item from ``r``; its shard is cut into
-    ``batch_size`` batches (the short tail is dropped). ``batch(step)`` depends on nothing but these numbers.
-    """
-
-    def __init__(self, n: int, batch_size: int, seed: int, rank: int = 0, world_size: int = 1):
-        per_rank = math.ceil(n / world_size)
-        if n == 0 or per_rank < batch_size:
-            raise RsmtError(f"{n} training items are too few for batches of {batch_size} on {world_size} process(es)")
-        self.n, self.batch_size, self.seed, self.rank, self.world = n, batch_size, seed, rank, world_size
-        self.steps_per_epoch = per_rank // batch_size
-        self._epoch, self._shard = -1, None
-
-    def shard(self, epoch: int) -> np.ndarray:
-        if epoch != self._epoch:
-            perm = np.random.default_rng([self.seed, epoch]).permutation(self.n)
-            total = math.ceil(self.n / self.world) * self.world
-            perm = np.concatenate([perm, perm[: total - self.n]])
-            self._epoch, self._shard = epoch, perm[self.rank::self.world]
-        return self._shard
-
-    def batch(self, step: int) -> np.ndarray:
-        epoch, i = divmod(step, self.steps_per_epoch)
-        return self.shard(epoch)[i * self.batch_size:(i + 1) * self.batch_size]
-
-
-def read_loss_log(path: str | Path) -> list[dict]:
-    p = Path(path)
-    if not p.exists():
-        return []
-    return [json.loads(line) for line in p.read_text().splitlines() if line.strip()]
-
-
-def loss_curve(rows: list[dict], block: int = 1000) -> dict:
-    """A loss log in brief: mean training loss per ``block`` steps and every validation loss, to see it flatten."""
-    train = [(r["step"], r["loss"]) for r in rows if "loss" in r]
-    blocks = {}
-    for step, loss in train:
-        blocks.setdefault((step - 1) // block, []).append(loss)
-    return {"block": block,
-            "train_mean": [[(b + 1) * block, round(float(np.mean(v)), 5)] for b, v in sorted(blocks.items())],
-            "validation": [[r["step"], round(r["val_loss"], 5)] for r in rows if "val_loss" in r]}
 
 
 class TrainingStopped(RsmtError):
@@ -367,16 +275,6 @@ class Trainer:
                     self.tb.add_scalar(f"val/{k}", v, self.step)
 
 
-def options_predating(saved: dict, config: dict) -> dict:
-    """``config`` for resuming a checkpoint saved with config ``saved``: a training option that the checkpoint's config
-    lacks (the run predates it) and that is asked at its off value (0, False, "") is left out, so that the config check
-    passes; any other difference still fails it."""
-    old, new = saved.get("train"), config.get("train")
-    if not isinstance(old, dict) or not isinstance(new, dict):
-        return config
-    return {**config, "train": {k: v for k, v in new.items() if k in old or v not in (0, 0.0, False, "")}}
-
-
 def validation_means(batches, device, losses) -> dict:
     """Window-weighted means of ``losses(batch)`` (a dict of scalars) over validation batches, keys ``val_*``."""
     sums, n = {}, 0
@@ -385,66 +283,6 @@ def validation_means(batches, device, losses) -> dict:
             sums[k] = sums.get(k, 0.0) + float(v) * len(b.style)
         n += len(b.style)
     return {f"val_{k}": round(v / n, 6) for k, v in sums.items()}
-
-
-def training_windows(folder: str | Path, config: dict) -> int:
-    """Training windows a rollout run saw: updates (from its loss log, else the planned steps) × batch × processes,
-    plus those of the run it was initialised from (``config["init"]``); for a bundled model, what its summary.json
-    counted."""
-    folder = Path(folder)
-    rows = [r for r in read_loss_log(folder / LOSS_LOG) if "loss" in r]
-    summary = folder / "summary.json"
-    if not rows and summary.exists():  # a bundled model: its summary counted its run's processes and chain
-        counted = json.loads(summary.read_text()).get("training_windows")
-        if counted:
-            return int(counted)
-    t = config["train"]
-    updates = rows[-1]["step"] if rows else t["steps"]
-    world = 1
-    if (folder / ckpt.CHECKPOINT_FILE).exists():
-        world = ckpt.load_meta(folder / ckpt.CHECKPOINT_FILE).get("extra", {}).get("world_size", 1)
-    return int(updates * t["batch_size"] * world + (config.get("init") or {}).get("windows", 0))
-
-
-def warm_start_files(init: str | Path, config: dict, free: tuple[str, ...] = (),
-                     model_config=None) -> tuple[dict, dict, dict]:
-    """A trained model's files (``init``: its run or model folder) for a run that starts from its weights under a new
-    schedule or objective (``--init``; the optimizer starts fresh), checked against this run's ``config``: same kind,
-    network (but for the ``free`` fields) and skeleton joints. Returns (its config, its weights, the record for
-    ``config["init"]``: the source, its weights' digest (and, for a bundled model, its source run's), and the training
-    windows behind it, its own and its chain's). ``model_config``: the model's config dataclass, so that fields an
-    older config lacks count at their defaults."""
-    icfg, state, digest = ckpt.load_model_files(init)
-    kind = config["kind"]
-    if icfg.get("kind") != kind:
-        raise ckpt.CheckpointError(f"{init}: not a {kind} (kind {icfg.get('kind')!r}), cannot --init from it")
-    for key, name, keep in (("model", "network", None), ("skeleton", "skeleton", ("names", "parents"))):
-        # the skeleton's joints must agree; its offsets are measured from the data, and may differ a little
-        theirs = icfg.get(key, {})
-        if key == "model" and model_config is not None:
-            theirs = model_config(**theirs).to_json()
-        mine, theirs = ({k: v for k, v in c.items() if (k in keep if keep else k not in free)}
-                        for c in (config[key], theirs))
-        diff = ckpt.config_difference(mine, theirs, ("this run", "--init"))
-        if diff:
-            raise ckpt.CheckpointError(f"{init}: another {kind} {name} than this run's ({diff})")
-    record = {"run": str(init), "digest": digest, "windows": training_windows(init, icfg)}
-    summary = Path(init) / "summary.json"
-    if summary.exists():  # a bundled model: its weights are its source run's in float16
-        source = json.loads(summary.read_text()).get("source_weights_sha256")
-        if source:
-            record["source_digest"] = source
-    if icfg.get("init"):  # the chain behind it, so a sampler can follow a manifold continued more than once
-        record["init"] = icfg["init"]
-    return icfg, state, record
-
-
-def init_record(out: str | Path, init, resume: bool):
-    """What ``--init`` means for a run: on ``--resume`` without it, the record its config.json kept (the checkpoint
-    holds the weights); else the folder given."""
-    if resume and init is None and (Path(out) / ckpt.CONFIG_FILE).exists():
-        return json.loads((Path(out) / ckpt.CONFIG_FILE).read_text()).get("init")
-    return init
 
 
 def run(trainer: Trainer, batch_at, objective, resume: bool, until: int, out) -> dict | None:

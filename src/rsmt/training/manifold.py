@@ -21,17 +21,10 @@ from rsmt.models.manifold import ManifoldConfig, PhaseManifold, SkeletonOps
 from rsmt.motion import quat
 from rsmt.training.config import RolloutTrainConfig
 from rsmt.training.distributed import cleanup, init_distributed, wrap_model
-from rsmt.training.loop import (
-    Trainer,
-    bf16_on,
-    init_record,
-    rollout_lr,
-    run,
-    step_seed,
-    validation_means,
-    warm_start_files,
-)
+from rsmt.training.loop import Trainer, bf16_on, run, validation_means
 from rsmt.training.manifold_data import Batch, WindowData
+from rsmt.training.run_folder import init_record, warm_start_files
+from rsmt.training.schedules import rollout_lr, step_seed
 
 
 @dataclass

@@ -25,7 +25,9 @@ from rsmt.io import atomic_write_json
 from rsmt.models.phase import PhaseAutoencoder, PhaseConfig
 from rsmt.training.config import TrainConfig
 from rsmt.training.distributed import cleanup, init_distributed, wrap_model
-from rsmt.training.loop import LOSS_LOG, EpochSampler, Trainer, cosine_restarts, loss_curve, read_loss_log
+from rsmt.training.loop import Trainer
+from rsmt.training.run_folder import LOSS_LOG, loss_curve, read_loss_log
+from rsmt.training.schedules import EpochSampler, cosine_restarts
 
 PAE_WINDOW, PAE_STEP = WINDOWS["pae"]
 MAX_VALIDATION_WINDOWS = 2048

@@ -42,18 +42,11 @@ from rsmt.training.controls import (
     window_paces,
 )
 from rsmt.training.distributed import cleanup, init_distributed, wrap_model
-from rsmt.training.loop import (
-    Trainer,
-    bf16_on,
-    init_record,
-    rollout_lr,
-    run,
-    step_seed,
-    validation_means,
-    warm_start_files,
-)
+from rsmt.training.loop import Trainer, bf16_on, run, validation_means
 from rsmt.training.manifold import skeleton_ops
 from rsmt.training.manifold_data import Batch, WindowData
+from rsmt.training.run_folder import init_record, warm_start_files
+from rsmt.training.schedules import rollout_lr, step_seed
 
 PHASE_TERMS = ("phase_hat", "amplitude", "frequency", "phase")
 SPEED_UP = 0.7  # share of the time-warped rows that are sped up (the rest slowed down)
@@ -326,7 +319,7 @@ def build_sampler(cache, manifold: PhaseManifold, size: str, use_attention: bool
 
 def warm_start(model: StyleSampler, init: str | Path, config: dict, manifold_chain: list[str]) -> dict:
     """Load a trained sampler's weights (``init``: its run or model folder) into ``model`` before the first update
-    (:func:`~rsmt.training.loop.warm_start_files`). Its manifold must be this run's or one this run's manifold was
+    (:func:`~rsmt.training.run_folder.warm_start_files`). Its manifold must be this run's or one this run's manifold was
     continued from (``manifold_chain``: the digests of the manifold's ``--init`` chain), so a sampler can follow its
     manifold's longer training. Returns the record for ``config["init"]``."""
     free = ("style_dropout",)  # a run may add style dropout to a sampler trained without: its null style starts at 0
