@@ -368,9 +368,12 @@ def test_short_fraction_puts_that_share_of_the_updates_at_the_shortest_length(ph
     from rsmt.training.sampler import SamplerObjective
 
     cache = load_cache(phased_cache)
-    lengths = lambda **kw: np.array([  # noqa: E731
-        SamplerObjective(skeleton_ops(cache), cache.spec, SamplerTrainConfig(steps=100, **kw), 1.0 / cache.fps)
-        .length_at(s) for s in range(40, 2040)])
+    ops = skeleton_ops(cache)
+
+    def lengths(**kw):
+        objective = SamplerObjective(ops, cache.spec, SamplerTrainConfig(steps=100, **kw), 1.0 / cache.fps)
+        return np.array([objective.length_at(s) for s in range(40, 2040)])
+
     plain, short = lengths(), lengths(short_fraction=0.5)
     rng = lambda s: np.random.default_rng([0, s, 11])  # noqa: E731  the schedule's own draws, ramp done
     assert np.array_equal(plain, [int(rng(s).integers(20, 41)) for s in range(40, 2040)])

@@ -21,7 +21,11 @@ from rsmt.cpu import all_flags
 
 ROOT = Path(__file__).resolve().parents[1]
 # the tests that compare two numeric paths of one model (float32 / float64, eager / folded / ONNX / int8 runners)
-EQUIVALENCE = ["tests/test_onnx.py", "tests/test_runner.py"]
+EQUIVALENCE = ["tests/test_onnx.py::test_the_folded_step_is_the_samplers_step_and_world_pose",
+               "tests/test_onnx.py::test_onnx_graphs_match_the_folded_step_in_pytorch_over_40_frames",
+               "tests/test_onnx.py::test_onnx_runner_matches_the_engine_in_world_coordinates",
+               "tests/test_onnx.py::test_int8_step_graph_stays_within_a_centimetre_and_a_half",
+               "tests/test_runner.py::test_every_runner_gives_the_same_world_poses"]
 
 
 def other_capability(flags) -> str | None:
