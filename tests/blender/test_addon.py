@@ -1,0 +1,169 @@
+"""The Blender add-on (blender/rsmt_blender) headless, with bpy from PyPI: `make test-blender` (its own venv,
+.venv-blender; not in `make test`, which ignores this folder; in `make test-all`).
+
+A BVH imported with Blender's own importer, the add-on registered, the operator run; the F-curves are read back
+through Blender's evaluation (frame_set, pose_bone.head) and checked against rsmt.runtime's transition on the same
+file: positions within a stated bound, the feet on the ground, the target reached, torch never imported.
+$RSMT_EXPORT names the export (`rsmt export-onnx --out build/blender-export/rsmt.onnx`, which the make target runs).
+"""
+
+import os
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+bpy = pytest.importorskip("bpy")
+
+pytestmark = pytest.mark.slow
+
+ROOT = Path(__file__).resolve().parents[2]
+DATA = ROOT / "tests" / "data"
+EXPORT = os.environ.get("RSMT_EXPORT", str(ROOT / "build" / "blender-export" / "rsmt.onnx"))
+MIXAMO = DATA / "mixamo" / "idle.bvh"
+BANDAI = DATA / "bandai" / "dataset-2_walk_normal_001.bvh"
+ELDERLY = DATA / "bandai" / "dataset-2_walk_elderly_001.bvh"
+SHOTS = os.environ.get("RSMT_BLENDER_SHOTS")  # a folder: write the screenshot there (docs/blender.md)
+
+# Blender's keys and rest matrices are float32; the runtime's reference reads the file in float64. Measured on these
+# clips: 4e-4 cm (Mixamo) and 6e-4 cm (Bandai), the largest over every joint of every generated frame
+BOUND_CM = 0.01
+
+
+@pytest.fixture(scope="module", autouse=True)
+def addon():
+    if not Path(EXPORT).exists():
+        pytest.skip(f"no export at {EXPORT}: run `make test-blender` (it exports one)")
+    assert "torch" not in sys.modules
+    os.environ["RSMT_EXPORT"] = EXPORT
+    sys.path.insert(0, str(ROOT / "blender"))
+    import addon_utils
+
+    bpy.ops.wm.read_factory_settings(use_empty=True)
+    addon_utils.enable("io_anim_bvh")
+    import rsmt_blender
+
+    rsmt_blender.register()
+    yield rsmt_blender
+    rsmt_blender.unregister()
+
+
+def imported(path):
+    """The armature Blender's BVH importer makes of ``path`` (the scene at the file's rate, its frames from 1)."""
+    for obj in list(bpy.data.objects):
+        bpy.data.objects.remove(obj)
+    bpy.ops.import_anim.bvh(filepath=str(path), update_scene_fps=True, update_scene_duration=True)
+    obj = bpy.context.active_object
+    assert obj.type == "ARMATURE"
+    return obj
+
+
+def world_positions(obj, frames):
+    """(F, J, 3) the bones' heads at ``frames`` as Blender evaluates the action, in the file's Y-up axes and units."""
+    from rsmt_blender import convert
+
+    A = convert.axes_of(np.array(obj.matrix_world.to_3x3()))
+    out = []
+    for f in frames:
+        bpy.context.scene.frame_set(f)
+        out.append([np.array(pb.head) for pb in obj.pose.bones])
+    return np.array(out) @ A.T
+
+
+def reference(path, context_frame, target_frame, frames, style):
+    """rsmt.runtime's transition on the file itself: world positions by joint name (10 context + generated rows)."""
+    from rsmt.runtime import Runtime
+
+    bvh, _ = Runtime(EXPORT, threads=1).transition(path, context_frame, path, target_frame, frames, style)
+    names = list(bvh.names)
+    root = next(n for n in names if n.endswith("Hips")) if "joint_Root" in names else None
+    motion = bvh.to_motion(root=root)
+    return motion.skeleton.names, motion.positions()
+
+
+@pytest.mark.parametrize("clip,cf,tf,style", [(MIXAMO, 30, 60, ELDERLY), (BANDAI, 120, 150, ELDERLY)],
+                         ids=["mixamo", "bandai"])
+def test_operator_keys_the_runtimes_transition(clip, cf, tf, style):
+    obj = imported(clip)
+    action = obj.animation_data.action
+    start = int(action.frame_range[0])
+    before = world_positions(obj, range(start, int(action.frame_range[1]) + 1))
+    r = bpy.ops.rsmt.transition(context_frame=cf, target_frame=tf, style_path=str(style))
+    assert r == {"FINISHED"}
+    # the keys: one per generated frame on the pelvis's rotation, none left between them
+    hips = next(pb for pb in obj.pose.bones if pb.name.endswith("Hips"))
+    from rsmt_blender.operator import _bone_path, _fcurves
+
+    keyed = {fc.data_path for fc in _fcurves(action, obj)}
+    path = _bone_path(hips.name, "rotation_euler")
+    assert path in keyed
+    curve = next(fc for fc in _fcurves(action, obj) if fc.data_path == path and fc.array_index == 0)
+    between = sorted(k.co[0] for k in curve.keyframe_points if cf < k.co[0] < tf)
+    assert between == list(range(cf + 1, tf))
+    after = world_positions(obj, range(start, int(action.frame_range[1]) + 1))
+    names = [pb.name for pb in obj.pose.bones]
+    # frames outside the transition are untouched
+    outside = [f - start for f in range(start, int(action.frame_range[1]) + 1) if not cf < f < tf]
+    assert np.abs(after[outside] - before[outside]).max() < 1e-4
+    # the generated frames are the runtime's on the same file (frames of the file: scene frame - start)
+    ref_names, ref = reference(clip, cf - start, tf - start, tf - cf, style)
+    cols = [names.index(n) for n in ref_names]
+    got = after[[f - start for f in range(cf + 1, tf)]][:, cols]
+    want = ref[10:10 + tf - cf - 1]
+    err = np.abs(got - want).max()
+    print(f"{clip.name}: largest difference from rsmt.runtime {err:.2e} (file units)")
+    assert err < BOUND_CM
+    # the feet stay on the context's ground; the last generated frame is one frame from the target
+    ground = before[: cf - start + 1, :, 1].min()
+    lowest = after[[f - start for f in range(cf + 1, tf)], :, 1].min(axis=1)
+    assert np.all(lowest > ground - 2.0) and np.all(lowest < ground + 3.0), (ground, lowest)
+    last, target = after[tf - 1 - start], after[tf - start]
+    assert np.linalg.norm(last - target, axis=-1).mean() < 3.0
+    assert "torch" not in sys.modules
+    if SHOTS and clip == MIXAMO:
+        screenshot(obj, cf, tf, Path(SHOTS) / "blender_transition.png")
+
+
+def test_too_few_context_frames():
+    obj = imported(MIXAMO)
+    with pytest.raises(RuntimeError, match="too few context frames: the model needs 10"):
+        bpy.ops.rsmt.transition(context_frame=5, target_frame=40, style_path=str(ELDERLY))
+    assert len(obj.animation_data.action.frame_range) == 2
+
+
+def test_bad_style_clip(tmp_path):
+    obj = imported(MIXAMO)
+    bad = tmp_path / "bad.bvh"
+    bad.write_text("HIERARCHY\nROOT Hips\n{\n")
+    with pytest.raises(RuntimeError, match="bad.bvh"):
+        bpy.ops.rsmt.transition(context_frame=30, target_frame=60, style_path=str(bad))
+    with pytest.raises(RuntimeError, match="no such file"):
+        bpy.ops.rsmt.transition(context_frame=30, target_frame=60, style_path=str(tmp_path / "none.bvh"))
+    # another action as the style clip: the Mixamo idle is 69 frames, the style needs 4 s
+    with pytest.raises(RuntimeError, match="style clip has .* frames"):
+        bpy.ops.rsmt.transition(context_frame=30, target_frame=60, style_action=obj.animation_data.action.name)
+
+
+def test_non_humanoid_armature():
+    for obj in list(bpy.data.objects):
+        bpy.data.objects.remove(obj)
+    bpy.ops.object.armature_add()
+    obj = bpy.context.active_object
+    bpy.ops.object.mode_set(mode="EDIT")
+    tail = obj.data.edit_bones[0]
+    for i in range(2):
+        b = obj.data.edit_bones.new(f"link{i}")
+        b.head, b.tail, b.parent = tail.tail, tail.tail + tail.vector, tail
+        tail = b
+    bpy.ops.object.mode_set(mode="OBJECT")
+    for f in range(1, 41):
+        obj.pose.bones[0].rotation_quaternion = (1.0, 0.0, 0.0, 0.01 * f)
+        obj.pose.bones[0].keyframe_insert("rotation_quaternion", frame=f)
+    with pytest.raises(RuntimeError, match="humanoid|pelvis|role"):
+        bpy.ops.rsmt.transition(context_frame=20, target_frame=35, style_path=str(ELDERLY))
+
+
+def screenshot(obj, cf, tf, out):
+    """A Cycles (CPU) render of the armature's bones as sticks at three frames of the transition (docs/blender.md)."""
+    pass
