@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: test test-all lint demo demo-docs setup clean studio-build results
+.PHONY: test test-all test-blender blender-addon lint demo demo-docs setup clean studio-build results
 
 setup: $(STAMP)
 
@@ -34,6 +34,34 @@ test: $(STAMP)
 
 test-all: $(STAMP)
 	$(BIN)/python -m pytest $(XDIST)
+	$(MAKE) test-blender
+
+# the Blender add-on (docs/blender.md): dist/rsmt_blender.zip, to install in Blender (Preferences > Add-ons)
+blender-addon:
+	mkdir -p dist
+	$(PY) -c "import pathlib, zipfile; z = zipfile.ZipFile('dist/rsmt_blender.zip', 'w', zipfile.ZIP_DEFLATED); \
+	[z.write(p, p.relative_to('blender')) for p in sorted(pathlib.Path('blender/rsmt_blender').rglob('*.py'))]; z.close()"
+
+# the Blender tier (tests/blender; not in `make test`): its own venv with bpy from PyPI (Python 3.11, pins in
+# blender/requirements.txt) and rsmt without its dependencies (no torch), on an export made with .venv's rsmt.
+# RSMT_BLENDER_SHOTS=docs also renders docs/blender_transition.png
+BLENDER_PY ?= python3.11
+BLENDER_VENV := .venv-blender
+BLENDER_STAMP := $(BLENDER_VENV)/.installed
+BLENDER_EXPORT := build/blender-export/rsmt.onnx
+$(BLENDER_STAMP): pyproject.toml blender/requirements.txt
+	test -x $(BLENDER_VENV)/bin/python || $(BLENDER_PY) -m venv $(BLENDER_VENV)
+	$(BLENDER_VENV)/bin/python -m pip install --quiet -r blender/requirements.txt
+	$(BLENDER_VENV)/bin/python -m pip install --quiet --no-deps -e .
+	touch $@
+
+$(BLENDER_EXPORT): $(STAMP)
+	mkdir -p $(dir $@)
+	$(BIN)/rsmt export-onnx --out $@
+
+test-blender: $(BLENDER_STAMP) $(BLENDER_EXPORT)
+	RSMT_EXPORT=$(BLENDER_EXPORT) $(BLENDER_VENV)/bin/python -m pytest --confcutdir=tests/blender -p no:cacheprovider \
+	tests/blender
 
 # benchmarks/RESULTS.md and the README's results table from benchmarks/results/*.json (tests/test_results_page.py
 # checks both are current); plain Python, no torch
@@ -54,4 +82,4 @@ studio-build:
 	cd studio && npm ci --no-audit --no-fund && node build.mjs
 
 clean:
-	rm -rf $(VENV) demo-output .pytest_cache
+	rm -rf $(VENV) $(BLENDER_VENV) demo-output .pytest_cache dist

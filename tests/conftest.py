@@ -17,6 +17,9 @@ import torch  # noqa: E402
 
 torch.set_num_threads(int(os.environ["OMP_NUM_THREADS"]))
 
+# tests/blender is its own tier (make test-blender: bpy in .venv-blender, where this conftest is not loaded)
+collect_ignore = ["blender"]
+
 DATA = Path(__file__).parent / "data"
 # a sampler trained without style dropout (no null style): the cross-dataset research sampler BA
 PLAIN_SAMPLER = Path(__file__).resolve().parents[1] / "benchmarks" / "models" / "sampler-ba"
