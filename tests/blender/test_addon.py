@@ -171,6 +171,49 @@ def test_non_humanoid_armature():
         bpy.ops.rsmt.transition(context_frame=20, target_frame=35, style_path=str(ELDERLY))
 
 
-def screenshot(obj, cf, tf, out):
-    """A Cycles (CPU) render of the armature's bones as sticks at three frames of the transition (docs/blender.md)."""
-    pass
+def screenshot(obj, cf, tf, out, poses=7):
+    """A Workbench render of the armature's bones as sticks at frames from the context frame (grey) through the
+    generated ones (orange) to the target (blue), side by side (docs/blender_transition.png)."""
+    scene = bpy.context.scene
+    frames = np.linspace(cf, tf, poses).round().astype(int)
+    world = np.array(obj.matrix_world)
+    height, low, high = 0.0, np.inf, -np.inf
+    for k, f in enumerate(frames):
+        scene.frame_set(int(f))
+        curve = bpy.data.curves.new(f"pose{f}", "CURVE")
+        curve.dimensions, curve.bevel_depth = "3D", 0.012
+        heads = []
+        for pb in obj.pose.bones:
+            head = (world @ np.append(np.array(pb.head), 1.0))[:3]
+            tail = (world @ np.append(np.array(pb.tail), 1.0))[:3]
+            heads.append(head)
+            spline = curve.splines.new("POLY")
+            spline.points.add(1)
+            for point, v in zip(spline.points, (head, tail)):
+                point.co = (*v, 1.0)
+        heads = np.array(heads)
+        height = max(height, heads[:, 2].max() - heads[:, 2].min())
+        low, high = min(low, heads[:, 2].min()), max(high, heads[:, 2].max())
+        curve.bevel_depth = 0.012 * height
+        shown = bpy.data.objects.new(f"pose{f}", curve)
+        scene.collection.objects.link(shown)
+        centre = heads.mean(axis=0)
+        shown.location = (k * 0.45 * height - centre[0], -centre[1], 0.0)
+        shown.color = (0.45, 0.45, 0.45, 1) if f == cf else (0.2, 0.45, 0.9, 1) if f == tf else (0.95, 0.5, 0.1, 1)
+    cam = bpy.data.objects.new("camera", bpy.data.cameras.new("camera"))
+    scene.collection.objects.link(cam)
+    cam.data.type, cam.data.ortho_scale = "ORTHO", 0.48 * height * poses
+    cam.data.clip_end = 100 * height
+    cam.location = (0.45 * height * (poses - 1) / 2, -10 * height, (low + high) / 2)
+    cam.rotation_euler = (np.pi / 2, 0.0, 0.0)
+    scene.camera = cam
+    obj.hide_render = True
+    scene.render.engine = "BLENDER_WORKBENCH"
+    scene.display.shading.color_type = "OBJECT"
+    scene.world = bpy.data.worlds.new("background")
+    scene.world.color = (0.9, 0.9, 0.9)
+    scene.render.resolution_x, scene.render.resolution_y, scene.render.resolution_percentage = 720, 250, 100
+    scene.render.image_settings.color_mode = "RGB"
+    scene.render.image_settings.compression = 100
+    scene.render.filepath = str(out)
+    bpy.ops.render.render(write_still=True)
