@@ -49,6 +49,7 @@ BLENDER_PY ?= python3.11
 BLENDER_VENV := .venv-blender
 BLENDER_STAMP := $(BLENDER_VENV)/.installed
 BLENDER_EXPORT := build/blender-export/rsmt.onnx
+BLENDER_CHARACTER := build/blender-character/rsmt.onnx
 $(BLENDER_STAMP): pyproject.toml blender/requirements.txt
 	test -x $(BLENDER_VENV)/bin/python || $(BLENDER_PY) -m venv $(BLENDER_VENV)
 	$(BLENDER_VENV)/bin/python -m pip install --quiet -r blender/requirements.txt
@@ -59,8 +60,12 @@ $(BLENDER_EXPORT): $(STAMP)
 	mkdir -p $(dir $@)
 	$(BIN)/rsmt export-onnx --out $@
 
-test-blender: $(BLENDER_STAMP) $(BLENDER_EXPORT)
-	RSMT_EXPORT=$(BLENDER_EXPORT) $(BLENDER_VENV)/bin/python -m pytest --confcutdir=tests/blender -p no:cacheprovider \
+$(BLENDER_CHARACTER): $(STAMP)
+	mkdir -p $(dir $@)
+	$(BIN)/rsmt export-onnx --character tests/data/mixamo/idle.bvh --out $@
+
+test-blender: $(BLENDER_STAMP) $(BLENDER_EXPORT) $(BLENDER_CHARACTER)
+	RSMT_EXPORT=$(BLENDER_EXPORT) RSMT_CHARACTER_EXPORT=$(BLENDER_CHARACTER) $(BLENDER_VENV)/bin/python -m pytest --confcutdir=tests/blender -p no:cacheprovider \
 	tests/blender
 
 # benchmarks/RESULTS.md and the README's results table from benchmarks/results/*.json (tests/test_results_page.py

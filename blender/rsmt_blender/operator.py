@@ -254,10 +254,17 @@ class RSMT_OT_transition(bpy.types.Operator):
         style = self._style(obj, fps)
         wm.progress_update(2)
         frames = max(1, int(round((tf - cf) * rt.fps / fps)))
-        _, out = rt.transition(clip, cf - start, clip, tf - start, frames, style)
+        own = self._as_character(rt, clip)
+        if own is not None:  # the export's own character (rsmt export-onnx --character): its retargeters
+            style = rt.load_clip(style, "style clip")[1]
+            result = rt.character_transition(own, cf - start, own, tf - start, frames, style).resample(fps)
+            how = f"the export's character ({len(own.skeleton.names)} joints)"
+        else:  # any humanoid: the roles found and the retargeters built on this clip, as rsmt transition does
+            _, out = rt.transition(clip, cf - start, clip, tf - start, frames, style)
+            _, _, back = rt.load_clip(clip, "context clip")
+            result = back.to_clip(out, fps) if back is not None else out.resample(fps)
+            how = "retargeted on this action" if back is not None else "the model's skeleton"
         wm.progress_update(3)
-        _, _, back = rt.load_clip(clip, "context clip")
-        result = back.to_clip(out, fps) if back is not None else out.resample(fps)
         first = int(round((MODEL_CONTEXT - 1) * fps / rt.fps))  # the result's row of the context frame
         keyed = list(range(cf + 1, tf))
         rows = [min(first + f - cf, result.num_frames - 1) for f in keyed]
@@ -269,7 +276,17 @@ class RSMT_OT_transition(bpy.types.Operator):
         self._write(obj, action, names, bones, locations, rotations, keyed, cf, tf)
         wm.progress_update(5)
         context.scene.frame_set(context.scene.frame_current)
-        self.report({"INFO"}, f"RSMT: {len(keyed)} frames generated on {len(bones)} bones of {obj.name!r}")
+        self.report({"INFO"}, f"RSMT: {len(keyed)} frames generated on {len(bones)} bones of {obj.name!r} ({how})")
+
+    @staticmethod
+    def _as_character(rt, clip):
+        """The armature's clip as a Motion of the export's character when the export has one and this armature
+        is it (the same joints, re-rooted at the same pelvis), else None."""
+        ch = rt.character
+        if ch is None or ch.skeleton.names[0] not in clip.names:
+            return None
+        motion = clip.to_motion(root=ch.skeleton.names[0])
+        return motion if motion.skeleton.names == ch.skeleton.names else None
 
     def _style(self, obj, fps):
         if self.style_action:

@@ -21,6 +21,8 @@ pytestmark = pytest.mark.slow
 ROOT = Path(__file__).resolve().parents[2]
 DATA = ROOT / "tests" / "data"
 EXPORT = os.environ.get("RSMT_EXPORT", str(ROOT / "build" / "blender-export" / "rsmt.onnx"))
+# `rsmt export-onnx --character tests/data/mixamo/idle.bvh`: the export's own character path
+CHARACTER = os.environ.get("RSMT_CHARACTER_EXPORT", str(ROOT / "build" / "blender-character" / "rsmt.onnx"))
 MIXAMO = DATA / "mixamo" / "idle.bvh"
 BANDAI = DATA / "bandai" / "dataset-2_walk_normal_001.bvh"
 ELDERLY = DATA / "bandai" / "dataset-2_walk_elderly_001.bvh"
@@ -130,6 +132,30 @@ def test_operator_keys_the_runtimes_transition(clip, cf, tf, style):
     assert "torch" not in sys.modules
     if SHOTS and clip == MIXAMO:
         screenshot(obj, cf, tf, Path(SHOTS) / "blender_transition.png")
+
+
+def test_the_exports_character():
+    """An export made for this character (--character idle.bvh): the operator takes the runtime's character path
+    (Runtime.character_transition, the export's retargeters), and its keys are that path's result on the file."""
+    if not Path(CHARACTER).exists():
+        pytest.skip(f"no character export at {CHARACTER}: run `make test-blender`")
+    from rsmt.motion.bvh import read_bvh
+    from rsmt.runtime import Runtime
+
+    obj = imported(MIXAMO)
+    cf, tf = 30, 60
+    r = bpy.ops.rsmt.transition(context_frame=cf, target_frame=tf, style_path=str(ELDERLY), export_path=CHARACTER)
+    assert r == {"FINISHED"}
+    after = world_positions(obj, range(cf + 1, tf))
+    rt = Runtime(CHARACTER, threads=1)
+    own = read_bvh(MIXAMO).to_motion(root=rt.character.skeleton.names[0])
+    want = rt.character_transition(own, cf - 1, own, tf - 1, tf - cf, rt.load_clip(ELDERLY, "style clip")[1])
+    names = [pb.name for pb in obj.pose.bones]
+    got = after[:, [names.index(n) for n in want.skeleton.names]]
+    err = np.abs(got - want.positions()[10:10 + tf - cf - 1]).max()
+    print(f"character path: largest difference from Runtime.character_transition {err:.2e} cm")
+    assert err < BOUND_CM
+    assert "torch" not in sys.modules
 
 
 def test_too_few_context_frames():
