@@ -64,7 +64,7 @@ $(BLENDER_CHARACTER): $(STAMP)
 	mkdir -p $(dir $@)
 	$(BIN)/rsmt export-onnx --character tests/data/mixamo/idle.bvh --out $@
 
-test-blender: $(BLENDER_STAMP) $(BLENDER_EXPORT) $(BLENDER_CHARACTER)
+test-blender: $(BLENDER_STAMP) $(BLENDER_EXPORT) $(BLENDER_CHARACTER) blender-addon
 	RSMT_EXPORT=$(BLENDER_EXPORT) RSMT_CHARACTER_EXPORT=$(BLENDER_CHARACTER) $(BLENDER_VENV)/bin/python -m pytest --confcutdir=tests/blender -p no:cacheprovider \
 	tests/blender
 

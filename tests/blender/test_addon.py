@@ -243,3 +243,36 @@ def screenshot(obj, cf, tf, out, poses=7):
     scene.render.image_settings.compression = 100
     scene.render.filepath = str(out)
     bpy.ops.render.render(write_still=True)
+
+
+ZIP_SCRIPT = """
+import os, sys
+import bpy
+import addon_utils
+bpy.ops.preferences.addon_install(filepath=sys.argv[1])
+addon_utils.enable("rsmt_blender", default_set=True)
+prefs = bpy.context.preferences.addons["rsmt_blender"].preferences
+prefs.export_path = sys.argv[2]
+import rsmt_blender
+print("FROM", rsmt_blender.__file__)
+addon_utils.enable("io_anim_bvh")
+bpy.ops.import_anim.bvh(filepath=sys.argv[3], update_scene_fps=True)
+print("RESULT", bpy.ops.rsmt.transition(context_frame=30, target_frame=60, style_path=sys.argv[4]))
+"""
+
+
+def test_the_zip_installs_and_reads_its_preferences(tmp_path):
+    """dist/rsmt_blender.zip (make blender-addon) installed as a user would (Preferences > Add-ons > Install from
+    Disk), in a fresh Blender whose user folders are temporary; the export comes from the add-on's preferences."""
+    import subprocess
+
+    zipped = ROOT / "dist" / "rsmt_blender.zip"
+    if not zipped.exists():
+        pytest.skip("no dist/rsmt_blender.zip: run `make blender-addon`")
+    env = {**os.environ, "BLENDER_USER_SCRIPTS": str(tmp_path / "scripts"),
+           "BLENDER_USER_CONFIG": str(tmp_path / "config")}
+    env.pop("RSMT_EXPORT", None)
+    run = subprocess.run([sys.executable, "-c", ZIP_SCRIPT, str(zipped), EXPORT, str(MIXAMO), str(ELDERLY)],
+                         env=env, capture_output=True, text=True, timeout=300, cwd=tmp_path)
+    assert f"FROM {tmp_path / 'scripts' / 'addons' / 'rsmt_blender'}" in run.stdout, run.stdout + run.stderr
+    assert "RESULT {'FINISHED'}" in run.stdout, run.stdout + run.stderr
