@@ -20,9 +20,10 @@ pytestmark = pytest.mark.slow
 
 ROOT = Path(__file__).resolve().parents[2]
 DATA = ROOT / "tests" / "data"
-EXPORT = os.environ.get("RSMT_EXPORT", str(ROOT / "build" / "blender-export" / "rsmt.onnx"))
+EXPORT = str(Path(os.environ.get("RSMT_EXPORT", ROOT / "build" / "blender-export" / "rsmt.onnx")).resolve())
 # `rsmt export-onnx --character tests/data/mixamo/idle.bvh`: the export's own character path
-CHARACTER = os.environ.get("RSMT_CHARACTER_EXPORT", str(ROOT / "build" / "blender-character" / "rsmt.onnx"))
+CHARACTER = str(Path(os.environ.get("RSMT_CHARACTER_EXPORT",
+                                    ROOT / "build" / "blender-character" / "rsmt.onnx")).resolve())
 MIXAMO = DATA / "mixamo" / "idle.bvh"
 BANDAI = DATA / "bandai" / "dataset-2_walk_normal_001.bvh"
 ELDERLY = DATA / "bandai" / "dataset-2_walk_elderly_001.bvh"
