@@ -200,6 +200,8 @@ class RSMT_OT_transition(bpy.types.Operator):
     target_frame: IntProperty(name="Target frame", description="The pose the transition reaches at this frame")
     style_path: StringProperty(name="Style BVH", subtype="FILE_PATH", description="A BVH clip of the style")
     style_action: StringProperty(name="Style action", description="Or an action of this armature, by name")
+    map_path: StringProperty(name="Joint map", subtype="FILE_PATH",
+                             description="Joint roles by hand, as rsmt transition --map MAP.json (docs/retarget.md)")
     export_path: StringProperty(name="Export", subtype="FILE_PATH",
                                 description="rsmt export-onnx's output (default: the add-on's preferences)")
 
@@ -254,14 +256,19 @@ class RSMT_OT_transition(bpy.types.Operator):
         style = self._style(obj, fps)
         wm.progress_update(2)
         frames = max(1, int(round((tf - cf) * rt.fps / fps)))
-        own = self._as_character(rt, clip)
+        given = None
+        if self.map_path:
+            from rsmt.motion.humanoid import load_map
+
+            given = load_map(bpy.path.abspath(self.map_path))[0]
+        own = None if given else self._as_character(rt, clip)
         if own is not None:  # the export's own character (rsmt export-onnx --character): its retargeters
-            style = rt.load_clip(style, "style clip")[1]
+            style = rt.load_clip(style, "style clip", given)[1]
             result = rt.character_transition(own, cf - start, own, tf - start, frames, style).resample(fps)
             how = f"the export's character ({len(own.skeleton.names)} joints)"
         else:  # any humanoid: the roles found and the retargeters built on this clip, as rsmt transition does
-            _, out = rt.transition(clip, cf - start, clip, tf - start, frames, style)
-            _, _, back = rt.load_clip(clip, "context clip")
+            _, out = rt.transition(clip, cf - start, clip, tf - start, frames, style, given=given)
+            _, _, back = rt.load_clip(clip, "context clip", given)
             result = back.to_clip(out, fps) if back is not None else out.resample(fps)
             how = "retargeted on this action" if back is not None else "the model's skeleton"
         wm.progress_update(3)
@@ -333,6 +340,8 @@ class RsmtSettings(bpy.types.PropertyGroup):
                                                        ("ACTION", "Action", "Another action of this armature")])
     style_path: StringProperty(name="Style BVH", subtype="FILE_PATH")
     style_action: PointerProperty(name="Style action", type=bpy.types.Action)
+    map_path: StringProperty(name="Joint map", subtype="FILE_PATH",
+                             description="Optional: joint roles by hand (a JSON file, as rsmt transition --map)")
 
 
 class RSMT_PT_panel(bpy.types.Panel):
@@ -352,8 +361,9 @@ class RSMT_PT_panel(bpy.types.Panel):
         col.prop(s, "target_frame")
         col.prop(s, "style_kind", expand=True)
         col.prop(s, "style_path" if s.style_kind == "FILE" else "style_action")
+        col.prop(s, "map_path")
         op = col.operator(RSMT_OT_transition.bl_idname)
-        op.context_frame, op.target_frame = s.context_frame, s.target_frame
+        op.context_frame, op.target_frame, op.map_path = s.context_frame, s.target_frame, s.map_path
         if s.style_kind == "FILE":
             op.style_path = s.style_path
         else:

@@ -179,6 +179,19 @@ def test_bad_style_clip(tmp_path):
         bpy.ops.rsmt.transition(context_frame=30, target_frame=60, style_action=obj.animation_data.action.name)
 
 
+def test_joint_map(tmp_path):
+    """A joint map file (as rsmt transition --map) gives roles by hand; a missing one is a one-line error."""
+    obj = imported(MIXAMO)
+    given = tmp_path / "map.json"
+    given.write_text('{"source": {"hips": "mixamorig:Hips", "left_knee": "mixamorig:LeftLeg"}}')
+    r = bpy.ops.rsmt.transition(context_frame=30, target_frame=60, style_path=str(ELDERLY), map_path=str(given))
+    assert r == {"FINISHED"}
+    with pytest.raises(RuntimeError, match="no such joint map file"):
+        bpy.ops.rsmt.transition(context_frame=30, target_frame=60, style_path=str(ELDERLY),
+                                map_path=str(tmp_path / "none.json"))
+    assert obj.animation_data.action is not None
+
+
 def test_non_humanoid_armature():
     for obj in list(bpy.data.objects):
         bpy.data.objects.remove(obj)
