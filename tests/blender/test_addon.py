@@ -52,11 +52,13 @@ def addon():
     rsmt_blender.unregister()
 
 
-def imported(path):
-    """The armature Blender's BVH importer makes of ``path`` (the scene at the file's rate, its frames from 1)."""
+def imported(path, rotate_mode="NATIVE"):
+    """The armature Blender's BVH importer makes of ``path`` (the scene at the file's rate, its frames from 1; the
+    bones' rotations as Euler angles in the file's order, or ``rotate_mode``)."""
     for obj in list(bpy.data.objects):
         bpy.data.objects.remove(obj)
-    bpy.ops.import_anim.bvh(filepath=str(path), update_scene_fps=True, update_scene_duration=True)
+    bpy.ops.import_anim.bvh(filepath=str(path), update_scene_fps=True, update_scene_duration=True,
+                            rotate_mode=rotate_mode)
     obj = bpy.context.active_object
     assert obj.type == "ARMATURE"
     return obj
@@ -85,10 +87,16 @@ def reference(path, context_frame, target_frame, frames, style):
     return motion.skeleton.names, motion.positions()
 
 
-@pytest.mark.parametrize("clip,cf,tf,style", [(MIXAMO, 30, 60, ELDERLY), (BANDAI, 120, 150, ELDERLY)],
-                         ids=["mixamo", "bandai"])
-def test_operator_keys_the_runtimes_transition(clip, cf, tf, style):
-    obj = imported(clip)
+@pytest.mark.parametrize("clip,cf,tf,style,mode", [(MIXAMO, 30, 60, ELDERLY, "NATIVE"),
+                                                  (BANDAI, 120, 150, ELDERLY, "NATIVE"),
+                                                  (MIXAMO, 30, 60, ELDERLY, "QUATERNION"),
+                                                  (MIXAMO, 30, 60, ELDERLY, "TURNED")],
+                         ids=["mixamo", "bandai", "mixamo-quaternion", "mixamo-turned-object"])
+def test_operator_keys_the_runtimes_transition(clip, cf, tf, style, mode):
+    obj = imported(clip, "NATIVE" if mode == "TURNED" else mode)
+    if mode == "TURNED":  # the armature object turned and moved: the add-on reads its bones in their own space
+        obj.rotation_euler, obj.location = (0.0, 0.0, 1.2), (80.0, -30.0, 5.0)
+        bpy.context.view_layer.update()
     action = obj.animation_data.action
     start = int(action.frame_range[0])
     before = world_positions(obj, range(start, int(action.frame_range[1]) + 1))
@@ -99,7 +107,7 @@ def test_operator_keys_the_runtimes_transition(clip, cf, tf, style):
     from rsmt_blender.operator import _bone_path, _fcurves
 
     keyed = {fc.data_path for fc in _fcurves(action, obj)}
-    path = _bone_path(hips.name, "rotation_euler")
+    path = _bone_path(hips.name, "rotation_quaternion" if mode == "QUATERNION" else "rotation_euler")
     assert path in keyed
     curve = next(fc for fc in _fcurves(action, obj) if fc.data_path == path and fc.array_index == 0)
     between = sorted(k.co[0] for k in curve.keyframe_points if cf < k.co[0] < tf)
@@ -114,6 +122,11 @@ def test_operator_keys_the_runtimes_transition(clip, cf, tf, style):
     cols = [names.index(n) for n in ref_names]
     got = after[[f - start for f in range(cf + 1, tf)]][:, cols]
     want = ref[10:10 + tf - cf - 1]
+    if mode == "TURNED":  # the add-on's clip is the file's turned by the object's yaw: so is the runtime's result
+        from rsmt_blender import convert
+
+        turn = convert.axes_of(np.array(obj.matrix_world.to_3x3())) @ convert.Z_UP_TO_Y_UP.T
+        want = want @ turn.T
     err = np.abs(got - want).max()
     print(f"{clip.name}: largest difference from rsmt.runtime {err:.2e} (file units)")
     assert err < BOUND_CM
@@ -131,7 +144,7 @@ def test_operator_keys_the_runtimes_transition(clip, cf, tf, style):
     assert np.linalg.norm(last[pelvis] - target[pelvis]) < 6.0
     assert np.linalg.norm(last - target, axis=-1).mean() < 12.0
     assert "torch" not in sys.modules
-    if SHOTS and clip == MIXAMO:
+    if SHOTS and clip == MIXAMO and mode == "NATIVE":
         screenshot(obj, cf, tf, Path(SHOTS) / "blender_transition.png")
 
 
