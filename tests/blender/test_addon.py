@@ -172,6 +172,33 @@ def test_the_exports_character():
     assert "torch" not in sys.modules
 
 
+def test_a_scene_at_24_fps():
+    """The importer without "Update Scene FPS": the file's frames played at Blender's default 24 fps. The add-on
+    reads the action at the scene's rate (resampled to the model's 30 and back): a key on every frame between, the
+    feet on the ground, and the pelvis moving on smoothly into the target (measured: 3.4 cm into the target, steps of
+    0.5 to 3.5 cm between the generated frames)."""
+    for obj in list(bpy.data.objects):
+        bpy.data.objects.remove(obj)
+    bpy.context.scene.render.fps, bpy.context.scene.render.fps_base = 24, 1.0
+    bpy.ops.import_anim.bvh(filepath=str(MIXAMO))
+    obj = bpy.context.active_object
+    assert bpy.context.scene.render.fps == 24
+    before = world_positions(obj, range(1, 70))
+    assert bpy.ops.rsmt.transition(context_frame=30, target_frame=54, style_path=str(ELDERLY)) == {"FINISHED"}
+    from rsmt_blender.operator import _bone_path, _fcurves
+
+    path = _bone_path("mixamorig:Hips", "rotation_euler")
+    curve = next(fc for fc in _fcurves(obj.animation_data.action, obj) if fc.data_path == path)
+    assert sorted(k.co[0] for k in curve.keyframe_points if 30 < k.co[0] < 54) == list(range(31, 54))
+    after = world_positions(obj, range(1, 70))
+    ground = before[:30, :, 1].min()
+    lowest = after[30:53, :, 1].min(axis=1)
+    assert np.all(lowest > ground - 2.0) and np.all(lowest < ground + 3.0), (ground, lowest)
+    hips = [pb.name for pb in obj.pose.bones].index("mixamorig:Hips")
+    steps = np.linalg.norm(np.diff(after[29:54, hips], axis=0), axis=-1)  # frames 30 (context) .. 54 (target)
+    assert steps.max() < 6.0, steps
+
+
 def test_too_few_context_frames():
     obj = imported(MIXAMO)
     with pytest.raises(RuntimeError, match="too few context frames: the model needs 10"):
