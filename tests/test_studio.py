@@ -611,3 +611,22 @@ def test_page_style_strength_changes_the_poses_as_onnx_runner_does(page, url, dr
     finally:
         page.get(url + f"?threads=1&token={TOKENS[url]}")
         assert page.execute_async_script("window.studio.ready.then(arguments[0])")
+
+
+def test_download_gltf(url, studio):
+    """/api/glb: what /api/bvh writes, as binary glTF 2.0 (rsmt.export.gltf, metres): the same joints and frames,
+    read back with pygltflib."""
+    import pygltflib
+
+    pos, rot = python_loop(studio, REQUEST)
+    body = {**REQUEST, "positions": pos[:, 0].tolist(), "rotations": rot[:, 0].tolist()}
+    status, h, glb = call(url, "/api/glb", body)
+    assert status == 200 and h["Content-Type"] == "model/gltf-binary" and glb[:4] == b"glTF"
+    assert h["Content-Disposition"].endswith('.glb"')
+    gltf = pygltflib.GLTF2.load_from_bytes(glb)
+    template = studio.clips[SAMPLE].bvh
+    assert [n.name for n in gltf.nodes if n.name in template.names] == list(template.names)
+    times = gltf.accessors[gltf.animations[0].samplers[0].input]
+    assert times.count == 10 + 30
+    status, _, err = call(url, "/api/glb", {**REQUEST, "positions": [1.0, 2.0], "rotations": []})
+    assert status == 400 and "error" in err

@@ -177,7 +177,7 @@ function finish() {
   const r = app.runner;
   app.result = { frames: r.frames, batch: r.B, joints: r.J, positions: Array.from(r.positions),
     rotations: Array.from(r.rotations), stepMs: r.stepMs.slice() };
-  $('download').disabled = r.B < 1;
+  $('download').disabled = $('download-glb').disabled = r.B < 1;
   const sc = $('scrub');
   sc.max = r.frames - 1; sc.value = r.frames - 1; sc.disabled = false;
   $('scrub-v').textContent = `${r.frames} / ${r.frames}`;
@@ -296,13 +296,13 @@ async function play() {
   $('play').textContent = 'play';
 }
 
-async function download() {
+async function download(format = 'bvh') {
   if (!app.result) return;
   try {
-    const r2 = await fetch('/api/bvh', { method: 'POST', headers: { 'Content-Type': 'application/json', ...auth },
+    const r2 = await fetch(`/api/${format}`, { method: 'POST', headers: { 'Content-Type': 'application/json', ...auth },
       body: JSON.stringify(firstCharacter()) });
     if (!r2.ok) throw new Error((await r2.json()).error);
-    const name = (r2.headers.get('Content-Disposition') || '').match(/filename="(.+)"/)?.[1] || 'transition.bvh';
+    const name = (r2.headers.get('Content-Disposition') || '').match(/filename="(.+)"/)?.[1] || `transition.${format}`;
     const a = document.createElement('a');
     a.href = URL.createObjectURL(await r2.blob()); a.download = name; a.click();
     message(`downloaded ${name}`, 'info');
@@ -384,7 +384,8 @@ async function init() {
     showFrame(+$('scrub').value);
     $('scrub-v').textContent = `${+$('scrub').value + 1} / ${app.runner.frames}`;
   };
-  $('download').onclick = download;
+  $('download').onclick = () => download('bvh');
+  $('download-glb').onclick = () => download('glb');
   $('upload').onchange = (ev) => { for (const f of ev.target.files) upload(f); ev.target.value = ''; };
   document.addEventListener('dragover', (ev) => { ev.preventDefault(); document.body.classList.add('drop'); });
   document.addEventListener('dragleave', () => document.body.classList.remove('drop'));

@@ -15,8 +15,8 @@ onnxruntime-web; this server only does what needs the Python library once per tr
   graph (and, on request, the interpolation baseline), for one character or a crowd; with the request's
   ``style_strength`` (checked as the runners check it) as the prepare graph's ``style_strength`` input where the model
   has a null style (``null_style`` in ``/api/info`` and the sidecar);
-- ``POST /api/bvh``: the context and the page's generated world poses written as BVH in the context clip's layout
-  (retargeted back onto its own skeleton, at its rate, when it is another one);
+- ``POST /api/bvh`` (``/api/glb``): the context and the page's generated world poses written as BVH (binary glTF 2.0)
+  in the context clip's layout (retargeted back onto its own skeleton, at its rate, when it is another one);
 - ``POST /api/judge`` (the same body): what the bundled style judges (the benchmark's two, docs/design.md §5.6)
   call the page's generated frames: per judge, its most likely style (or ``static``) and every class's probability.
 
@@ -336,6 +336,9 @@ class Handler(BaseHTTPRequestHandler):
             name, text = st.bvh(req)
             return self._send(200, text.encode(), "text/plain; charset=utf-8",
                               {"Content-Disposition": f'attachment; filename="{name}"'})
+        if path == "/api/glb":
+            name, data = st.glb(req)
+            return self._send(200, data, "model/gltf-binary", {"Content-Disposition": f'attachment; filename="{name}"'})
         return self._error(404, f"not found: {path}")
 
 

@@ -335,20 +335,37 @@ class Studio:
 
     def bvh(self, req: dict) -> tuple[str, str]:
         """(file name, BVH text) of the context's 10 frames and the page's generated frames (first character)."""
+        name, out = self._clip_out(req, "BVH")
+        from rsmt.motion.bvh import format_bvh
+
+        return f"{name}.bvh", format_bvh(out)
+
+    def glb(self, req: dict) -> tuple[str, bytes]:
+        """(file name, binary glTF 2.0) of what :meth:`bvh` writes, as ``rsmt transition --out OUT.glb`` does
+        (:mod:`rsmt.export.gltf`: a skin and a skeleton animation in metres)."""
+        from rsmt.export.gltf import build_gltf
+
+        name, out = self._clip_out(req, "glTF")
+        gltf, _ = build_gltf(out)
+        data = gltf.save_to_bytes()
+        return f"{name}.glb", b"".join(data) if isinstance(data, list) else bytes(data)
+
+    def _clip_out(self, req: dict, what: str):
+        """(file stem, BvhFile in the context clip's own layout) of the context and the page's generated frames."""
         from rsmt.motion import quat
-        from rsmt.motion.bvh import format_bvh, motion_into_template
+        from rsmt.motion.bvh import motion_into_template
         from rsmt.motion.motion import Motion
         from rsmt.motion.skeleton import ik
 
         with self.lock:
-            cp, cr, pos, rot = self._generated(req, "BVH")
+            cp, cr, pos, rot = self._generated(req, what)
             positions = np.concatenate([cp, pos])
             rotations = np.concatenate([cr, rot])
             local, root = ik(positions, rotations, self.engine.skeleton)
             cclip = self.clip(str(req["context"]["clip"]))
             m = Motion(cclip.motion.skeleton, quat.unroll(local, 0), root, self.fps, {"name": "studio"})
             out = motion_into_template(cclip.bvh, m) if cclip.foreign is None else cclip.foreign.to_file(m)
-            return f"{cclip.id}-transition.bvh", format_bvh(out)
+            return f"{cclip.id}-transition", out
 
 
 
