@@ -313,7 +313,8 @@ def _script(name):
     return mod
 
 
-@pytest.mark.parametrize("family", ["regression", "neighbours", "recurrent"])
+# the recurrent family (the library's recurrent judge, fitted by Adam: 25 s) in the full tier; the other two here
+@pytest.mark.parametrize("family", ["regression", "neighbours", pytest.param("recurrent", marks=pytest.mark.slow)])
 def test_second_judge_reads_real_styles_and_calls_trivial_methods_static(windows, phased_cache, family):
     """benchmarks/second_judge.py's judges (the regression, the nearest crops' vote, the GRU), fitted on the committed
     clips: the benchmark's style study through each scores an oracle of the style clip's style high and zero velocity
@@ -369,6 +370,7 @@ def test_second_judge_fits_an_unseen_style_on_every_other_take(phased_cache):
 
 
 
+@pytest.mark.slow  # trains a judge for 200 updates (43 s): the full tier
 def test_unseen_style_study_leaves_out_fitted_takes_and_calls_trivial_methods_static(phased_cache, windows, tmp_path,
                                                                                     capsys, monkeypatch):
     """benchmarks/unseen_style.py: the unseen style asked of the training styles' windows and its own windows, on

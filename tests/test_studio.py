@@ -580,6 +580,7 @@ def dropout_studio(dropout_engine, tmp_path_factory):
         yield studio, base
 
 
+@pytest.mark.slow  # a second studio and browser page (25 s): the full tier; the runners' strength is test_runner's
 def test_page_style_strength_changes_the_poses_as_onnx_runner_does(page, url, dropout_studio):
     """On a model with a null style the slider is enabled; the page's poses at strength 0 and 2 are OnnxRunner's with
     style_strength 0 and 2 (the same tolerances as the float32 page test), and the strength moves the joints."""
