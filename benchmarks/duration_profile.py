@@ -27,13 +27,13 @@ import numpy as np
 import torch
 
 from rsmt.data.constants import CONTEXT_FRAMES as CONTEXT
+from rsmt.data.phase_features import from_phase_vector
 from rsmt.evaluation.baselines import ModelMethod
 from rsmt.evaluation.metrics import matched_floor, matched_skate, skate_terms
 from rsmt.evaluation.scoring import Scorer
 from rsmt.evaluation.studies import probe_arguments, probe_windows
 from rsmt.evaluation.windows import replayed
 from rsmt.io import atomic_write_json
-from rsmt.phase.label import from_phase_vector
 from rsmt.training.controls import resample, warp_time
 
 L = 40

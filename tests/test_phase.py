@@ -11,14 +11,14 @@ import torch
 from rsmt import checkpoint as ckpt
 from rsmt.cli import main
 from rsmt.data.clips import load_clip
-from rsmt.data.phase_features import root_local_velocities, window_starts, windows
+from rsmt.data.phase_features import from_phase_vector, phase_vector, root_local_velocities, window_starts, windows
 from rsmt.errors import RsmtError, SkeletonError
 from rsmt.models.phase import PhaseAutoencoder, PhaseConfig, fft_parameters, load_phase_model
 from rsmt.motion import quat
 from rsmt.motion.bvh import motion_to_bvh, write_bvh
 from rsmt.motion.motion import Motion
 from rsmt.phase.gait import gait_check, gait_frequency
-from rsmt.phase.label import from_phase_vector, label_motion, label_velocities, phase_vector, strongest_channels, wrap
+from rsmt.phase.label import label_motion, label_velocities, strongest_channels, wrap
 
 WALK = "tests/data/bandai/dataset-2_walk_normal_001.bvh"
 DS1_WALK = "tests/data/bandai-ds1/dataset-1_walk_old_001.bvh"

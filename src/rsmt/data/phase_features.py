@@ -15,6 +15,9 @@ from rsmt.data.features import heading_angle, yaw_quat
 from rsmt.motion import quat
 from rsmt.motion.spec import BoundSpec
 
+AMPLITUDE_SCALE = 0.1  # the phase vector holds A / 0.1 (docs/design.md §2.4)
+
+
 
 def root_local_velocities(positions: np.ndarray, spec: BoundSpec) -> np.ndarray:
     """(T, J, 3) global positions -> (T−1, 3J) float32 root-local per-frame displacements."""
@@ -36,3 +39,16 @@ def windows(velocities: np.ndarray, starts: np.ndarray, window: int) -> np.ndarr
     w = velocities[idx]  # (W, window, C)
     w = w - w.mean(axis=1, keepdims=True)
     return np.ascontiguousarray(w.transpose(0, 2, 1), dtype=np.float32)
+
+
+def phase_vector(shift: np.ndarray, amplitude: np.ndarray) -> np.ndarray:
+    """(..., M) shift S (cycles) and amplitude A -> (..., 2M) interleaved (A/0.1·cos 2πS, A/0.1·sin 2πS)."""
+    a = amplitude / AMPLITUDE_SCALE
+    angle = 2 * np.pi * shift
+    return np.stack([a * np.cos(angle), a * np.sin(angle)], axis=-1).reshape(*shift.shape[:-1], -1)
+
+
+def from_phase_vector(vector: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Inverse of :func:`phase_vector`: (..., 2M) -> shift in [0, 1) and amplitude, each (..., M)."""
+    v = vector.reshape(*vector.shape[:-1], -1, 2)
+    return (np.arctan2(v[..., 1], v[..., 0]) / (2 * np.pi)) % 1.0, np.hypot(v[..., 0], v[..., 1]) * AMPLITUDE_SCALE

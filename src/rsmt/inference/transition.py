@@ -21,10 +21,10 @@ import torch
 from rsmt import checkpoint as ckpt
 from rsmt.assets import bundled
 from rsmt.data import features
+from rsmt.data.clip_inputs import ClipInputs, filled_phase
 from rsmt.data.constants import CONTEXT_FRAMES, STYLE_FRAMES
-from rsmt.data.foreign import load_clip_for
 from rsmt.data.runner import MAX_FRAMES, Pose, Runner, Window, check_style_strength, land, recorded_style_strength
-from rsmt.errors import DataError, SkeletonError
+from rsmt.errors import DataError
 from rsmt.inference.world import WorldPose
 from rsmt.models.manifold import SkeletonOps
 from rsmt.motion import quat
@@ -46,9 +46,9 @@ class Segment:
     offset: tuple[float, float] | None = None  # move the target's root by (dx, dz) cm in world XZ
 
 
-class Transition(Runner):
+class Transition(ClipInputs, Runner):
     """The engine (:class:`rsmt.data.runner.Runner`'s contract) over the sampler in PyTorch, with the motion-level
-    helpers :meth:`generate` and :meth:`sequence` on top."""
+    helpers :meth:`generate` and :meth:`sequence` on top (the clip-level inputs: :class:`ClipInputs`)."""
 
     def __init__(self, checkpoint: str | Path | None = None, phase: str | Path | None = None, device: str = "cpu",
                  height_pull: bool = False, style_strength: float | None = None):
@@ -60,6 +60,7 @@ class Transition(Runner):
         self.config, self.folder = config, folder
         self.skeleton = Skeleton.from_json(config["skeleton"])
         self.spec = SkeletonSpec.from_json(config["spec"]).bind(self.skeleton)
+        self.fps = float(self.model.cfg.fps)
         self.ops = SkeletonOps(self.skeleton.parents, self.skeleton.offsets, self.spec.position_joints,
                                self.spec.feet).to(self.device)
         self.world = WorldPose(self.skeleton.parents, self.skeleton.offsets, self.spec.position_joints,
@@ -88,25 +89,6 @@ class Transition(Runner):
         """Whether the sampler has a learned null style (trained with style dropout): style strengths other than 1."""
         return self.model.has_null_style
 
-    def check(self, motion: Motion, what: str) -> None:
-        if motion.skeleton.names != self.skeleton.names:
-            raise SkeletonError(f"{what}: its skeleton ({motion.skeleton.num_joints} joints, root "
-                                f"{motion.skeleton.names[0]!r}) does not match the checkpoint's "
-                                f"({self.config['dataset']}, {self.skeleton.num_joints} joints)")
-
-    def load_clip(self, path, what: str = "clip", given: dict | None = None):
-        """(file, motion on the model's skeleton at the file's rate, way back or None) of a BVH clip (a path or a
-        file already read) of the model's or any other humanoid skeleton: :func:`rsmt.data.foreign.load_clip_for`
-        on this checkpoint's skeleton, what the commands and ``rsmt studio`` load every clip with."""
-        return load_clip_for(self.skeleton, self.spec.spec, path, what, given)
-
-    def on_model(self, motion: Motion, what: str = "clip"):
-        """(``motion`` on the model's skeleton, the way back or None): a clip of another humanoid skeleton is
-        retargeted (:mod:`rsmt.data.foreign`, ``docs/retarget.md``); one of the model's passes through."""
-        from rsmt.data.foreign import to_model
-
-        return to_model(motion, self.skeleton, what=what)
-
     @property
     def phase_model(self):
         if self._phase_model is None:
@@ -118,31 +100,15 @@ class Transition(Runner):
     def phase_of(self, motion: Motion) -> np.ndarray:
         """(T, 2M) phase vectors of every frame of a clip: the phase model's labels; frames too close to the ends
         take the nearest labelled frame's phase advanced by its frequency (phases rotate at F Hz)."""
-        from rsmt.phase.label import label_motion, phase_vector
+        from rsmt.phase.label import label_motion
 
         motion = self.on_model(motion)[0]
         lab = label_motion(self.phase_model, motion, self.spec)
-        valid = np.flatnonzero(lab.valid)
-        if len(valid) == 0:
+        vec = filled_phase(lab.valid, lab.shift, lab.velocity, lab.amplitude, motion.fps)
+        if vec is None:
             raise DataError(f"clip {motion.meta.get('name', '')!r} has {motion.num_frames} frames; phase labels need "
                             f"at least 62 (2 s at 30 fps)")
-        t = np.arange(motion.num_frames)
-        after = np.clip(np.searchsorted(valid, t), 0, len(valid) - 1)
-        before = np.clip(after - 1, 0, len(valid) - 1)
-        near = np.where(np.abs(valid[before] - t) < np.abs(valid[after] - t), valid[before], valid[after])
-        shift = lab.shift[near] + lab.velocity[near] * ((t - near) / motion.fps)[:, None]
-        return phase_vector(shift, lab.amplitude[near]).astype(np.float32)
-
-    def style_features(self, style: Motion) -> np.ndarray:
-        """(120, 12J) style-clip features from the first 120 frames of ``style`` (at the model's fps)."""
-        style = self.on_model(style, "style clip")[0]
-        self.check(style, "style clip")
-        style = style.resample(self.model.cfg.fps)
-        if style.num_frames < STYLE_FRAMES:
-            raise DataError(f"style clip has {style.num_frames} frames at {self.model.cfg.fps:g} fps; it needs at "
-                            f"least {STYLE_FRAMES}")
-        g_rot, g_pos = style.slice(0, STYLE_FRAMES).fk()
-        return features.style_features(g_pos, g_rot, self.spec).astype(np.float32)
+        return vec
 
     # --- the engine: start once, step per frame ----------------------------------------------------------------------
     @torch.no_grad()
@@ -242,20 +208,7 @@ class Transition(Runner):
         wp, wr = features.from_window(pos, rot, self.theta, self.origin)
         return Pose(wp, wr)
 
-    # --- motion-level helpers ----------------------------------------------------------------------------------------
-    def _globals(self, motion: Motion, frames: int, what: str, offset=None):
-        """Global rotations and positions (frames, J, ·) of the last ``frames`` frames of ``motion`` (at the model's
-        fps), the root moved by ``offset`` (dx, dz)."""
-        motion = self.on_model(motion, what)[0]
-        self.check(motion, what)
-        motion = motion.resample(self.model.cfg.fps)
-        if motion.num_frames < frames:
-            raise DataError(f"{what} has {motion.num_frames} frames; it needs at least {frames}")
-        g_rot, g_pos = motion.slice(motion.num_frames - frames).fk()
-        if offset is not None:
-            g_pos = g_pos + np.array([offset[0], 0.0, offset[1]])
-        return g_rot, g_pos
-
+    # --- motion-level helpers (the clip-level ones: rsmt.data.clip_inputs.ClipInputs) -------------------------------
     @staticmethod
     def _retargeted(motion: Motion, skeleton: Skeleton) -> bool:
         """Whether a clip is of another skeleton than the model's or came through retargeting onto it

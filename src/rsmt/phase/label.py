@@ -19,11 +19,10 @@ import numpy as np
 import torch
 from tqdm import tqdm
 
-from rsmt.data.phase_features import root_local_velocities, window_starts, windows
+from rsmt.data.phase_features import phase_vector, root_local_velocities, window_starts, windows
 from rsmt.errors import DataError, SkeletonError
 from rsmt.models.phase import PhaseAutoencoder
 
-AMPLITUDE_SCALE = 0.1  # the phase vector holds A / 0.1 (docs/design.md §2.4)
 BATCH = 1024
 
 
@@ -44,19 +43,6 @@ class ClipPhase:
 def wrap(cycles):
     """Wrap phase differences (cycles) to [−0.5, 0.5)."""
     return (cycles + 0.5) % 1.0 - 0.5
-
-
-def phase_vector(shift: np.ndarray, amplitude: np.ndarray) -> np.ndarray:
-    """(..., M) shift S (cycles) and amplitude A -> (..., 2M) interleaved (A/0.1·cos 2πS, A/0.1·sin 2πS)."""
-    a = amplitude / AMPLITUDE_SCALE
-    angle = 2 * np.pi * shift
-    return np.stack([a * np.cos(angle), a * np.sin(angle)], axis=-1).reshape(*shift.shape[:-1], -1)
-
-
-def from_phase_vector(vector: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Inverse of :func:`phase_vector`: (..., 2M) -> shift in [0, 1) and amplitude, each (..., M)."""
-    v = vector.reshape(*vector.shape[:-1], -1, 2)
-    return (np.arctan2(v[..., 1], v[..., 0]) / (2 * np.pi)) % 1.0, np.hypot(v[..., 0], v[..., 1]) * AMPLITUDE_SCALE
 
 
 @torch.no_grad()

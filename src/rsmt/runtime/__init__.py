@@ -26,8 +26,9 @@ from pathlib import Path
 import numpy as np
 
 from rsmt.data import features
-from rsmt.data.constants import CONTEXT_FRAMES, STYLE_FRAMES
-from rsmt.data.foreign import Foreign, load_clip_for, to_model
+from rsmt.data.clip_inputs import ClipInputs, filled_phase
+from rsmt.data.constants import CONTEXT_FRAMES
+from rsmt.data.foreign import Foreign
 from rsmt.data.runner import MAX_FRAMES, land
 from rsmt.errors import DataError, SkeletonError
 from rsmt.motion import quat
@@ -65,7 +66,7 @@ def project_bones(positions, parents, lengths, legs) -> np.ndarray:
     return np.stack(out, axis=-2)
 
 
-class Runtime:
+class Runtime(ClipInputs):
     """The transition engine on the exported graphs. ``path``: the step graph ``rsmt export-onnx`` wrote (or its
     folder); ``threads``: onnxruntime's threads per graph; ``int8``: run the quantized step graph."""
 
@@ -89,21 +90,6 @@ class Runtime:
             self.character = Character.read(step_path.parent / sc["character"])
 
     # --- inputs ------------------------------------------------------------------------------------------------------
-    def check(self, motion: Motion, what: str) -> None:
-        if motion.skeleton.names != self.skeleton.names:
-            raise SkeletonError(f"{what}: its skeleton ({motion.skeleton.num_joints} joints, root "
-                                f"{motion.skeleton.names[0]!r}) is not the exported model's ({self.skeleton.num_joints} "
-                                f"joints)")
-
-    def load_clip(self, path: str | os.PathLike | BvhFile, what: str = "clip", given: dict | None = None):
-        """(file, motion on the model's skeleton at the file's rate, way back or None) of a BVH clip of the model's or
-        any other humanoid skeleton: :func:`rsmt.data.foreign.load_clip_for`, as ``Transition.load_clip``."""
-        return load_clip_for(self.skeleton, self.spec.spec, path, what, given)
-
-    def on_model(self, motion: Motion, what: str = "clip"):
-        """(``motion`` on the model's skeleton, the way back or None), as ``Transition.on_model``."""
-        return to_model(motion, self.skeleton, what=what)
-
     def phase_of(self, motion: Motion) -> np.ndarray:
         """(T, 2M) phase vectors of every frame of a clip, from the exported phase model (``Transition.phase_of``):
         frames too close to the ends take the nearest labelled frame's phase advanced by its phase velocity."""
@@ -116,43 +102,13 @@ class Runtime:
         if list(self.phase_graph.joints) != list(motion.skeleton.names):
             raise SkeletonError("the exported phase model reads another skeleton than this clip's")
         motion = motion.resample(self.phase_graph.fps)
-        shift_l, amp_l, vel_l, valid_l = self.phase_graph.label(root_local_velocities(motion.positions(), self.spec))
-        valid = np.flatnonzero(valid_l)
-        if len(valid) == 0:
+        shift, amplitude, velocity, valid = self.phase_graph.label(root_local_velocities(motion.positions(), self.spec))
+        vec = filled_phase(valid, shift, velocity, amplitude, motion.fps)
+        if vec is None:
             raise DataError(f"clip {motion.meta.get('name', '')!r} has {motion.num_frames} frames; phase labels need "
                             f"at least {self.phase_graph.window + 1} ({self.phase_graph.window + 1} frames at "
                             f"{self.phase_graph.fps:g} fps)")
-        t = np.arange(motion.num_frames)
-        after = np.clip(np.searchsorted(valid, t), 0, len(valid) - 1)
-        before = np.clip(after - 1, 0, len(valid) - 1)
-        near = np.where(np.abs(valid[before] - t) < np.abs(valid[after] - t), valid[before], valid[after])
-        shift = shift_l[near] + vel_l[near] * ((t - near) / motion.fps)[:, None]
-        a = amp_l[near] / 0.1  # rsmt.phase.label.phase_vector: (A/0.1 cos 2πS, A/0.1 sin 2πS) interleaved
-        angle = 2 * np.pi * shift
-        vec = np.stack([a * np.cos(angle), a * np.sin(angle)], axis=-1).reshape(len(t), -1)
-        return vec.astype(np.float32)
-
-    def style_features(self, style: Motion) -> np.ndarray:
-        """(120, 12J) style-clip features from the first 120 frames of ``style`` at the model's fps."""
-        style = self.on_model(style, "style clip")[0]
-        self.check(style, "style clip")
-        style = style.resample(self.fps)
-        if style.num_frames < STYLE_FRAMES:
-            raise DataError(f"style clip has {style.num_frames} frames at {self.fps:g} fps; it needs at least "
-                            f"{STYLE_FRAMES}")
-        g_rot, g_pos = style.slice(0, STYLE_FRAMES).fk()
-        return features.style_features(g_pos, g_rot, self.spec).astype(np.float32)
-
-    def _globals(self, motion: Motion, frames: int, what: str, offset=None):
-        motion = self.on_model(motion, what)[0]
-        self.check(motion, what)
-        motion = motion.resample(self.fps)
-        if motion.num_frames < frames:
-            raise DataError(f"{what} has {motion.num_frames} frames; it needs at least {frames}")
-        g_rot, g_pos = motion.slice(motion.num_frames - frames).fk()
-        if offset is not None:
-            g_pos = g_pos + np.array([offset[0], 0.0, offset[1]])
-        return g_rot, g_pos
+        return vec
 
     # --- the per-frame loop (arrays of the model's skeleton) --------------------------------------------------------
     def start(self, context_positions, context_rotations, context_phase, target_positions, target_rotations,
