@@ -156,20 +156,25 @@ print("ok")
 """
 
 
-def test_the_runtime_runs_where_torch_and_scipy_cannot_be_imported(exports, tmp_path):
-    """Both transitions (BVH files of the model's skeleton, the Mixamo character's arrays) in a subprocess without
-    torch and scipy give the in-process results (the character's exactly)."""
+def _in_process(exports):
+    """(model-skeleton BVH, character Motion) of RUN_WITHOUT_TORCH's two transitions, run here, with torch at hand."""
     from rsmt.runtime import Runtime
 
-    npz = tmp_path / "out.npz"
-    done = subprocess.run([sys.executable, "-c", RUN_WITHOUT_TORCH, str(exports["mixamo"]), str(WALK), str(RUN),
-                           str(ACTIVE), str(MIXAMO), str(npz)], capture_output=True, text=True)
-    assert done.returncode == 0 and done.stdout.strip() == "ok", done.stderr[-3000:]
     rt = Runtime(exports["mixamo"], threads=1)
     bvh, _ = rt.transition(WALK, 40, RUN, 60, 30, ACTIVE)
     m = read_bvh(MIXAMO).to_motion(root=rt.character.skeleton.names[0])
     arrays = (m.rotations, m.root_positions)
-    char = rt.character_transition(arrays, 40, arrays, 68, 30, rt.load_clip(ACTIVE)[1])
+    return bvh, rt.character_transition(arrays, 40, arrays, 68, 30, rt.load_clip(ACTIVE)[1])
+
+
+def test_the_runtime_runs_where_torch_and_scipy_cannot_be_imported(exports, tmp_path):
+    """Both transitions (BVH files of the model's skeleton, the Mixamo character's arrays) in a subprocess without
+    torch and scipy give the in-process results (the character's exactly)."""
+    npz = tmp_path / "out.npz"
+    done = subprocess.run([sys.executable, "-c", RUN_WITHOUT_TORCH, str(exports["mixamo"]), str(WALK), str(RUN),
+                           str(ACTIVE), str(MIXAMO), str(npz)], capture_output=True, text=True)
+    assert done.returncode == 0 and done.stdout.strip() == "ok", done.stderr[-3000:]
+    bvh, char = _in_process(exports)
     got = np.load(npz)
     assert np.array_equal(got["character"], char.positions())
     # the BVH's Euler angles come from numpy there (rsmt.motion.quat.to_euler_numpy), from scipy here: 2e-13 cm
@@ -220,13 +225,7 @@ def test_the_runtime_runs_in_a_venv_without_torch(exports, tmp_path):
     done = subprocess.run([str(py), "-c", RUN_WITHOUT_TORCH, str(exports["mixamo"]), str(WALK), str(RUN),
                            str(ACTIVE), str(MIXAMO), str(npz)], capture_output=True, text=True, cwd=tmp_path)
     assert done.returncode == 0 and done.stdout.strip() == "ok", done.stderr[-3000:]
-    from rsmt.runtime import Runtime
-
-    rt = Runtime(exports["mixamo"], threads=1)
-    bvh, _ = rt.transition(WALK, 40, RUN, 60, 30, ACTIVE)
-    m = read_bvh(MIXAMO).to_motion(root=rt.character.skeleton.names[0])
-    arrays = (m.rotations, m.root_positions)
-    char = rt.character_transition(arrays, 40, arrays, 68, 30, rt.load_clip(ACTIVE)[1])
+    bvh, char = _in_process(exports)
     got = np.load(npz)
     assert np.abs(got["character"] - char.positions()).max() < 1e-9
     assert np.abs(got["model"] - bvh.to_motion(root="Hips").positions()).max() < 1e-9

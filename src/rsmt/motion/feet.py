@@ -12,6 +12,21 @@ from rsmt.motion.ik import two_bone
 from rsmt.motion.motion import Motion
 from rsmt.motion.skeleton import Skeleton, global_to_local
 
+UP = np.array([0.0, 1.0, 0.0])
+
+
+def with_world_rotations(motion: Motion, g_rot: np.ndarray) -> Motion:
+    """``motion`` with its joints' world rotations set to ``g_rot`` (F, J, 4): the same root path, rate and meta."""
+    sk = motion.skeleton
+    local = quat.unroll(quat.normalize(global_to_local(g_rot, sk)))
+    return Motion(sk, local, motion.root_positions, motion.fps, dict(motion.meta))
+
+
+def raise_ankle(sk: Skeleton, g_rot, pos, leg: tuple[int, int, int], deficit: np.ndarray) -> None:
+    """Raise the ankle of ``leg`` (hip, knee, ankle) by ``deficit`` (F,) by two-bone IK (world rotations, in place)."""
+    h, k, a = leg
+    _two_bone_ik(sk, g_rot, pos, h, k, a, pos[:, a] + deficit[:, None] * UP)
+
 
 def lift_feet(motion: Motion, roles: HumanoidMap, ankle_floor: float, toe_floor: float | None,
               tolerance: float = 0.01) -> Motion:
@@ -32,12 +47,11 @@ def lift_feet(motion: Motion, roles: HumanoidMap, ankle_floor: float, toe_floor:
         if deficit.max() <= 0:
             continue
         deficit = _smooth_max(deficit, 2)
-        _two_bone_ik(sk, g_rot, pos, h, k, a, pos[:, a] + deficit[:, None] * np.array([0.0, 1.0, 0.0]))
+        raise_ankle(sk, g_rot, pos, (h, k, a), deficit)
         lifted = True
     if not lifted:
         return motion
-    local = quat.unroll(quat.normalize(global_to_local(g_rot, sk)))
-    return Motion(sk, local, motion.root_positions, motion.fps, dict(motion.meta))
+    return with_world_rotations(motion, g_rot)
 
 
 def ankle_height(motion: Motion, roles: HumanoidMap, joint: str = "ankle") -> float:

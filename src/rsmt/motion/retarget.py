@@ -34,7 +34,16 @@ import numpy as np
 
 from rsmt.motion import contacts as contacts_of
 from rsmt.motion import quat
-from rsmt.motion.feet import _runs, _smooth, _smooth_max, _two_bone_ik, ankle_height, lift_feet
+from rsmt.motion.feet import (
+    _runs,
+    _smooth,
+    _smooth_max,
+    _two_bone_ik,
+    ankle_height,
+    lift_feet,
+    raise_ankle,
+    with_world_rotations,
+)
 from rsmt.motion.humanoid import (
     _EPS,
     ROLES,
@@ -257,8 +266,7 @@ class Retargeter:
             toe = kids[0] if kids else None
             fwd = (pos[:, toe] - pos[:, a]) if toe is not None else None
             _two_bone_ik(ds, g_rot, pos, h, k, a, target, fwd)
-        local = quat.unroll(quat.normalize(global_to_local(g_rot, ds)))
-        out = Motion(ds, local, out.root_positions, out.fps, dict(out.meta))
+        out = with_world_rotations(out, g_rot)
         return self._pitch_feet(out, s_pos, fps, contacts)
 
     def _pitch_feet(self, out: Motion, s_pos: np.ndarray, fps: float, contacts: dict) -> Motion:
@@ -289,8 +297,7 @@ class Retargeter:
                 continue
             turn = quat.from_axis_angle(quat.normalize(lateral), -delta)
             g_rot[:, a] = quat.normalize(quat.mul(turn, g_rot[:, a]))
-        local = quat.unroll(quat.normalize(global_to_local(g_rot, ds)))
-        out = Motion(ds, local, out.root_positions, out.fps, dict(out.meta))
+        out = with_world_rotations(out, g_rot)
         # off the contacts, a toe still lower than the source's (a foot pointing straight down, longer than the
         # source's) lifts its leg by the difference
         g_rot, pos = out.fk()
@@ -305,12 +312,11 @@ class Retargeter:
                 continue
             deficit = _smooth_max(deficit, max(1, int(round(fps / 15))))
             deficit[down] = 0.0
-            _two_bone_ik(ds, g_rot, pos, h, k, a, pos[:, a] + deficit[:, None] * np.array([0.0, 1.0, 0.0]))
+            raise_ankle(ds, g_rot, pos, (h, k, a), deficit)
             lifted = True
         if not lifted:
             return out
-        local = quat.unroll(quat.normalize(global_to_local(g_rot, ds)))
-        return Motion(ds, local, out.root_positions, out.fps, dict(out.meta))
+        return with_world_rotations(out, g_rot)
 
 
 def _reference_frame(motion: Motion, roles: HumanoidMap) -> int:
