@@ -25,6 +25,7 @@ def _calls(out):
     return [json.loads(line) for line in (out / "calls.jsonl").read_text().splitlines()]
 
 
+@pytest.mark.slow  # two trainings through the script (29 s): the full tier; its bad-data check stays here
 def test_stages_run_to_the_end_once_and_record_the_device(phased_cache, tmp_path):
     out = tmp_path / "gpu"
     r = _call(out, phased_cache, 10)  # too little budget to start a stage
